@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(orbita VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Symplectic N-body, SPH with self-gravity, and SPH rendering")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ORBITA_WITH_RENDER "Build the VTK/OSMesa render module" ON)
+option(ORBITA_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ORBITA_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(ORBITA_NATIVE "Compile with -march=native" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(OrbitaTargets)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(fmt REQUIRED)
+find_package(toml11 REQUIRED)
+find_package(CLI11 REQUIRED)
+set(HDF5_PREFER_PARALLEL FALSE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+
+add_subdirectory(src)
+if(ORBITA_WITH_RENDER)
+  add_subdirectory(render)
+endif()
+add_subdirectory(src/app)
+
+if(ORBITA_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(ORBITA_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,45 @@
+# Helpers that keep each component's CMakeLists.txt to a few lines.
+
+# Common warnings and optimisation flags for every Orbita target.
+function(orbita_compile_options target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+  if(ORBITA_NATIVE)
+    target_compile_options(${target} PRIVATE -march=native)
+  endif()
+endfunction()
+
+# orbita_component(NAME DEPS dep...) : library orbita_NAME from src/NAME/*.cpp, public headers in
+# src/NAME/include. Header-only components (no .cpp yet) become INTERFACE libraries.
+function(orbita_component name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  if(sources)
+    add_library(orbita_${name} STATIC ${sources})
+    target_include_directories(orbita_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${name}/include)
+    target_link_libraries(orbita_${name} PUBLIC ${ARG_DEPS})
+    orbita_compile_options(orbita_${name})
+  else()
+    add_library(orbita_${name} INTERFACE)
+    target_include_directories(orbita_${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/${name}/include)
+    target_link_libraries(orbita_${name} INTERFACE ${ARG_DEPS})
+  endif()
+  add_library(orbita::${name} ALIAS orbita_${name})
+endfunction()
+
+# orbita_test_suite(NAME DEPS dep...) : one GoogleTest executable test_NAME from tests/NAME/*.cpp.
+function(orbita_test_suite name)
+  cmake_parse_arguments(ARG "" "" "DEPS;LABELS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(test_${name} ${sources})
+  target_link_libraries(test_${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(test_${name} PRIVATE
+    ORBITA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ORBITA_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    ORBITA_EXE="$<TARGET_FILE:orbita>")
+  orbita_compile_options(test_${name})
+  gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS "${name};${ARG_LABELS}" ENVIRONMENT "OMP_NUM_THREADS=2")
+endfunction()

@@ -1,0 +1,7 @@
+# Components, dependencies pointing one way: core <- io, nbody, sph <- gravity <- sim <- app.
+orbita_component(core DEPS Eigen3::Eigen fmt::fmt toml11::toml11)
+orbita_component(io DEPS orbita::core hdf5::hdf5)
+orbita_component(nbody DEPS orbita::core OpenMP::OpenMP_CXX)
+orbita_component(sph DEPS orbita::core OpenMP::OpenMP_CXX)
+orbita_component(gravity DEPS orbita::sph OpenMP::OpenMP_CXX)
+orbita_component(sim DEPS orbita::io orbita::nbody orbita::sph orbita::gravity)

@@ -1,0 +1,26 @@
+#pragma once
+// The orbita subcommands. Each returns an exit code; exceptions are turned into messages in main.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace orbita::app {
+
+struct RunArgs {
+  std::filesystem::path scene;
+  std::filesystem::path out;
+  std::vector<std::string> sets;
+  int threads = 0;
+  bool resume = false;
+};
+int run_command(const RunArgs& a);
+
+struct CheckArgs {
+  std::filesystem::path scene;
+  std::vector<std::string> sets;
+};
+int check_command(const CheckArgs& a);
+
+int info_command(const std::filesystem::path& file);
+
+}  // namespace orbita::app

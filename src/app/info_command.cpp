@@ -1,0 +1,69 @@
+// `orbita info FILE.h5`: what a snapshot or time series holds.
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "commands.hpp"
+#include "orbita/core/errors.hpp"
+#include "orbita/io/snapshot.hpp"
+#include "orbita/io/timeseries.hpp"
+
+namespace orbita::app {
+
+namespace {
+
+void print_group(const char* title, const io::ParticleGroup& g) {
+  fmt::print("{}: {} particles\n", title, g.count);
+  for (const auto& d : g.fields) {
+    double lo = 0, hi = 0;
+    if (!d.values.empty()) {
+      auto [a, b] = std::minmax_element(d.values.begin(), d.values.end());
+      lo = *a;
+      hi = *b;
+    }
+    fmt::print("  {:<16} x{}  [{:.4g}, {:.4g}] {}  - {}\n", d.info.name, d.components, lo, hi,
+               d.units, d.info.description);
+  }
+  if (!g.names.empty()) {
+    std::string names;
+    for (const auto& n : g.names) names += (names.empty() ? "" : ", ") + n;
+    fmt::print("  Names: {}\n", names);
+  }
+}
+
+}  // namespace
+
+int info_command(const std::filesystem::path& file) {
+  if (file.filename() == "timeseries.h5") {
+    const io::Timeseries t = io::read_timeseries(file);
+    fmt::print("{}: time series, {} rows", file.string(), t.time.size());
+    if (!t.time.empty()) fmt::print(" from t = {:.6g} to {:.6g}", t.time.front(), t.time.back());
+    fmt::print("\n");
+    if (!t.energy_total.empty() && t.energy_total.front() != 0) {
+      double worst = 0;
+      for (double e : t.energy_total)
+        worst = std::max(worst, std::abs((e - t.energy_total.front()) / t.energy_total.front()));
+      fmt::print("  max |dE/E0| = {:.3e}\n", worst);
+    }
+    if (!t.body_names.empty()) {
+      fmt::print("  orbits: {} rows of {} bodies\n", t.orbit_time.size(), t.body_names.size());
+      for (std::size_t b = 1; b < t.body_names.size() && !t.semi_major_axis.empty(); ++b)
+        fmt::print("    {:<12} a = {:.6g}  e = {:.4f}  (last row)\n", t.body_names[b],
+                   t.semi_major_axis.back()[b], t.eccentricity.back()[b]);
+    }
+    return 0;
+  }
+  const io::Snapshot s = io::read_snapshot(file);
+  fmt::print("{}: snapshot at t = {:.6g} ({:.6g} {}), step {}\n", file.string(), s.time,
+             s.units.display_time(s.time), s.units.display_time_label, s.step);
+  fmt::print("units: {} (L = {:.6g} cm, M = {:.6g} g, T = {:.6g} s, G = 1)\n", s.units.name,
+             s.units.length_cgs, s.units.mass_cgs, s.units.time_cgs);
+  print_group("gas (PartType0)", s.gas);
+  print_group("point masses (PartType5)", s.points);
+  fmt::print("parameters: {} keys{}\n", s.parameters.size(),
+             s.checkpoint.empty() ? "" : "; checkpoint present (resumable)");
+  for (const auto& [k, v] : s.parameters) fmt::print("  {} = {}\n", k, v);
+  return 0;
+}
+
+}  // namespace orbita::app

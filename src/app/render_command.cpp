@@ -1,0 +1,50 @@
+// `orbita render RUN_DIR [options]`: options parsed here, work done by the render module.
+#include "render_command.hpp"
+
+#include <fmt/format.h>
+
+#include "orbita/core/errors.hpp"
+
+#ifdef ORBITA_HAVE_RENDER
+#include "orbita/render/options.hpp"
+#include "orbita/render/render_run.hpp"
+#endif
+
+namespace orbita::app {
+
+void add_render_options(CLI::App& cmd, RenderArgs& a) {
+  cmd.add_option("run_dir", a.run_dir, "Run directory written by `orbita run`")->required();
+  cmd.add_option("--field", a.field, "Gas field to map: Density, Pressure, InternalEnergy, ...");
+  cmd.add_option("--mode", a.mode, "slice | column | grid | 3d");
+  cmd.add_option("--axis", a.axis, "Line of sight: x | y | z");
+  cmd.add_option("--resolution", a.resolution, "Pixels along the longer image side");
+  cmd.add_option("--range", a.range, "Fixed colour range lo:hi (code units)");
+  cmd.add_flag("--log", a.log, "Logarithmic colour scale");
+  cmd.add_option("--cmap", a.cmap, "viridis | inferno | magma | diverging");
+  cmd.add_flag("--movie", a.movie, "Also encode render/movie.mp4 with ffmpeg");
+  cmd.add_flag("--vtk,!--no-vtk", a.vtk, "Write .vtu/.pvd/.vtp/.vti files for ParaView (default on)");
+  cmd.add_flag("--shepard", a.shepard, "Shepard-normalised interpolation for fields");
+}
+
+int render_command(const RenderArgs& a) {
+#ifdef ORBITA_HAVE_RENDER
+  render::RenderOptions o;
+  if (!a.field.empty()) o.field = a.field;
+  if (!a.mode.empty()) o.mode = render::parse_mode(a.mode);
+  if (!a.axis.empty()) o.axis = render::parse_axis(a.axis);
+  if (a.resolution > 0) o.resolution = a.resolution;
+  if (!a.range.empty()) o.range = render::parse_range(a.range);
+  o.log = a.log;
+  if (!a.cmap.empty()) o.cmap = render::parse_colormap(a.cmap);
+  o.movie = a.movie;
+  o.vtk = a.vtk;
+  o.shepard = a.shepard;
+  render::validate(o);
+  render::render_run(a.run_dir, o);
+  return 0;
+#else
+  throw InputError("this orbita was built without the render module (ORBITA_WITH_RENDER=OFF)");
+#endif
+}
+
+}  // namespace orbita::app

@@ -1,0 +1,19 @@
+#pragma once
+#include <filesystem>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace orbita::app {
+
+struct RenderArgs {
+  std::filesystem::path run_dir;
+  std::string field, mode, axis, range, cmap;
+  int resolution = 0;
+  bool log = false, movie = false, vtk = true, shepard = false;
+};
+
+void add_render_options(CLI::App& cmd, RenderArgs& a);
+int render_command(const RenderArgs& a);
+
+}  // namespace orbita::app

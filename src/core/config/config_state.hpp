@@ -1,0 +1,31 @@
+#pragma once
+// Internal state shared by a Config and its Section views (not a public header).
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <toml.hpp>
+
+namespace orbita::detail {
+
+struct ConfigState {
+  toml::value doc;
+  std::string file;
+  std::set<std::string> known;                 // normalised paths ("bodies[].mass") that were read
+  std::vector<std::string> order;              // resolved paths in first-read order
+  std::map<std::string, toml::value> resolved;  // path -> value as used
+
+  const toml::value* find(const std::string& path) const;
+  void record(const std::string& path, const toml::value& v);
+  void mark_known(const std::string& path);
+  std::string where(const toml::value& v) const;
+};
+
+// "bodies[3].mass" -> "bodies[].mass"
+std::string normalise_path(const std::string& path);
+// Splits "a.b[2].c" into {"a", "b", "[2]", "c"}.
+std::vector<std::string> split_path(const std::string& path);
+std::string join_path(const std::string& parent, std::string_view key);
+
+}  // namespace orbita::detail

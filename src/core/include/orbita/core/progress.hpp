@@ -1,0 +1,35 @@
+#pragma once
+// Progress line for long runs: step, simulated time, steps/s and ETA. On a terminal it redraws
+// one line; otherwise it prints a line every `interval` seconds (logs stay readable).
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+namespace orbita {
+
+class Progress {
+ public:
+  // `t_end` is the simulated end time; `label` names the task ("run", "render").
+  Progress(std::string label, double t_end, std::FILE* out = stderr, double interval_s = 10.0);
+  // Reports the state after a step; prints only when due (cheap to call every step).
+  void update(std::uint64_t step, double t, const std::string& extra = {});
+  // Final line with totals.
+  void finish(std::uint64_t step, double t);
+  bool is_terminal() const { return tty_; }
+
+ private:
+  void print(std::uint64_t step, double t, const std::string& extra, bool final);
+  std::string label_;
+  double t_end_;
+  std::FILE* out_;
+  double interval_;
+  bool tty_;
+  std::chrono::steady_clock::time_point start_, last_;
+  double t_start_ = 0.0;
+  bool started_ = false;
+};
+
+// Formats seconds as "1h02m", "3m05s" or "12.3s".
+std::string format_duration(double seconds);
+
+}  // namespace orbita

@@ -1,0 +1,95 @@
+#include "orbita/core/units.hpp"
+
+#include <cmath>
+
+#include "orbita/core/config.hpp"
+
+namespace orbita {
+
+namespace {
+double time_from(double l, double m) { return std::sqrt(l * l * l / (kGravityCgs * m)); }
+
+void append(std::string& out, const std::string& label, int power) {
+  if (power == 0) return;
+  if (!out.empty()) out += " ";
+  const bool compound = label.find_first_of(" /") != std::string::npos;
+  out += compound && power != 1 ? "(" + label + ")" : label;
+  if (power != 1) out += "^" + std::to_string(power);
+}
+}  // namespace
+
+UnitSystem UnitSystem::code() { return UnitSystem{}; }
+
+UnitSystem UnitSystem::solar() {
+  UnitSystem u;
+  u.name = "solar";
+  u.length_cgs = kAuCm;
+  u.mass_cgs = kSolarMassG;
+  u.time_cgs = time_from(kAuCm, kSolarMassG);
+  u.length_label = "AU";
+  u.mass_label = "Msun";
+  u.time_label = "yr/2pi";
+  u.display_time_cgs = kYearS;
+  u.display_time_label = "yr";
+  return u;
+}
+
+UnitSystem UnitSystem::parsec() {
+  UnitSystem u;
+  u.name = "parsec";
+  u.length_cgs = kParsecCm;
+  u.mass_cgs = kSolarMassG;
+  u.time_cgs = time_from(kParsecCm, kSolarMassG);
+  u.length_label = "pc";
+  u.mass_label = "Msun";
+  u.time_label = "T_pc";
+  u.display_time_cgs = 1e6 * kYearS;
+  u.display_time_label = "Myr";
+  return u;
+}
+
+UnitSystem UnitSystem::custom(double length_cgs, double mass_cgs) {
+  UnitSystem u;
+  u.name = "custom";
+  u.length_cgs = length_cgs;
+  u.mass_cgs = mass_cgs;
+  u.time_cgs = time_from(length_cgs, mass_cgs);
+  u.length_label = "cm x " + std::to_string(length_cgs);
+  u.mass_label = "g x " + std::to_string(mass_cgs);
+  u.time_label = "s x " + std::to_string(u.time_cgs);
+  u.display_time_cgs = u.time_cgs;
+  u.display_time_label = "code time";
+  return u;
+}
+
+UnitSystem UnitSystem::from_config(Section s) {
+  enum class Kind { code, solar, parsec, custom };
+  const Kind k = s.choice<Kind>("system", "code",
+                                {{"code", Kind::code},
+                                 {"solar", Kind::solar},
+                                 {"parsec", Kind::parsec},
+                                 {"custom", Kind::custom}});
+  switch (k) {
+    case Kind::solar: return solar();
+    case Kind::parsec: return parsec();
+    case Kind::custom:
+      return custom(s.number("length_cgs", Bounds::positive()),
+                    s.number("mass_cgs", Bounds::positive()));
+    case Kind::code: break;
+  }
+  return code();
+}
+
+double UnitSystem::to_cgs(Dimension d) const {
+  return std::pow(length_cgs, d.length) * std::pow(mass_cgs, d.mass) * std::pow(time_cgs, d.time);
+}
+
+std::string UnitSystem::label(Dimension d) const {
+  std::string out;
+  append(out, length_label, d.length);
+  append(out, mass_label, d.mass);
+  append(out, time_label, d.time);
+  return out.empty() ? "1" : out;
+}
+
+}  // namespace orbita

@@ -1,0 +1,96 @@
+// HDF5 files and the root group.
+#include "orbita/core/errors.hpp"
+#include "orbita/io/h5.hpp"
+
+namespace orbita::io::h5 {
+
+void silence_errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+
+namespace {
+Handle fapl() {
+  // Latest-format-compatible, default (sec2) driver. A parallel build swaps in H5Pset_fapl_mpio here.
+  Handle p(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  H5Pset_libver_bounds(p.id(), H5F_LIBVER_V18, H5F_LIBVER_LATEST);
+  return p;
+}
+}  // namespace
+
+File File::create(const std::filesystem::path& path) {
+  silence_errors();
+  File f;
+  f.name_ = path.string();
+  Handle p = fapl();
+  hid_t id = H5Fcreate(f.name_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, p.id());
+  if (id < 0) throw FileError("cannot create HDF5 file " + f.name_);
+  f.h_ = Handle(id, H5Fclose);
+  return f;
+}
+
+File File::open_read(const std::filesystem::path& path) {
+  silence_errors();
+  File f;
+  f.name_ = path.string();
+  if (!std::filesystem::exists(path)) throw FileError("no such file: " + f.name_);
+  if (H5Fis_hdf5(f.name_.c_str()) <= 0) throw FileError("not an HDF5 file: " + f.name_);
+  Handle p = fapl();
+  hid_t id = H5Fopen(f.name_.c_str(), H5F_ACC_RDONLY, p.id());
+  if (id < 0) throw FileError("cannot open HDF5 file " + f.name_);
+  f.h_ = Handle(id, H5Fclose);
+  return f;
+}
+
+File File::open_write(const std::filesystem::path& path) {
+  silence_errors();
+  File f;
+  f.name_ = path.string();
+  Handle p = fapl();
+  hid_t id = H5Fopen(f.name_.c_str(), H5F_ACC_RDWR, p.id());
+  if (id < 0) throw FileError("cannot open HDF5 file for writing: " + f.name_);
+  f.h_ = Handle(id, H5Fclose);
+  return f;
+}
+
+void File::flush() const {
+  if (H5Fflush(id(), H5F_SCOPE_GLOBAL) < 0) throw FileError("cannot flush " + name_);
+}
+
+Group::Group(const File& f) : file_(f.name()), path_("/") {
+  hid_t id = H5Gopen2(f.id(), "/", H5P_DEFAULT);
+  if (id < 0) throw FileError("cannot open root group of " + f.name());
+  h_ = Handle(id, H5Gclose);
+}
+
+void Group::fail(const std::string& what) const {
+  throw FileError(file_ + ": " + what + " (in " + path_ + ")");
+}
+
+Group Group::create_group(const std::string& name) const {
+  hid_t id = H5Gcreate2(this->id(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (id < 0) fail("cannot create group " + name);
+  return Group(Handle(id, H5Gclose), file_, path_ == "/" ? "/" + name : path_ + "/" + name);
+}
+
+Group Group::open_group(const std::string& name) const {
+  if (!has(name)) fail("missing group " + name);
+  hid_t id = H5Gopen2(this->id(), name.c_str(), H5P_DEFAULT);
+  if (id < 0) fail("cannot open group " + name);
+  return Group(Handle(id, H5Gclose), file_, path_ == "/" ? "/" + name : path_ + "/" + name);
+}
+
+bool Group::has(const std::string& name) const {
+  return H5Lexists(id(), name.c_str(), H5P_DEFAULT) > 0;
+}
+
+std::vector<std::string> Group::children() const {
+  std::vector<std::string> out;
+  H5Literate(
+      id(), H5_INDEX_NAME, H5_ITER_INC, nullptr,
+      [](hid_t, const char* name, const H5L_info_t*, void* data) -> herr_t {
+        static_cast<std::vector<std::string>*>(data)->push_back(name);
+        return 0;
+      },
+      &out);
+  return out;
+}
+
+}  // namespace orbita::io::h5

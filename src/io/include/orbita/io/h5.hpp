@@ -1,0 +1,117 @@
+#pragma once
+// Small RAII wrappers over the HDF5 C API. Every failing call throws FileError naming the file and
+// the object. The wrappers take a file-access property list so the same code can later open files
+// with the MPI-IO driver (parallel HDF5) without changes to callers.
+#include <hdf5.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace orbita::io::h5 {
+
+// Owns one hid_t and closes it with the right H5?close.
+class Handle {
+ public:
+  using Closer = herr_t (*)(hid_t);
+  Handle() = default;
+  Handle(hid_t id, Closer c) : id_(id), close_(c) {}
+  Handle(Handle&& o) noexcept : id_(std::exchange(o.id_, H5I_INVALID_HID)), close_(o.close_) {}
+  Handle& operator=(Handle&& o) noexcept {
+    if (this != &o) {
+      reset();
+      id_ = std::exchange(o.id_, H5I_INVALID_HID);
+      close_ = o.close_;
+    }
+    return *this;
+  }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  ~Handle() { reset(); }
+  hid_t id() const { return id_; }
+  explicit operator bool() const { return id_ >= 0; }
+  void reset() {
+    if (id_ >= 0 && close_) close_(id_);
+    id_ = H5I_INVALID_HID;
+  }
+
+ private:
+  hid_t id_ = H5I_INVALID_HID;
+  Closer close_ = nullptr;
+};
+
+class File {
+ public:
+  static File create(const std::filesystem::path& path);     // truncates
+  static File open_read(const std::filesystem::path& path);
+  static File open_write(const std::filesystem::path& path);  // existing file, read-write
+  hid_t id() const { return h_.id(); }
+  const std::string& name() const { return name_; }
+  void flush() const;
+  void close() { h_.reset(); }
+
+ private:
+  Handle h_;
+  std::string name_;
+};
+
+// A group or the file root, with the file name kept for messages.
+class Group {
+ public:
+  Group(const File& f);  // the root group
+  Group(Handle h, std::string file, std::string path)
+      : h_(std::move(h)), file_(std::move(file)), path_(std::move(path)) {}
+  hid_t id() const { return h_.id(); }
+  const std::string& path() const { return path_; }
+  const std::string& file() const { return file_; }
+
+  Group create_group(const std::string& name) const;
+  Group open_group(const std::string& name) const;
+  bool has(const std::string& name) const;
+  std::vector<std::string> children() const;
+
+  // Attributes on this group.
+  void attr(const std::string& name, double v) const;
+  void attr(const std::string& name, std::int64_t v) const;
+  void attr(const std::string& name, const std::string& v) const;
+  void attr(const std::string& name, const std::vector<double>& v) const;
+  void attr_u32(const std::string& name, const std::vector<std::uint32_t>& v) const;
+  void attr_i32(const std::string& name, std::int32_t v) const;
+  double attr_double(const std::string& name) const;
+  std::int64_t attr_int(const std::string& name) const;
+  std::string attr_string(const std::string& name) const;
+  std::vector<double> attr_doubles(const std::string& name) const;
+  bool has_attr(const std::string& name) const;
+  std::vector<std::string> attr_names() const;
+
+  // Datasets. `dims` gives the shape; data is row-major. Larger datasets are chunked and
+  // compressed (shuffle + deflate).
+  hid_t write(const std::string& name, const std::vector<hsize_t>& dims, const double* data) const;
+  hid_t write(const std::string& name, const std::vector<hsize_t>& dims,
+              const std::uint64_t* data) const;
+  void write_strings(const std::string& name, const std::vector<std::string>& v) const;
+  std::vector<double> read_doubles(const std::string& name, std::vector<hsize_t>* dims = nullptr) const;
+  std::vector<std::uint64_t> read_u64(const std::string& name) const;
+  std::vector<std::string> read_strings(const std::string& name) const;
+
+  // String/double attributes on a dataset of this group.
+  void dataset_attr(const std::string& dataset, const std::string& name, const std::string& v) const;
+  void dataset_attr(const std::string& dataset, const std::string& name, double v) const;
+  std::string dataset_attr_string(const std::string& dataset, const std::string& name) const;
+  double dataset_attr_double(const std::string& dataset, const std::string& name) const;
+
+  [[noreturn]] void fail(const std::string& what) const;
+
+ private:
+  Handle h_;
+  std::string file_;
+  std::string path_;
+};
+
+// Disables HDF5's own error printing for the calling thread's error stack; errors become
+// exceptions instead. Called by File's constructors.
+void silence_errors();
+
+}  // namespace orbita::io::h5

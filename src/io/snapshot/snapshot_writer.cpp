@@ -1,0 +1,109 @@
+// Writes GADGET/SWIFT-layout snapshots (readable unchanged by h5py, yt's Gadget HDF5 frontend and
+// SPLASH's gadget_hdf5 reader).
+#include <fmt/format.h>
+
+#include "orbita/io/atomic_file.hpp"
+#include "orbita/io/h5.hpp"
+#include "orbita/io/snapshot.hpp"
+#include "orbita/io/units_group.hpp"
+
+namespace orbita::io {
+
+namespace {
+
+void write_field(const h5::Group& g, const FieldView& f, std::size_t n, const UnitSystem& u) {
+  std::vector<double> buf(n * static_cast<std::size_t>(f.components));
+  for (std::size_t i = 0; i < n; ++i)
+    for (int c = 0; c < f.components; ++c) buf[i * f.components + c] = f.at(i, c);
+  std::vector<hsize_t> dims{n};
+  if (f.components > 1) dims.push_back(static_cast<hsize_t>(f.components));
+  g.write(f.info.name, dims, buf.data());
+  write_dataset_units(g, f.info.name, f.info.dim, f.info.description, u);
+}
+
+void write_group(const h5::Group& root, const char* name, const ParticleGroupView& v,
+                 const std::vector<std::string>& names, const UnitSystem& u) {
+  h5::Group g = root.create_group(name);
+  const std::size_t n = v.count;
+  std::vector<std::uint64_t> ids(v.ids, v.ids + (v.ids ? n : 0));
+  ids.resize(n);
+  g.write("ParticleIDs", {n}, ids.data());
+  g.dataset_attr("ParticleIDs", "units", "1");
+  g.dataset_attr("ParticleIDs", "description", "Unique particle identifier");
+  for (const auto& f : v.fields) write_field(g, f, n, u);
+  if (!names.empty()) {
+    g.write_strings("Names", names);
+    g.dataset_attr("Names", "units", "1");
+    g.dataset_attr("Names", "description", "Name of each point mass, as in the scene");
+  }
+}
+
+// Fields the output contract promises for gas even when a run has none: empty datasets.
+ParticleGroupView complete_gas(ParticleGroupView v) {
+  static const GasParticles empty;  // immutable, only to borrow field metadata
+  if (v.count == 0) {
+    ParticleGroupView e = empty.view();
+    return e;
+  }
+  return v;
+}
+
+}  // namespace
+
+void write_snapshot(const std::filesystem::path& path, const SnapshotContent& s) {
+  AtomicFile out(path);
+  {
+    h5::File f = h5::File::create(out.temp_path());
+    h5::Group root(f);
+    const ParticleGroupView gas = complete_gas(s.gas);
+    ParticleGroupView points = s.points;
+    if (points.count == 0 && points.fields.empty()) points = PointMasses{}.view();
+
+    h5::Group header = root.create_group("Header");
+    std::vector<std::uint32_t> npart(6, 0), high(6, 0);
+    npart[0] = static_cast<std::uint32_t>(gas.count & 0xffffffffu);
+    high[0] = static_cast<std::uint32_t>(static_cast<std::uint64_t>(gas.count) >> 32);
+    npart[5] = static_cast<std::uint32_t>(points.count & 0xffffffffu);
+    high[5] = static_cast<std::uint32_t>(static_cast<std::uint64_t>(points.count) >> 32);
+    header.attr_u32("NumPart_ThisFile", npart);
+    header.attr_u32("NumPart_Total", npart);
+    header.attr_u32("NumPart_Total_HighWord", high);
+    header.attr("MassTable", std::vector<double>(6, 0.0));
+    header.attr("Time", s.time);
+    header.attr("Redshift", 0.0);
+    header.attr("BoxSize", s.box_size);
+    header.attr_i32("NumFilesPerSnapshot", 1);
+    header.attr("Omega0", 0.0);
+    header.attr("OmegaLambda", 0.0);
+    header.attr("HubbleParam", 1.0);
+    for (const char* flag : {"Flag_Sfr", "Flag_Cooling", "Flag_Feedback", "Flag_StellarAge",
+                             "Flag_Metals", "Flag_Entropy_ICs"})
+      header.attr_i32(flag, 0);
+    header.attr_i32("Flag_DoublePrecision", 1);
+    header.attr_i32("Dimension", 3);
+    header.attr("Step", static_cast<std::int64_t>(s.step));
+    header.attr("SnapshotIndex", static_cast<std::int64_t>(s.index));
+    header.attr("Code", std::string("Orbita"));
+    header.attr("TimeDisplay", s.units.display_time(s.time));
+    header.attr("TimeDisplayUnit", s.units.display_time_label);
+
+    write_units_group(root, s.units);
+
+    h5::Group params = root.create_group("Parameters");
+    for (const auto& [k, v] : s.parameters) params.attr(k, v);
+    params.attr("resolved_scene_toml", s.scene_toml);
+
+    write_group(root, kGasGroup, gas, {}, s.units);
+    write_group(root, kPointMassGroup, points, s.point_names, s.units);
+
+    if (!s.checkpoint.empty()) {
+      h5::Group ck = root.create_group("Checkpoint");
+      ck.attr("description", std::string("Integrator state for bit-identical restart (orbita run --resume)"));
+      for (const auto& [k, v] : s.checkpoint) ck.write(k, {v.size()}, v.data());
+    }
+    f.flush();
+  }
+  out.commit();
+}
+
+}  // namespace orbita::io

@@ -1,0 +1,59 @@
+#pragma once
+// A Model is one kind of simulation (N-body only; SPH gas with optional self-gravity and point
+// masses). The run driver (run.hpp) owns time-stepping policy, output, progress and checkpoints;
+// a Model only knows its physics. All state needed to continue a run is in save()/restore().
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "orbita/core/config.hpp"
+#include "orbita/core/particles.hpp"
+#include "orbita/core/timer.hpp"
+#include "orbita/core/units.hpp"
+
+namespace orbita::sim {
+
+// Conserved quantities of the whole system, synchronised to time().
+struct Diagnostics {
+  double time = 0, dt = 0;
+  double energy_kinetic = 0, energy_potential = 0, energy_thermal = 0;
+  Vec3 momentum = Vec3::Zero();
+  Vec3 angular_momentum = Vec3::Zero();
+  double energy_total() const { return energy_kinetic + energy_potential + energy_thermal; }
+};
+
+using State = std::map<std::string, std::vector<double>>;
+
+class Model {
+ public:
+  virtual ~Model() = default;
+  virtual double time() const = 0;
+  // Advances one step. Adaptive models must not step beyond t_max (output times land exactly);
+  // fixed-step models may ignore it.
+  virtual void step(double t_max) = 0;
+  // The step the model would take next (for the progress line and time series).
+  virtual double dt() const = 0;
+
+  // Output views, synchronised to time(). Either may be empty.
+  virtual GasParticles gas() const { return {}; }
+  virtual PointMasses bodies() const { return {}; }
+  virtual Diagnostics diagnostics() const = 0;
+  // Human-readable events since the last call (collisions, ejections, sinks formed...).
+  virtual std::vector<std::string> take_messages() { return {}; }
+  virtual const PhaseTimers& timers() const = 0;
+
+  // Checkpoint/restart: restore(save()) continues bit-identically.
+  virtual State save() const = 0;
+  virtual void restore(const State& state) = 0;
+};
+
+// Builds the model a scene describes (reads its keys; unknown keys are caught by Config::finish).
+std::unique_ptr<Model> make_model(Section root, const UnitSystem& units);
+
+// Builders for each kind, chosen by make_model.
+std::unique_ptr<Model> make_nbody_model(Section root, const UnitSystem& units);
+std::unique_ptr<Model> make_sph_model(Section root, const UnitSystem& units);
+
+}  // namespace orbita::sim

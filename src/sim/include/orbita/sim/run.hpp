@@ -1,0 +1,58 @@
+#pragma once
+// The run driver: loads a scene, builds its model, steps it to t_end and writes the output
+// (snapshots, time series) with a progress line. The top-level loop reads like the algorithm.
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "orbita/core/config.hpp"
+#include "orbita/core/units.hpp"
+#include "orbita/sim/model.hpp"
+
+namespace orbita::sim {
+
+// [run] and [output] keys.
+struct RunOptions {
+  double t_end = 0;                 // run.t_end (required)
+  std::int64_t max_steps = 0;       // run.max_steps (0 = no limit)
+  std::filesystem::path out_dir;    // output.dir (default runs/<scene name>)
+  double snapshot_every = 0;        // output.snapshot_every (default t_end / 50)
+  std::int64_t timeseries_every = 1;  // output.timeseries_every (steps between rows)
+  bool checkpoint = true;           // output.checkpoint: integrator state in every snapshot
+};
+
+// A scene loaded and validated: nothing runs until run() is called.
+struct Scene {
+  std::filesystem::path file;
+  std::string name;  // file stem
+  Config config;
+  UnitSystem units;
+  RunOptions run;
+  std::unique_ptr<Model> model;
+};
+
+// Reads the scene, applies the overrides ("key=value"), builds the model and checks that no key
+// is unknown. Throws InputError (ConfigError, FileError) for bad input.
+Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides);
+
+struct RunControl {
+  std::filesystem::path out_override;  // --out
+  bool resume = false;                 // --resume: continue from the last snapshot's checkpoint
+  std::FILE* log = stderr;
+};
+
+struct RunSummary {
+  std::uint64_t steps = 0;
+  double time = 0;
+  std::size_t snapshots = 0;
+  std::filesystem::path out_dir;
+  double wall_seconds = 0;
+  double energy_error = 0;  // max |dE/E0| over the rows written
+};
+
+RunSummary run(Scene& scene, const RunControl& control);
+
+}  // namespace orbita::sim

@@ -1,0 +1,63 @@
+// The N-body-only model: point masses moved by an nbody::Integrator.
+#include <memory>
+
+#include "orbita/core/errors.hpp"
+#include "orbita/nbody/integrator.hpp"
+#include "orbita/sim/diagnostics.hpp"
+#include "orbita/sim/model.hpp"
+
+namespace orbita::sim {
+
+namespace {
+
+class NBodyModel final : public Model {
+ public:
+  NBodyModel(const nbody::Options& opts, PointMasses bodies)
+      : opts_(opts), initial_(std::move(bodies)), integrator_(nbody::make_integrator(opts)) {
+    integrator_->init(initial_, 0.0);
+  }
+
+  double time() const override { return integrator_->time(); }
+  double dt() const override { return opts_.dt; }
+  void step(double /*t_max*/) override {
+    auto s = timers_.scope("nbody step");
+    integrator_->step();
+  }
+  PointMasses bodies() const override { return integrator_->synchronized(); }
+  Diagnostics diagnostics() const override {
+    Diagnostics d = point_mass_diagnostics(integrator_->synchronized());
+    d.time = time();
+    d.dt = opts_.dt;
+    return d;
+  }
+  std::vector<std::string> take_messages() override {
+    std::vector<std::string> out;
+    for (const auto& e : integrator_->take_events()) out.push_back(e.description);
+    return out;
+  }
+  const PhaseTimers& timers() const override { return timers_; }
+  State save() const override { return integrator_->save(); }
+  void restore(const State& s) override { integrator_->restore(s, initial_); }
+
+ private:
+  nbody::Options opts_;
+  PointMasses initial_;
+  std::unique_ptr<nbody::Integrator> integrator_;
+  PhaseTimers timers_;
+};
+
+}  // namespace
+
+std::unique_ptr<Model> make_nbody_model(Section root, const UnitSystem& /*units*/) {
+  const nbody::Options opts = nbody::parse_options(root.section("nbody"));
+  PointMasses bodies = nbody::read_bodies(root, opts);
+  if (bodies.size() == 0) root.fail("bodies", "an N-body scene needs at least one [[bodies]] table");
+  return std::make_unique<NBodyModel>(opts, std::move(bodies));
+}
+
+std::unique_ptr<Model> make_model(Section root, const UnitSystem& units) {
+  if (root.has("sph") || root.has("setup")) return make_sph_model(root, units);
+  return make_nbody_model(root, units);
+}
+
+}  // namespace orbita::sim
