@@ -1,0 +1,45 @@
+#pragma once
+// Pictures of one snapshot, drawn off-screen (OSMesa, no X server). A FrameRenderer owns one
+// OpenGL context and is reused for every frame of a run; use it from one thread.
+#include <memory>
+#include <string>
+
+#include "orbita/core/field.hpp"
+#include "orbita/core/units.hpp"
+#include "orbita/io/timeseries.hpp"
+#include "orbita/render/colormap.hpp"
+#include "orbita/render/image.hpp"
+#include "orbita/render/options.hpp"
+
+namespace orbita::render {
+
+// What every frame shows besides its content: the view and the labels.
+struct FrameInfo {
+  double time = 0;    // code units; shown as units.display_time(time) display_time_label
+  UnitSystem units;
+  Axis axis = Axis::z;
+  double x0 = -1, x1 = 1, y0 = -1, y1 = 1;  // image-plane extent (code units)
+};
+
+class FrameRenderer {
+ public:
+  FrameRenderer(int width, int height);  // throws RunError when no OpenGL context can be made
+  ~FrameRenderer();
+  FrameRenderer(const FrameRenderer&) = delete;
+  FrameRenderer& operator=(const FrameRenderer&) = delete;
+
+  // Point masses as dots over a dark background, trails from the orbit rows with time <= info.time,
+  // time stamp and scale bar. `points` needs "Coordinates"; `ts` may have no orbits.
+  RgbImage orbits(const ParticleGroupView& points, const io::Timeseries& ts, const FrameInfo& info);
+
+  // A colour-mapped map (its own extent is the frame's) with colour bar titled `title`, and the
+  // point masses and trails drawn over it when `points` is not null.
+  RgbImage map(const Map2D& m, const ColourScale& scale, Colormap cmap, const std::string& title,
+               const ParticleGroupView* points, const io::Timeseries& ts, const FrameInfo& info);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace orbita::render

@@ -1,0 +1,48 @@
+#pragma once
+// What `orbita render RUN_DIR [--field ..] [--mode ..] [--axis ..] [--resolution N] [--range lo:hi]
+// [--log] [--cmap NAME] [--movie] [--vtk]` asks for. Strings from the command line are turned into
+// the enums below by the parse_* functions, which throw InputError naming the valid choices.
+#include <optional>
+#include <string>
+#include <utility>
+
+namespace orbita::render {
+
+// How gas is mapped onto pixels.
+enum class Mode {
+  slice,   // cross-section through the centre plane: SPH interpolant of the field
+  column,  // line-of-sight integral (column density, or column-weighted field)
+  grid,    // 3D grid (.vti) of the interpolated field, plus its central slice as PNG
+  view3d   // perspective view of the particles with an orbiting camera
+};
+// Line of sight: z looks at the (x, y) plane, y at (x, z), x at (y, z).
+enum class Axis { x, y, z };
+enum class Colormap { viridis, inferno, magma, diverging };
+
+struct RenderOptions {
+  std::string field = "Density";  // gas dataset to map ("Density", "Pressure", ...)
+  Mode mode = Mode::column;
+  Axis axis = Axis::z;
+  int resolution = 512;                            // pixels along the longer image side
+  std::optional<std::pair<double, double>> range;  // fixed colour range (code units); else auto
+  bool log = false;                                // logarithmic colour scale
+  Colormap cmap = Colormap::viridis;
+  bool movie = false;      // also encode RUN_DIR/render/movie.mp4 (needs the ffmpeg tool)
+  bool vtk = false;        // also write .vtu per snapshot, .pvd, orbits .vtp and .vti grids
+  bool shepard = false;    // Shepard-normalised interpolation (divides by sum of m/rho W)
+  bool quiet = false;      // no progress line
+};
+
+Mode parse_mode(const std::string& s);          // "slice" | "column" | "grid" | "3d"
+Axis parse_axis(const std::string& s);          // "x" | "y" | "z"
+Colormap parse_colormap(const std::string& s);  // "viridis" | "inferno" | "magma" | "diverging"
+// "lo:hi" with lo < hi (both finite; with --log both > 0 is checked by validate()).
+std::pair<double, double> parse_range(const std::string& s);
+// Checks the combination (resolution 8..8192, log range positive). Throws InputError.
+void validate(const RenderOptions& o);
+
+std::string to_string(Mode m);
+std::string to_string(Axis a);
+std::string to_string(Colormap c);
+
+}  // namespace orbita::render

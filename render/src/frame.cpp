@@ -1,0 +1,170 @@
+#include "frame.hpp"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkImageActor.h>
+#include <vtkImageData.h>
+#include <vtkImageMapper3D.h>
+#include <vtkLookupTable.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
+#include <vtkScalarBarActor.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+
+#include <cmath>
+#include <cstring>
+#include <iomanip>
+#include <sstream>
+
+namespace orbita::render::detail {
+namespace {
+
+// Distinct body colours (Okabe & Ito 2008 colour-blind-safe palette, brightened for dark
+// backgrounds); body 0 (usually the star) is white-yellow.
+constexpr double kBodyColours[][3] = {{1.0, 0.95, 0.6}, {0.34, 0.71, 0.91}, {0.9, 0.62, 0.0},
+                                      {0.0, 0.62, 0.45}, {0.94, 0.89, 0.26}, {0.8, 0.47, 0.65},
+                                      {0.84, 0.37, 0.0}, {0.6, 0.6, 1.0}};
+
+vtkSmartPointer<vtkActor> polyline_actor(const std::vector<Point2>& pts, const double* rgb,
+                                         double z, float width, double opacity) {
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  lines->InsertNextCell(vtkIdType(pts.size()));
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    points->InsertNextPoint(pts[k][0], pts[k][1], z);
+    lines->InsertCellPoint(vtkIdType(k));
+  }
+  vtkNew<vtkPolyData> pd;
+  pd->SetPoints(points);
+  pd->SetLines(lines);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(pd);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
+  actor->GetProperty()->SetLineWidth(width);
+  actor->GetProperty()->SetOpacity(opacity);
+  actor->GetProperty()->LightingOff();
+  return actor;
+}
+
+vtkSmartPointer<vtkTextActor> text(const std::string& s, int x, int y, int size, bool right) {
+  auto t = vtkSmartPointer<vtkTextActor>::New();
+  t->SetInput(s.c_str());
+  t->SetDisplayPosition(x, y);
+  t->GetTextProperty()->SetFontSize(size);
+  t->GetTextProperty()->SetColor(0.95, 0.95, 0.95);
+  t->GetTextProperty()->SetJustification(right ? VTK_TEXT_RIGHT : VTK_TEXT_LEFT);
+  return t;
+}
+
+vtkSmartPointer<vtkImageActor> background_actor(const FrameScene& s) {
+  const RgbImage& img = *s.background;
+  vtkNew<vtkImageData> data;
+  data->SetDimensions(img.width, img.height, 1);
+  const double dx = (s.x1 - s.x0) / img.width, dy = (s.y1 - s.y0) / img.height;
+  data->SetSpacing(dx, dy, 1);
+  data->SetOrigin(s.x0 + dx / 2, s.y0 + dy / 2, -1);
+  data->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* dst = static_cast<std::uint8_t*>(data->GetScalarPointer());
+  const std::size_t row = std::size_t(3) * img.width;
+  for (int y = 0; y < img.height; ++y)
+    std::memcpy(dst + row * y, img.rgb.data() + row * (img.height - 1 - y), row);
+  auto actor = vtkSmartPointer<vtkImageActor>::New();
+  actor->GetMapper()->SetInputData(data);
+  actor->InterpolateOff();
+  return actor;
+}
+
+vtkSmartPointer<vtkScalarBarActor> colour_bar(const FrameScene& s) {
+  vtkNew<vtkLookupTable> lut;
+  lut->SetNumberOfTableValues(256);
+  for (int k = 0; k < 256; ++k) {
+    const Rgb c = sample(s.cmap, k / 255.0);
+    lut->SetTableValue(k, c[0] / 255.0, c[1] / 255.0, c[2] / 255.0, 1.0);
+  }
+  lut->SetRange(s.scale.lo, s.scale.hi);
+  if (s.scale.log) lut->SetScaleToLog10();
+  auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
+  bar->SetLookupTable(lut);
+  bar->SetTitle(s.colour_title.c_str());
+  bar->SetNumberOfLabels(5);
+  bar->SetLabelFormat(s.scale.log ? "%.2g" : "%.3g");
+  bar->SetPosition(0.86, 0.1);
+  bar->SetWidth(0.12);
+  bar->SetHeight(0.8);
+  bar->UnconstrainedFontSizeOn();
+  bar->GetTitleTextProperty()->SetFontSize(13);
+  bar->GetLabelTextProperty()->SetFontSize(12);
+  return bar;
+}
+
+}  // namespace
+
+std::pair<double, std::string> nice_scale_bar(double width, double length_per_code,
+                                              const std::string& unit) {
+  const double target = 0.2 * width * length_per_code;
+  const double p = std::pow(10.0, std::floor(std::log10(target)));
+  double m = 1;
+  for (double c : {2.0, 5.0, 10.0})
+    if (c * p <= target) m = c;
+  const double len = m * p;
+  std::ostringstream os;
+  os << std::setprecision(3) << len << " " << unit;
+  return {len / length_per_code, os.str()};
+}
+
+RgbImage draw_frame(OffscreenContext& ctx, const FrameScene& s) {
+  vtkRenderWindow* win = ctx.window();
+  // One renderer per frame; the window keeps only this one.
+  win->GetRenderers()->RemoveAllItems();
+  vtkNew<vtkRenderer> ren;
+  ren->SetBackground(0.02, 0.02, 0.06);
+  win->AddRenderer(ren);
+  const int W = ctx.width(), H = ctx.height();
+
+  if (s.background) ren->AddActor(background_actor(s));
+  for (std::size_t b = 0; b < s.trails.size(); ++b)
+    if (s.trails[b].size() > 1)
+      ren->AddActor(polyline_actor(s.trails[b], kBodyColours[b % 8], 0.0, 1.5f, 0.75));
+  if (!s.bodies.empty()) {
+    for (std::size_t b = 0; b < s.bodies.size(); ++b) {
+      auto a = polyline_actor({s.bodies[b]}, kBodyColours[b % 8], 0.5, 1.0f, 1.0);
+      a->GetProperty()->SetPointSize(b == 0 ? 9.0f : 6.0f);
+      a->GetProperty()->SetRepresentationToPoints();
+      a->GetProperty()->RenderPointsAsSpheresOn();
+      ren->AddActor(a);
+    }
+  }
+  if (!s.time_label.empty()) ren->AddActor2D(text(s.time_label, 10, H - 26, 16, false));
+  if (s.scale_bar > 0) {
+    const double bx = s.x0 + 0.05 * (s.x1 - s.x0), by = s.y0 + 0.05 * (s.y1 - s.y0);
+    const double white[3] = {0.95, 0.95, 0.95};
+    ren->AddActor(polyline_actor({{bx, by}, {bx + s.scale_bar, by}}, white, 0.6, 2.5f, 1.0));
+    const int px = int(0.05 * W), py = int(0.05 * H) + 6;
+    ren->AddActor2D(text(s.scale_label, px, py, 14, false));
+  }
+  if (s.colour_bar) ren->AddActor2D(colour_bar(s));
+
+  vtkCamera* cam = ren->GetActiveCamera();
+  cam->ParallelProjectionOn();
+  const double cx = 0.5 * (s.x0 + s.x1), cy = 0.5 * (s.y0 + s.y1);
+  cam->SetFocalPoint(cx, cy, 0);
+  cam->SetPosition(cx, cy, 10);
+  cam->SetViewUp(0, 1, 0);
+  cam->SetParallelScale(0.5 * (s.y1 - s.y0));
+  cam->SetClippingRange(1, 20);
+  RgbImage img = ctx.capture();
+  win->RemoveRenderer(ren);
+  return img;
+}
+
+}  // namespace orbita::render::detail

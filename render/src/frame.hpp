@@ -1,0 +1,38 @@
+#pragma once
+// One picture: optional colour-mapped background map, orbit trails, bodies, time stamp, scale bar
+// and colour bar, drawn with VTK into the off-screen context. World coordinates are the image
+// plane in code units; the camera is orthographic and fits [x0, x1] x [y0, y1] exactly.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "orbita/render/colormap.hpp"
+#include "orbita/render/image.hpp"
+#include "osmesa_context.hpp"
+
+namespace orbita::render::detail {
+
+using Point2 = std::array<double, 2>;
+
+struct FrameScene {
+  double x0 = -1, x1 = 1, y0 = -1, y1 = 1;
+  const RgbImage* background = nullptr;  // stretched over the extent; null = dark background
+  std::vector<std::vector<Point2>> trails;  // one polyline per body
+  std::vector<Point2> bodies;
+  std::string time_label;                    // top-left
+  double scale_bar = 0;                      // world length; 0 = none
+  std::string scale_label;
+  bool colour_bar = false;
+  ColourScale scale;
+  Colormap cmap = Colormap::viridis;
+  std::string colour_title;
+};
+
+RgbImage draw_frame(OffscreenContext& ctx, const FrameScene& s);
+
+// A "nice" scale-bar length (1, 2 or 5 x 10^k) close to a fifth of `width`, and its label in
+// `unit` (e.g. "AU").
+std::pair<double, std::string> nice_scale_bar(double width, double length_per_code,
+                                              const std::string& unit);
+
+}  // namespace orbita::render::detail

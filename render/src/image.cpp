@@ -1,0 +1,74 @@
+#include "orbita/render/image.hpp"
+
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGReader.h>
+#include <vtkPNGWriter.h>
+#include <vtkPointData.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "orbita/core/errors.hpp"
+
+namespace orbita::render {
+
+double Map2D::integral() const {
+  double s = 0;
+  for (double x : v) s += x;
+  return s * dx() * dy();
+}
+
+void write_png(const std::filesystem::path& path, const RgbImage& img) {
+  vtkNew<vtkImageData> data;
+  data->SetDimensions(img.width, img.height, 1);
+  data->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* dst = static_cast<std::uint8_t*>(data->GetScalarPointer());
+  const std::size_t row = std::size_t(3) * img.width;
+  // VTK images start at the bottom row.
+  for (int y = 0; y < img.height; ++y)
+    std::memcpy(dst + row * y, img.rgb.data() + row * (img.height - 1 - y), row);
+  vtkNew<vtkPNGWriter> w;
+  w->SetFileName(path.string().c_str());
+  w->SetInputData(data);
+  w->Write();
+  if (w->GetErrorCode() != 0) throw FileError("cannot write PNG " + path.string());
+}
+
+RgbImage read_png(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) throw FileError("no such PNG: " + path.string());
+  vtkNew<vtkPNGReader> r;
+  if (!r->CanReadFile(path.string().c_str())) throw FileError("not a PNG: " + path.string());
+  r->SetFileName(path.string().c_str());
+  r->Update();
+  vtkImageData* data = r->GetOutput();
+  int dims[3];
+  data->GetDimensions(dims);
+  const int nc = data->GetNumberOfScalarComponents();
+  if (nc < 3 || data->GetScalarType() != VTK_UNSIGNED_CHAR)
+    throw FileError("PNG " + path.string() + " is not 8-bit RGB(A)");
+  RgbImage img{dims[0], dims[1], {}};
+  img.rgb.resize(std::size_t(3) * img.width * img.height);
+  const auto* src = static_cast<const std::uint8_t*>(data->GetScalarPointer());
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x)
+      for (int c = 0; c < 3; ++c)
+        img.pixel(x, img.height - 1 - y)[c] = src[(std::size_t(y) * img.width + x) * nc + c];
+  return img;
+}
+
+double rms_difference(const RgbImage& a, const RgbImage& b) {
+  if (a.width != b.width || a.height != b.height)
+    throw InputError("images differ in size: " + std::to_string(a.width) + "x" +
+                     std::to_string(a.height) + " vs " + std::to_string(b.width) + "x" +
+                     std::to_string(b.height));
+  double s = 0;
+  for (std::size_t k = 0; k < a.rgb.size(); ++k) {
+    const double d = double(a.rgb[k]) - double(b.rgb[k]);
+    s += d * d;
+  }
+  return a.rgb.empty() ? 0.0 : std::sqrt(s / double(a.rgb.size()));
+}
+
+}  // namespace orbita::render

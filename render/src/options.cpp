@@ -1,0 +1,80 @@
+#include "orbita/render/options.hpp"
+
+#include <array>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+#include "orbita/core/errors.hpp"
+
+namespace orbita::render {
+namespace {
+
+template <class E, std::size_t N>
+E choose(const std::string& what, const std::string& s,
+         const std::array<std::pair<const char*, E>, N>& table) {
+  std::string valid;
+  for (const auto& [name, value] : table) {
+    if (s == name) return value;
+    valid += valid.empty() ? name : std::string(", ") + name;
+  }
+  throw InputError("render: unknown " + what + " '" + s + "' (valid: " + valid + ")");
+}
+
+constexpr std::array<std::pair<const char*, Mode>, 4> kModes{
+    {{"slice", Mode::slice}, {"column", Mode::column}, {"grid", Mode::grid}, {"3d", Mode::view3d}}};
+constexpr std::array<std::pair<const char*, Axis>, 3> kAxes{
+    {{"x", Axis::x}, {"y", Axis::y}, {"z", Axis::z}}};
+constexpr std::array<std::pair<const char*, Colormap>, 4> kMaps{{{"viridis", Colormap::viridis},
+                                                                 {"inferno", Colormap::inferno},
+                                                                 {"magma", Colormap::magma},
+                                                                 {"diverging", Colormap::diverging}}};
+
+template <class E, std::size_t N>
+std::string name_of(E e, const std::array<std::pair<const char*, E>, N>& table) {
+  for (const auto& [name, value] : table)
+    if (value == e) return name;
+  return "?";
+}
+
+double parse_number(const std::string& s, const std::string& whole) {
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v))
+    throw InputError("render: --range '" + whole + "': '" + s + "' is not a finite number");
+  return v;
+}
+
+}  // namespace
+
+Mode parse_mode(const std::string& s) { return choose("mode", s, kModes); }
+Axis parse_axis(const std::string& s) { return choose("axis", s, kAxes); }
+Colormap parse_colormap(const std::string& s) { return choose("colour map", s, kMaps); }
+std::string to_string(Mode m) { return name_of(m, kModes); }
+std::string to_string(Axis a) { return name_of(a, kAxes); }
+std::string to_string(Colormap c) { return name_of(c, kMaps); }
+
+std::pair<double, double> parse_range(const std::string& s) {
+  const auto colon = s.find(':');
+  if (colon == std::string::npos || s.find(':', colon + 1) != std::string::npos)
+    throw InputError("render: --range '" + s + "' must be lo:hi");
+  const double lo = parse_number(s.substr(0, colon), s);
+  const double hi = parse_number(s.substr(colon + 1), s);
+  if (!(lo < hi)) throw InputError("render: --range '" + s + "' needs lo < hi");
+  return {lo, hi};
+}
+
+void validate(const RenderOptions& o) {
+  if (o.resolution < 8 || o.resolution > 8192)
+    throw InputError("render: --resolution " + std::to_string(o.resolution) +
+                     " out of range 8..8192");
+  if (o.field.empty()) throw InputError("render: --field is empty");
+  if (o.range && !(o.range->first < o.range->second))
+    throw InputError("render: --range needs lo < hi");
+  if (o.range && o.log && o.range->first <= 0)
+    throw InputError("render: --log needs a positive --range (got lo = " +
+                     std::to_string(o.range->first) + ")");
+}
+
+}  // namespace orbita::render
