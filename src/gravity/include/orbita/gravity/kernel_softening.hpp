@@ -1,0 +1,24 @@
+#pragma once
+// Softening by the SPH kernel itself (Price & Monaghan 2007, MNRAS 374, 1347, eqs. 10-14): a gas
+// particle is the mass distribution m W(r, h), whose potential per unit G m is
+//   phi(r, h) = -phi_K(r/h) / h,   dphi/dr = g_K(r/h) / h^2,   g_K = M(q)/q^2,
+// with M(q) the kernel mass enclosed within q. For r >= R h (R = kernel radius) M = 1 and the
+// potential is exactly -1/r. The shapes phi_K, g_K come from orbita/sph (SoftenedGravity<K>).
+#include "orbita/sph/kernels.hpp"
+
+namespace orbita::gravity {
+
+template <class K>
+struct KernelSoftening {
+  double support = K::radius;
+  double phi0(double h) const { return -K::grav_potential(0.0) / h; }
+  void inner(double r, double h, double& phi, double& dphidr, double& dwdr) const {
+    const double hinv = 1.0 / h;
+    const double q = r * hinv;
+    phi = -K::grav_potential(q) * hinv;
+    dphidr = K::grav_force(q) * hinv * hinv;
+    dwdr = sph::Kernel<K, 3>::dWdr(r, h);
+  }
+};
+
+}  // namespace orbita::gravity

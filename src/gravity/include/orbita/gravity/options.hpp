@@ -1,0 +1,37 @@
+#pragma once
+// Options of the self-gravity solvers.
+#include <string>
+
+#include "orbita/sph/kernels/kind.hpp"
+
+namespace orbita {
+class Section;
+}
+
+namespace orbita::gravity {
+
+// How close pairs are softened.
+//   newtonian : plain 1/r (point masses; pairs at r = 0 are skipped). For N-body style use.
+//   kernel    : the SPH kernel's own softened potential, softening length = each particle's h
+//               (kernel_softening.hpp), symmetrised over the pair's two h.
+enum class Softening { newtonian, kernel };
+
+struct TreeOptions {
+  // Opening angle of the Barnes-Hut criterion: a node of size l whose centre of mass lies a
+  // distance d from the target group is accepted when d > l / theta + delta (see tree_walk.cpp).
+  // Smaller is more accurate; 0 opens every node (direct summation through the tree).
+  double theta = 0.6;
+  double G = 1.0;                          // gravitational constant in code units
+  Softening softening = Softening::kernel;
+  sph::KernelKind kernel = sph::KernelKind::cubic;  // must be the SPH density kernel
+  bool grad_h = true;     // add the grad-h (zeta) term when GasView::zeta is given
+  int leaf_size = 8;      // max particles in a leaf
+  int group_size = 32;    // max particles in a target group sharing one interaction list
+
+  // Throws InputError on out-of-range values.
+  void validate() const;
+};
+
+const char* to_string(Softening s);
+
+}  // namespace orbita::gravity

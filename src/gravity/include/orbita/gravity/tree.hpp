@@ -1,0 +1,68 @@
+#pragma once
+// Barnes-Hut octree over gas particles (Barnes & Hut 1986, Nature 324, 446), with multipoles to
+// quadrupole order about each node's centre of mass. Built from a GasView, owns a Morton-ordered
+// copy of the particles, no global state; rebuild it whenever particles move.
+#include <cstdint>
+#include <vector>
+
+#include "orbita/gravity/options.hpp"
+#include "orbita/gravity/view.hpp"
+
+namespace orbita::gravity {
+
+// One octree node, stored depth first: the first child of an internal node is the next node and
+// `next` skips the whole subtree, so a walk needs no stack.
+struct Node {
+  double com[3];       // centre of mass
+  double mass;
+  double quad[6];      // traceless quadrupole about com: sum m (3 x_a x_b - r^2 delta_ab),
+                       // order xx, xy, xz, yy, yz, zz
+  double lo[3], hi[3]; // tight bounding box of the node's particles
+  double hmax;         // largest smoothing length in the node
+  double rcrit;        // opening radius l/theta + delta (tree_walk.cpp)
+  std::uint32_t begin, end;  // particle range in tree order
+  std::int32_t next;         // node after this subtree (-1 = none)
+  bool leaf;
+};
+
+class Tree {
+ public:
+  // Builds the tree over `sources`. The accuracy parameter opts.theta is baked into Node::rcrit.
+  Tree(const GasView& sources, const TreeOptions& opts);
+
+  std::size_t size() const { return x_.size(); }
+  const std::vector<Node>& nodes() const { return nodes_; }
+  // Original index of the particle at tree position k.
+  std::uint32_t original(std::size_t k) const { return order_[k]; }
+  const TreeOptions& options() const { return opts_; }
+
+  // Particle arrays in tree (Morton) order.
+  const double* x() const { return x_.data(); }
+  const double* y() const { return y_.data(); }
+  const double* z() const { return z_.data(); }
+  const double* m() const { return m_.data(); }
+  const double* h() const { return h_.data(); }
+  const double* zeta() const { return has_zeta_ ? zeta_.data() : nullptr; }
+
+  // Gravitational acceleration and potential at every particle of `targets` from all sources of
+  // this tree (targets may be the sources themselves: pass the same view). Overwrites `out`.
+  // OpenMP threaded over target groups.
+  void accelerations(const GasView& targets, const GasOutput& out) const;
+
+  // Nodes chosen as target groups: the largest nodes with at most opts.group_size particles.
+  std::vector<std::int32_t> groups() const;
+
+ private:
+  std::int32_t build(std::uint32_t begin, std::uint32_t end, int level,
+                     const std::vector<std::uint64_t>& keys);
+  void finish_node(Node& node) const;
+
+  TreeOptions opts_;
+  GasView source_;  // the view the tree was built from (identifies targets == sources)
+  std::vector<Node> nodes_;
+  std::vector<std::uint32_t> order_;
+  std::vector<double> x_, y_, z_, m_, h_, zeta_;
+  bool has_zeta_ = false;
+};
+
+}  // namespace orbita::gravity

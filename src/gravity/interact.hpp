@@ -1,0 +1,133 @@
+#pragma once
+// Inner loops shared by the tree walk and direct summation: one target against a list of source
+// particles (Newtonian part vectorised, kernel-softened close pairs scalar) or of multipole nodes.
+// All results are per unit G; callers multiply by G.
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+#include "orbita/gravity/softening.hpp"
+
+namespace orbita::gravity::detail {
+
+// Source particles gathered into contiguous arrays (SoA) so the loops vectorise.
+struct SourceList {
+  std::vector<double> x, y, z, m, h, zeta;
+  std::size_t n = 0;
+  void clear() { n = 0; }
+  void append(const double* px, const double* py, const double* pz, const double* pm,
+              const double* ph, const double* pzeta, std::size_t b, std::size_t e) {
+    const std::size_t add = e - b;
+    if (x.size() < n + add) {
+      const std::size_t cap = 2 * (n + add);
+      for (auto* v : {&x, &y, &z, &m, &h, &zeta}) v->resize(cap);
+    }
+    for (std::size_t k = b; k < e; ++k, ++n) {
+      x[n] = px[k], y[n] = py[k], z[n] = pz[k], m[n] = pm[k], h[n] = ph[k];
+      zeta[n] = pzeta ? pzeta[k] : 0.0;
+    }
+  }
+};
+
+// Accepted tree nodes: mass, centre of mass and traceless quadrupole.
+struct NodeList {
+  std::vector<double> x, y, z, m, q0, q1, q2, q3, q4, q5;
+  std::size_t n = 0;
+  void clear() { n = 0; }
+  void append(const double* com, double mass, const double* q) {
+    if (x.size() <= n)
+      for (auto* v : {&x, &y, &z, &m, &q0, &q1, &q2, &q3, &q4, &q5}) v->resize(2 * n + 64);
+    x[n] = com[0], y[n] = com[1], z[n] = com[2], m[n] = mass;
+    q0[n] = q[0], q1[n] = q[1], q2[n] = q[2], q3[n] = q[3], q4[n] = q[4], q5[n] = q[5];
+    ++n;
+  }
+};
+
+struct Target {
+  double x, y, z, h, zeta;
+};
+
+struct Accum {
+  double ax = 0, ay = 0, az = 0, phi = 0;
+};
+
+// Newtonian pairs: every source j with r > 0 and r >= support * max(h_i, h_j) (the rest is left
+// to kernel_pairs). a_i = -sum m_j r_ij / r^3, phi_i = -sum m_j / r.
+inline void newton_pairs(const SourceList& s, const Target& t, double support, Accum& acc) {
+  double ax = 0, ay = 0, az = 0, phi = 0;
+  const double s2 = support * support;
+  const double* __restrict sx = s.x.data();
+  const double* __restrict sy = s.y.data();
+  const double* __restrict sz = s.z.data();
+  const double* __restrict sm = s.m.data();
+  const double* __restrict sh = s.h.data();
+#pragma omp simd reduction(+ : ax, ay, az, phi)
+  for (std::size_t j = 0; j < s.n; ++j) {
+    const double dx = t.x - sx[j], dy = t.y - sy[j], dz = t.z - sz[j];
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    const double hm = t.h > sh[j] ? t.h : sh[j];
+    const bool newton = r2 > 0.0 && r2 >= s2 * hm * hm;
+    const double rinv = newton ? 1.0 / std::sqrt(r2) : 0.0;
+    const double mr = sm[j] * rinv;
+    const double mr3 = mr * rinv * rinv;
+    ax -= mr3 * dx, ay -= mr3 * dy, az -= mr3 * dz;
+    phi -= mr;
+  }
+  acc.ax += ax, acc.ay += ay, acc.az += az, acc.phi += phi;
+}
+
+// Kernel-softened pairs, r < support * max(h_i, h_j), symmetrised over h_i and h_j
+// (Price & Monaghan 2007, eq. 20 for the force, eq. 26 for the grad-h term):
+//   a_i = -sum_j m_j [phi'(r,h_i) + phi'(r,h_j)]/2 rhat
+//         -sum_j m_j/2 [zeta_i W'(r,h_i) + zeta_j W'(r,h_j)] rhat        (zeta = zeta/Omega)
+//   phi_i = sum_j m_j [phi(r,h_i) + phi(r,h_j)]/2, including the self term phi(0,h_i) at r = 0.
+template <class S>
+inline void kernel_pairs(const S& soft, const SourceList& s, const Target& t, bool grad_h,
+                         Accum& acc) {
+  const double s2 = soft.support * soft.support;
+  for (std::size_t j = 0; j < s.n; ++j) {
+    const double dx = t.x - s.x[j], dy = t.y - s.y[j], dz = t.z - s.z[j];
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    const double hm = t.h > s.h[j] ? t.h : s.h[j];
+    if (r2 >= s2 * hm * hm) continue;
+    if (r2 == 0.0) {
+      acc.phi += s.m[j] * 0.5 * (soft.phi0(t.h) + soft.phi0(s.h[j]));
+      continue;
+    }
+    const double r = std::sqrt(r2);
+    double pi, gi, wi, pj, gj, wj;
+    softened(soft, r, t.h, pi, gi, wi);
+    softened(soft, r, s.h[j], pj, gj, wj);
+    double f = 0.5 * (gi + gj);
+    if (grad_h) f += 0.5 * (t.zeta * wi + s.zeta[j] * wj);
+    const double fr = s.m[j] * f / r;
+    acc.ax -= fr * dx, acc.ay -= fr * dy, acc.az -= fr * dz;
+    acc.phi += s.m[j] * 0.5 * (pi + pj);
+  }
+}
+
+// Multipole nodes to quadrupole order, with d = x_i - com and Q traceless:
+//   phi = -M/d - (d.Q.d) / (2 d^5),   a = -M d/d^3 + Q.d / d^5 - 5 (d.Q.d) d / (2 d^7).
+inline void node_terms(const NodeList& nl, const Target& t, Accum& acc) {
+  double ax = 0, ay = 0, az = 0, phi = 0;
+#pragma omp simd reduction(+ : ax, ay, az, phi)
+  for (std::size_t j = 0; j < nl.n; ++j) {
+    const double dx = t.x - nl.x[j], dy = t.y - nl.y[j], dz = t.z - nl.z[j];
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    const double rinv = 1.0 / std::sqrt(r2);
+    const double r2inv = rinv * rinv;
+    const double r3inv = rinv * r2inv, r5inv = r3inv * r2inv;
+    const double qx = nl.q0[j] * dx + nl.q1[j] * dy + nl.q2[j] * dz;
+    const double qy = nl.q1[j] * dx + nl.q3[j] * dy + nl.q4[j] * dz;
+    const double qz = nl.q2[j] * dx + nl.q4[j] * dy + nl.q5[j] * dz;
+    const double dqd = dx * qx + dy * qy + dz * qz;
+    const double radial = -nl.m[j] * r3inv - 2.5 * dqd * r5inv * r2inv;
+    ax += radial * dx + qx * r5inv;
+    ay += radial * dy + qy * r5inv;
+    az += radial * dz + qz * r5inv;
+    phi -= nl.m[j] * rinv + 0.5 * dqd * r5inv;
+  }
+  acc.ax += ax, acc.ay += ay, acc.az += az, acc.phi += phi;
+}
+
+}  // namespace orbita::gravity::detail

@@ -1,0 +1,31 @@
+// Validation of the gravity options.
+#include <cmath>
+#include <string>
+
+#include "orbita/core/errors.hpp"
+#include "orbita/gravity/options.hpp"
+
+namespace orbita::gravity {
+
+void TreeOptions::validate() const {
+  if (!(theta >= 0.0 && theta <= 1.0))
+    throw InputError("gravity: theta must be in [0, 1], got " + std::to_string(theta));
+  if (!(G > 0.0 && std::isfinite(G)))
+    throw InputError("gravity: G must be positive and finite");
+  if (leaf_size < 1 || leaf_size > 64)
+    throw InputError("gravity: leaf_size must be in [1, 64], got " + std::to_string(leaf_size));
+  if (group_size < 1 || group_size > 1024)
+    throw InputError("gravity: group_size must be in [1, 1024], got " + std::to_string(group_size));
+}
+
+const char* to_string(Softening s) {
+  switch (s) {
+    case Softening::newtonian:
+      return "newtonian";
+    case Softening::kernel:
+      return "kernel";
+  }
+  return "?";
+}
+
+}  // namespace orbita::gravity

@@ -1,0 +1,192 @@
+// Octree construction: particles are sorted along a Morton (Z-order) curve, so every octree cell is
+// a contiguous key range; cells are split recursively until they hold at most leaf_size particles.
+// Multipoles are accumulated bottom-up with the parallel-axis theorem for the quadrupole.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "orbita/core/errors.hpp"
+#include "orbita/gravity/tree.hpp"
+
+namespace orbita::gravity {
+namespace {
+
+constexpr int kMortonLevels = 21;  // 3 x 21 bits fit one 64-bit key
+
+// Spreads the low 21 bits of v so that bit k lands on bit 3k.
+std::uint64_t spread3(std::uint64_t v) {
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffULL;
+  v = (v | v << 16) & 0x1f0000ff0000ffULL;
+  v = (v | v << 8) & 0x100f00f00f00f00fULL;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+  v = (v | v << 2) & 0x1249249249249249ULL;
+  return v;
+}
+
+}  // namespace
+
+Tree::Tree(const GasView& src, const TreeOptions& opts) : opts_(opts), source_(src) {
+  opts_.validate();
+  src.validate("gravity tree sources");
+  const std::size_t n = src.n;
+  if (n > std::numeric_limits<std::uint32_t>::max() / 2)
+    throw InputError("gravity tree: too many particles for 32-bit indices");
+  if (n == 0) return;
+
+  // Bounding cube of all particles.
+  double lo[3] = {src.x[0], src.y[0], src.z[0]}, hi[3] = {lo[0], lo[1], lo[2]};
+  for (std::size_t i = 0; i < n; ++i) {
+    const double p[3] = {src.x[i], src.y[i], src.z[i]};
+    for (int a = 0; a < 3; ++a) {
+      if (!std::isfinite(p[a])) throw RunError("gravity tree: non-finite particle position");
+      lo[a] = std::min(lo[a], p[a]);
+      hi[a] = std::max(hi[a], p[a]);
+    }
+  }
+  const double side = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-300});
+  const double scale = ((1u << kMortonLevels) - 1) / side;
+
+  std::vector<std::uint64_t> key(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto q = [&](double v, int a) {
+      return static_cast<std::uint64_t>((v - lo[a]) * scale);
+    };
+    key[i] = spread3(q(src.x[i], 0)) << 2 | spread3(q(src.y[i], 1)) << 1 | spread3(q(src.z[i], 2));
+  }
+  order_.resize(n);
+  std::iota(order_.begin(), order_.end(), 0u);
+  std::sort(order_.begin(), order_.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+
+  std::vector<std::uint64_t> sorted(n);
+  x_.resize(n), y_.resize(n), z_.resize(n), m_.resize(n), h_.resize(n);
+  has_zeta_ = src.zeta != nullptr;
+  if (has_zeta_) zeta_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = order_[k];
+    sorted[k] = key[i];
+    x_[k] = src.x[i], y_[k] = src.y[i], z_[k] = src.z[i], m_[k] = src.m[i], h_[k] = src.h[i];
+    if (has_zeta_) zeta_[k] = src.zeta[i];
+  }
+  nodes_.reserve(2 * n / std::max(1, opts_.leaf_size) + 16);
+  build(0, static_cast<std::uint32_t>(n), 0, sorted);
+}
+
+std::int32_t Tree::build(std::uint32_t begin, std::uint32_t end, int level,
+                         const std::vector<std::uint64_t>& keys) {
+  const auto idx = static_cast<std::int32_t>(nodes_.size());
+  nodes_.emplace_back();
+  nodes_[idx].begin = begin;
+  nodes_[idx].end = end;
+  const bool leaf = end - begin <= static_cast<std::uint32_t>(opts_.leaf_size) ||
+                    level == kMortonLevels;
+  nodes_[idx].leaf = leaf;
+
+  double lo[3], hi[3];
+  for (int a = 0; a < 3; ++a) lo[a] = std::numeric_limits<double>::infinity(), hi[a] = -lo[a];
+  double mx[3] = {0, 0, 0}, mass = 0, hmax = 0;
+  if (leaf) {
+    for (std::uint32_t k = begin; k < end; ++k) {
+      const double p[3] = {x_[k], y_[k], z_[k]};
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
+        mx[a] += m_[k] * p[a];
+      }
+      mass += m_[k];
+      hmax = std::max(hmax, h_[k]);
+    }
+  } else {
+    const int shift = 3 * (kMortonLevels - 1 - level);
+    std::uint32_t first = begin;
+    std::vector<std::int32_t> children;
+    for (std::uint64_t oct = 0; oct < 8 && first < end; ++oct) {
+      const auto stop = static_cast<std::uint32_t>(
+          std::partition_point(keys.begin() + first, keys.begin() + end,
+                               [&](std::uint64_t k) { return ((k >> shift) & 7) <= oct; }) -
+          keys.begin());
+      if (stop > first) children.push_back(build(first, stop, level + 1, keys));
+      first = stop;
+    }
+    for (const std::int32_t c : children) {
+      const Node& ch = nodes_[c];
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = std::min(lo[a], ch.lo[a]), hi[a] = std::max(hi[a], ch.hi[a]);
+        mx[a] += ch.mass * ch.com[a];
+      }
+      mass += ch.mass;
+      hmax = std::max(hmax, ch.hmax);
+    }
+    // Quadrupole about the parent's centre of mass (parallel-axis theorem), below.
+    Node& node = nodes_[idx];
+    for (int a = 0; a < 3; ++a) node.com[a] = mass > 0 ? mx[a] / mass : 0.5 * (lo[a] + hi[a]);
+    double q[6] = {0, 0, 0, 0, 0, 0};
+    for (const std::int32_t c : children) {
+      const Node& ch = nodes_[c];
+      const double d[3] = {ch.com[0] - node.com[0], ch.com[1] - node.com[1],
+                           ch.com[2] - node.com[2]};
+      const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+      q[0] += ch.quad[0] + ch.mass * (3 * d[0] * d[0] - d2);
+      q[1] += ch.quad[1] + ch.mass * 3 * d[0] * d[1];
+      q[2] += ch.quad[2] + ch.mass * 3 * d[0] * d[2];
+      q[3] += ch.quad[3] + ch.mass * (3 * d[1] * d[1] - d2);
+      q[4] += ch.quad[4] + ch.mass * 3 * d[1] * d[2];
+      q[5] += ch.quad[5] + ch.mass * (3 * d[2] * d[2] - d2);
+    }
+    std::copy(q, q + 6, node.quad);
+  }
+  Node& node = nodes_[idx];
+  node.mass = mass;
+  node.hmax = hmax;
+  for (int a = 0; a < 3; ++a) node.lo[a] = lo[a], node.hi[a] = hi[a];
+  if (leaf) {
+    for (int a = 0; a < 3; ++a) node.com[a] = mass > 0 ? mx[a] / mass : 0.5 * (lo[a] + hi[a]);
+    double q[6] = {0, 0, 0, 0, 0, 0};
+    for (std::uint32_t k = begin; k < end; ++k) {
+      const double d[3] = {x_[k] - node.com[0], y_[k] - node.com[1], z_[k] - node.com[2]};
+      const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+      q[0] += m_[k] * (3 * d[0] * d[0] - d2);
+      q[1] += m_[k] * 3 * d[0] * d[1];
+      q[2] += m_[k] * 3 * d[0] * d[2];
+      q[3] += m_[k] * (3 * d[1] * d[1] - d2);
+      q[4] += m_[k] * 3 * d[1] * d[2];
+      q[5] += m_[k] * (3 * d[2] * d[2] - d2);
+    }
+    std::copy(q, q + 6, node.quad);
+  }
+  finish_node(node);
+  node.next = static_cast<std::int32_t>(nodes_.size());
+  return idx;
+}
+
+// Opening radius r_crit = l / theta + delta, where l is the longest side of the node's tight box and
+// delta the offset of the centre of mass from the box centre (Barnes 1994's correction, which keeps
+// nodes whose mass sits at one edge from being accepted too early).
+void Tree::finish_node(Node& node) const {
+  double l = 0, delta2 = 0;
+  for (int a = 0; a < 3; ++a) {
+    l = std::max(l, node.hi[a] - node.lo[a]);
+    const double c = 0.5 * (node.lo[a] + node.hi[a]) - node.com[a];
+    delta2 += c * c;
+  }
+  node.rcrit = opts_.theta > 0 ? l / opts_.theta + std::sqrt(delta2)
+                               : std::numeric_limits<double>::infinity();
+}
+
+std::vector<std::int32_t> Tree::groups() const {
+  std::vector<std::int32_t> g;
+  const auto nn = static_cast<std::int32_t>(nodes_.size());
+  for (std::int32_t i = 0; i < nn;) {
+    const Node& nd = nodes_[i];
+    if (nd.leaf || nd.end - nd.begin <= static_cast<std::uint32_t>(opts_.group_size)) {
+      g.push_back(i);
+      i = nd.next;
+    } else {
+      ++i;
+    }
+  }
+  return g;
+}
+
+}  // namespace orbita::gravity
