@@ -1,0 +1,19 @@
+// Integrator selection by [nbody] integrator.
+#include "../leapfrog/leapfrog.hpp"
+#include "../wh/wisdom_holman.hpp"
+#include "orbita/core/errors.hpp"
+#include "orbita/nbody/integrator.hpp"
+
+namespace orbita::nbody {
+
+std::unique_ptr<Integrator> make_integrator(const Options& opts) {
+  switch (opts.integrator) {
+    case IntegratorKind::wh: return std::make_unique<detail::WisdomHolman>(opts);
+    case IntegratorKind::leapfrog: return std::make_unique<detail::Leapfrog>(opts);
+    case IntegratorKind::ias15:
+    case IntegratorKind::hybrid: break;
+  }
+  throw ConfigError("[nbody]", "integrator", "not available in this build yet");
+}
+
+}  // namespace orbita::nbody

@@ -1,0 +1,45 @@
+// [nbody] keys -> Options.
+#include <algorithm>
+#include <array>
+
+#include "orbita/nbody/options.hpp"
+
+namespace orbita::nbody {
+
+namespace {
+// Orders of the symplectic correctors of Wisdom, Holman & Touma (1996) that are implemented.
+constexpr std::array<int, 6> kCorrectorOrders = {0, 3, 5, 7, 11, 17};
+}  // namespace
+
+Options parse_options(Section s) {
+  Options o;
+  o.integrator = s.choice<IntegratorKind>("integrator", "wh",
+                                          {{"wh", IntegratorKind::wh},
+                                           {"ias15", IntegratorKind::ias15},
+                                           {"leapfrog", IntegratorKind::leapfrog},
+                                           {"hybrid", IntegratorKind::hybrid}});
+  o.coordinates = s.choice<Coordinates>(
+      "coordinates", "jacobi",
+      {{"jacobi", Coordinates::jacobi}, {"democratic_heliocentric", Coordinates::democratic_heliocentric}});
+  o.dt = s.number("dt", 0.0, Bounds::non_negative());
+  if (o.dt == 0.0 && o.integrator != IntegratorKind::ias15)
+    s.fail("dt", "a fixed-step integrator needs dt > 0");
+  o.corrector = static_cast<int>(s.integer("corrector", 0, Bounds::between(0, 17)));
+  if (std::find(kCorrectorOrders.begin(), kCorrectorOrders.end(), o.corrector) ==
+      kCorrectorOrders.end())
+    s.fail("corrector", "must be one of 0, 3, 5, 7, 11, 17");
+  if (o.corrector != 0 && o.coordinates != Coordinates::jacobi)
+    s.fail("corrector", "symplectic correctors are only defined for Jacobi coordinates");
+  if (o.corrector != 0 && o.integrator != IntegratorKind::wh && o.integrator != IntegratorKind::hybrid)
+    s.fail("corrector", "correctors apply to the Wisdom-Holman integrators only");
+  // Keys that only mean something for some integrators are read only for those, so that the
+  // resolved configuration shows what was used (and a stray key is reported as unknown).
+  if (o.integrator == IntegratorKind::hybrid)
+    o.encounter_hill_radii = s.number("encounter_hill_radii", 3.0, Bounds::positive());
+  if (o.integrator == IntegratorKind::ias15 || o.integrator == IntegratorKind::hybrid)
+    o.epsilon = s.number("epsilon", 1e-9, Bounds::positive());
+  o.ejection_distance = s.number("ejection_distance", 0.0, Bounds::non_negative());
+  return o;
+}
+
+}  // namespace orbita::nbody

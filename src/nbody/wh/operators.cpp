@@ -1,0 +1,86 @@
+// The Wisdom-Holman operators.
+//
+// Kick (the lecture's impulsive interaction step): Delta v'_i = h (dv'_i/dt)_interaction with
+//   (dv'_i/dt)_int = -(1/m'_i) dH_int/dr'_i.
+// Jacobi: H_int = H - H_Kepler = Phi(r) + sum_i G m_i eta_{i-1} / r'_i, where Phi is the full
+// potential. The Jacobi map is linear, so -(1/m'_i) dPhi/dr'_i is the Jacobi transform of the
+// inertial accelerations a_k (Rein & Tamayo 2015, eq. 11), and the Kepler term adds +mu_i r'_i/r'^3:
+//   a'_i,int = J(a)_i + mu_i r'_i / r'_i^3.
+// Democratic heliocentric: H_int = -sum_{0<i<j} G m_i m_j / |Q_i - Q_j|, so the kick is the mutual
+// attraction of the non-central bodies only.
+// Drift: every canonical body moves on its Kepler orbit about mu_i (f and g functions, exact); the
+// centre of mass moves uniformly.
+// Jump (democratic heliocentric): Q_i += h sum_j P_j / m_0 (from H_jump = |sum P|^2 / 2 m_0).
+#include <cmath>
+
+#include "orbita/core/errors.hpp"
+#include "orbita/nbody/coordinates.hpp"
+#include "orbita/nbody/gravity.hpp"
+#include "orbita/nbody/kepler.hpp"
+#include "wisdom_holman.hpp"
+
+namespace orbita::nbody::detail {
+
+void WisdomHolman::kick(double h, const Vec3* x, Vec3* v) const {
+  const std::size_t n = sys_.n, nm = sys_.nm;
+  const double* m = sys_.m.data();
+  if (opts_.coordinates == Coordinates::jacobi) {
+    jacobi_to_inertial(n, m, x, xi_.data());
+    direct_accelerations(opts_.G, nm, n, m, xi_.data(), ai_.data());
+    if (external_) {
+      jacobi_to_inertial(n, m, v, vi_.data());
+      sys_.add_external(external_, xi_.data(), vi_.data(), ai_.data(), ext_bodies_, ext_acc_);
+    }
+    inertial_to_jacobi(n, m, ai_.data(), aj_.data());
+    if (external_) v[0] += h * aj_[0];  // internal forces do not move the centre of mass
+#pragma omp parallel for if (n > 4096)
+    for (std::size_t i = 1; i < n; ++i) {
+      const double r2 = x[i].squaredNorm();
+      const double k = mu_[i] / (r2 * std::sqrt(r2));
+      v[i] += h * (aj_[i] + k * x[i]);
+    }
+    return;
+  }
+  // Democratic heliocentric: planets and test particles attract each other, the star is absent.
+  direct_accelerations(opts_.G, nm - 1, n - 1, m + 1, x + 1, ai_.data() + 1);
+  if (external_) {
+    democratic_to_inertial(n, m, x, v, xi_.data(), vi_.data());
+    aj_.assign(n, Vec3::Zero());
+    sys_.add_external(external_, xi_.data(), vi_.data(), aj_.data(), ext_bodies_, ext_acc_);
+    double M = 0.0;
+    Vec3 acm = Vec3::Zero();
+    for (std::size_t i = 0; i < n; ++i) {
+      M += m[i];
+      acm += m[i] * aj_[i];
+    }
+    v[0] += (h / M) * acm;
+    for (std::size_t i = 1; i < n; ++i) ai_[i] += aj_[i];
+  }
+#pragma omp parallel for if (n > 4096)
+  for (std::size_t i = 1; i < n; ++i) v[i] += h * ai_[i];
+}
+
+void WisdomHolman::drift(double h, Vec3* x, Vec3* v) const {
+  const std::size_t n = sys_.n;
+  x[0] += h * v[0];
+  bool failed = false;  // exceptions may not leave an OpenMP region
+#pragma omp parallel for if (n > 1024) schedule(static) reduction(|| : failed)
+  for (std::size_t i = 1; i < n; ++i) {
+    try {
+      kepler_drift(mu_[i], x[i], v[i], h);
+    } catch (const RunError&) {
+      failed = true;
+    }
+  }
+  if (failed) throw RunError("Wisdom-Holman drift: a body has an invalid Kepler orbit (r = 0 or NaN)");
+}
+
+void WisdomHolman::jump(double h, Vec3* x, const Vec3* v) const {
+  const std::size_t n = sys_.n, nm = sys_.nm;
+  Vec3 P = Vec3::Zero();
+  for (std::size_t i = 1; i < nm; ++i) P += sys_.m[i] * v[i];
+  const Vec3 dx = (h / sys_.m[0]) * P;
+  for (std::size_t i = 1; i < n; ++i) x[i] += dx;
+}
+
+}  // namespace orbita::nbody::detail

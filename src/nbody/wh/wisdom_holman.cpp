@@ -1,0 +1,130 @@
+// Wisdom-Holman integrator: state handling, stepping, synchronisation and checkpoints.
+#include "wisdom_holman.hpp"
+
+#include "orbita/core/errors.hpp"
+#include "orbita/nbody/coordinates.hpp"
+#include "orbita/nbody/gravity.hpp"
+
+namespace orbita::nbody::detail {
+
+WisdomHolman::WisdomHolman(const Options& o) : opts_(o), dt_(o.dt) {
+  if (!(dt_ > 0.0)) throw ConfigError("[nbody]", "dt", "the Wisdom-Holman integrator needs dt > 0");
+}
+
+std::string WisdomHolman::name() const {
+  return opts_.coordinates == Coordinates::jacobi ? "wh (jacobi)" : "wh (democratic heliocentric)";
+}
+
+void WisdomHolman::setup_masses() {
+  const std::size_t n = sys_.n;
+  mu_.assign(n, 0.0);
+  // Jacobi: H_Kepler,i = p'^2/(2 m'_i) - G m_i eta_{i-1} / r'_i with m'_i = m_i eta_{i-1}/eta_i,
+  // i.e. mu_i = G eta_i (test particles: G times the total massive mass).
+  // Democratic heliocentric: mu_i = G m_0.
+  double eta = sys_.m[0];
+  for (std::size_t i = 1; i < n; ++i) {
+    eta += sys_.m[i];
+    mu_[i] = opts_.G * (opts_.coordinates == Coordinates::jacobi ? eta : sys_.m[0]);
+  }
+  for (auto* w : {&xi_, &vi_, &ai_, &aj_, &sx_, &sv_}) w->assign(n, Vec3::Zero());
+}
+
+void WisdomHolman::to_canonical(const Vec3* xi, const Vec3* vi, Vec3* x, Vec3* v) const {
+  const double* m = sys_.m.data();
+  if (opts_.coordinates == Coordinates::jacobi) {
+    inertial_to_jacobi(sys_.n, m, xi, x);
+    inertial_to_jacobi(sys_.n, m, vi, v);
+  } else {
+    inertial_to_democratic(sys_.n, m, xi, vi, x, v);
+  }
+}
+
+void WisdomHolman::to_inertial(const Vec3* x, const Vec3* v, Vec3* xi, Vec3* vi) const {
+  const double* m = sys_.m.data();
+  if (opts_.coordinates == Coordinates::jacobi) {
+    jacobi_to_inertial(sys_.n, m, x, xi);
+    jacobi_to_inertial(sys_.n, m, v, vi);
+  } else {
+    democratic_to_inertial(sys_.n, m, x, v, xi, vi);
+  }
+}
+
+void WisdomHolman::init(const PointMasses& bodies, double t0) {
+  sys_.build(bodies);
+  setup_masses();
+  t0_ = t0;
+  steps_ = 0;
+  x_.assign(sys_.n, Vec3::Zero());
+  v_.assign(sys_.n, Vec3::Zero());
+  sys_.gather(bodies, xi_.data(), vi_.data());
+  to_canonical(xi_.data(), vi_.data(), x_.data(), v_.data());
+  synced_ = true;
+  if (opts_.corrector != 0) {
+    // Real -> mapping coordinates. The correctors are derived for the drift-kick-drift map D(h/2)
+    // K(h) D(h/2); the kick-drift-kick map is its conjugate by T = K(h/2) D(h/2):
+    //   (KDK)^n = T (DKD)^n T^-1, so real -> C -> D(-h/2) -> K(-h/2) -> (KDK)^n -> K(h/2) D(h/2) C^-1.
+    apply_corrector(+1.0, x_.data(), v_.data());
+    drift(-0.5 * dt_, x_.data(), v_.data());
+    kick(-0.5 * dt_, x_.data(), v_.data());
+  }
+}
+
+void WisdomHolman::step() {
+  const double h = dt_;
+  Vec3* x = x_.data();
+  Vec3* v = v_.data();
+  kick(synced_ ? 0.5 * h : h, x, v);  // pending half kick merged with this step's first one
+  if (opts_.coordinates == Coordinates::jacobi) {
+    drift(h, x, v);
+  } else {
+    jump(0.5 * h, x, v);
+    drift(h, x, v);
+    jump(0.5 * h, x, v);
+  }
+  synced_ = false;
+  ++steps_;
+}
+
+void WisdomHolman::synchronize_into(std::vector<Vec3>& xi, std::vector<Vec3>& vi) const {
+  sx_ = x_;
+  sv_ = v_;
+  double pending = synced_ ? 0.0 : 0.5 * dt_;
+  if (opts_.corrector != 0) pending += 0.5 * dt_;  // T's K(h/2)
+  if (pending != 0.0) kick(pending, sx_.data(), sv_.data());
+  if (opts_.corrector != 0) {
+    drift(0.5 * dt_, sx_.data(), sv_.data());
+    apply_corrector(-1.0, sx_.data(), sv_.data());
+  }
+  to_inertial(sx_.data(), sv_.data(), xi.data(), vi.data());
+}
+
+PointMasses WisdomHolman::synchronized() const {
+  std::vector<Vec3> xi(sys_.n), vi(sys_.n), ai(sys_.n);
+  synchronize_into(xi, vi);
+  direct_accelerations(opts_.G, sys_.nm, sys_.n, sys_.m.data(), xi.data(), ai.data());
+  return sys_.scatter(xi.data(), vi.data(), ai.data());
+}
+
+std::map<std::string, std::vector<double>> WisdomHolman::save() const {
+  std::map<std::string, std::vector<double>> s;
+  sys_.save(s);
+  s["clock"] = {t0_, static_cast<double>(steps_), dt_, synced_ ? 1.0 : 0.0};
+  s["x"] = flatten(x_);
+  s["v"] = flatten(v_);
+  return s;
+}
+
+void WisdomHolman::restore(const std::map<std::string, std::vector<double>>& s,
+                           const PointMasses& bodies) {
+  sys_.restore(s, bodies);
+  setup_masses();
+  const auto& clock = field(s, "clock", 4);
+  t0_ = clock[0];
+  steps_ = static_cast<long long>(clock[1]);
+  if (clock[2] != dt_) throw InputError("checkpoint: dt differs from the scene's [nbody] dt");
+  synced_ = clock[3] != 0.0;
+  unflatten(field(s, "x", 3 * sys_.n), x_);
+  unflatten(field(s, "v", 3 * sys_.n), v_);
+}
+
+}  // namespace orbita::nbody::detail

@@ -1,0 +1,57 @@
+#pragma once
+// Wisdom-Holman mapping (Wisdom & Holman 1991, AJ 102, 1528), kick-drift-kick:
+//   step(h) = Kick(h/2) o Drift(h) o Kick(h/2)
+// Kick = exp(h L_{H_interaction}) (impulsive velocity change), Drift = exp(h L_{H_Kepler}) (each body
+// moves on its Kepler orbit, solved exactly with f and g functions). In democratic heliocentric
+// coordinates the star's kinetic energy is a third operator, the Jump (Duncan et al. 1998):
+//   step(h) = Kick(h/2) o Jump(h/2) o Drift(h) o Jump(h/2) o Kick(h/2).
+// Consecutive half kicks are merged; synchronized() applies the pending half kick (and the inverse
+// symplectic corrector) to a copy of the state.
+#include <vector>
+
+#include "../common/flat_system.hpp"
+#include "orbita/nbody/integrator.hpp"
+
+namespace orbita::nbody::detail {
+
+class WisdomHolman final : public Integrator {
+ public:
+  explicit WisdomHolman(const Options& o);
+  std::string name() const override;
+  void init(const PointMasses& bodies, double t0) override;
+  void step() override;
+  double time() const override { return t0_ + static_cast<double>(steps_) * dt_; }
+  PointMasses synchronized() const override;
+  std::map<std::string, std::vector<double>> save() const override;
+  void restore(const std::map<std::string, std::vector<double>>& state,
+               const PointMasses& bodies) override;
+
+  // The named operators, acting on canonical coordinates (x, v) of this integrator's set.
+  void kick(double h, const Vec3* x, Vec3* v) const;   // interaction, impulsive
+  void drift(double h, Vec3* x, Vec3* v) const;        // Kepler, exact
+  void jump(double h, Vec3* x, const Vec3* v) const;   // democratic heliocentric only
+  // Symplectic corrector of order opts.corrector (Wisdom, Holman & Touma 1996); sign +1 maps real
+  // to mapping coordinates, -1 back.
+  void apply_corrector(double sign, Vec3* x, Vec3* v) const;
+
+ private:
+  void setup_masses();
+  void to_canonical(const Vec3* xi, const Vec3* vi, Vec3* x, Vec3* v) const;
+  void to_inertial(const Vec3* x, const Vec3* v, Vec3* xi, Vec3* vi) const;
+  // Real (synchronised, corrected) inertial state from the internal one, into work arrays.
+  void synchronize_into(std::vector<Vec3>& xi, std::vector<Vec3>& vi) const;
+
+  Options opts_;
+  double dt_ = 0.0, t0_ = 0.0;
+  long long steps_ = 0;
+  bool synced_ = true;  // false: a half kick is pending
+  FlatSystem sys_;
+  std::vector<double> mu_;  // Kepler gravitational parameter of each canonical body
+  std::vector<Vec3> x_, v_;  // canonical state
+  // Work arrays (mutable: synchronized() is const but needs scratch; no allocation per step).
+  mutable std::vector<Vec3> xi_, vi_, ai_, aj_, sx_, sv_;
+  mutable PointMasses ext_bodies_;
+  mutable std::vector<Vec3> ext_acc_;
+};
+
+}  // namespace orbita::nbody::detail
