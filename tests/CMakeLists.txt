@@ -9,3 +9,11 @@ orbita_test_suite(cli DEPS orbita::sim)
 if(ORBITA_WITH_RENDER)
   orbita_test_suite(render DEPS orbita::render)
 endif()
+
+# The CLI tests run the orbita executable as a user would.
+if(TARGET test_cli)
+  add_dependencies(test_cli orbita)
+  if(ORBITA_WITH_RENDER)
+    target_compile_definitions(test_cli PRIVATE ORBITA_HAVE_RENDER=1)
+  endif()
+endif()

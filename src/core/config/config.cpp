@@ -20,7 +20,8 @@ std::shared_ptr<ConfigState> parse_stream(std::istream& in, const std::string& n
   try {
     s->doc = toml::parse(in, name);
   } catch (const toml::syntax_error& e) {
-    throw FileError("syntax error in scene file " + name + ":\n" + e.what());
+    throw FileError(name + ":" + std::to_string(e.location().line()) + ": syntax error (line " +
+                    std::to_string(e.location().line()) + "):\n" + e.what());
   }
   return s;
 }

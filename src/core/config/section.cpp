@@ -52,6 +52,21 @@ std::string Section::where(std::string_view key) const {
   return state_->file;
 }
 
+void Section::fail_missing(std::string_view key, const std::string& what) const {
+  // A required key is absent: if the table holds a near miss (a typo), point at it.
+  std::string msg = "missing (" + what + " is required)";
+  if (const auto* t = path_.empty() ? &state_->doc : state_->find(path_); t && t->is_table()) {
+    std::vector<std::string> siblings;
+    for (const auto& [k, v] : t->as_table()) siblings.push_back(k);
+    if (auto near = closest_match(key, siblings)) {
+      const auto* v = state_->find(detail::join_path(path_, *near));
+      msg += "; found '" + *near + "' at " + state_->where(*v) + ": did you mean '" +
+             detail::join_path(path_, key) + "'?";
+    }
+  }
+  fail(key, msg);
+}
+
 void Section::fail(std::string_view key, const std::string& message) const {
   throw ConfigError(where(key), detail::join_path(path_, key), message);
 }
@@ -67,7 +82,7 @@ double Section::number(std::string_view key, Bounds b) {
   auto v = optional_number(key, b);
   if (!v) {
     state_->mark_known(detail::join_path(path_, key));
-    fail(key, "missing (a number " + b.describe() + " is required)");
+    fail_missing(key, "a number " + b.describe());
   }
   return *v;
 }
@@ -98,7 +113,7 @@ std::int64_t Section::integer(std::string_view key, Bounds b) {
   const std::string full = detail::join_path(path_, key);
   state_->mark_known(full);
   const toml::value* v = state_->find(full);
-  if (!v) fail(key, "missing (an integer " + b.describe() + " is required)");
+  if (!v) fail_missing(key, "an integer " + b.describe());
   if (!v->is_integer()) fail(key, "expected an integer, got " + type_name(*v) + " " + shorten(*v));
   const std::int64_t x = v->as_integer();
   if (!b.contains(static_cast<double>(x)))
@@ -131,7 +146,7 @@ std::string Section::string(std::string_view key) {
   const std::string full = detail::join_path(path_, key);
   state_->mark_known(full);
   const toml::value* v = state_->find(full);
-  if (!v) fail(key, "missing (a string is required)");
+  if (!v) fail_missing(key, "a string");
   if (!v->is_string()) fail(key, "expected a string, got " + type_name(*v) + " " + shorten(*v));
   state_->record(full, *v);
   return v->as_string().str;
@@ -170,7 +185,7 @@ Vec3 Section::vec3(std::string_view key, const Vec3& fallback) {
 
 Vec3 Section::vec3(std::string_view key) {
   state_->mark_known(detail::join_path(path_, key));
-  if (!has(key)) fail(key, "missing (a 3-vector [x, y, z] is required)");
+  if (!has(key)) fail_missing(key, "a 3-vector [x, y, z]");
   const auto v = numbers(key, {});
   if (v.size() != 3) fail(key, "expected 3 numbers [x, y, z], got " + std::to_string(v.size()));
   return Vec3(v[0], v[1], v[2]);

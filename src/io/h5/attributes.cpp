@@ -43,6 +43,7 @@ std::string read_string_attr(const Group& g, hid_t obj, const std::string& name)
   if (H5Tis_variable_str(ft.id()) > 0) {
     Handle mt(H5Tcopy(H5T_C_S1), H5Tclose);
     H5Tset_size(mt.id(), H5T_VARIABLE);
+    H5Tset_cset(mt.id(), H5Tget_cset(ft.id()));
     char* buf = nullptr;
     if (H5Aread(a.id(), mt.id(), &buf) < 0) g.fail("cannot read attribute " + name);
     std::string s = buf ? buf : "";
@@ -52,6 +53,7 @@ std::string read_string_attr(const Group& g, hid_t obj, const std::string& name)
   const std::size_t n = H5Tget_size(ft.id());
   std::string s(n, '\0');
   Handle mt = string_type(n);
+  H5Tset_cset(mt.id(), H5Tget_cset(ft.id()));
   if (H5Aread(a.id(), mt.id(), s.data()) < 0) g.fail("cannot read attribute " + name);
   s.resize(s.find('\0') == std::string::npos ? n : s.find('\0'));
   return s;

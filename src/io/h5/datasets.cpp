@@ -101,6 +101,7 @@ std::vector<std::string> Group::read_strings(const std::string& name) const {
   const std::size_t n = s.empty() ? 0 : static_cast<std::size_t>(s[0]);
   Handle t(H5Tcopy(H5T_C_S1), H5Tclose);
   H5Tset_size(t.id(), H5T_VARIABLE);
+  H5Tset_cset(t.id(), H5T_CSET_UTF8);
   std::vector<char*> ptrs(n, nullptr);
   if (n > 0 && H5Dread(d.id(), t.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()) < 0)
     fail("cannot read dataset " + name);

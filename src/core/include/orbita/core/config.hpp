@@ -99,6 +99,7 @@ class Section {
   std::string where(std::string_view key = {}) const;
   // Throws ConfigError for `key` with `message` (for cross-key checks done by components).
   [[noreturn]] void fail(std::string_view key, const std::string& message) const;
+  [[noreturn]] void fail_missing(std::string_view key, const std::string& what) const;
 
  private:
   friend class Config;
