@@ -1,0 +1,32 @@
+#pragma once
+// The SPH particle state, struct of arrays. Beyond the output fields of orbita::GasParticles it
+// holds the solver's evolved and derived per-particle quantities. Arrays are permuted together
+// into neighbour-tree order for memory locality (ids travel with the particles).
+#include <cstdint>
+#include <vector>
+
+namespace orbita::sph {
+
+struct GasState {
+  std::vector<std::uint64_t> id;
+  std::vector<double> x, y, z;     // position
+  std::vector<double> vx, vy, vz;  // velocity
+  std::vector<double> ax, ay, az;  // acceleration (hydro + external)
+  std::vector<double> m, h, u;     // mass, smoothing length, specific internal energy
+  std::vector<double> rho, P, cs;  // density, pressure, sound speed (derived)
+  std::vector<double> omega;       // grad-h term Omega (Price 2012, eq. 30); 1 when h is not tied to rho
+  std::vector<double> dudt, dhdt;  // energy equation and evolved-h rate
+  std::vector<double> divv, divv_prev, vsig;  // velocity divergence, its previous value, max signal speed
+  std::vector<double> alpha;       // per-particle artificial-viscosity parameter
+  // Leapfrog work arrays: half-step velocity and energy.
+  std::vector<double> vhx, vhy, vhz, uh;
+
+  std::size_t size() const { return m.size(); }
+  void resize(std::size_t n);
+  // Reorders every array so that new index k holds old particle order[k].
+  void permute(const std::vector<std::uint32_t>& order);
+  // Every double array, for permutation, checkpoints and tests.
+  std::vector<std::vector<double>*> double_arrays();
+};
+
+}  // namespace orbita::sph

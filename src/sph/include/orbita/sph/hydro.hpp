@@ -1,0 +1,42 @@
+#pragma once
+// The SPH hydrodynamics operator: neighbour tree, density/smoothing length and forces.
+// Kernel and dimension are compile-time inside (hydro_impl.hpp); this is the runtime interface.
+#include <cstdint>
+#include <memory>
+
+#include "orbita/core/timer.hpp"
+#include "orbita/sph/box.hpp"
+#include "orbita/sph/gas_state.hpp"
+#include "orbita/sph/options.hpp"
+
+namespace orbita::sph {
+
+class Hydro {
+ public:
+  virtual ~Hydro() = default;
+  // Rebuilds the neighbour tree, permutes `s` into tree order (ids travel along), sets h (per
+  // h_mode), rho, Omega, and P, cs (and u for barotropic EOS) from the equation of state.
+  virtual void density(GasState& s) = 0;
+  // Hydro accelerations ax, ay, az (overwritten), dudt, divv, vsig, dhdt from the current
+  // positions, velocities vx, vy, vz, u and the density pass. Requires density() first.
+  virtual void forces(GasState& s) = 0;
+  // Updates the per-particle viscosity parameter after a step of length dt (switch != none).
+  virtual void update_viscosity(GasState& s, double dt) = 0;
+  // Largest stable global step: min over particles of the Courant and force criteria.
+  virtual double timestep(const GasState& s) const = 0;
+
+  // Pair interactions of the last forces() call (|r_ij| < R max(h_i, h_j), i != j counted once
+  // per ordered pair) and of the last density() call (including Newton-Raphson iterations).
+  virtual std::uint64_t force_interactions() const = 0;
+  virtual std::uint64_t density_interactions() const = 0;
+  virtual PhaseTimers& timers() = 0;
+  virtual const SphOptions& options() const = 0;
+  virtual const Box& box() const = 0;
+  // Global-h mode: the current common smoothing length.
+  virtual double global_h() const = 0;
+  virtual void set_global_h(double h) = 0;
+};
+
+std::unique_ptr<Hydro> make_hydro(const SphOptions& options, const Box& box);
+
+}  // namespace orbita::sph

@@ -1,0 +1,322 @@
+#pragma once
+// Implementation of Hydro for kernel K in Dim dimensions (instantiated in hydro_<kernel>.cpp).
+//
+// Density (Price 2012, eqs. 10, 30):  rho_i = sum_j m_j W(r_ij, h_i),
+//   Omega_i = 1 + h_i/(d rho_i) sum_j m_j dW(r_ij, h_i)/dh.
+// Adaptive h solves rho_i = m_i (eta/h_i)^d by Newton-Raphson on f(h) = m (eta/h)^d - rho(h).
+// Symmetric momentum and energy equations (Price 2012, eqs. 35 and 37):
+//   dv_i/dt = -sum_j m_j [P_i/(Omega_i rho_i^2) grad_i W(h_i) + P_j/(Omega_j rho_j^2) grad_i W(h_j)]
+//   du_i/dt = P_i/(Omega_i rho_i^2) sum_j m_j v_ij . grad_i W(h_i)
+// plus artificial viscosity and conductivity (hydro_pair.hpp) using the mean kernel gradient.
+// Lecture form: dv_i/dt = -(1/rho_i) sum_j m_j (P_j/rho_j) grad_i W(h_i).
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "orbita/core/errors.hpp"
+#include "orbita/sph/hydro.hpp"
+#include "orbita/sph/hydro_pair.hpp"
+#include "orbita/sph/kernels.hpp"
+#include "orbita/sph/tree.hpp"
+
+namespace orbita::sph {
+
+template <class K, int Dim>
+class HydroImpl final : public Hydro {
+  using Kern = Kernel<K, Dim>;
+  static constexpr double R = K::radius;
+
+ public:
+  HydroImpl(const SphOptions& o, const Box& b) : opt_(o), box_(b) {}
+
+  void density(GasState& s) override {
+    const std::size_t n = s.size();
+    {
+      auto t = timers_.scope("tree");
+      tree_.build(s.x.data(), s.y.data(), s.z.data(), n, box_);
+      s.permute(tree_.order());
+      tree_.set_identity_order();
+    }
+    auto t = timers_.scope("density");
+    if (opt_.h_mode == HMode::global) {
+      if (h_global_ <= 0) h_global_ = s.h.empty() ? 0.0 : s.h[0];
+      std::fill(s.h.begin(), s.h.end(), h_global_);
+    }
+    tree_.update_hmax(s.h.data());
+    std::uint64_t count = 0;
+    bool failed = false;
+#pragma omp parallel reduction(+ : count) reduction(|| : failed)
+    {
+      Candidates c;
+#pragma omp for schedule(dynamic, 8)
+      for (std::size_t l = 0; l < tree_.leaves().size(); ++l) {
+        if (opt_.h_mode == HMode::adaptive) {
+          if (!adaptive_leaf(s, l, c, count)) failed = true;
+        } else {
+          fixed_h_leaf(s, l, c, count);
+        }
+      }
+    }
+    if (failed) throw RunError("SPH smoothing-length iteration did not converge");
+    density_interactions_ = count;
+    tree_.update_hmax(s.h.data());
+    if (opt_.h_mode == HMode::global) {
+      // Lecture: h = h0 / <rho>^(1/d), used from the next density evaluation on.
+      double mean = 0, mmean = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        mean += s.rho[i];
+        mmean += s.m[i];
+      }
+      mean /= static_cast<double>(n);
+      mmean /= static_cast<double>(n);
+      const double h0 = opt_.h0 > 0 ? opt_.h0 : opt_.eta * std::pow(mmean, 1.0 / Dim);
+      h_global_ = h0 / std::pow(mean, 1.0 / Dim);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto e = opt_.eos.evaluate(s.rho[i], s.u[i], s.x[i], s.y[i]);
+      s.P[i] = e.P;
+      s.cs[i] = e.c;
+      s.u[i] = e.u;
+    }
+  }
+
+  void forces(GasState& s) override {
+    auto t = timers_.scope("forces");
+    const std::size_t n = s.size();
+    pterm_.resize(n);
+    const bool lecture = opt_.force == ForceForm::lecture;
+    for (std::size_t i = 0; i < n; ++i)
+      pterm_[i] = lecture ? s.P[i] / s.rho[i] : s.P[i] / (s.omega[i] * s.rho[i] * s.rho[i]);
+    std::uint64_t count = 0;
+#pragma omp parallel reduction(+ : count)
+    {
+      Candidates c;
+#pragma omp for schedule(dynamic, 8)
+      for (std::size_t l = 0; l < tree_.leaves().size(); ++l) force_leaf(s, l, c, count);
+    }
+    force_interactions_ = count;
+  }
+
+  void update_viscosity(GasState& s, double dt) override {
+    if (opt_.av_switch == ViscositySwitch::none || dt <= 0) return;
+    const std::size_t n = s.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const double tau = s.h[i] / (opt_.av_decay * std::max(s.cs[i], 1e-30));
+      if (opt_.av_switch == ViscositySwitch::morris_monaghan) {
+        // Morris & Monaghan (1997): dalpha/dt = -(alpha - alpha_min)/tau + max(-div v, 0)(alpha_max - alpha),
+        // integrated implicitly (unconditionally stable).
+        const double S = std::max(-s.divv[i], 0.0);
+        s.alpha[i] = (s.alpha[i] + dt * (S * opt_.alpha_max + opt_.alpha_min / tau)) /
+                     (1.0 + dt * (1.0 / tau + S));
+      } else {
+        // Cullen & Dehnen (2010) shock indicator A = max(-d(div v)/dt, 0), as in Phantom:
+        // alpha_loc = alpha_max h^2 A / (h^2 A + c^2); alpha jumps up to alpha_loc, else decays
+        // towards it on the time scale tau.
+        const double A = std::max(-(s.divv[i] - s.divv_prev[i]) / dt, 0.0);
+        const double h2A = s.h[i] * s.h[i] * A;
+        const double loc = opt_.alpha_max * h2A / (h2A + s.cs[i] * s.cs[i] + 1e-300);
+        const double target = std::max(loc, opt_.alpha_min);
+        s.alpha[i] = s.alpha[i] < target ? target
+                                         : target + (s.alpha[i] - target) * std::exp(-dt / tau);
+      }
+      s.divv_prev[i] = s.divv[i];
+    }
+  }
+
+  double timestep(const GasState& s) const override {
+    double dt = INFINITY;
+    const std::size_t n = s.size();
+#pragma omp parallel for reduction(min : dt)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double vs = std::max(s.vsig[i], s.cs[i]);
+      if (vs > 0) dt = std::min(dt, opt_.courant * s.h[i] / vs);
+      const double a = std::sqrt(s.ax[i] * s.ax[i] + s.ay[i] * s.ay[i] + s.az[i] * s.az[i]);
+      if (a > 0) dt = std::min(dt, opt_.force_factor * std::sqrt(s.h[i] / a));
+    }
+    return dt;
+  }
+
+  std::uint64_t force_interactions() const override { return force_interactions_; }
+  std::uint64_t density_interactions() const override { return density_interactions_; }
+  PhaseTimers& timers() override { return timers_; }
+  const SphOptions& options() const override { return opt_; }
+  const Box& box() const override { return box_; }
+  double global_h() const override { return h_global_; }
+  void set_global_h(double h) override { h_global_ = h; }
+
+ private:
+  struct Sum {
+    double rho = 0, drhodh = 0;
+    int n = 0;
+  };
+
+  static Sum kernel_sum(const GasState& s, double xi, double yi, double zi, double h,
+                        const Candidates& c) {
+    const double hi = 1.0 / h;
+    const double r2max = R * R * h * h;
+    double rho = 0, dr = 0;
+    int nn = 0;
+    const std::size_t nc = c.size();
+    for (std::size_t k = 0; k < nc; ++k) {
+      const double dx = xi - c.x[k], dy = yi - c.y[k], dz = zi - c.z[k];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      if (r2 >= r2max) continue;
+      const double q = std::sqrt(r2) * hi;
+      const double mj = s.m[c.j[k]];
+      const double f = K::f(q);
+      rho += mj * f;
+      dr += mj * (Dim * f + q * K::df(q));
+      ++nn;
+    }
+    const double norm = Kern::sigma * inverse_power<Dim>(hi);
+    return {rho * norm, -dr * norm * hi, nn};
+  }
+
+  void fixed_h_leaf(GasState& s, std::size_t l, Candidates& c, std::uint64_t& count) {
+    const auto& node = tree_.node(tree_.leaves()[l]);
+    tree_.gather(l, R * node.hmax, 0.0, c);
+    for (std::uint32_t i = node.start; i < node.start + node.count; ++i) {
+      const Sum sm = kernel_sum(s, s.x[i], s.y[i], s.z[i], s.h[i], c);
+      s.rho[i] = sm.rho;
+      s.omega[i] = 1.0;
+      count += static_cast<std::uint64_t>(sm.n);
+    }
+  }
+
+  // Newton-Raphson for h_i with rho(h) = m (eta/h)^d, on candidates cached with 25 % headroom;
+  // regathers with a larger radius when h outgrows the cache.
+  bool adaptive_leaf(GasState& s, std::size_t l, Candidates& c, std::uint64_t& count) {
+    const auto& node = tree_.node(tree_.leaves()[l]);
+    double cache_h = 1.25 * node.hmax;
+    for (int attempt = 0; attempt < 8; ++attempt) {
+      tree_.gather(l, R * cache_h, 0.0, c);
+      bool outgrown = false;
+      for (std::uint32_t i = node.start; i < node.start + node.count && !outgrown; ++i) {
+        double h = s.h[i];
+        bool done = false;
+        // Newton-Raphson safeguarded by bisection: f(h) = m (eta/h)^d - rho(h) is positive
+        // below the root and negative above it, so each evaluation narrows [lo, hi].
+        double lo = 0.0, hi = INFINITY;
+        for (int it = 0; it < 100; ++it) {
+          const Sum sm = kernel_sum(s, s.x[i], s.y[i], s.z[i], h, c);
+          count += static_cast<std::uint64_t>(sm.n);
+          const double rho_h = s.m[i] * std::pow(opt_.eta / h, Dim);
+          const double f = rho_h - sm.rho;
+          const double df = -Dim * rho_h / h - sm.drhodh;
+          if (f > 0) lo = std::max(lo, h);
+          else hi = std::min(hi, h);
+          double hnew = h - f / df;
+          if (!(df < 0) || !std::isfinite(hnew)) hnew = f > 0 ? 1.2 * h : 0.8 * h;
+          hnew = std::clamp(hnew, 0.7 * h, 1.4 * h);
+          if (hnew <= lo || hnew >= hi) hnew = std::isfinite(hi) ? 0.5 * (lo + hi) : 1.2 * lo;
+          if (std::abs(hnew - h) < opt_.h_tolerance * h) {
+            s.h[i] = h;
+            s.rho[i] = sm.rho;
+            s.omega[i] = 1.0 + h / (Dim * sm.rho) * sm.drhodh;
+            done = true;
+            break;
+          }
+          h = hnew;
+          if (h > cache_h) break;
+        }
+        if (!done) {
+          if (h > cache_h) {
+            outgrown = true;
+            cache_h = 1.5 * h;
+            s.h[i] = h;
+          } else {
+            return false;
+          }
+        }
+      }
+      if (!outgrown) return true;
+    }
+    return false;
+  }
+
+  void force_leaf(GasState& s, std::size_t l, Candidates& c, std::uint64_t& count) {
+    const auto& node = tree_.node(tree_.leaves()[l]);
+    tree_.gather(l, R * node.hmax, R, c);
+    const bool lecture = opt_.force == ForceForm::lecture;
+    const bool visc = opt_.viscosity;
+    const bool evolve_u = opt_.eos.evolves_u();
+    const bool cond = opt_.conductivity && evolve_u;
+    const double beta = opt_.beta;
+    const std::size_t nc = c.size();
+    for (std::uint32_t i = node.start; i < node.start + node.count; ++i) {
+      const double xi = s.x[i], yi = s.y[i], zi = s.z[i];
+      const double vxi = s.vx[i], vyi = s.vy[i], vzi = s.vz[i];
+      const double hi = s.h[i], rhoi = s.rho[i], ci = s.cs[i], Pi = s.P[i], ui = s.u[i];
+      const double pti = pterm_[i], alphai = s.alpha[i];
+      const double r2i = R * R * hi * hi;
+      double ax = 0, ay = 0, az = 0, du = 0, dv = 0, vsig = 0;
+      std::uint64_t nn = 0;
+      for (std::size_t k = 0; k < nc; ++k) {
+        const std::uint32_t j = c.j[k];
+        const double dx = xi - c.x[k], dy = yi - c.y[k], dz = zi - c.z[k];
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        const double hj = s.h[j];
+        if (j == i || (r2 >= r2i && r2 >= R * R * hj * hj)) continue;
+        ++nn;
+        const double r = std::sqrt(r2);
+        const double Fi = Kern::grad_factor(r, hi);
+        const double Fj = Kern::grad_factor(r, hj);
+        const double mj = s.m[j];
+        const double vdx = (vxi - s.vx[j]) * dx + (vyi - s.vy[j]) * dy + (vzi - s.vz[j]) * dz;
+        double fpair = lecture ? pterm_[j] / rhoi * Fi : pti * Fi + pterm_[j] * Fj;
+        du += mj * vdx * Fi;
+        const double Fbar = 0.5 * (Fi + Fj);
+        const double w = vdx / r;
+        vsig = std::max(vsig, signal_speed(w, ci, s.cs[j], beta));
+        if (visc) {
+          const double rhobar = 0.5 * (rhoi + s.rho[j]);
+          const double Pij =
+              viscous_pi(w, ci, s.cs[j], 0.5 * (alphai + s.alpha[j]), beta, rhobar);
+          fpair += Pij * Fbar;
+          dv += 0.5 * mj * Pij * vdx * Fbar;
+          if (cond)
+            dv += mj * conductivity_rate(Pi, s.P[j], ui, s.u[j], opt_.alpha_u, rhobar, Fbar * r);
+        } else if (cond) {
+          const double rhobar = 0.5 * (rhoi + s.rho[j]);
+          dv += mj * conductivity_rate(Pi, s.P[j], ui, s.u[j], opt_.alpha_u, rhobar, Fbar * r);
+        }
+        ax -= mj * fpair * dx;
+        ay -= mj * fpair * dy;
+        az -= mj * fpair * dz;
+      }
+      count += nn;
+      s.ax[i] = ax;
+      s.ay[i] = ay;
+      s.az[i] = az;
+      // div v_i = -(1/(Omega_i rho_i)) sum_j m_j v_ij . grad W(h_i)  (Price 2012, eq. 40)
+      s.divv[i] = -du / (s.omega[i] * rhoi);
+      const double pdv = lecture ? Pi / (rhoi * rhoi) * du : pti * du;
+      s.dudt[i] = evolve_u ? pdv + dv : 0.0;
+      s.dhdt[i] = hi * s.divv[i] / Dim;
+      s.vsig[i] = vsig;
+    }
+  }
+
+  SphOptions opt_;
+  Box box_;
+  NeighbourTree tree_;
+  PhaseTimers timers_;
+  std::vector<double> pterm_;
+  double h_global_ = 0;
+  std::uint64_t force_interactions_ = 0, density_interactions_ = 0;
+};
+
+template <class K>
+std::unique_ptr<Hydro> make_hydro_for(const SphOptions& o, const Box& b) {
+  switch (o.dim) {
+    case 1: return std::make_unique<HydroImpl<K, 1>>(o, b);
+    case 2: return std::make_unique<HydroImpl<K, 2>>(o, b);
+    case 3: return std::make_unique<HydroImpl<K, 3>>(o, b);
+    default: break;
+  }
+  throw InputError("SPH dimension must be 1, 2 or 3, not " + std::to_string(o.dim));
+}
+
+}  // namespace orbita::sph

@@ -1,0 +1,26 @@
+#pragma once
+// Time integration of the SPH equations with a global step.
+//   leapfrog (kick-drift-kick, Price et al. 2018, eqs. 68-72): half kick of v and u, drift x,
+//     predict v and u to the end of the step for the velocity-dependent terms, recompute
+//     density and forces, final half kick. Symplectic without dissipation.
+//   euler (the lecture): x += v dt, v += a dt, u += du/dt dt with forces from the step start.
+#include "orbita/sph/gas_state.hpp"
+#include "orbita/sph/hydro.hpp"
+
+namespace orbita::sph {
+
+class Integrator {
+ public:
+  explicit Integrator(Hydro& hydro) : hydro_(hydro) {}
+  // Density, forces and external accelerations at the current state (call once before stepping).
+  void initialise(GasState& s);
+  void step(GasState& s, double dt);
+
+ private:
+  void evaluate(GasState& s);
+  void drift(GasState& s, const std::vector<double>& vx, const std::vector<double>& vy,
+             const std::vector<double>& vz, double dt);
+  Hydro& hydro_;
+};
+
+}  // namespace orbita::sph

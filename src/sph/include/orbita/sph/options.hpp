@@ -1,0 +1,43 @@
+#pragma once
+// Solver options: the [sph], [eos] and [integrator] tables of a scene.
+#include "orbita/core/config.hpp"
+#include "orbita/sph/eos.hpp"
+#include "orbita/sph/kernels/kind.hpp"
+
+namespace orbita::sph {
+
+// How h is set: lecture's global h = h0/<rho>^(1/d); evolved dh/dt = -h/(d rho) drho/dt;
+// adaptive h = eta (m/rho)^(1/d) solved with Newton-Raphson (Price 2012, sec. 2.6).
+enum class HMode { global, evolved, adaptive };
+// Momentum equation: conservative grad-h form (Price 2012, eq. 35) or the lecture's
+// -(1/rho_i) sum_j m_j P_j/rho_j gradW_ij (not momentum conserving).
+enum class ForceForm { symmetric, lecture };
+enum class ViscositySwitch { none, morris_monaghan, cullen_dehnen };
+enum class IntegratorType { leapfrog, euler };
+enum class ExternalType { none, point_mass, harmonic };
+
+struct SphOptions {
+  int dim = 3;
+  KernelKind kernel = KernelKind::cubic;
+  HMode h_mode = HMode::adaptive;
+  double eta = 1.2;       // h = eta (m/rho)^(1/d)
+  double h0 = 0;          // lecture's global-h constant (0: derived from eta)
+  double h_tolerance = 1e-6;  // relative convergence of the Newton-Raphson h iteration
+  ForceForm force = ForceForm::symmetric;
+  bool viscosity = true;
+  double alpha = 1.0, alpha_min = 0.0, alpha_max = 1.0, beta = 2.0;
+  ViscositySwitch av_switch = ViscositySwitch::none;
+  double av_decay = 0.1;  // sigma in tau = h / (sigma c)
+  bool conductivity = true;
+  double alpha_u = 1.0;
+  Eos eos;
+  IntegratorType integrator = IntegratorType::leapfrog;
+  double courant = 0.3, force_factor = 0.25;
+  ExternalType external = ExternalType::none;
+  double external_mass = 1.0, external_softening = 0.0, external_nu = 1.0;
+};
+
+// Reads [sph], [eos], [integrator] and [external] from the scene root.
+SphOptions read_options(Section root, int dim);
+
+}  // namespace orbita::sph

@@ -1,0 +1,81 @@
+#pragma once
+// Neighbour search: a k-d tree over particle positions with the maximum smoothing length per node
+// (as in Phantom's kdtree, Price et al. 2018, sec. 2.3.2). Leaves hold up to `leaf_size` particles
+// contiguous in tree order; neighbour candidates are gathered once per leaf into a contiguous
+// buffer (with periodic images already applied) and then tested per particle, so the inner loops
+// run over plain arrays.
+//
+// Two gather criteria:
+//   gather    : nodes within `radius` of the leaf box (density: |r_ij| < R h_i),
+//   symmetric : nodes within max(radius, R hmax_node) (forces: |r_ij| < R max(h_i, h_j)).
+// Build cost O(N log N); each query visits O(neighbours) nodes at fixed neighbour number.
+// Extra (halo) particles are simply appended to the arrays passed to build().
+#include <cstdint>
+#include <vector>
+
+#include "orbita/sph/box.hpp"
+
+namespace orbita::sph {
+
+// Neighbour candidates of one leaf: positions (periodic image applied) and particle indices.
+struct Candidates {
+  std::vector<double> x, y, z;
+  std::vector<std::uint32_t> j;
+  std::size_t size() const { return j.size(); }
+  void clear() {
+    x.clear();
+    y.clear();
+    z.clear();
+    j.clear();
+  }
+  void push(double px, double py, double pz, std::uint32_t idx) {
+    x.push_back(px);
+    y.push_back(py);
+    z.push_back(pz);
+    j.push_back(idx);
+  }
+};
+
+class NeighbourTree {
+ public:
+  struct Node {
+    double lo[3], hi[3];
+    double hmax = 0;  // maximum smoothing length below this node
+    std::uint32_t start = 0, count = 0;
+    std::int32_t right = -1;  // index of the right child; left child is this + 1; -1 = leaf
+  };
+
+  // Builds the tree over n points. order()[k] is the particle stored at tree position k.
+  void build(const double* x, const double* y, const double* z, std::size_t n, const Box& box,
+             int leaf_size = 12);
+  // Declares that the caller permuted its arrays into tree order: indices become positions.
+  void set_identity_order();
+  // Sets per-node hmax from h, indexed like the arrays given to build (original order).
+  void update_hmax(const double* h);
+
+  const std::vector<std::uint32_t>& order() const { return order_; }
+  const std::vector<std::uint32_t>& leaves() const { return leaves_; }
+  const Node& node(std::size_t i) const { return nodes_[i]; }
+  std::size_t size() const { return order_.size(); }
+
+  // Candidates around leaf `leaf` (index into leaves()). kernel_radius > 0 selects the symmetric
+  // criterion with reach kernel_radius * hmax_node.
+  void gather(std::size_t leaf, double radius, double kernel_radius, Candidates& out) const;
+  // Candidates within `radius` of an arbitrary point (for interpolation at any position).
+  void gather_point(double px, double py, double pz, double radius, Candidates& out) const;
+
+ private:
+  void build_node(std::size_t node, std::uint32_t start, std::uint32_t count, int leaf_size);
+  void push_leaf(const Node& n, const double shift[3], bool per_particle_image, double cx,
+                 double cy, double cz, Candidates& out) const;
+  template <class Accept>
+  void walk(const double glo[3], const double ghi[3], Accept&& accept, Candidates& out) const;
+
+  Box box_;
+  std::vector<Node> nodes_;
+  std::vector<std::uint32_t> leaves_;
+  std::vector<std::uint32_t> order_;
+  std::vector<double> xs_, ys_, zs_;  // positions in tree order
+};
+
+}  // namespace orbita::sph

@@ -1,0 +1,86 @@
+// Two-dimensional shear and vortex tests: Kelvin-Helmholtz and the Gresho-Chan vortex.
+#include <cmath>
+#include <numbers>
+
+#include "orbita/core/errors.hpp"
+#include "orbita/sph/setups.hpp"
+
+namespace orbita::sph {
+
+namespace {
+void require_adiabatic(const SphOptions& o, const char* name) {
+  if (o.eos.type != EosType::adiabatic)
+    throw InputError(std::string(name) + " setup needs an adiabatic EOS");
+}
+void append(GasState& g, const LatticePoints& p, double m) {
+  const std::size_t n0 = g.size();
+  g.resize(n0 + p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    g.x[n0 + i] = p.x[i];
+    g.y[n0 + i] = p.y[i];
+    g.m[n0 + i] = m;
+  }
+}
+}  // namespace
+
+InitialConditions kelvin_helmholtz_setup(const KelvinHelmholtzParams& p, const SphOptions& o) {
+  require_adiabatic(o, "kelvin_helmholtz");
+  InitialConditions ic;
+  ic.dim = 2;
+  ic.box = Box{{0, 0, 0}, {1, 1, 0}, {true, true, false}};
+  // Equal masses: the dense band (rho = 2, half the area) holds 2/3 of the particles.
+  const double n_band = p.n * 2.0 / 3.0, n_out = p.n / 3.0;
+  GasState& g = ic.gas;
+  const LatticePoints band =
+      make_lattice(LatticeType::close_packed, 2, {0, 0.25, 0}, {1, 0.75, 0}, n_band);
+  append(g, band, 2.0 * 0.5 / static_cast<double>(band.size()));
+  const LatticePoints low =
+      make_lattice(LatticeType::close_packed, 2, {0, 0, 0}, {1, 0.25, 0}, n_out / 2);
+  const LatticePoints high =
+      make_lattice(LatticeType::close_packed, 2, {0, 0.75, 0}, {1, 1, 0}, n_out / 2);
+  append(g, low, 1.0 * 0.25 / static_cast<double>(low.size()));
+  append(g, high, 1.0 * 0.25 / static_cast<double>(high.size()));
+  std::vector<double> rho(g.size());
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const bool inside = g.y[i] > 0.25 && g.y[i] < 0.75;
+    rho[i] = inside ? 2.0 : 1.0;
+    g.vx[i] = inside ? 0.5 : -0.5;
+    g.vy[i] = p.amplitude * std::sin(4.0 * std::numbers::pi * g.x[i]);
+    g.u[i] = p.pressure / ((o.eos.gamma - 1.0) * rho[i]);
+  }
+  finish_particles(g, 2, o.eta, rho);
+  return ic;
+}
+
+InitialConditions gresho_setup(const GreshoParams& p, const SphOptions& o) {
+  require_adiabatic(o, "gresho");
+  UniformParams up;
+  up.dim = 2;
+  up.n = p.n;
+  up.rho = 1.0;
+  up.lattice = p.lattice;
+  up.box = Box{{-0.5, -0.5, 0}, {0.5, 0.5, 0}, {true, true, false}};
+  InitialConditions ic = uniform_setup(up, o);
+  GasState& g = ic.gas;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const double r = std::hypot(g.x[i], g.y[i]);
+    double vphi, P;
+    if (r < 0.2) {
+      vphi = 5.0 * r;
+      P = 5.0 + 12.5 * r * r;
+    } else if (r < 0.4) {
+      vphi = 2.0 - 5.0 * r;
+      P = 9.0 + 12.5 * r * r - 20.0 * r + 4.0 * std::log(5.0 * r);
+    } else {
+      vphi = 0.0;
+      P = 3.0 + 4.0 * std::log(2.0);
+    }
+    const double c = r > 0 ? g.x[i] / r : 1.0, s = r > 0 ? g.y[i] / r : 0.0;
+    g.vx[i] = -vphi * s;
+    g.vy[i] = vphi * c;
+    g.u[i] = P / ((o.eos.gamma - 1.0) * 1.0);
+  }
+  return ic;
+}
+
+}  // namespace orbita::sph

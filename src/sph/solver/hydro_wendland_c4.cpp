@@ -1,0 +1,8 @@
+// Instantiation of the SPH operator for the wendland_c4 kernel (one file per kernel keeps builds parallel).
+#include "orbita/sph/hydro_impl.hpp"
+
+namespace orbita::sph {
+std::unique_ptr<Hydro> make_hydro_wendland_c4(const SphOptions& o, const Box& b) {
+  return make_hydro_for<WendlandC4Kernel>(o, b);
+}
+}  // namespace orbita::sph

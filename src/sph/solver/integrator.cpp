@@ -1,0 +1,86 @@
+#include "orbita/sph/integrator.hpp"
+
+#include "orbita/sph/external.hpp"
+
+namespace orbita::sph {
+
+void Integrator::evaluate(GasState& s) {
+  hydro_.density(s);
+  hydro_.forces(s);
+  add_external_acceleration(hydro_.options(), s);
+}
+
+void Integrator::initialise(GasState& s) {
+  if (hydro_.options().h_mode == HMode::global) {
+    // The lecture's h = h0/<rho>^(1/d) needs <rho>: iterate it to a fixed point from the setup h.
+    for (int k = 0; k < 4; ++k) {
+      hydro_.density(s);
+    }
+  }
+  for (std::size_t i = 0; i < s.size(); ++i) s.alpha[i] = hydro_.options().alpha;
+  if (hydro_.options().av_switch != ViscositySwitch::none)
+    for (std::size_t i = 0; i < s.size(); ++i) s.alpha[i] = hydro_.options().alpha_min;
+  evaluate(s);
+  s.divv_prev = s.divv;
+}
+
+void Integrator::drift(GasState& s, const std::vector<double>& vx, const std::vector<double>& vy,
+                       const std::vector<double>& vz, double dt) {
+  const Box& b = hydro_.box();
+  const std::size_t n = s.size();
+  const bool evolve_h = hydro_.options().h_mode == HMode::evolved;
+  for (std::size_t i = 0; i < n; ++i) {
+    s.x[i] = b.wrap(0, s.x[i] + dt * vx[i]);
+    s.y[i] = b.wrap(1, s.y[i] + dt * vy[i]);
+    s.z[i] = b.wrap(2, s.z[i] + dt * vz[i]);
+    if (evolve_h) s.h[i] *= std::exp(dt * s.dhdt[i] / s.h[i]);  // dh/dt = h div v / d, exactly
+  }
+}
+
+void Integrator::step(GasState& s, double dt) {
+  const std::size_t n = s.size();
+  const bool evolve_u = hydro_.options().eos.evolves_u();
+  if (hydro_.options().integrator == IntegratorType::euler) {
+    // Forward Euler with the derivatives of the step start (already computed).
+    for (std::size_t i = 0; i < n; ++i) {
+      s.vhx[i] = s.vx[i];
+      s.vhy[i] = s.vy[i];
+      s.vhz[i] = s.vz[i];
+    }
+    drift(s, s.vhx, s.vhy, s.vhz, dt);
+    for (std::size_t i = 0; i < n; ++i) {
+      s.vx[i] += dt * s.ax[i];
+      s.vy[i] += dt * s.ay[i];
+      s.vz[i] += dt * s.az[i];
+      if (evolve_u) s.u[i] += dt * s.dudt[i];
+    }
+    evaluate(s);
+    hydro_.update_viscosity(s, dt);
+    return;
+  }
+  const double hdt = 0.5 * dt;
+  for (std::size_t i = 0; i < n; ++i) {
+    s.vhx[i] = s.vx[i] + hdt * s.ax[i];
+    s.vhy[i] = s.vy[i] + hdt * s.ay[i];
+    s.vhz[i] = s.vz[i] + hdt * s.az[i];
+    s.uh[i] = evolve_u ? s.u[i] + hdt * s.dudt[i] : s.u[i];
+  }
+  drift(s, s.vhx, s.vhy, s.vhz, dt);
+  // Predictor for the velocity- and energy-dependent terms at the end of the step.
+  for (std::size_t i = 0; i < n; ++i) {
+    s.vx[i] = s.vhx[i] + hdt * s.ax[i];
+    s.vy[i] = s.vhy[i] + hdt * s.ay[i];
+    s.vz[i] = s.vhz[i] + hdt * s.az[i];
+    if (evolve_u) s.u[i] = s.uh[i] + hdt * s.dudt[i];
+  }
+  evaluate(s);  // permutes s into tree order: vh*, uh travel with it
+  for (std::size_t i = 0; i < n; ++i) {
+    s.vx[i] = s.vhx[i] + hdt * s.ax[i];
+    s.vy[i] = s.vhy[i] + hdt * s.ay[i];
+    s.vz[i] = s.vhz[i] + hdt * s.az[i];
+    if (evolve_u) s.u[i] = s.uh[i] + hdt * s.dudt[i];
+  }
+  hydro_.update_viscosity(s, dt);
+}
+
+}  // namespace orbita::sph

@@ -1,0 +1,80 @@
+#include "orbita/sph/options.hpp"
+
+#include "orbita/sph/kernels.hpp"
+
+namespace orbita::sph {
+
+SphOptions read_options(Section root, int dim) {
+  SphOptions o;
+  o.dim = dim;
+  Section s = root.section("sph");
+  o.kernel = s.choice<KernelKind>("kernel", "cubic",
+                                  {{"cubic", KernelKind::cubic},
+                                   {"gaussian", KernelKind::gaussian},
+                                   {"quartic", KernelKind::quartic},
+                                   {"quintic", KernelKind::quintic},
+                                   {"wendland_c2", KernelKind::wendland_c2},
+                                   {"wendland_c4", KernelKind::wendland_c4},
+                                   {"wendland_c6", KernelKind::wendland_c6}});
+  o.h_mode = s.choice<HMode>("h_mode", "adaptive",
+                             {{"adaptive", HMode::adaptive},
+                              {"global", HMode::global},
+                              {"evolved", HMode::evolved}});
+  o.eta = s.number("eta", 1.2, Bounds::between(0.5, 3.0));
+  o.h0 = s.number("h0", 0.0, Bounds::non_negative());
+  o.h_tolerance = s.number("h_tolerance", 1e-6, Bounds{0.0, 1e-2, true, false});
+  o.force = s.choice<ForceForm>("force", "symmetric",
+                                {{"symmetric", ForceForm::symmetric}, {"lecture", ForceForm::lecture}});
+  o.viscosity = s.boolean("viscosity", true);
+  o.alpha = s.number("alpha", 1.0, Bounds::non_negative());
+  o.alpha_min = s.number("alpha_min", 0.0, Bounds::non_negative());
+  o.alpha_max = s.number("alpha_max", o.alpha, Bounds::non_negative());
+  o.beta = s.number("beta", 2.0, Bounds::non_negative());
+  o.av_switch = s.choice<ViscositySwitch>("switch", "none",
+                                          {{"none", ViscositySwitch::none},
+                                           {"morris_monaghan", ViscositySwitch::morris_monaghan},
+                                           {"cullen_dehnen", ViscositySwitch::cullen_dehnen}});
+  o.av_decay = s.number("switch_decay", 0.1, Bounds::positive());
+  o.conductivity = s.boolean("conductivity", true);
+  o.alpha_u = s.number("alpha_u", 1.0, Bounds::non_negative());
+
+  Section e = root.section("eos");
+  o.eos.type = e.choice<EosType>("type", "adiabatic",
+                                 {{"adiabatic", EosType::adiabatic},
+                                  {"isothermal", EosType::isothermal},
+                                  {"polytropic", EosType::polytropic},
+                                  {"barotropic", EosType::barotropic},
+                                  {"locally_isothermal", EosType::locally_isothermal}});
+  o.eos.gamma = e.number("gamma", 5.0 / 3.0, Bounds{1.0, std::nullopt, true, false});
+  if (o.eos.type == EosType::polytropic) o.eos.K = e.number("K", 1.0, Bounds::positive());
+  if (o.eos.type != EosType::adiabatic && o.eos.type != EosType::polytropic)
+    o.eos.cs = e.number("cs", 1.0, Bounds::positive());
+  if (o.eos.type == EosType::barotropic)
+    o.eos.rho_crit = e.number("rho_crit", 1.0, Bounds::positive());
+  if (o.eos.type == EosType::locally_isothermal) {
+    o.eos.q = e.number("q", 0.5, Bounds::any());
+    o.eos.r0 = e.number("r0", 1.0, Bounds::positive());
+  }
+
+  Section in = root.section("integrator");
+  o.integrator = in.choice<IntegratorType>(
+      "type", "leapfrog", {{"leapfrog", IntegratorType::leapfrog}, {"euler", IntegratorType::euler}});
+  o.courant = in.number("courant", 0.3, Bounds{0.0, 1.0, true, false});
+  o.force_factor = in.number("force_factor", 0.25, Bounds{0.0, 1.0, true, false});
+  if (in.boolean("individual_timesteps", false))
+    in.fail("individual_timesteps", "individual timestep bins are not implemented yet; use false");
+
+  Section x = root.section("external");
+  o.external = x.choice<ExternalType>("type", "none",
+                                      {{"none", ExternalType::none},
+                                       {"point_mass", ExternalType::point_mass},
+                                       {"harmonic", ExternalType::harmonic}});
+  if (o.external == ExternalType::point_mass) {
+    o.external_mass = x.number("mass", 1.0, Bounds::positive());
+    o.external_softening = x.number("softening", 0.0, Bounds::non_negative());
+  }
+  if (o.external == ExternalType::harmonic) o.external_nu = x.number("nu", 1.0, Bounds::positive());
+  return o;
+}
+
+}  // namespace orbita::sph

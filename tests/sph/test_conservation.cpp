@@ -1,0 +1,105 @@
+// Momentum and energy conservation of the SPH force forms.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "orbita/sph/simulation.hpp"
+
+namespace orbita::sph {
+namespace {
+
+// A periodic box with displaced particles, random velocities and a pressure gradient, so that
+// every force term (pressure, grad-h, viscosity, conductivity) is active and unbalanced.
+InitialConditions disordered_box(const SphOptions& o, unsigned seed) {
+  UniformParams p;
+  p.n = 2000;
+  InitialConditions ic = uniform_setup(p, o);
+  std::mt19937 rng(seed);
+  const double dx = std::cbrt(1.0 / ic.gas.size());
+  std::uniform_real_distribution<double> d(-0.25 * dx, 0.25 * dx), v(-0.3, 0.3);
+  GasState& g = ic.gas;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    g.x[i] += d(rng);
+    g.y[i] += d(rng);
+    g.z[i] += d(rng);
+    g.vx[i] = v(rng);
+    g.vy[i] = v(rng);
+    g.vz[i] = v(rng);
+    g.u[i] = 1.0 + 0.5 * std::sin(2 * M_PI * g.x[i]);
+  }
+  return ic;
+}
+
+struct MomentumCheck {
+  double relative;  // |sum m a| / sum m |a|
+};
+
+MomentumCheck net_force(ForceForm form) {
+  SphOptions o;
+  o.force = form;
+  Simulation sim(o, disordered_box(o, 3));
+  const GasState& g = sim.gas();
+  Vec3 F = Vec3::Zero();
+  double scale = 0;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const Vec3 f = g.m[i] * Vec3(g.ax[i], g.ay[i], g.az[i]);
+    F += f;
+    scale += f.norm();
+  }
+  return {F.norm() / scale};
+}
+
+TEST(Conservation, SymmetricFormConservesMomentumToRoundOff) {
+  // Pairwise antisymmetric forces cancel exactly up to summation round-off: 2000 particles
+  // x ~60 neighbours, each term O(eps) relative, gives ~1e-16 * sqrt(N) << 1e-13 (the brief).
+  EXPECT_LE(net_force(ForceForm::symmetric).relative, 1e-13);
+}
+
+TEST(Conservation, LectureFormDoesNotConserveMomentum) {
+  // The lecture's -(1/rho_i) sum m_j P_j/rho_j gradW_ij is not antisymmetric in i, j: the net
+  // force on a disordered distribution is a finite fraction of the total: measured 2.3e-4 of
+  // sum |m a| here, 1e9 times the symmetric form's round-off.
+  const double rel = net_force(ForceForm::lecture).relative;
+  std::printf("lecture-form net force / sum |force| = %.3e\n", rel);
+  EXPECT_GT(rel, 1e-5);
+}
+
+TEST(Conservation, LeapfrogConservesEnergyBetterThanEuler) {
+  // Inviscid adiabatic evolution of the disordered box conserves total energy (kinetic +
+  // thermal) for the symmetric form; leapfrog errors stay at the O(dt^2) level and oscillate,
+  // forward Euler drifts secularly. Measured over the same 40 steps: leapfrog 2.8e-5,
+  // Euler 7.3e-3 relative; we require leapfrog < 1e-4 and Euler worse by > 5x.
+  auto run = [](IntegratorType it) {
+    SphOptions o;
+    o.viscosity = false;
+    o.conductivity = false;
+    o.integrator = it;
+    Simulation sim(o, disordered_box(o, 5));
+    const double E0 = sim.conserved().total();
+    double worst = 0;
+    for (int k = 0; k < 40; ++k) {
+      sim.step(1e9);
+      worst = std::max(worst, std::abs(sim.conserved().total() / E0 - 1.0));
+    }
+    return worst;
+  };
+  const double lf = run(IntegratorType::leapfrog), eu = run(IntegratorType::euler);
+  std::printf("energy error over 40 steps: leapfrog %.3e, euler %.3e\n", lf, eu);
+  EXPECT_LT(lf, 1e-4);
+  EXPECT_GT(eu, 5.0 * lf);
+}
+
+TEST(Conservation, ViscosityAndConductivityConserveEnergy) {
+  // Dissipative terms turn kinetic into thermal energy pair by pair; the total changes only by
+  // the time-integration error (leapfrog, ~1e-5 relative over 40 steps here; bound 1e-4).
+  SphOptions o;
+  Simulation sim(o, disordered_box(o, 9));
+  const double E0 = sim.conserved().total(), K0 = sim.conserved().kinetic;
+  for (int k = 0; k < 40; ++k) sim.step(1e9);
+  EXPECT_NEAR(sim.conserved().total() / E0, 1.0, 1e-4);
+  EXPECT_LT(sim.conserved().kinetic, K0);  // viscosity dissipates the random motions
+}
+
+}  // namespace
+}  // namespace orbita::sph
