@@ -1,0 +1,60 @@
+#pragma once
+// SPH interpolation of gas particles onto pixels and cells, each particle with its own smoothing
+// length h_j and the run's kernel W (Monaghan 1992, ARA&A 30, 543; Price 2007, PASA 24, 159):
+//   A(r) = sum_j (m_j / rho_j) A_j W(|r - r_j|, h_j)          (slice, 3D grid)
+//   rho(r) = sum_j m_j W(|r - r_j|, h_j)                      (field "Density": no rho_j needed)
+//   Shepard-normalised: A(r) / sum_j (m_j / rho_j) W(|r - r_j|, h_j)
+// Column projections integrate along the line of sight w:
+//   Sigma(x, y) = \int rho dw = sum_j m_j / h_j^2 Y(s_j / h_j)         (field "Density")
+//   <A>(x, y) = sum_j m_j A_j Y_j / sum_j m_j Y_j                       (other fields: mass-weighted)
+// Column pixels hold the exact pixel average (ProjectedKernel), so the image integral of Sigma is
+// the gas mass inside the image to rounding error at any resolution. Slices and grids sample the
+// interpolant at pixel/cell centres. All maps are OpenMP threaded over particles, each thread
+// writing its own image, the images summed at the end.
+#include <string>
+#include <vector>
+
+#include "orbita/core/field.hpp"
+#include "orbita/render/grid.hpp"
+#include "orbita/render/image.hpp"
+#include "orbita/render/options.hpp"
+#include "orbita/render/projected_kernel.hpp"
+#include "orbita/sph/kernels/kind.hpp"
+
+namespace orbita::render {
+
+// The arrays the interpolators need, in image-plane coordinates (u, v) and depth w.
+struct SphSample {
+  std::vector<double> u, v, w, m, h, rho, a;  // a: the mapped field (empty for "Density")
+  bool density = true;                        // mapping "Density" itself
+  std::string field, units_hint;
+};
+
+// Gathers gas particles for mapping `field` along `axis`. `field` is a scalar dataset name, or a
+// vector one with ".x", ".y", ".z" or ".norm" ("Velocities.norm"). Needs Coordinates, Masses and
+// SmoothingLength, and Density unless the field is Density. Throws InputError naming what is
+// missing or the available fields.
+SphSample gather(const ParticleGroupView& gas, const std::string& field, Axis axis);
+
+// Pixels of the image plane: nx x ny covering [x0, x1] x [y0, y1]; slice at depth w0.
+struct PlaneSpec {
+  int nx = 256, ny = 256;
+  double x0 = -1, x1 = 1, y0 = -1, y1 = 1;
+  double w0 = 0;
+};
+
+// Column projection: Sigma for Density, else mass-weighted <A> (0 where no particle reaches).
+Map2D column_map(const SphSample& p, const PlaneSpec& s, const ProjectedKernel& k);
+// Column density of arbitrary per-particle weights: sum_j weight_j exact-pixel-average Y_j / h_j^2
+// (weights = m_j gives Sigma). Exposed for tests and other projections.
+Map2D column_sum(const SphSample& p, const std::vector<double>& weight, const PlaneSpec& s,
+                 const ProjectedKernel& k);
+
+// Cross-section at depth w0.
+Map2D slice_map(const SphSample& p, const PlaneSpec& s, sph::KernelKind kernel, bool shepard);
+
+// 3D grid of cell centres over `g.n`, `g.lo`, `g.hi` (the values are overwritten), in (u, v, w)
+// coordinates of the sample.
+void grid_map(const SphSample& p, Grid3D& g, sph::KernelKind kernel, bool shepard);
+
+}  // namespace orbita::render

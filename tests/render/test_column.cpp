@@ -1,0 +1,167 @@
+// Column projection with exact pixel integrals: analytic single-particle profile, exact mass
+// conservation at any resolution, sub-pixel particles, boundary fractions.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "orbita/render/interpolate.hpp"
+#include "orbita/sph/kernels.hpp"
+
+namespace orbita::render {
+namespace {
+
+using sph::KernelKind;
+
+// Column density of the cubic spline with h = 1 at projected distance s, by composite Simpson
+// integration of the 3D kernel along the line of sight: independent of ProjectedKernel's tables.
+double sigma_cubic(double s) {
+  using W = sph::Kernel<sph::CubicKernel, 3>;
+  const double zmax = std::sqrt(std::max(0.0, 4.0 - s * s));
+  if (zmax == 0) return 0.0;
+  const int n = 1000;
+  const double dz = zmax / n;
+  double sum = 0;
+  for (int k = 0; k <= n; ++k) {
+    const double z = k * dz, w = (k == 0 || k == n) ? 1 : (k % 2 ? 4 : 2);
+    sum += w * W::W(std::hypot(s, z), 1.0);
+  }
+  return 2 * sum * dz / 3;
+}
+
+SphSample particles(const std::vector<std::array<double, 4>>& uvmh) {
+  SphSample p;
+  for (const auto& [u, v, m, h] : uvmh) {
+    p.u.push_back(u), p.v.push_back(v), p.w.push_back(0), p.m.push_back(m), p.h.push_back(h);
+  }
+  return p;
+}
+
+TEST(ProjectedKernel, NormalisedAndMatchesDirectIntegral) {
+  const ProjectedKernel k(KernelKind::cubic);
+  EXPECT_DOUBLE_EQ(k.F(2.0), ProjectedKernel::F_max);
+  // Y against Simpson integration of W: the table is linear on 2049 nodes over [0, 2], whose
+  // interpolation error (dq^2/8 |Y''| ~ 1e-7 Y(0)) sets the tolerance.
+  for (double s : {0.0, 0.3, 0.99, 1.0, 1.5, 1.9})
+    EXPECT_NEAR(k.Y(s), sigma_cubic(s), 1e-6 * sigma_cubic(0)) << "s = " << s;
+  // G table (bilinear on 513 x 513) against direct quadrature of F along the line: 1e-6 of F_max
+  // is a few times the bilinear error estimate (dd^2 + du^2)/8 |G''|.
+  for (double d : {0.01, 0.37, 1.0, 1.73, 1.99})
+    for (double t : {-3.0, -0.5, 0.05, 0.8, 1.2, 5.0})
+      EXPECT_NEAR(k.G(d, t), k.G_quadrature(d, t), 1e-6 * ProjectedKernel::F_max)
+          << "d = " << d << ", t = " << t;
+}
+
+// Largest |pixel - reference| over the pixels the particle reaches, relative to the central
+// column density, for one particle of smoothing length h on an n^2 image of [-1, 1]^2.
+// Reference: the pixel average of m/h^2 Sigma_1(r/h) by a composite rule, 4x4 sub-cells with 4x4
+// Gauss points each (the kernel's kinks at r = h, 2h make a single Gauss rule inaccurate).
+double single_particle_error(double h, int n) {
+  const double m = 2.0, cu = 0.013, cv = -0.021;
+  const SphSample p = particles({{cu, cv, m, h}});
+  PlaneSpec s;
+  s.nx = s.ny = n;
+  const Map2D map = column_sum(p, p.m, s, ProjectedKernel(KernelKind::cubic));
+  const double gx[4] = {-0.8611363115940526, -0.33998104358485626, 0.33998104358485626,
+                        0.8611363115940526};
+  const double gw[4] = {0.34785484513745385, 0.6521451548625461, 0.6521451548625461,
+                        0.34785484513745385};
+  const double peak = m / (h * h) * sigma_cubic(0);
+  const int reach = int(2 * h / map.dx()) + 2, stride = 1 + reach / 5;
+  const int ic = int((cu + 1) / map.dx()), jc = int((cv + 1) / map.dy());
+  double worst = 0;
+  for (int j = std::max(0, jc - reach); j <= std::min(n - 1, jc + reach); j += stride)
+    for (int i = std::max(0, ic - reach); i <= std::min(n - 1, ic + reach); i += stride) {
+      double ref = 0;
+      for (int sa = 0; sa < 4; ++sa)
+        for (int sb = 0; sb < 4; ++sb)
+          for (int a = 0; a < 4; ++a)
+            for (int b = 0; b < 4; ++b) {
+              const double x = -1 + (i + (sa + 0.5 + 0.5 * gx[a]) / 4) * map.dx() - cu;
+              const double y = -1 + (j + (sb + 0.5 + 0.5 * gx[b]) / 4) * map.dy() - cv;
+              ref += gw[a] * gw[b] / 64 * m / (h * h) * sigma_cubic(std::hypot(x, y) / h);
+            }
+      worst = std::max(worst, std::abs(map.at(i, j) - ref));
+    }
+  return worst / peak;
+}
+
+TEST(Column, SingleParticleMatchesAnalyticProfile) {
+  // Measured: 6e-7 (h = 19 px), 4.5e-7 (1 px), 2.2e-6 (3 px) of the peak.
+  // Sampled branch (h = 19 pixels): 2x2 Gauss error ~ (pixel/h)^4 and the rescaling to the exact
+  // mass; 2e-6 of the peak is a margin of ~3.
+  EXPECT_LT(single_particle_error(0.3, 128), 2e-6);
+  // Exact-edge branch (h = 1 and 3 pixels): the G table's error (~5e-8 F_max per vertex) divided
+  // by the pixel area in units of h^2, so it grows like (h / pixel)^2 up to the 3-pixel switch.
+  EXPECT_LT(single_particle_error(0.03125, 64), 2e-6);
+  EXPECT_LT(single_particle_error(0.09375, 64), 1e-5);
+}
+
+// Particles from far below to far above the pixel size, all with supports inside the image.
+SphSample mixed_particles(int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> pos(-0.5, 0.5), logh(std::log(1e-4), std::log(0.2));
+  std::uniform_real_distribution<double> mass(0.5, 1.5);
+  std::vector<std::array<double, 4>> v;
+  for (int j = 0; j < n; ++j) v.push_back({pos(rng), pos(rng), mass(rng), std::exp(logh(rng))});
+  return particles(v);
+}
+
+TEST(Column, MassConservedAtEveryResolution) {
+  const SphSample p = mixed_particles(300, 7);
+  double mass = 0;
+  for (double m : p.m) mass += m;
+  PlaneSpec s;  // [-1, 1]^2 contains every support (|u| + 2h <= 0.9)
+  for (KernelKind kind : {KernelKind::cubic, KernelKind::wendland_c4}) {
+    const ProjectedKernel k(kind);
+    for (int n : {16, 64, 256, 1024, 2048}) {
+      s.nx = s.ny = n;
+      const Map2D map = column_sum(p, p.m, s, k);
+      // The brief's bound: 1e-6 relative. The edge sums telescope, so only rounding remains.
+      EXPECT_NEAR(map.integral(), mass, 1e-6 * mass) << n << "^2, kernel " << int(kind);
+      for (double x : map.v) ASSERT_GT(x, -1e-9 * mass / map.dx() / map.dy());
+    }
+  }
+}
+
+TEST(Column, SubPixelParticleLandsOnOnePixelWithItsMass) {
+  // Support radius 2h = 0.004 around (0.37, -0.62) lies inside one pixel of 2/64 = 0.031.
+  const SphSample p = particles({{0.37, -0.62, 3.5, 0.002}});
+  PlaneSpec s;
+  s.nx = s.ny = 64;
+  const Map2D map = column_sum(p, p.m, s, ProjectedKernel(KernelKind::cubic));
+  const int i = int((0.37 + 1) / map.dx()), j = int((-0.62 + 1) / map.dy());
+  EXPECT_NEAR(map.at(i, j) * map.dx() * map.dy(), 3.5, 1e-12 * 3.5);
+  double others = 0;
+  for (int b = 0; b < s.ny; ++b)
+    for (int a = 0; a < s.nx; ++a)
+      if (a != i || b != j) others += std::abs(map.at(a, b));
+  EXPECT_EQ(others, 0.0);
+}
+
+TEST(Column, ParticleOnTheEdgeOrCornerKeepsHalfOrQuarter) {
+  // By symmetry exactly 1/2 (on an edge) or 1/4 (on a corner) of the kernel lies in the image.
+  PlaneSpec s;
+  s.nx = 100, s.ny = 80;
+  const ProjectedKernel k(KernelKind::quintic);
+  const Map2D edge = column_sum(particles({{1.0, 0.1, 1.0, 0.1}}), {1.0}, s, k);
+  EXPECT_NEAR(edge.integral(), 0.5, 1e-12);
+  const Map2D corner = column_sum(particles({{-1.0, -1.0, 1.0, 0.3}}), {1.0}, s, k);
+  EXPECT_NEAR(corner.integral(), 0.25, 1e-12);
+}
+
+TEST(Column, MassWeightedFieldOfUniformValueIsThatValue) {
+  SphSample p = mixed_particles(200, 3);
+  p.density = false;
+  p.a.assign(p.u.size(), 4.25);
+  p.rho.assign(p.u.size(), 1.0);
+  PlaneSpec s;
+  s.nx = s.ny = 96;
+  const Map2D map = column_map(p, s, ProjectedKernel(KernelKind::cubic));
+  const Map2D sigma = column_sum(p, p.m, s, ProjectedKernel(KernelKind::cubic));
+  for (std::size_t q = 0; q < map.v.size(); ++q)
+    if (sigma.v[q] > 1e-6) ASSERT_NEAR(map.v[q], 4.25, 1e-9);
+}
+
+}  // namespace
+}  // namespace orbita::render
