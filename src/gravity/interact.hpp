@@ -2,13 +2,29 @@
 // Inner loops shared by the tree walk and direct summation: one target against a list of source
 // particles (Newtonian part vectorised, kernel-softened close pairs scalar) or of multipole nodes.
 // All results are per unit G; callers multiply by G.
+#include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "orbita/gravity/softening.hpp"
 
 namespace orbita::gravity::detail {
+
+// 1/sqrt(r2) for r2 > 0 to ~2.5e-16 relative: bit-level first guess (3.4 % error) refined by four
+// Newton steps y <- y (3/2 - r2 y^2 / 2), each squaring the error. Written out because std::sqrt
+// with errno semantics (GCC's default -fmath-errno) does not vectorise and costs ~10x in the loops.
+inline double rsqrt(double r2) {
+  double y = std::bit_cast<double>(0x5fe6eb50c7b537a9ULL - (std::bit_cast<std::uint64_t>(r2) >> 1));
+  const double half = 0.5 * r2;
+  y = y * (1.5 - half * y * y);
+  y = y * (1.5 - half * y * y);
+  y = y * (1.5 - half * y * y);
+  y = y * (1.5 - half * y * y);
+  return y;
+}
 
 // Source particles gathered into contiguous arrays (SoA) so the loops vectorise.
 struct SourceList {
@@ -27,6 +43,31 @@ struct SourceList {
       zeta[n] = pzeta ? pzeta[k] : 0.0;
     }
   }
+};
+
+// Leaves of a SourceList that may hold kernel pairs: particle range [begin, end) in the list, the
+// leaf's bounding box and largest h, so kernel_pairs can skip leaves out of reach of a target.
+struct NearLeaves {
+  std::vector<std::uint32_t> begin, end;
+  std::vector<double> lox, loy, loz, hix, hiy, hiz, hmax;
+  std::size_t n = 0;
+  void clear() { n = 0; }
+  void append(std::uint32_t b, std::uint32_t e, const double* l, const double* h, double hm) {
+    if (begin.size() <= n) {
+      const std::size_t cap = 2 * n + 16;
+      begin.resize(cap), end.resize(cap);
+      for (auto* v : {&lox, &loy, &loz, &hix, &hiy, &hiz, &hmax}) v->resize(cap);
+    }
+    begin[n] = b, end[n] = e, hmax[n] = hm;
+    lox[n] = l[0], loy[n] = l[1], loz[n] = l[2], hix[n] = h[0], hiy[n] = h[1], hiz[n] = h[2];
+    ++n;
+  }
+};
+
+// Per-thread scratch of kernel_pairs.
+struct Scratch {
+  std::vector<std::uint32_t> close;  // indices of the close pairs
+  std::vector<double> gap;           // per near leaf: distance^2 - reach^2
 };
 
 // Accepted tree nodes: mass, centre of mass and traceless quadrupole.
@@ -67,7 +108,7 @@ inline void newton_pairs(const SourceList& s, const Target& t, double support, A
     const double r2 = dx * dx + dy * dy + dz * dz;
     const double hm = t.h > sh[j] ? t.h : sh[j];
     const bool newton = r2 > 0.0 && r2 >= s2 * hm * hm;
-    const double rinv = newton ? 1.0 / std::sqrt(r2) : 0.0;
+    const double rinv = newton ? rsqrt(r2) : 0.0;
     const double mr = sm[j] * rinv;
     const double mr3 = mr * rinv * rinv;
     ax -= mr3 * dx, ay -= mr3 * dy, az -= mr3 * dz;
@@ -82,22 +123,48 @@ inline void newton_pairs(const SourceList& s, const Target& t, double support, A
 //         -sum_j m_j/2 [zeta_i W'(r,h_i) + zeta_j W'(r,h_j)] rhat        (zeta = zeta/Omega)
 //   phi_i = sum_j m_j [phi(r,h_i) + phi(r,h_j)]/2, including the self term phi(0,h_i) at r = 0.
 template <class S>
-inline void kernel_pairs(const S& soft, const SourceList& s, const Target& t, bool grad_h,
-                         Accum& acc) {
+inline void kernel_pairs(const S& soft, const SourceList& s, const NearLeaves& leaves,
+                         const Target& t, bool grad_h, Scratch& scratch, Accum& acc) {
+  // Pass 1, branch free within a leaf: indices of the close pairs (a few tens of the candidates);
+  // leaves whose box is out of reach of this target are skipped whole.
   const double s2 = soft.support * soft.support;
-  for (std::size_t j = 0; j < s.n; ++j) {
+  std::vector<std::uint32_t>& close = scratch.close;
+  if (close.size() < s.n) close.resize(s.n);
+  if (scratch.gap.size() < leaves.n) scratch.gap.resize(leaves.n);
+  std::size_t nc = 0;
+  // gap < 0: the leaf box is within reach support * max(h_i, h_leaf) of the target (vectorised).
+  double* __restrict gap = scratch.gap.data();
+#pragma omp simd
+  for (std::size_t l = 0; l < leaves.n; ++l) {
+    const double gx = std::max(std::max(leaves.lox[l] - t.x, t.x - leaves.hix[l]), 0.0);
+    const double gy = std::max(std::max(leaves.loy[l] - t.y, t.y - leaves.hiy[l]), 0.0);
+    const double gz = std::max(std::max(leaves.loz[l] - t.z, t.z - leaves.hiz[l]), 0.0);
+    const double hm = t.h > leaves.hmax[l] ? t.h : leaves.hmax[l];
+    gap[l] = gx * gx + gy * gy + gz * gz - s2 * hm * hm;
+  }
+  for (std::size_t l = 0; l < leaves.n; ++l) {
+    if (gap[l] >= 0) continue;
+    for (std::size_t j = leaves.begin[l]; j < leaves.end[l]; ++j) {
+      const double dx = t.x - s.x[j], dy = t.y - s.y[j], dz = t.z - s.z[j];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      const double hj = t.h > s.h[j] ? t.h : s.h[j];
+      close[nc] = static_cast<std::uint32_t>(j);
+      nc += r2 < s2 * hj * hj ? 1 : 0;
+    }
+  }
+  // Pass 2: the kernel terms of the close pairs.
+  for (std::size_t c = 0; c < nc; ++c) {
+    const std::size_t j = close[c];
     const double dx = t.x - s.x[j], dy = t.y - s.y[j], dz = t.z - s.z[j];
     const double r2 = dx * dx + dy * dy + dz * dz;
-    const double hm = t.h > s.h[j] ? t.h : s.h[j];
-    if (r2 >= s2 * hm * hm) continue;
     if (r2 == 0.0) {
       acc.phi += s.m[j] * 0.5 * (soft.phi0(t.h) + soft.phi0(s.h[j]));
       continue;
     }
     const double r = std::sqrt(r2);
     double pi, gi, wi, pj, gj, wj;
-    softened(soft, r, t.h, pi, gi, wi);
-    softened(soft, r, s.h[j], pj, gj, wj);
+    softened(soft, r, t.h, grad_h, pi, gi, wi);
+    softened(soft, r, s.h[j], grad_h, pj, gj, wj);
     double f = 0.5 * (gi + gj);
     if (grad_h) f += 0.5 * (t.zeta * wi + s.zeta[j] * wj);
     const double fr = s.m[j] * f / r;
@@ -114,7 +181,7 @@ inline void node_terms(const NodeList& nl, const Target& t, Accum& acc) {
   for (std::size_t j = 0; j < nl.n; ++j) {
     const double dx = t.x - nl.x[j], dy = t.y - nl.y[j], dz = t.z - nl.z[j];
     const double r2 = dx * dx + dy * dy + dz * dz;
-    const double rinv = 1.0 / std::sqrt(r2);
+    const double rinv = rsqrt(r2);
     const double r2inv = rinv * rinv;
     const double r3inv = rinv * r2inv, r5inv = r3inv * r2inv;
     const double qx = nl.q0[j] * dx + nl.q1[j] * dy + nl.q2[j] * dz;

@@ -43,11 +43,13 @@ double box_box_dist2(const Node& a, const Node& b) {
 struct Lists {
   detail::SourceList far, near;
   detail::NodeList nodes;
+  detail::NearLeaves leaves;         // the leaves of `near`
+  detail::Scratch scratch;           // of kernel_pairs
 };
 
 // Builds the interaction lists of target group `g` against the source tree.
 void build_lists(const Tree& src, const Node& g, double support, Lists& L) {
-  L.far.clear(), L.near.clear(), L.nodes.clear();
+  L.far.clear(), L.near.clear(), L.nodes.clear(), L.leaves.clear();
   const auto& nodes = src.nodes();
   const auto nn = static_cast<std::int32_t>(nodes.size());
   for (std::int32_t i = 0; i < nn;) {
@@ -58,8 +60,13 @@ void build_lists(const Tree& src, const Node& g, double support, Lists& L) {
       L.nodes.append(s.com, s.mass, s.quad);
       i = s.next;
     } else if (s.leaf) {
-      (near ? L.near : L.far)
-          .append(src.x(), src.y(), src.z(), src.m(), src.h(), src.zeta(), s.begin, s.end);
+      if (near) {
+        const auto b = static_cast<std::uint32_t>(L.near.n);
+        L.near.append(src.x(), src.y(), src.z(), src.m(), src.h(), src.zeta(), s.begin, s.end);
+        L.leaves.append(b, static_cast<std::uint32_t>(L.near.n), s.lo, s.hi, s.hmax);
+      } else {
+        L.far.append(src.x(), src.y(), src.z(), src.m(), src.h(), src.zeta(), s.begin, s.end);
+      }
       i = s.next;
     } else {
       ++i;
@@ -86,7 +93,7 @@ void walk(const S& soft, const Tree& src, const Tree& tgt, const GasOutput& out)
         detail::Accum acc;
         detail::newton_pairs(L.far, t, soft.support, acc);
         detail::newton_pairs(L.near, t, soft.support, acc);
-        if (soft.support > 0) detail::kernel_pairs(soft, L.near, t, grad_h, acc);
+        if (soft.support > 0) detail::kernel_pairs(soft, L.near, L.leaves, t, grad_h, L.scratch, acc);
         detail::node_terms(L.nodes, t, acc);
         const std::uint32_t i = tgt.original(k);
         out.ax[i] = G * acc.ax, out.ay[i] = G * acc.ay, out.az[i] = G * acc.az;
@@ -102,6 +109,21 @@ bool same_view(const GasView& a, const GasView& b) {
 }
 
 }  // namespace
+
+WalkCounts Tree::count_interactions() const {
+  WalkCounts c;
+  const double support = detail::with_softening(opts_, [](const auto& s) { return s.support; });
+  Lists L;
+  for (const std::int32_t gi : groups()) {
+    const Node& g = nodes_[gi];
+    build_lists(*this, g, support, L);
+    const double k = g.end - g.begin;
+    c.nodes += k * L.nodes.n, c.far += k * L.far.n, c.near += k * L.near.n, c.groups += 1;
+  }
+  const double n = static_cast<double>(size());
+  c.nodes /= n, c.far /= n, c.near /= n;
+  return c;
+}
 
 void Tree::accelerations(const GasView& targets, const GasOutput& out) const {
   targets.validate("gravity targets");

@@ -12,12 +12,12 @@ template <class K>
 struct KernelSoftening {
   double support = K::radius;
   double phi0(double h) const { return -K::grav_potential(0.0) / h; }
-  void inner(double r, double h, double& phi, double& dphidr, double& dwdr) const {
+  void inner(double r, double h, bool want_dw, double& phi, double& dphidr, double& dwdr) const {
     const double hinv = 1.0 / h;
     const double q = r * hinv;
     phi = -K::grav_potential(q) * hinv;
     dphidr = K::grav_force(q) * hinv * hinv;
-    dwdr = sph::Kernel<K, 3>::dWdr(r, h);
+    dwdr = want_dw ? sph::Kernel<K, 3>::dWdr(r, h) : 0.0;
   }
 };
 

@@ -4,9 +4,10 @@
 // A policy S provides
 //   double support;                    // kernel radius in units of h; r >= support*h is Newtonian
 //   double phi0(double h) const;       // phi(0, h), the self potential (0 = none, as for 1/r)
-//   void inner(double r, double h, double& phi, double& dphidr, double& dwdr) const;
+//   void inner(double r, double h, bool want_dw, double& phi, double& dphidr, double& dwdr) const;
 //                                      // r < support*h: potential phi(r,h) (-> -1/r outside),
-//                                      // its radial derivative and the density kernel dW/dr
+//                                      // its radial derivative and (if want_dw) the density
+//                                      // kernel dW/dr for the grad-h term
 // The pair quantities are symmetrised over the two softening lengths as in GADGET-2 and Phantom
 // (Price & Monaghan 2007, eq. 20): phi_ij = [phi(r,h_i) + phi(r,h_j)] / 2, and likewise dphi/dr.
 namespace orbita::gravity {
@@ -15,7 +16,7 @@ namespace orbita::gravity {
 struct NewtonianSoftening {
   double support = 0.0;
   double phi0(double) const { return 0.0; }
-  void inner(double r, double, double& phi, double& dphidr, double& dwdr) const {
+  void inner(double r, double, bool, double& phi, double& dphidr, double& dwdr) const {
     phi = -1.0 / r;
     dphidr = 1.0 / (r * r);
     dwdr = 0.0;
@@ -24,9 +25,10 @@ struct NewtonianSoftening {
 
 // phi(r,h), dphi/dr and dW/dr for any r > 0: the policy inside the support, Newtonian outside.
 template <class S>
-inline void softened(const S& s, double r, double h, double& phi, double& dphidr, double& dwdr) {
+inline void softened(const S& s, double r, double h, bool want_dw, double& phi, double& dphidr,
+                     double& dwdr) {
   if (r < s.support * h) {
-    s.inner(r, h, phi, dphidr, dwdr);
+    s.inner(r, h, want_dw, phi, dphidr, dwdr);
   } else {
     phi = -1.0 / r;
     dphidr = 1.0 / (r * r);

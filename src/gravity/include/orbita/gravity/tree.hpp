@@ -25,6 +25,14 @@ struct Node {
   bool leaf;
 };
 
+// Mean interaction-list lengths per target particle of a walk (for benchmarks and docs).
+struct WalkCounts {
+  double nodes = 0;      // accepted multipoles
+  double far = 0;        // particle-particle, Newtonian
+  double near = 0;       // particle-particle, candidates for kernel softening
+  double groups = 0;     // number of target groups
+};
+
 class Tree {
  public:
   // Builds the tree over `sources`. The accuracy parameter opts.theta is baked into Node::rcrit.
@@ -48,6 +56,9 @@ class Tree {
   // this tree (targets may be the sources themselves: pass the same view). Overwrites `out`.
   // OpenMP threaded over target groups.
   void accelerations(const GasView& targets, const GasOutput& out) const;
+
+  // Interaction-list lengths of a walk with the sources as targets.
+  WalkCounts count_interactions() const;
 
   // Nodes chosen as target groups: the largest nodes with at most opts.group_size particles.
   std::vector<std::int32_t> groups() const;

@@ -1,0 +1,120 @@
+// Tree vs direct-summation gravity timings (own main; run: bench_gravity [--large] [--theta T]).
+//
+// Tree: build + walk, all particles, Plummer sphere (a = 1), cubic-kernel softening with
+// h = 1.2 (m/rho)^(1/3). Direct: O(N^2) with the same pair terms, timed on min(N, 2000) targets
+// against all N sources and scaled to per-particle cost (direct cost per target is exactly
+// proportional to N). Reports time per particle, the tree/direct crossover N and the speed-up.
+#include <omp.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "../../tests/gravity/samples.hpp"
+#include "orbita/gravity/gravity.hpp"
+
+using namespace orbita::gravity;
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+struct TreeTime {
+  double build, total;  // seconds per call
+};
+
+// Best of `reps` runs.
+TreeTime time_tree(const test::Gas& g, const TreeOptions& o, int reps) {
+  TreeTime best{1e300, 1e300};
+  std::vector<double> ax(g.size()), ay(g.size()), az(g.size()), phi(g.size());
+  for (int r = 0; r < reps; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Tree tree(g.view(), o);
+    const double tb = seconds_since(t0);
+    tree.accelerations(g.view(), {ax.data(), ay.data(), az.data(), phi.data()});
+    best.build = std::min(best.build, tb);
+    best.total = std::min(best.total, seconds_since(t0));
+  }
+  return best;
+}
+
+// Direct summation seconds per target particle.
+double time_direct(const test::Gas& g, const TreeOptions& o) {
+  const std::size_t nt = std::min<std::size_t>(g.size(), 2000);
+  GasView src = g.view(), tgt = src;
+  tgt.n = nt;
+  std::vector<double> ax(nt), ay(nt), az(nt), phi(nt);
+  double best = 1e300;
+  for (int r = 0; r < 2; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    direct_accelerations(src, tgt, o, {ax.data(), ay.data(), az.data(), phi.data()});
+    best = std::min(best, seconds_since(t0));
+  }
+  return best / static_cast<double>(nt);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool large = false;
+  TreeOptions o;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--large")) large = true;
+    else if (!std::strcmp(argv[i], "--theta") && i + 1 < argc) o.theta = std::atof(argv[++i]);
+    else {
+      std::fprintf(stderr, "usage: %s [--large] [--theta T]\n", argv[0]);
+      return 2;
+    }
+  }
+  std::printf("gravity bench: %d OpenMP threads, theta %.2f, kernel softening (cubic), quadrupole\n",
+              omp_get_max_threads(), o.theta);
+
+  std::printf("\ncrossover scan (us per particle):\n%8s %10s %10s\n", "N", "tree", "direct");
+  std::size_t crossover = 0;
+  for (const std::size_t n : {125u, 250u, 500u, 1000u, 2000u, 4000u, 8000u}) {
+    const test::Gas g = test::plummer(n, 1.0, 1.0, 7);
+    const double tt = time_tree(g, o, 20).total / static_cast<double>(n);
+    const double td = time_direct(g, o);
+    std::printf("%8zu %10.3f %10.3f\n", n, 1e6 * tt, 1e6 * td);
+    if (crossover == 0 && tt < td) crossover = n;
+  }
+  std::printf("tree faster than direct from N ~ %zu (first scanned N where it wins)\n", crossover);
+
+  std::printf("\n%8s %10s %10s %10s %12s %10s\n", "N", "build_us", "tree_us", "direct_us",
+              "direct_full_s", "speedup");
+  std::vector<std::size_t> sizes{10000, 100000};
+  if (large) sizes.push_back(1000000);
+  for (const std::size_t n : sizes) {
+    const test::Gas g = test::plummer(n, 1.0, 1.0, 11);
+    const TreeTime t = time_tree(g, o, n > 100000 ? 1 : 3);
+    const double td = time_direct(g, o);
+    const double per = t.total / static_cast<double>(n);
+    std::printf("%8zu %10.3f %10.3f %10.3f %12.2f %10.1f\n", n,
+                1e6 * t.build / static_cast<double>(n), 1e6 * per, 1e6 * td,
+                td * static_cast<double>(n), td / per);
+  }
+
+  // Evrard-collapse size: 10,659 particles, rho ~ 1/r in a unit sphere (r = R u^(1/2)).
+  {
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    test::Gas g;
+    const std::size_t n = 10659;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double r = std::sqrt(u(rng));
+      double ux, uy, uz;
+      test::random_direction(rng, ux, uy, uz);
+      const double rho = 1.0 / (2.0 * std::numbers::pi * std::max(r, 1e-3));
+      g.push(r * ux, r * uy, r * uz, 1.0 / n, test::kEta * std::cbrt(1.0 / n / rho));
+    }
+    const TreeTime t = time_tree(g, o, 10);
+    std::printf("\nEvrard sphere N = %zu: tree gravity %.3f us per particle (build %.3f us), %.2f ms "
+                "per step\n", n, 1e6 * t.total / n, 1e6 * t.build / n, 1e3 * t.total);
+  }
+  return 0;
+}
