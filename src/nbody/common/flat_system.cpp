@@ -1,5 +1,7 @@
 #include "flat_system.hpp"
 
+#include <algorithm>
+
 #include "orbita/core/errors.hpp"
 
 namespace orbita::nbody::detail {
@@ -54,20 +56,40 @@ void FlatSystem::add_external(const ExternalForce& f, const Vec3* x, const Vec3*
 void FlatSystem::save(std::map<std::string, std::vector<double>>& s) const {
   s["mass"] = m;
   s["order"].assign(ext.begin(), ext.end());
+  std::vector<double>& ids = s["ids"];
+  std::vector<double>& radius = s["radius"];
+  for (std::size_t k = 0; k < n; ++k) {
+    ids.push_back(static_cast<double>(meta.id[ext[k]]));
+    radius.push_back(meta.radius[ext[k]]);
+  }
 }
 
+// The driver restores with its initial bodies; bodies merged or removed since are absent from the
+// checkpoint, so the surviving ones are picked by id, in the saved (internal) order.
 void FlatSystem::restore(const std::map<std::string, std::vector<double>>& s,
                          const PointMasses& bodies) {
-  build(bodies);
-  const auto& mass = field(s, "mass", n);
-  const auto& order = field(s, "order", n);
-  for (std::size_t k = 0; k < n; ++k) {
-    ext[k] = static_cast<std::size_t>(order[k]);
-    if (ext[k] >= n) throw InputError("checkpoint: body order out of range");
-    m[k] = mass[k];
+  auto it = s.find("ids");
+  if (it == s.end()) throw InputError("checkpoint: missing integrator field 'ids'");
+  const std::size_t count = it->second.size();
+  const auto& ids = it->second;
+  const auto& mass = field(s, "mass", count);
+  const auto& radius = field(s, "radius", count);
+  const auto& order = field(s, "order", count);
+  // Rebuild the metadata in the saved external order, then the internal layout from it.
+  std::vector<std::size_t> by_ext(count);
+  for (std::size_t k = 0; k < count; ++k) by_ext[k] = k;
+  std::sort(by_ext.begin(), by_ext.end(), [&](std::size_t a, std::size_t b) { return order[a] < order[b]; });
+  PointMasses kept;
+  for (std::size_t k : by_ext) {
+    std::size_t j = 0;
+    while (j < bodies.size() && static_cast<double>(bodies.id[j]) != ids[k]) ++j;
+    if (j == bodies.size()) throw InputError("checkpoint: body id " + std::to_string(ids[k]) + " unknown");
+    kept.add(bodies.name[j], mass[k], radius[k], bodies.pos[j], bodies.vel[j]);
+    kept.id.back() = bodies.id[j];
   }
-  nm = 0;
-  while (nm < n && m[nm] > 0.0) ++nm;
+  build(kept);
+  for (std::size_t k = 0; k < n; ++k)
+    if (static_cast<double>(ext[k]) != order[k]) throw InputError("checkpoint: inconsistent body order");
 }
 
 std::vector<double> flatten(const std::vector<Vec3>& v) {

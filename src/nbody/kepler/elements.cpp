@@ -30,19 +30,25 @@ double angle_about(const Vec3& h, const Vec3& from, const Vec3& to) {
 
 Elements cartesian_to_elements(double mu, const Vec3& r, const Vec3& v) {
   if (!(mu > 0.0)) throw InputError("cartesian_to_elements: mu must be > 0");
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   const double rn = r.norm();
-  if (!(rn > 0.0)) throw InputError("cartesian_to_elements: r = 0");
   const double v2 = v.squaredNorm();
   const Vec3 h = r.cross(v);
   const double hn = h.norm();
-  if (!(hn > 0.0)) throw InputError("cartesian_to_elements: radial orbit (r x v = 0)");
-  const Vec3 hhat = h / hn;
   const Vec3 evec = ((v2 - mu / rn) * r - r.dot(v) * v) / mu;
 
   Elements el;
-  el.e = evec.norm();
   const double inv_a = 2.0 / rn - v2 / mu;
   el.a = inv_a == 0.0 ? std::numeric_limits<double>::infinity() : 1.0 / inv_a;
+  if (!(rn > 0.0) || !(hn > 0.0)) {
+    // Collision point or radial orbit: no orbital plane. a (if r > 0) and e = 1 are meaningful.
+    el.e = rn > 0.0 ? 1.0 : nan;
+    if (!(rn > 0.0)) el.a = nan;
+    el.inc = el.Omega = el.omega = el.M = el.f = nan;
+    return el;
+  }
+  const Vec3 hhat = h / hn;
+  el.e = evec.norm();
   const double hxy = std::hypot(h.x(), h.y());
   el.inc = std::atan2(hxy, h.z());
   Vec3 node(1.0, 0.0, 0.0);

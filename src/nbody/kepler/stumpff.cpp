@@ -1,8 +1,11 @@
 // Stumpff functions c_k(z), k = 0..3 (Stumpff 1959; Danby 1992, sec. 6.9).
 //   c_k(z) = sum_{j>=0} (-z)^j / (k + 2j)!,    c_k(z) = 1/k! - z c_{k+2}(z).
 // For z > 0 (ellipse) with x = sqrt(z): c0 = cos x, c1 = sin x / x, c2 = (1 - cos x)/z,
-// c3 = (x - sin x)/x^3; for z < 0 the hyperbolic analogues. Near z = 0 the closed forms cancel, so
-// the series is summed instead (|z| < 1: the 12th term is below 1e-24, far under round-off).
+// c3 = (x - sin x)/x^3; for z < 0 the hyperbolic analogues. The closed forms of c3 cancel for small
+// |x| (1 - sin x / x), so the series is summed for -16 < z < 4: there its terms never exceed the
+// result by more than a factor of two (for z < 0 all terms are positive), so it is accurate to
+// about one ulp; the number of terms is chosen so that the first one dropped is below 1e-17.
+#include <array>
 #include <cmath>
 
 #include "orbita/nbody/kepler.hpp"
@@ -11,28 +14,42 @@ namespace orbita::nbody {
 
 namespace {
 
-constexpr double kSeriesLimit = 1.0;  // |z| below which the series is used
-constexpr int kSeriesTerms = 12;
+constexpr int kMaxTerms = 20;
 
-// c_k(z) by Horner's rule on 1/k! (1 - z/((k+1)(k+2)) (1 - z/((k+3)(k+4)) (...))).
-double series(int k, double z) {
-  double s = 1.0;
-  for (int j = kSeriesTerms; j >= 1; --j) {
-    const double a = k + 2 * j - 1, b = k + 2 * j;
-    s = 1.0 - z / (a * b) * s;
+// 1/n! for n = 0 .. 2 kMaxTerms + 3.
+constexpr std::array<double, 2 * kMaxTerms + 4> inverse_factorials() {
+  std::array<double, 2 * kMaxTerms + 4> f{};
+  double v = 1.0;
+  for (int n = 0; n < static_cast<int>(f.size()); ++n) {
+    if (n > 0) v /= n;
+    f[n] = v;
   }
-  double fact = 1.0;
-  for (int i = 2; i <= k; ++i) fact *= i;
-  return s / fact;
+  return f;
+}
+constexpr auto kInvFact = inverse_factorials();
+
+int terms_for(double az) {
+  if (az < 0.1) return 8;
+  if (az < 1.0) return 11;
+  if (az < 4.0) return 14;
+  return kMaxTerms;
+}
+
+// c_k(z) = sum_{j < terms} (-z)^j / (k + 2j)!  by Horner's rule.
+double series(int k, double z, int terms) {
+  double s = kInvFact[k + 2 * (terms - 1)];
+  for (int j = terms - 2; j >= 0; --j) s = kInvFact[k + 2 * j] - z * s;
+  return s;
 }
 
 }  // namespace
 
 Stumpff stumpff(double z) {
   Stumpff c{};
-  if (std::fabs(z) < kSeriesLimit) {
-    c.c3 = series(3, z);
-    c.c2 = series(2, z);
+  if (z > -16.0 && z < 4.0) {
+    const int terms = terms_for(std::fabs(z));
+    c.c3 = series(3, z, terms);
+    c.c2 = series(2, z, terms);
     c.c1 = 1.0 - z * c.c3;
     c.c0 = 1.0 - z * c.c2;
   } else if (z > 0.0) {

@@ -27,7 +27,9 @@ struct StateVector {
   Vec3 v = Vec3::Zero();
 };
 
-// Elements of the relative orbit (r, v) (body relative to the central body).
+// Elements of the relative orbit (r, v) (body relative to the central body). Never throws for a
+// state: r = 0 gives NaN elements, a radial orbit (r x v = 0) gives a, e = 1 and NaN angles.
+// Throws InputError if mu <= 0.
 Elements cartesian_to_elements(double mu, const Vec3& r, const Vec3& v);
 
 // Relative position and velocity from a, e, inc, Omega, omega and the TRUE anomaly f (el.M is
