@@ -1,5 +1,6 @@
 #pragma once
 // The orbita subcommands. Each returns an exit code; exceptions are turned into messages in main.
+#include <atomic>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@ struct RunArgs {
   std::vector<std::string> sets;
   int threads = 0;
   bool resume = false;
+  const std::atomic<bool>* stop = nullptr;
 };
 int run_command(const RunArgs& a);
 

@@ -3,10 +3,13 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <atomic>
+#include <csignal>
 #include <exception>
 
 #include "commands.hpp"
 #include "orbita/core/errors.hpp"
+#include "orbita/sim/run.hpp"
 #include "render_command.hpp"
 
 namespace {
@@ -14,6 +17,12 @@ namespace {
 constexpr int kExitOk = 0;
 constexpr int kExitFailure = 1;
 constexpr int kExitBadInput = 2;
+constexpr int kExitInterrupted = 130;
+
+// The one piece of process-wide state: set by SIGINT/SIGTERM so a run stops cleanly after the
+// current step (a signal handler can only reach a global). Libraries get it as a pointer.
+std::atomic<bool> g_stop_requested{false};
+extern "C" void request_stop(int) { g_stop_requested.store(true); }
 
 }  // namespace
 
@@ -60,10 +69,18 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*run_cmd) return run_command(run);
+    if (*run_cmd) {
+      std::signal(SIGINT, request_stop);
+      std::signal(SIGTERM, request_stop);
+      run.stop = &g_stop_requested;
+      return run_command(run);
+    }
     if (*check_cmd) return check_command(check);
     if (*info_cmd) return info_command(info_file);
     if (*render_cmd) return render_command(render);
+  } catch (const orbita::sim::Interrupted& e) {
+    fmt::print(stderr, "\norbita: {}\n", e.what());
+    return kExitInterrupted;
   } catch (const orbita::InputError& e) {
     fmt::print(stderr, "orbita: error: {}\n", e.what());
     return kExitBadInput;

@@ -17,6 +17,7 @@ int run_command(const RunArgs& a) {
   sim::RunControl control;
   control.out_override = a.out;
   control.resume = a.resume;
+  control.stop = a.stop;
   const sim::RunSummary s = sim::run(scene, control);
   fmt::print(stderr, "orbita: {} steps to t = {:.6g} ({:.6g} {}) in {:.2f} s; {} snapshots\n",
              s.steps, s.time, scene.units.display_time(s.time), scene.units.display_time_label,

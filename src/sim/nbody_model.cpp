@@ -22,10 +22,11 @@ class NBodyModel final : public Model {
   void step(double /*t_max*/) override {
     auto s = timers_.scope("nbody step");
     integrator_->step();
+    ++steps_;
   }
-  PointMasses bodies() const override { return integrator_->synchronized(); }
+  PointMasses bodies() const override { return synchronized(); }
   Diagnostics diagnostics() const override {
-    Diagnostics d = point_mass_diagnostics(integrator_->synchronized());
+    Diagnostics d = point_mass_diagnostics(synchronized());
     d.time = time();
     d.dt = opts_.dt;
     return d;
@@ -37,13 +38,29 @@ class NBodyModel final : public Model {
   }
   const PhaseTimers& timers() const override { return timers_; }
   State save() const override { return integrator_->save(); }
-  void restore(const State& s) override { integrator_->restore(s, initial_); }
+  void restore(const State& s) override {
+    integrator_->restore(s, initial_);
+    ++steps_;  // invalidates the synchronised cache
+  }
 
  private:
+  // Synchronising (and applying correctors) costs a few Kepler drifts; a time-series row and a
+  // snapshot at the same step share one.
+  const PointMasses& synchronized() const {
+    if (cache_step_ != steps_) {
+      cache_ = integrator_->synchronized();
+      cache_step_ = steps_;
+    }
+    return cache_;
+  }
+
   nbody::Options opts_;
   PointMasses initial_;
   std::unique_ptr<nbody::Integrator> integrator_;
   PhaseTimers timers_;
+  std::uint64_t steps_ = 0;
+  mutable std::uint64_t cache_step_ = ~std::uint64_t{0};
+  mutable PointMasses cache_;
 };
 
 }  // namespace

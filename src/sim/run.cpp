@@ -116,22 +116,42 @@ RunSummary run(Scene& scene, const RunControl& control) {
     out.snapshot(step);
   }
 
-  // Snapshot k is due at t = k * snapshot_every; the tolerance absorbs round-off in the time sum.
+  // Snapshots are due at multiples of snapshot_every (and at t_end); an interrupted run's extra
+  // snapshot does not shift the schedule. The tolerance absorbs round-off in the time sum.
   const double eps = 1e-12 * std::max(1.0, opt.t_end);
-  auto next_output = [&] { return std::min(opt.t_end, out.written() * opt.snapshot_every); };
+  auto due_after = [&](double t) {
+    const double k = std::floor(t / opt.snapshot_every + 1e-9) + 1;
+    return std::min(opt.t_end, k * opt.snapshot_every);
+  };
+  double t_next = due_after(model.time());
+  double t_last_snapshot = model.time();
+  auto snapshot = [&] {
+    out.snapshot(step);
+    t_last_snapshot = model.time();
+    t_next = due_after(model.time());
+  };
+  const auto max_steps = static_cast<std::uint64_t>(opt.max_steps);
   Progress progress("run", opt.t_end, control.log);
   progress.update(step, model.time());
-  while (model.time() < opt.t_end - eps && (opt.max_steps == 0 || step < static_cast<std::uint64_t>(opt.max_steps))) {
-    model.step(next_output());
+  while (model.time() < opt.t_end - eps && (max_steps == 0 || step < max_steps)) {
+    model.step(t_next);
     ++step;
     if (step % static_cast<std::uint64_t>(opt.timeseries_every) == 0) out.row();
-    if (model.time() >= next_output() - eps) out.snapshot(step);
+    if (model.time() >= t_next - eps) snapshot();
     for (const auto& m : model.take_messages())
       std::fprintf(control.log, "%s[t = %.6g] %s\n", progress.is_terminal() ? "\r\033[K" : "",
                    model.time(), m.c_str());
     progress.update(step, model.time());
+    if (control.stop && control.stop->load()) {
+      if (model.time() != t_last_snapshot) snapshot();
+      out.flush();
+      progress.finish(step, model.time());
+      throw Interrupted(fmt::format("interrupted at step {}, t = {:.6g}; state saved in {} "
+                                    "(continue with --resume)",
+                                    step, model.time(), dir.string()));
+    }
   }
-  if (model.time() < next_output() - eps || out.written() == 0) out.snapshot(step);
+  if (model.time() != t_last_snapshot || out.written() == 0) snapshot();
   out.flush();
   progress.finish(step, model.time());
 

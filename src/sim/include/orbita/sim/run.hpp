@@ -1,6 +1,7 @@
 #pragma once
 // The run driver: loads a scene, builds its model, steps it to t_end and writes the output
 // (snapshots, time series) with a progress line. The top-level loop reads like the algorithm.
+#include <atomic>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "orbita/core/config.hpp"
+#include "orbita/core/errors.hpp"
 #include "orbita/core/units.hpp"
 #include "orbita/sim/model.hpp"
 
@@ -42,6 +44,15 @@ struct RunControl {
   std::filesystem::path out_override;  // --out
   bool resume = false;                 // --resume: continue from the last snapshot's checkpoint
   std::FILE* log = stderr;
+  // Set (e.g. by a SIGINT handler in main) to stop cleanly: the driver writes a snapshot with a
+  // checkpoint, flushes the time series and throws Interrupted.
+  const std::atomic<bool>* stop = nullptr;
+};
+
+// The run was stopped on request after saving its state; `orbita run --resume` continues it.
+class Interrupted : public RunError {
+ public:
+  using RunError::RunError;
 };
 
 struct RunSummary {
