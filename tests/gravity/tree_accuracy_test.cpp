@@ -51,6 +51,10 @@ TEST(TreeAccuracy, DefaultThetaMeetsMedianTolerance) {
   const Errors e = tree_errors(TreeOptions{}.theta);
   EXPECT_LE(e.median, 1e-3);
   EXPECT_LE(e.p99, 1e-2);
+  // Tree forces are not pairwise antisymmetric, so sum m a != 0: it is a sum of N force errors
+  // of random sign, ~ median error / sqrt(N) ~ 1e-5 of sum m |a| (measured 2e-5 at theta 0.6);
+  // 1e-4 is the stated bound. Direct summation conserves it to rounding (ThetaZero test).
+  EXPECT_LE(e.momentum, 1e-4);
 }
 
 TEST(TreeAccuracy, ErrorDecreasesAsThetaTightens) {
@@ -69,6 +73,7 @@ TEST(TreeAccuracy, ThetaZeroIsDirectSummation) {
   const Errors e = tree_errors(0.0);
   EXPECT_LE(e.median, 1e-12);
   EXPECT_LE(e.p99, 1e-11);
+  EXPECT_LE(e.momentum, 1e-14);
 }
 
 }  // namespace
