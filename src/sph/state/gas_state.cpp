@@ -2,21 +2,31 @@
 
 namespace orbita::sph {
 
-std::vector<std::vector<double>*> GasState::double_arrays() {
-  return {&x,  &y,     &z,    &vx,   &vy,   &vz,        &ax,   &ay,    &az,  &m,   &h,
-          &u,  &rho,   &P,    &cs,   &omega, &dudt,     &dhdt, &divv,  &divv_prev,
-          &vsig, &alpha, &vhx, &vhy, &vhz,  &uh};
+#define ORBITA_GAS_ARRAYS(F)                                                                  \
+  F(x) F(y) F(z) F(vx) F(vy) F(vz) F(ax) F(ay) F(az) F(m) F(h) F(u) F(rho) F(P) F(cs) F(omega)  \
+  F(dudt) F(dhdt) F(divv) F(divv_prev) F(vsig) F(alpha) F(vhx) F(vhy) F(vhz) F(uh)
+
+std::vector<std::pair<const char*, std::vector<double>*>> GasState::named_arrays() {
+#define ORBITA_ENTRY(name) {#name, &name},
+  return {ORBITA_GAS_ARRAYS(ORBITA_ENTRY)};
+#undef ORBITA_ENTRY
+}
+
+std::vector<std::pair<const char*, const std::vector<double>*>> GasState::named_arrays() const {
+#define ORBITA_ENTRY(name) {#name, &name},
+  return {ORBITA_GAS_ARRAYS(ORBITA_ENTRY)};
+#undef ORBITA_ENTRY
 }
 
 void GasState::resize(std::size_t n) {
   id.resize(n);
-  for (auto* a : double_arrays()) a->resize(n, 0.0);
+  for (auto& [name, a] : named_arrays()) a->resize(n, 0.0);
 }
 
 void GasState::permute(const std::vector<std::uint32_t>& order) {
   const std::size_t n = order.size();
   std::vector<double> tmp(n);
-  for (auto* a : double_arrays()) {
+  for (auto& [name, a] : named_arrays()) {
     const auto& src = *a;
     for (std::size_t k = 0; k < n; ++k) tmp[k] = src[order[k]];
     a->swap(tmp);

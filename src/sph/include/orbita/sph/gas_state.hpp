@@ -3,6 +3,7 @@
 // holds the solver's evolved and derived per-particle quantities. Arrays are permuted together
 // into neighbour-tree order for memory locality (ids travel with the particles).
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace orbita::sph {
@@ -25,8 +26,9 @@ struct GasState {
   void resize(std::size_t n);
   // Reorders every array so that new index k holds old particle order[k].
   void permute(const std::vector<std::uint32_t>& order);
-  // Every double array, for permutation, checkpoints and tests.
-  std::vector<std::vector<double>*> double_arrays();
+  // Every double array with its name, for permutation, checkpoints and tests.
+  std::vector<std::pair<const char*, std::vector<double>*>> named_arrays();
+  std::vector<std::pair<const char*, const std::vector<double>*>> named_arrays() const;
 };
 
 }  // namespace orbita::sph

@@ -30,6 +30,7 @@ class Hydro {
   virtual std::uint64_t force_interactions() const = 0;
   virtual std::uint64_t density_interactions() const = 0;
   virtual PhaseTimers& timers() = 0;
+  virtual const PhaseTimers& timers() const = 0;
   virtual const SphOptions& options() const = 0;
   virtual const Box& box() const = 0;
   // Global-h mode: the current common smoothing length.

@@ -141,6 +141,7 @@ class HydroImpl final : public Hydro {
   std::uint64_t force_interactions() const override { return force_interactions_; }
   std::uint64_t density_interactions() const override { return density_interactions_; }
   PhaseTimers& timers() override { return timers_; }
+  const PhaseTimers& timers() const override { return timers_; }
   const SphOptions& options() const override { return opt_; }
   const Box& box() const override { return box_; }
   double global_h() const override { return h_global_; }
