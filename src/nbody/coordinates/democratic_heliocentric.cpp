@@ -5,6 +5,7 @@
 //   H_Kepler = sum_i [P_i^2 / (2 m_i) - G m_0 m_i / Q_i],
 //   H_interaction = - sum_{0<i<j} G m_i m_j / |Q_i - Q_j|,
 //   H_jump = |sum_i P_i|^2 / (2 m_0)   (the star's kinetic energy: the "jump" drift of every Q_i).
+#include "../common/parallel.hpp"
 #include "orbita/nbody/coordinates.hpp"
 
 namespace orbita::nbody {
@@ -21,11 +22,10 @@ void inertial_to_democratic(std::size_t n, const double* m, const Vec3* x, const
   xc /= M;
   vc /= M;
   const Vec3 x0 = x[0];
-#pragma omp parallel for if (n > 4096)
-  for (std::size_t i = 1; i < n; ++i) {
+  detail::parallel_for(1, n, [&](std::size_t i) {
     Q[i] = x[i] - x0;
     V[i] = v[i] - vc;
-  }
+  });
   Q[0] = xc;
   V[0] = vc;
 }
@@ -43,11 +43,10 @@ void democratic_to_inertial(std::size_t n, const double* m, const Vec3* Q, const
   }
   const Vec3 x0 = Q[0] - sq / M;
   const Vec3 vc = V[0];
-#pragma omp parallel for if (n > 4096)
-  for (std::size_t i = 1; i < n; ++i) {
+  detail::parallel_for(1, n, [&](std::size_t i) {
     x[i] = Q[i] + x0;
     v[i] = V[i] + vc;
-  }
+  });
   x[0] = x0;
   v[0] = vc - sp / m[0];
 }

@@ -3,6 +3,7 @@
 //   x'_i = x_i - R_{i-1},   R_i = R_{i-1} + (m_i / eta_i) x'_i,   x'_0 = R_{n-1}.
 // Massless bodies do not move R, so test particles after the massive ones are independent (and
 // the loops over them are parallel).
+#include "../common/parallel.hpp"
 #include "orbita/nbody/coordinates.hpp"
 
 namespace orbita::nbody {
@@ -18,8 +19,7 @@ void inertial_to_jacobi(std::size_t n, const double* m, const Vec3* x, Vec3* xj)
   }
   const Vec3 com = s / eta;
   const std::size_t first_test = i;
-#pragma omp parallel for if (n - first_test > 4096)
-  for (std::size_t k = first_test; k < n; ++k) xj[k] = x[k] - com;
+  detail::parallel_for(first_test, n, [&](std::size_t k) { xj[k] = x[k] - com; });
   xj[0] = com;
 }
 
@@ -28,8 +28,7 @@ void jacobi_to_inertial(std::size_t n, const double* m, const Vec3* xj, Vec3* x)
   double eta = m[0];
   while (nm < n && m[nm] > 0.0) eta += m[nm++];
   const Vec3 com = xj[0];
-#pragma omp parallel for if (n - nm > 4096)
-  for (std::size_t k = nm; k < n; ++k) x[k] = xj[k] + com;
+  detail::parallel_for(nm, n, [&](std::size_t k) { x[k] = xj[k] + com; });
   // Walk back from R_{nm-1} = com: R_{i-1} = R_i - (m_i / eta_i) x'_i, x_i = x'_i + R_{i-1}.
   Vec3 R = com;
   for (std::size_t i = nm - 1; i >= 1; --i) {

@@ -2,6 +2,7 @@
 // third law applied exactly, so momentum is conserved to round-off).
 #include <cmath>
 
+#include "../common/parallel.hpp"
 #include "orbita/nbody/gravity.hpp"
 
 namespace orbita::nbody {
@@ -18,8 +19,7 @@ void direct_accelerations(double G, std::size_t nm, std::size_t n, const double*
       a[j] -= (m[i] * inv_r3) * d;
     }
   }
-#pragma omp parallel for if (n - nm > 512) schedule(static)
-  for (std::size_t k = nm; k < n; ++k) {
+  detail::parallel_for(nm, n, [&](std::size_t k) {
     Vec3 acc = Vec3::Zero();
     for (std::size_t j = 0; j < nm; ++j) {
       const Vec3 d = x[j] - x[k];
@@ -27,7 +27,7 @@ void direct_accelerations(double G, std::size_t nm, std::size_t n, const double*
       acc += (G * m[j] / (r2 * std::sqrt(r2))) * d;
     }
     a[k] = acc;
-  }
+  });
 }
 
 }  // namespace orbita::nbody

@@ -21,6 +21,9 @@ Options parse_options(Section s) {
   o.coordinates = s.choice<Coordinates>(
       "coordinates", "jacobi",
       {{"jacobi", Coordinates::jacobi}, {"democratic_heliocentric", Coordinates::democratic_heliocentric}});
+  if ((o.integrator == IntegratorKind::wh || o.integrator == IntegratorKind::hybrid) &&
+      o.coordinates == Coordinates::jacobi)
+    o.splitting = s.choice<Splitting>("splitting", "dkd", {{"dkd", Splitting::dkd}, {"kdk", Splitting::kdk}});
   o.dt = s.number("dt", 0.0, Bounds::non_negative());
   if (o.dt == 0.0 && o.integrator != IntegratorKind::ias15)
     s.fail("dt", "a fixed-step integrator needs dt > 0");

@@ -11,7 +11,10 @@
 // Drift: every canonical body moves on its Kepler orbit about mu_i (f and g functions, exact); the
 // centre of mass moves uniformly.
 // Jump (democratic heliocentric): Q_i += h sum_j P_j / m_0 (from H_jump = |sum P|^2 / 2 m_0).
+#include <atomic>
 #include <cmath>
+
+#include "../common/parallel.hpp"
 
 #include "orbita/core/errors.hpp"
 #include "orbita/nbody/coordinates.hpp"
@@ -33,12 +36,11 @@ void WisdomHolman::kick(double h, const Vec3* x, Vec3* v) const {
     }
     inertial_to_jacobi(n, m, ai_.data(), aj_.data());
     if (external_) v[0] += h * aj_[0];  // internal forces do not move the centre of mass
-#pragma omp parallel for if (n > 4096)
-    for (std::size_t i = 1; i < n; ++i) {
+    parallel_for(1, n, [&](std::size_t i) {
       const double r2 = x[i].squaredNorm();
       const double k = mu_[i] / (r2 * std::sqrt(r2));
       v[i] += h * (aj_[i] + k * x[i]);
-    }
+    });
     return;
   }
   // Democratic heliocentric: planets and test particles attract each other, the star is absent.
@@ -56,22 +58,20 @@ void WisdomHolman::kick(double h, const Vec3* x, Vec3* v) const {
     v[0] += (h / M) * acm;
     for (std::size_t i = 1; i < n; ++i) ai_[i] += aj_[i];
   }
-#pragma omp parallel for if (n > 4096)
-  for (std::size_t i = 1; i < n; ++i) v[i] += h * ai_[i];
+  parallel_for(1, n, [&](std::size_t i) { v[i] += h * ai_[i]; });
 }
 
 void WisdomHolman::drift(double h, Vec3* x, Vec3* v) const {
   const std::size_t n = sys_.n;
   x[0] += h * v[0];
-  bool failed = false;  // exceptions may not leave an OpenMP region
-#pragma omp parallel for if (n > 1024) schedule(static) reduction(|| : failed)
-  for (std::size_t i = 1; i < n; ++i) {
+  std::atomic<bool> failed{false};  // exceptions may not leave an OpenMP region
+  parallel_for(1, n, [&](std::size_t i) {
     try {
       kepler_drift(mu_[i], x[i], v[i], h);
     } catch (const RunError&) {
       failed = true;
     }
-  }
+  });
   if (failed) throw RunError("Wisdom-Holman drift: a body has an invalid Kepler orbit (r = 0 or NaN)");
 }
 

@@ -7,12 +7,14 @@
 
 namespace orbita::nbody::detail {
 
-WisdomHolman::WisdomHolman(const Options& o) : opts_(o), dt_(o.dt) {
+WisdomHolman::WisdomHolman(const Options& o)
+    : opts_(o), dt_(o.dt), dkd_(o.coordinates == Coordinates::jacobi && o.splitting == Splitting::dkd) {
   if (!(dt_ > 0.0)) throw ConfigError("[nbody]", "dt", "the Wisdom-Holman integrator needs dt > 0");
 }
 
 std::string WisdomHolman::name() const {
-  return opts_.coordinates == Coordinates::jacobi ? "wh (jacobi)" : "wh (democratic heliocentric)";
+  if (opts_.coordinates != Coordinates::jacobi) return "wh (democratic heliocentric)";
+  return dkd_ ? "wh (jacobi, dkd)" : "wh (jacobi, kdk)";
 }
 
 void WisdomHolman::setup_masses() {
@@ -59,7 +61,8 @@ void WisdomHolman::init(const PointMasses& bodies, double t0) {
   sys_.gather(bodies, xi_.data(), vi_.data());
   to_canonical(xi_.data(), vi_.data(), x_.data(), v_.data());
   synced_ = true;
-  if (opts_.corrector != 0) {
+  if (opts_.corrector != 0 && dkd_) apply_corrector(+1.0, x_.data(), v_.data());
+  if (opts_.corrector != 0 && !dkd_) {
     // Real -> mapping coordinates. The correctors are derived for the drift-kick-drift map D(h/2)
     // K(h) D(h/2); the kick-drift-kick map is its conjugate by T = K(h/2) D(h/2):
     //   (KDK)^n = T (DKD)^n T^-1, so real -> C -> D(-h/2) -> K(-h/2) -> (KDK)^n -> K(h/2) D(h/2) C^-1.
@@ -73,6 +76,13 @@ void WisdomHolman::step() {
   const double h = dt_;
   Vec3* x = x_.data();
   Vec3* v = v_.data();
+  if (dkd_) {
+    drift(synced_ ? 0.5 * h : h, x, v);  // pending half drift merged with this step's first one
+    kick(h, x, v);
+    synced_ = false;
+    ++steps_;
+    return;
+  }
   kick(synced_ ? 0.5 * h : h, x, v);  // pending half kick merged with this step's first one
   if (opts_.coordinates == Coordinates::jacobi) {
     drift(h, x, v);
@@ -88,6 +98,12 @@ void WisdomHolman::step() {
 void WisdomHolman::synchronize_into(std::vector<Vec3>& xi, std::vector<Vec3>& vi) const {
   sx_ = x_;
   sv_ = v_;
+  if (dkd_) {
+    if (!synced_) drift(0.5 * dt_, sx_.data(), sv_.data());
+    if (opts_.corrector != 0) apply_corrector(-1.0, sx_.data(), sv_.data());
+    to_inertial(sx_.data(), sv_.data(), xi.data(), vi.data());
+    return;
+  }
   double pending = synced_ ? 0.0 : 0.5 * dt_;
   if (opts_.corrector != 0) pending += 0.5 * dt_;  // T's K(h/2)
   if (pending != 0.0) kick(pending, sx_.data(), sv_.data());

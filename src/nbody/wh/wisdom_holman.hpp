@@ -1,12 +1,13 @@
 #pragma once
-// Wisdom-Holman mapping (Wisdom & Holman 1991, AJ 102, 1528), kick-drift-kick:
-//   step(h) = Kick(h/2) o Drift(h) o Kick(h/2)
+// Wisdom-Holman mapping (Wisdom & Holman 1991, AJ 102, 1528), in Jacobi coordinates either
+//   step(h) = Drift(h/2) o Kick(h) o Drift(h/2)     (splitting "dkd", default)  or
+//   step(h) = Kick(h/2) o Drift(h) o Kick(h/2)      (splitting "kdk")
 // Kick = exp(h L_{H_interaction}) (impulsive velocity change), Drift = exp(h L_{H_Kepler}) (each body
 // moves on its Kepler orbit, solved exactly with f and g functions). In democratic heliocentric
 // coordinates the star's kinetic energy is a third operator, the Jump (Duncan et al. 1998):
 //   step(h) = Kick(h/2) o Jump(h/2) o Drift(h) o Jump(h/2) o Kick(h/2).
-// Consecutive half kicks are merged; synchronized() applies the pending half kick (and the inverse
-// symplectic corrector) to a copy of the state.
+// Consecutive outer half operators are merged; synchronized() applies the pending half operator
+// (and the inverse symplectic corrector) to a copy of the state.
 #include <vector>
 
 #include "../common/flat_system.hpp"
@@ -44,7 +45,8 @@ class WisdomHolman final : public Integrator {
   Options opts_;
   double dt_ = 0.0, t0_ = 0.0;
   long long steps_ = 0;
-  bool synced_ = true;  // false: a half kick is pending
+  bool synced_ = true;  // false: the outer half operator (kick or drift) is pending
+  bool dkd_ = true;     // Jacobi with splitting "dkd"
   FlatSystem sys_;
   std::vector<double> mu_;  // Kepler gravitational parameter of each canonical body
   std::vector<Vec3> x_, v_;  // canonical state

@@ -12,10 +12,17 @@ namespace orbita::nbody {
 // a close encounter (separation < encounter_hill_radii R_H) to IAS15 and handles collisions.
 enum class IntegratorKind { wh, ias15, leapfrog, hybrid };
 enum class Coordinates { jacobi, democratic_heliocentric };
+// Order of the Wisdom-Holman operators in Jacobi coordinates: "dkd" = Drift(h/2) Kick(h) Drift(h/2)
+// (Wisdom & Holman 1991, WHFast), "kdk" = Kick(h/2) Drift(h) Kick(h/2). Both are second order and
+// symplectic; to first order in the planet masses DKD's energy error is half KDK's (the h^2
+// double-commutator term [A,[A,B]] enters with 1/24 instead of 1/12). Democratic heliocentric
+// always uses Kick(h/2) Jump(h/2) Drift(h) Jump(h/2) Kick(h/2).
+enum class Splitting { dkd, kdk };
 
 struct Options {
   IntegratorKind integrator = IntegratorKind::wh;  // "wh", "ias15", "leapfrog", "hybrid"
   Coordinates coordinates = Coordinates::jacobi;   // "jacobi", "democratic_heliocentric"
+  Splitting splitting = Splitting::dkd;            // "dkd", "kdk" (Jacobi WH only)
   double dt = 0.0;                                 // required for fixed-step integrators
   int corrector = 0;                               // 0, 3, 5, 7, 11, 17 (Jacobi WH only)
   double encounter_hill_radii = 3.0;               // close-encounter switch radius in R_H
