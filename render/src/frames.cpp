@@ -7,6 +7,9 @@
 #include "snapshot_view.hpp"
 
 namespace orbita::render {
+namespace detail {
+RgbImage draw_plot(OffscreenContext& ctx, const PlotSpec& spec);  // plot.cpp
+}
 
 struct FrameRenderer::Impl {
   detail::OffscreenContext ctx;
@@ -72,5 +75,7 @@ RgbImage FrameRenderer::map(const Map2D& m, const ColourScale& scale, Colormap c
   s.colour_title = title;
   return detail::draw_frame(impl_->ctx, s);
 }
+
+RgbImage FrameRenderer::plot(const PlotSpec& spec) { return detail::draw_plot(impl_->ctx, spec); }
 
 }  // namespace orbita::render

@@ -10,6 +10,7 @@
 #include "orbita/render/colormap.hpp"
 #include "orbita/render/image.hpp"
 #include "orbita/render/options.hpp"
+#include "orbita/render/plot.hpp"
 
 namespace orbita::render {
 
@@ -36,6 +37,9 @@ class FrameRenderer {
   // point masses and trails drawn over it when `points` is not null.
   RgbImage map(const Map2D& m, const ColourScale& scale, Colormap cmap, const std::string& title,
                const ParticleGroupView* points, const io::Timeseries& ts, const FrameInfo& info);
+
+  // A line chart of the series (white background).
+  RgbImage plot(const PlotSpec& spec);
 
  private:
   struct Impl;

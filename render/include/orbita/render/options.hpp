@@ -28,7 +28,7 @@ struct RenderOptions {
   bool log = false;                                // logarithmic colour scale
   Colormap cmap = Colormap::viridis;
   bool movie = false;      // also encode RUN_DIR/render/movie.mp4 (needs the ffmpeg tool)
-  bool vtk = false;        // also write .vtu per snapshot, .pvd, orbits .vtp and .vti grids
+  bool vtk = true;         // also write .vtu per snapshot, .pvd, orbits .vtp (--no-vtk: off)
   bool shepard = false;    // Shepard-normalised interpolation (divides by sum of m/rho W)
   bool quiet = false;      // no progress line
 };

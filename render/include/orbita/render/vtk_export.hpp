@@ -2,6 +2,7 @@
 // VTK XML files for ParaView/VisIt: particles as .vtu (binary, zlib-compressed, every field of the
 // group as a point array, vertex cells), a .pvd collection with snapshot times, orbits as a .vtp
 // of one polyline per body, and 3D grids as .vti.
+#include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -30,5 +31,22 @@ void write_orbits_vtp(const std::filesystem::path& path, const io::Timeseries& t
 
 // A cell-centred grid as .vti: `g.v` becomes the point array `name` on the cell centres.
 void write_vti(const std::filesystem::path& path, const Grid3D& g, const std::string& name);
+
+// What a VTK XML file holds, read back with VTK's readers (for tests and `orbita info`).
+struct VtkArray {
+  std::string name;
+  int components = 1;
+  std::vector<double> values;  // tuples x components
+};
+struct VtkContents {
+  std::string type;                    // "UnstructuredGrid", "PolyData" or "ImageData"
+  std::size_t points = 0, cells = 0;
+  std::vector<double> coordinates;     // points x 3
+  std::vector<VtkArray> point_arrays, cell_arrays;
+  std::vector<std::string> field_strings;  // string arrays of the field data, concatenated
+  std::array<int, 3> dimensions{0, 0, 0};  // ImageData only
+};
+// Reads .vtu, .vtp or .vti. Throws FileError when VTK cannot read it.
+VtkContents read_vtk_xml(const std::filesystem::path& path);
 
 }  // namespace orbita::render

@@ -1,0 +1,19 @@
+#pragma once
+// Line plots of time series (VTK charts), drawn off-screen by FrameRenderer::plot.
+#include <string>
+#include <vector>
+
+namespace orbita::render {
+
+struct Series {
+  std::string name;
+  std::vector<double> x, y;
+};
+
+struct PlotSpec {
+  std::string title, x_label, y_label;
+  bool log_y = false;  // non-positive values are dropped from log plots
+  std::vector<Series> series;
+};
+
+}  // namespace orbita::render

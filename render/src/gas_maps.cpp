@@ -1,0 +1,68 @@
+#include "gas_maps.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "orbita/core/errors.hpp"
+#include "orbita/render/interpolate.hpp"
+#include "snapshot_view.hpp"
+
+namespace orbita::render::detail {
+namespace {
+
+std::string field_title(const io::Snapshot& s, const RenderOptions& o) {
+  const std::string base = o.field.substr(0, o.field.rfind('.') == std::string::npos
+                                                 ? o.field.size()
+                                                 : o.field.rfind('.'));
+  const io::Dataset* d = s.gas.find(base);
+  if (!d) d = s.gas.find(o.field);
+  const std::string unit = d ? s.units.label(d->info.dim) : "?";
+  return o.field + " [" + unit + "]";
+}
+
+}  // namespace
+
+GasMap gas_map(const io::Snapshot& s, const RenderOptions& o, const RunScan& scan,
+               const ProjectedKernel& kernel) {
+  const ParticleGroupView gas = group_view(s.gas, "gas");
+  const SphSample p = gather(gas, o.field, o.axis);
+  PlaneSpec plane;
+  plane.nx = plane.ny = o.resolution;
+  plane.x0 = scan.extent.x0, plane.x1 = scan.extent.x1;
+  plane.y0 = scan.extent.y0, plane.y1 = scan.extent.y1;
+  plane.w0 = scan.w0;
+  GasMap out;
+  switch (o.mode) {
+    case Mode::column:
+      out.map = column_map(p, plane, kernel);
+      out.title = p.density ? "Column density [" + s.units.label({-2, 1, 0}) + "]"
+                            : field_title(s, o) + ", mass-weighted";
+      break;
+    case Mode::slice:
+    case Mode::view3d:  // 3D views colour particles themselves; the slice is their fallback map
+      out.map = slice_map(p, plane, scan.kernel, o.shepard);
+      out.title = field_title(s, o) + " at w = " + std::to_string(scan.w0).substr(0, 8);
+      break;
+    case Mode::grid: {
+      Grid3D g;
+      const int n = std::min(o.resolution, kMaxGridSide);
+      const double width = plane.x1 - plane.x0, depth = scan.depth[1] - scan.depth[0];
+      const int nz = std::clamp(int(std::lround(n * depth / width)), 1, n);
+      g.n = {n, n, nz};
+      g.lo = {plane.x0, plane.y0, scan.w0 - 0.5 * nz * width / n};
+      g.hi = {plane.x1, plane.y1, scan.w0 + 0.5 * nz * width / n};
+      grid_map(p, g, scan.kernel, o.shepard);
+      // The picture: the grid layer through the slice depth w0 (the middle one).
+      out.map = Map2D{n, n, plane.x0, plane.x1, plane.y0, plane.y1, {}};
+      out.map.v.assign(g.v.begin() + std::ptrdiff_t(g.index(0, 0, nz / 2)),
+                       g.v.begin() + std::ptrdiff_t(g.index(0, 0, nz / 2) + std::size_t(n) * n));
+      out.title = field_title(s, o) + " (grid " + std::to_string(n) + "^2 x " +
+                  std::to_string(nz) + ")";
+      out.grid = std::move(g);
+      break;
+    }
+  }
+  return out;
+}
+
+}  // namespace orbita::render::detail

@@ -1,0 +1,36 @@
+#pragma once
+// First pass over a run: what every frame shares (extent, slice depth, kernel, whether there is
+// gas), so that all frames of a movie use one view.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "orbita/io/snapshot.hpp"
+#include "orbita/io/timeseries.hpp"
+#include "orbita/render/options.hpp"
+#include "orbita/sph/kernels/kind.hpp"
+#include "snapshot_view.hpp"
+
+namespace orbita::render::detail {
+
+struct RunScan {
+  std::vector<std::filesystem::path> snapshots;
+  std::vector<std::string> labels;  // "0003" from snapshot_0003.h5
+  std::vector<double> times;
+  UnitSystem units;         // of the first snapshot (a run has one unit system)
+  bool has_gas = false;
+  Extent extent;            // image plane, square, padded
+  double w0 = 0;            // slice depth: gas centre of mass along the line of sight (first snapshot)
+  sph::KernelKind kernel = sph::KernelKind::cubic;
+  std::array<double, 2> depth{0, 0};  // line-of-sight range of the gas (for 3D grids)
+};
+
+// Reads every snapshot once (positions only matter) and the orbit rows.
+RunScan scan_run(const std::vector<std::filesystem::path>& snapshots, const io::Timeseries& ts,
+                 Axis axis);
+
+// The kernel named by a snapshot's "sph.kernel" parameter (a TOML string literal); cubic when the
+// run has none (pure N-body).
+sph::KernelKind snapshot_kernel(const io::Snapshot& s);
+
+}  // namespace orbita::render::detail

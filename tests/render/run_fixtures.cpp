@@ -1,0 +1,74 @@
+#include "run_fixtures.hpp"
+
+#include <cmath>
+#include <random>
+
+#include "orbita/core/particles.hpp"
+#include "orbita/io/snapshot.hpp"
+#include "orbita/io/timeseries.hpp"
+
+namespace orbita::render::testing {
+
+std::filesystem::path make_run(const std::string& name, const RunSpec& spec) {
+  const auto dir = std::filesystem::path(ORBITA_BINARY_DIR) / "render_test_out" / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const UnitSystem units = UnitSystem::solar();
+  const double period = 2 * M_PI;  // a = 1, M = 1, G = 1
+
+  GasParticles gas;
+  if (spec.gas > 0) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> c(-0.5, 0.5);
+    gas.resize(spec.gas);
+    const double mass = 1e-3 / spec.gas, volume = 4.0 / 3.0 * M_PI * 0.125;
+    for (int i = 0; i < spec.gas;) {
+      const double x = c(rng), y = c(rng), z = c(rng);
+      if (x * x + y * y + z * z > 0.25) continue;
+      gas.id[i] = i + 10;
+      gas.x[i] = x, gas.y[i] = y, gas.z[i] = z;
+      gas.vx[i] = -y, gas.vy[i] = x;
+      gas.m[i] = mass;
+      gas.rho[i] = 1e-3 / volume;
+      gas.h[i] = 1.2 * std::cbrt(mass / gas.rho[i]);
+      gas.u[i] = 1.0 + x;
+      gas.P[i] = 2.0 / 3.0 * gas.rho[i] * gas.u[i];
+      ++i;
+    }
+  }
+  io::TimeseriesWriter ts(dir / "timeseries.h5", units, {"star", "planet"}, "");
+  for (int r = 0; r < spec.orbit_rows; ++r) {
+    const double t = period * r / (spec.orbit_rows - 1);
+    io::OrbitsRow o;
+    o.time = t;
+    o.position = {Vec3::Zero(), Vec3(std::cos(t), std::sin(t), 0)};
+    o.velocity = {Vec3::Zero(), Vec3(-std::sin(t), std::cos(t), 0)};
+    o.semi_major_axis = {0, 1};
+    o.eccentricity = {0, 0.01 + 0.001 * std::sin(t)};
+    ts.append(o);
+    io::DiagnosticsRow d;
+    d.time = t;
+    d.energy_total = -0.5e-3 * (1 + 1e-8 * r * r);
+    ts.append(d);
+  }
+  ts.flush();
+  for (int k = 0; k < spec.snapshots; ++k) {
+    const double t = period * k / std::max(1, spec.snapshots - 1);
+    PointMasses pm;
+    pm.add("star", 1.0, 0.0, Vec3::Zero(), Vec3::Zero());
+    pm.add("planet", 1e-3, 0.0, Vec3(std::cos(t), std::sin(t), 0), Vec3(-std::sin(t), std::cos(t), 0));
+    io::SnapshotContent s;
+    s.time = t;
+    s.step = std::uint64_t(100 * k);
+    s.index = std::size_t(k);
+    s.units = units;
+    if (spec.gas > 0) s.parameters = {{"sph.kernel", "\"cubic\""}};
+    s.gas = gas.view();
+    s.points = pm.view();
+    s.point_names = pm.name;
+    io::write_snapshot(io::snapshot_path(dir, std::size_t(k)), s);
+  }
+  return dir;
+}
+
+}  // namespace orbita::render::testing

@@ -1,0 +1,18 @@
+#pragma once
+// Synthetic run directories (snapshots + time series written with the io layer) for the
+// render_run tests: a star and a planet on a circular orbit, optionally with a gas ball.
+#include <filesystem>
+#include <string>
+
+namespace orbita::render::testing {
+
+struct RunSpec {
+  int snapshots = 3;
+  int gas = 0;          // gas particles (a uniform ball of radius 0.5 around the star)
+  int orbit_rows = 60;  // time-series rows
+};
+
+// Creates (replacing) ORBITA_BINARY_DIR/render_test_out/NAME and returns it.
+std::filesystem::path make_run(const std::string& name, const RunSpec& spec);
+
+}  // namespace orbita::render::testing
