@@ -28,34 +28,49 @@ struct TreeTime {
   double build, total;  // seconds per call
 };
 
-// Best of `reps` runs.
+// Best of repeated runs (at least `reps`, and for at least 0.3 s): the machine is shared, the
+// minimum is the least disturbed figure. Accelerations only (no potential), as an SPH step calls it.
 TreeTime time_tree(const test::Gas& g, const TreeOptions& o, int reps) {
   TreeTime best{1e300, 1e300};
-  std::vector<double> ax(g.size()), ay(g.size()), az(g.size()), phi(g.size());
-  for (int r = 0; r < reps; ++r) {
+  std::vector<double> ax(g.size()), ay(g.size()), az(g.size());
+  const auto start = std::chrono::steady_clock::now();
+  for (int r = 0; r < reps || seconds_since(start) < 0.3; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
     const Tree tree(g.view(), o);
     const double tb = seconds_since(t0);
-    tree.accelerations(g.view(), {ax.data(), ay.data(), az.data(), phi.data()});
+    tree.accelerations(g.view(), {ax.data(), ay.data(), az.data(), nullptr});
     best.build = std::min(best.build, tb);
     best.total = std::min(best.total, seconds_since(t0));
   }
   return best;
 }
 
-// Direct summation seconds per target particle.
+// Direct summation seconds per target particle (all N targets if N <= 4000, else the first 2000
+// against all N sources: the cost per target is exactly proportional to N).
 double time_direct(const test::Gas& g, const TreeOptions& o) {
-  const std::size_t nt = std::min<std::size_t>(g.size(), 2000);
+  const std::size_t nt = g.size() <= 4000 ? g.size() : 2000;
   GasView src = g.view(), tgt = src;
   tgt.n = nt;
-  std::vector<double> ax(nt), ay(nt), az(nt), phi(nt);
+  std::vector<double> ax(nt), ay(nt), az(nt);
   double best = 1e300;
-  for (int r = 0; r < 2; ++r) {
+  const auto start = std::chrono::steady_clock::now();
+  for (int r = 0; r < 2 || seconds_since(start) < 0.3; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
-    direct_accelerations(src, tgt, o, {ax.data(), ay.data(), az.data(), phi.data()});
+    direct_accelerations(src, tgt, o, {ax.data(), ay.data(), az.data(), nullptr});
     best = std::min(best, seconds_since(t0));
   }
   return best / static_cast<double>(nt);
+}
+
+std::string load_average() {
+  std::FILE* f = std::fopen("/proc/loadavg", "r");
+  char buf[64] = "?";
+  if (f) {
+    if (!std::fgets(buf, sizeof buf, f)) buf[0] = 0;
+    std::fclose(f);
+  }
+  std::string s(buf);
+  return s.substr(0, s.find(' '));
 }
 
 }  // namespace
@@ -71,14 +86,15 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  std::printf("gravity bench: %d OpenMP threads, theta %.2f, kernel softening (cubic), quadrupole\n",
-              omp_get_max_threads(), o.theta);
+  std::printf("gravity bench: %d OpenMP threads, theta %.2f, kernel softening (cubic), quadrupole;"
+              " 1-min load average %s (wall-clock figures scale with machine load)\n",
+              omp_get_max_threads(), o.theta, load_average().c_str());
 
   std::printf("\ncrossover scan (us per particle):\n%8s %10s %10s\n", "N", "tree", "direct");
   std::size_t crossover = 0;
-  for (const std::size_t n : {125u, 250u, 500u, 1000u, 2000u, 4000u, 8000u}) {
+  for (const std::size_t n : {64u, 128u, 256u, 512u, 1024u, 2048u, 4096u}) {
     const test::Gas g = test::plummer(n, 1.0, 1.0, 7);
-    const double tt = time_tree(g, o, 20).total / static_cast<double>(n);
+    const double tt = time_tree(g, o, 5).total / static_cast<double>(n);
     const double td = time_direct(g, o);
     std::printf("%8zu %10.3f %10.3f\n", n, 1e6 * tt, 1e6 * td);
     if (crossover == 0 && tt < td) crossover = n;
@@ -91,7 +107,7 @@ int main(int argc, char** argv) {
   if (large) sizes.push_back(1000000);
   for (const std::size_t n : sizes) {
     const test::Gas g = test::plummer(n, 1.0, 1.0, 11);
-    const TreeTime t = time_tree(g, o, n > 100000 ? 1 : 3);
+    const TreeTime t = time_tree(g, o, 1);
     const double td = time_direct(g, o);
     const double per = t.total / static_cast<double>(n);
     std::printf("%8zu %10.3f %10.3f %10.3f %12.2f %10.1f\n", n,
@@ -113,8 +129,11 @@ int main(int argc, char** argv) {
       g.push(r * ux, r * uy, r * uz, 1.0 / n, test::kEta * std::cbrt(1.0 / n / rho));
     }
     const TreeTime t = time_tree(g, o, 10);
+    const WalkCounts c = Tree(g.view(), o).count_interactions();
     std::printf("\nEvrard sphere N = %zu: tree gravity %.3f us per particle (build %.3f us), %.2f ms "
                 "per step\n", n, 1e6 * t.total / n, 1e6 * t.build / n, 1e3 * t.total);
+    std::printf("  per particle: %.0f multipoles, %.0f far + %.0f near particle pairs\n", c.nodes,
+                c.far, c.near);
   }
   return 0;
 }

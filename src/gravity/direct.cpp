@@ -28,6 +28,7 @@ void direct_accelerations(const GasView& sources, const GasView& targets,
     one.append(0, static_cast<std::uint32_t>(sources.n), lo, hi, hmax);
   }
   const bool grad_h = opts.grad_h && sources.zeta != nullptr && targets.zeta != nullptr;
+  const Want want{out.phi != nullptr, grad_h};
   detail::with_softening(opts, [&](const auto& soft) {
     const auto n = static_cast<std::ptrdiff_t>(targets.n);
 #pragma omp parallel
@@ -39,7 +40,7 @@ void direct_accelerations(const GasView& sources, const GasView& targets,
                              grad_h ? targets.zeta[i] : 0.0};
       detail::Accum acc;
       detail::newton_pairs(all, t, soft.support, acc);
-      if (soft.support > 0) detail::kernel_pairs(soft, all, one, t, grad_h, scratch, acc);
+      if (soft.support > 0) detail::kernel_pairs(soft, all, one, t, want, scratch, acc);
       out.ax[i] = opts.G * acc.ax, out.ay[i] = opts.G * acc.ay, out.az[i] = opts.G * acc.az;
       if (out.phi) out.phi[i] = opts.G * acc.phi;
     }

@@ -124,7 +124,7 @@ inline void newton_pairs(const SourceList& s, const Target& t, double support, A
 //   phi_i = sum_j m_j [phi(r,h_i) + phi(r,h_j)]/2, including the self term phi(0,h_i) at r = 0.
 template <class S>
 inline void kernel_pairs(const S& soft, const SourceList& s, const NearLeaves& leaves,
-                         const Target& t, bool grad_h, Scratch& scratch, Accum& acc) {
+                         const Target& t, Want want, Scratch& scratch, Accum& acc) {
   // Pass 1, branch free within a leaf: indices of the close pairs (a few tens of the candidates);
   // leaves whose box is out of reach of this target are skipped whole.
   const double s2 = soft.support * soft.support;
@@ -163,10 +163,10 @@ inline void kernel_pairs(const S& soft, const SourceList& s, const NearLeaves& l
     }
     const double r = std::sqrt(r2);
     double pi, gi, wi, pj, gj, wj;
-    softened(soft, r, t.h, grad_h, pi, gi, wi);
-    softened(soft, r, s.h[j], grad_h, pj, gj, wj);
+    softened(soft, r, t.h, want, pi, gi, wi);
+    softened(soft, r, s.h[j], want, pj, gj, wj);
     double f = 0.5 * (gi + gj);
-    if (grad_h) f += 0.5 * (t.zeta * wi + s.zeta[j] * wj);
+    if (want.dw) f += 0.5 * (t.zeta * wi + s.zeta[j] * wj);
     const double fr = s.m[j] * f / r;
     acc.ax -= fr * dx, acc.ay -= fr * dy, acc.az -= fr * dz;
     acc.phi += s.m[j] * 0.5 * (pi + pj);

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <string>
 
+#include "orbita/core/config.hpp"
 #include "orbita/core/errors.hpp"
 #include "orbita/gravity/options.hpp"
 
@@ -26,6 +27,19 @@ const char* to_string(Softening s) {
       return "kernel";
   }
   return "?";
+}
+
+TreeOptions read_tree_options(Section& s) {
+  TreeOptions o;
+  o.theta = s.number("theta", o.theta, Bounds::between(0.0, 1.0));
+  o.softening = s.choice<Softening>("softening", "kernel",
+                                    {{"kernel", Softening::kernel},
+                                     {"newtonian", Softening::newtonian}});
+  o.grad_h = s.boolean("grad_h", o.grad_h);
+  o.leaf_size = static_cast<int>(s.integer("leaf_size", o.leaf_size, Bounds::between(1, 64)));
+  o.group_size = static_cast<int>(s.integer("group_size", o.group_size, Bounds::between(1, 1024)));
+  o.validate();
+  return o;
 }
 
 }  // namespace orbita::gravity

@@ -38,7 +38,7 @@ double point_mass_gas_forces(const GasView& gas, const PointView& points, const 
           const double hk = std::max(gas.h[i], points.eps ? points.eps[k] : 0.0);
           double pot, dpdr, dwdr;
           if (r > 0) {
-            softened(soft, r, hk, false, pot, dpdr, dwdr);
+            softened(soft, r, hk, Want{true, false}, pot, dpdr, dwdr);
           } else {
             pot = soft.phi0(hk), dpdr = 0;  // coincident: no force, finite (or no) potential
           }

@@ -79,6 +79,7 @@ void walk(const S& soft, const Tree& src, const Tree& tgt, const GasOutput& out)
   const TreeOptions& o = src.options();
   const std::vector<std::int32_t> groups = tgt.groups();
   const bool grad_h = o.grad_h && src.zeta() != nullptr && tgt.zeta() != nullptr;
+  const Want want{out.phi != nullptr, grad_h};
   const double G = o.G;
 #pragma omp parallel
   {
@@ -93,7 +94,7 @@ void walk(const S& soft, const Tree& src, const Tree& tgt, const GasOutput& out)
         detail::Accum acc;
         detail::newton_pairs(L.far, t, soft.support, acc);
         detail::newton_pairs(L.near, t, soft.support, acc);
-        if (soft.support > 0) detail::kernel_pairs(soft, L.near, L.leaves, t, grad_h, L.scratch, acc);
+        if (soft.support > 0) detail::kernel_pairs(soft, L.near, L.leaves, t, want, L.scratch, acc);
         detail::node_terms(L.nodes, t, acc);
         const std::uint32_t i = tgt.original(k);
         out.ax[i] = G * acc.ax, out.ay[i] = G * acc.ay, out.az[i] = G * acc.az;

@@ -4,6 +4,7 @@
 //   phi(r, h) = -phi_K(r/h) / h,   dphi/dr = g_K(r/h) / h^2,   g_K = M(q)/q^2,
 // with M(q) the kernel mass enclosed within q. For r >= R h (R = kernel radius) M = 1 and the
 // potential is exactly -1/r. The shapes phi_K, g_K come from orbita/sph (SoftenedGravity<K>).
+#include "orbita/gravity/softening.hpp"
 #include "orbita/sph/kernels.hpp"
 
 namespace orbita::gravity {
@@ -12,12 +13,12 @@ template <class K>
 struct KernelSoftening {
   double support = K::radius;
   double phi0(double h) const { return -K::grav_potential(0.0) / h; }
-  void inner(double r, double h, bool want_dw, double& phi, double& dphidr, double& dwdr) const {
+  void inner(double r, double h, Want w, double& phi, double& dphidr, double& dwdr) const {
     const double hinv = 1.0 / h;
     const double q = r * hinv;
-    phi = -K::grav_potential(q) * hinv;
+    phi = w.phi ? -K::grav_potential(q) * hinv : 0.0;
     dphidr = K::grav_force(q) * hinv * hinv;
-    dwdr = want_dw ? sph::Kernel<K, 3>::dWdr(r, h) : 0.0;
+    dwdr = w.dw ? sph::Kernel<K, 3>::dWdr(r, h) : 0.0;
   }
 };
 

@@ -34,4 +34,9 @@ struct TreeOptions {
 
 const char* to_string(Softening s);
 
+// Reads the scene's gravity table, e.g. [sph.gravity]: theta, softening ("kernel" | "newtonian"),
+// grad_h, leaf_size, group_size. G and the kernel are not read here: the caller sets them from
+// the unit system and the SPH kernel choice, so gravity and hydrodynamics cannot disagree.
+TreeOptions read_tree_options(Section& s);
+
 }  // namespace orbita::gravity
