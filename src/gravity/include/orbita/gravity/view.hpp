@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "orbita/core/particles.hpp"
 #include "orbita/core/vec3.hpp"
 
 namespace orbita::gravity {
@@ -32,6 +33,10 @@ struct GasView {
   static GasView of(const std::vector<double>& x, const std::vector<double>& y,
                     const std::vector<double>& z, const std::vector<double>& m,
                     const std::vector<double>& h, const std::vector<double>* zeta = nullptr);
+  // View over a GasParticles set (positions, masses, smoothing lengths).
+  static GasView of(const GasParticles& g, const std::vector<double>* zeta = nullptr) {
+    return of(g.x, g.y, g.z, g.m, g.h, zeta);
+  }
 };
 
 // Where accelerations (and optionally the potential) are written, one entry per target.
@@ -45,6 +50,10 @@ struct GasOutput {
   // Resizes the vectors to n and views them. `phi` may be null.
   static GasOutput of(std::size_t n, std::vector<double>& ax, std::vector<double>& ay,
                       std::vector<double>& az, std::vector<double>* phi = nullptr);
+  // Writes into a GasParticles set's ax, ay, az (resized to its size).
+  static GasOutput of(GasParticles& g, std::vector<double>* phi = nullptr) {
+    return of(g.size(), g.ax, g.ay, g.az, phi);
+  }
 };
 
 // Point masses (stars, planets, sinks). `eps` is an optional per-point softening length (same
@@ -58,6 +67,9 @@ struct PointView {
   void validate(const char* what) const;
   static PointView of(const std::vector<Vec3>& pos, const std::vector<double>& m,
                       const std::vector<double>* eps = nullptr);
+  static PointView of(const PointMasses& p, const std::vector<double>* eps = nullptr) {
+    return of(p.pos, p.mass, eps);
+  }
 };
 
 // Accelerations (and optionally potentials) of point masses, one per point.
