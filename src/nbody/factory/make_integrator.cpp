@@ -1,4 +1,5 @@
 // Integrator selection by [nbody] integrator.
+#include "../ias15/ias15.hpp"
 #include "../leapfrog/leapfrog.hpp"
 #include "../wh/wisdom_holman.hpp"
 #include "orbita/core/errors.hpp"
@@ -10,7 +11,7 @@ std::unique_ptr<Integrator> make_integrator(const Options& opts) {
   switch (opts.integrator) {
     case IntegratorKind::wh: return std::make_unique<detail::WisdomHolman>(opts);
     case IntegratorKind::leapfrog: return std::make_unique<detail::Leapfrog>(opts);
-    case IntegratorKind::ias15:
+    case IntegratorKind::ias15: return std::make_unique<detail::Ias15>(opts);
     case IntegratorKind::hybrid: break;
   }
   throw ConfigError("[nbody]", "integrator", "not available in this build yet");

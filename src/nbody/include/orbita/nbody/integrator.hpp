@@ -36,6 +36,9 @@ class Integrator {
   virtual void init(const PointMasses& bodies, double t0) = 0;
   // Advances by one step (dt from the options; adaptive integrators may take their own).
   virtual void step() = 0;
+  // Steps until time() reaches t. Adaptive integrators shorten the last step to end exactly at t;
+  // fixed-step ones stop at the last step boundary not beyond t (within dt/2 of it).
+  virtual void integrate_to(double t);
   virtual double time() const = 0;
   // Barycentric state at time(), synchronised and with correctors applied, without disturbing
   // the (possibly unsynchronised) internal state.
