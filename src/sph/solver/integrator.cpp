@@ -28,7 +28,9 @@ void Integrator::drift(GasState& s, const std::vector<double>& vx, const std::ve
                        const std::vector<double>& vz, double dt) {
   const Box& b = hydro_.box();
   const std::size_t n = s.size();
-  const bool evolve_h = hydro_.options().h_mode == HMode::evolved;
+  // Evolved h integrates dh/dt = h div v / d; adaptive h uses the same as the predictor for the
+  // Newton-Raphson solve (Price et al. 2018, sec. 2.3.3), which then needs ~1-2 iterations.
+  const bool evolve_h = hydro_.options().h_mode != HMode::global;
   for (std::size_t i = 0; i < n; ++i) {
     s.x[i] = b.wrap(0, s.x[i] + dt * vx[i]);
     s.y[i] = b.wrap(1, s.y[i] + dt * vy[i]);

@@ -27,6 +27,8 @@ template <class K, int Dim>
 class HydroImpl final : public Hydro {
   using Kern = Kernel<K, Dim>;
   static constexpr double R = K::radius;
+  // Below this many particles the OpenMP fork/join costs more than the loops.
+  static constexpr std::size_t kParallelMin = 4000;
 
  public:
   HydroImpl(const SphOptions& o, const Box& b) : opt_(o), box_(b) {}
@@ -47,7 +49,7 @@ class HydroImpl final : public Hydro {
     tree_.update_hmax(s.h.data());
     std::uint64_t count = 0;
     bool failed = false;
-#pragma omp parallel reduction(+ : count) reduction(|| : failed)
+#pragma omp parallel reduction(+ : count) reduction(|| : failed) if (n > kParallelMin)
     {
       Candidates c;
 #pragma omp for schedule(dynamic, 8)
@@ -90,7 +92,7 @@ class HydroImpl final : public Hydro {
     for (std::size_t i = 0; i < n; ++i)
       pterm_[i] = lecture ? s.P[i] / s.rho[i] : s.P[i] / (s.omega[i] * s.rho[i] * s.rho[i]);
     std::uint64_t count = 0;
-#pragma omp parallel reduction(+ : count)
+#pragma omp parallel reduction(+ : count) if (n > kParallelMin)
     {
       Candidates c;
 #pragma omp for schedule(dynamic, 8)
@@ -128,7 +130,7 @@ class HydroImpl final : public Hydro {
   double timestep(const GasState& s) const override {
     double dt = INFINITY;
     const std::size_t n = s.size();
-#pragma omp parallel for reduction(min : dt)
+#pragma omp parallel for reduction(min : dt) if (n > kParallelMin)
     for (std::size_t i = 0; i < n; ++i) {
       const double vs = std::max(s.vsig[i], s.cs[i]);
       if (vs > 0) dt = std::min(dt, opt_.courant * s.h[i] / vs);

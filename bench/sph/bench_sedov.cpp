@@ -1,0 +1,98 @@
+// SPH throughput on the Sedov blast (the Phantom/SWIFT benchmark problem).
+//
+//   bench_sph [--sizes 32,64] [--threads 1,2] [--steps 20] [--big] [--kernel cubic]
+//
+// For each lattice size n^3 and thread count: runs the blast to t = 0.005 (so that the shock is
+// resolved and h varies), then times `steps` further steps and reports particle-steps/s,
+// force-loop pair interactions/s, time per phase (orbita::PhaseTimers) and bytes per particle of
+// the particle state. --big adds 128^3. Reference (this machine): Phantom, 44,928 particles,
+// cubic kernel, 2 threads: 1.56e5 particle-steps/s.
+#include <omp.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "orbita/sph/kernels.hpp"
+#include "orbita/sph/simulation.hpp"
+
+using namespace orbita::sph;
+
+namespace {
+
+std::vector<int> parse_list(const char* s) {
+  std::vector<int> v;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) v.push_back(std::stoi(item));
+  return v;
+}
+
+void run(int n, int threads, int steps, KernelKind kernel) {
+  omp_set_num_threads(threads);
+  SphOptions o;
+  o.kernel = kernel;
+  SedovParams p;
+  p.n = static_cast<double>(n) * n * n;
+  Simulation sim(o, sedov_setup(p, o));
+  sim.run_to(0.005);
+  // Reset the phase timers' baseline by recording the totals before the timed steps.
+  const auto before = sim.hydro().timers().phases();
+  const auto t0 = std::chrono::steady_clock::now();
+  std::uint64_t pairs = 0, dpairs = 0;
+  for (int k = 0; k < steps; ++k) {
+    sim.step(1e9);
+    pairs += sim.hydro().force_interactions();
+    dpairs += sim.hydro().density_interactions();
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double N = static_cast<double>(sim.gas().size());
+  std::size_t bytes = sizeof(std::uint64_t);
+  for (const auto& a : sim.gas().named_arrays()) bytes += sizeof(double) * (a.second->size() > 0);
+  std::printf("sedov %d^3 (%zu particles, %s) threads %d: %.3e particle-steps/s, %.3e pairs/s, "
+              "%.1f neighbours, %zu bytes/particle (state), t = %.4f\n",
+              n, sim.gas().size(), std::string(kernel_name(kernel)).c_str(), threads,
+              N * steps / wall, pairs / wall, pairs / (N * steps), bytes, sim.time());
+  std::printf("    density kernel sums per particle-step: %.2f (Newton-Raphson iterations)\n",
+              dpairs / (pairs / (N * steps)) / (N * steps));
+  const auto& after = sim.hydro().timers().phases();
+  for (std::size_t i = 0; i < after.size(); ++i) {
+    const double prev = i < before.size() ? before[i].second : 0.0;
+    std::printf("    %-10s %7.3f s  (%4.1f %%)\n", after[i].first.c_str(), after[i].second - prev,
+                100.0 * (after[i].second - prev) / wall);
+  }
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<int> sizes{32, 64}, threads{1, 2};
+  int steps = 20;
+  KernelKind kernel = KernelKind::cubic;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> const char* {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "missing value after %s\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--sizes") sizes = parse_list(next());
+    else if (a == "--threads") threads = parse_list(next());
+    else if (a == "--steps") steps = std::atoi(next());
+    else if (a == "--big") sizes.push_back(128);
+    else if (a == "--kernel") kernel = parse_kernel(next());
+    else {
+      std::fprintf(stderr, "usage: bench_sph [--sizes 32,64] [--threads 1,2] [--steps N] [--big] [--kernel NAME]\n");
+      return 2;
+    }
+  }
+  for (int n : sizes)
+    for (int t : threads) run(n, t, steps, kernel);
+  return 0;
+}

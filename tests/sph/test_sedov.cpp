@@ -1,0 +1,58 @@
+// Sedov-Taylor blast wave against the self-similar solution.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "orbita/sph/simulation.hpp"
+
+namespace orbita::sph {
+namespace {
+
+TEST(Sedov, ShockRadiusAndEnergyConservation) {
+  // 16^3 particles, E = 1 in a cold (P = 1e-5) unit-density medium, gamma = 5/3, run to
+  // t = 0.05: R = xi0 (E t^2/rho)^(1/5) = 0.3475 with xi0 = 1.15167 (Sedov 1959; Kamm & Timmes
+  // 2007 tabulate xi0 = 1.1517 for gamma = 5/3 in 3D).
+  // The shock is located as the peak of the radially binned density (bins of 0.005 = 1.4 % of
+  // R): SPH smears the jump over ~2 h but the peak sits at the shock, within 2 % (the brief).
+  // Energy: the blast starts from a discontinuous state and the leapfrog error is dominated by
+  // the first steps, ~ dt^2; with courant = 0.1 the worst relative error over the run is
+  // measured at 1.6e-4, bound 2e-4 (the brief). With the default 0.3 it is 1e-3.
+  SphOptions o;
+  o.courant = 0.1;
+  SedovParams p;
+  p.n = 16 * 16 * 16;
+  Simulation sim(o, sedov_setup(p, o));
+  const double E0 = sim.conserved().total();
+  double worst = 0;
+  const double t_end = 0.05;
+  while (sim.time() < t_end) {
+    sim.step(t_end);
+    worst = std::max(worst, std::abs(sim.conserved().total() / E0 - 1.0));
+  }
+  const GasState& g = sim.gas();
+  const int nb = 100;
+  const double rmax = 0.5;
+  std::vector<double> sum(nb, 0.0), cnt(nb, 0.0);
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const double r = std::sqrt(g.x[i] * g.x[i] + g.y[i] * g.y[i] + g.z[i] * g.z[i]);
+    const int b = static_cast<int>(r / rmax * nb);
+    if (b < nb) {
+      sum[b] += g.rho[i];
+      cnt[b] += 1;
+    }
+  }
+  int peak = 0;
+  for (int b = 0; b < nb; ++b)
+    if (cnt[b] > 0 && sum[b] / cnt[b] > sum[peak] / std::max(cnt[peak], 1.0)) peak = b;
+  const double r_shock = (peak + 0.5) * rmax / nb;
+  const double r_exact = 1.15167 * std::pow(1.0 * t_end * t_end / 1.0, 0.2);
+  std::printf("Sedov: shock at %.4f (exact %.4f), max |dE/E0| = %.2e over %llu steps\n", r_shock,
+              r_exact, worst, static_cast<unsigned long long>(sim.steps()));
+  EXPECT_NEAR(r_shock / r_exact, 1.0, 0.02);
+  EXPECT_LE(worst, 2e-4);
+  EXPECT_NEAR(E0, 1.0 + 1e-5 / (2.0 / 3.0), 1e-9);  // injected energy + ambient thermal energy
+}
+
+}  // namespace
+}  // namespace orbita::sph
