@@ -162,11 +162,15 @@ void NeighbourTree::gather(std::size_t leaf, double radius, double kernel_radius
 }
 
 void NeighbourTree::gather_point(double px, double py, double pz, double radius,
-                                 Candidates& out) const {
+                                 double kernel_radius, Candidates& out) const {
   out.clear();
   const double p[3] = {px, py, pz};
-  const double r2 = radius * radius;
-  walk(p, p, [&](double d2, const Node&) { return d2 < r2; }, out);
+  walk(p, p,
+       [&](double d2, const Node& n) {
+         const double reach = std::max(radius, kernel_radius * n.hmax);
+         return d2 < reach * reach;
+       },
+       out);
 }
 
 }  // namespace orbita::sph

@@ -61,8 +61,10 @@ class NeighbourTree {
   // Candidates around leaf `leaf` (index into leaves()). kernel_radius > 0 selects the symmetric
   // criterion with reach kernel_radius * hmax_node.
   void gather(std::size_t leaf, double radius, double kernel_radius, Candidates& out) const;
-  // Candidates within `radius` of an arbitrary point (for interpolation at any position).
-  void gather_point(double px, double py, double pz, double radius, Candidates& out) const;
+  // Candidates within `radius` of an arbitrary point; with kernel_radius > 0 also those whose
+  // node reaches the point, |r - r_j| < kernel_radius * hmax_node (scatter, for interpolation).
+  void gather_point(double px, double py, double pz, double radius, double kernel_radius,
+                    Candidates& out) const;
 
  private:
   void build_node(std::size_t node, std::uint32_t start, std::uint32_t count, int leaf_size);
