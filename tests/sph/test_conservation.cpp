@@ -103,3 +103,33 @@ TEST(Conservation, ViscosityAndConductivityConserveEnergy) {
 
 }  // namespace
 }  // namespace orbita::sph
+
+namespace orbita::sph {
+namespace {
+
+TEST(Conservation, AngularMomentumInCentralPotential) {
+  // A blob of gas (open boundaries) orbiting a point mass: pair forces act along r_ij and the
+  // external force along r_i, and leapfrog kicks/drifts preserve r x v for central forces, so
+  // total angular momentum is conserved to round-off (~1e-15 per step); bound 1e-12 after 30
+  // steps. Energy (with the external potential) to the integration error, bound 1e-4.
+  SphOptions o;
+  o.external = ExternalType::point_mass;
+  o.external_mass = 10.0;
+  o.external_softening = 0.0;
+  UniformParams p;
+  p.n = 1000;
+  p.u = 0.1;
+  p.box = Box{{0.8, -0.2, -0.2}, {1.2, 0.2, 0.2}, {false, false, false}};
+  InitialConditions ic = uniform_setup(p, o);
+  for (std::size_t i = 0; i < ic.gas.size(); ++i) ic.gas.vy[i] = std::sqrt(10.0 / ic.gas.x[i]);
+  Simulation sim(o, std::move(ic));
+  const Conserved c0 = sim.conserved();
+  for (int k = 0; k < 30; ++k) sim.step(1e9);
+  const Conserved c1 = sim.conserved();
+  EXPECT_LT((c1.angular_momentum - c0.angular_momentum).norm() / c0.angular_momentum.norm(), 1e-12);
+  EXPECT_NEAR(c1.total() / c0.total(), 1.0, 1e-4);
+  EXPECT_LT(c1.potential, 0.0);
+}
+
+}  // namespace
+}  // namespace orbita::sph
