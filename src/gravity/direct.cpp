@@ -16,17 +16,6 @@ void direct_accelerations(const GasView& sources, const GasView& targets,
   out.validate("direct gravity output");
   detail::SourceList all;
   all.append(sources.x, sources.y, sources.z, sources.m, sources.h, sources.zeta, 0, sources.n);
-  // One pseudo-leaf holding every source (its box and largest h), for kernel_pairs.
-  detail::NearLeaves one;
-  {
-    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300}, hmax = 0;
-    for (std::size_t j = 0; j < sources.n; ++j) {
-      const double p[3] = {sources.x[j], sources.y[j], sources.z[j]};
-      for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
-      hmax = std::max(hmax, sources.h[j]);
-    }
-    one.append(0, static_cast<std::uint32_t>(sources.n), lo, hi, hmax);
-  }
   const bool grad_h = opts.grad_h && sources.zeta != nullptr && targets.zeta != nullptr;
   const Want want{out.phi != nullptr, grad_h};
   detail::with_softening(opts, [&](const auto& soft) {
@@ -39,8 +28,13 @@ void direct_accelerations(const GasView& sources, const GasView& targets,
       const detail::Target t{targets.x[i], targets.y[i], targets.z[i], targets.h[i],
                              grad_h ? targets.zeta[i] : 0.0};
       detail::Accum acc;
-      detail::newton_pairs(all, t, soft.support, acc);
-      if (soft.support > 0) detail::kernel_pairs(soft, all, one, t, want, scratch, acc);
+      if (soft.support > 0) {
+        scratch.fit(all.n);
+        detail::newton_pairs(all, t, soft.support, acc, scratch.flag.data());
+        detail::kernel_pairs(soft, all, t, want, scratch, acc);
+      } else {
+        detail::newton_pairs(all, t, soft.support, acc);
+      }
       out.ax[i] = opts.G * acc.ax, out.ay[i] = opts.G * acc.ay, out.az[i] = opts.G * acc.az;
       if (out.phi) out.phi[i] = opts.G * acc.phi;
     }

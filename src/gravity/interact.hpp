@@ -45,29 +45,13 @@ struct SourceList {
   }
 };
 
-// Leaves of a SourceList that may hold kernel pairs: particle range [begin, end) in the list, the
-// leaf's bounding box and largest h, so kernel_pairs can skip leaves out of reach of a target.
-struct NearLeaves {
-  std::vector<std::uint32_t> begin, end;
-  std::vector<double> lox, loy, loz, hix, hiy, hiz, hmax;
-  std::size_t n = 0;
-  void clear() { n = 0; }
-  void append(std::uint32_t b, std::uint32_t e, const double* l, const double* h, double hm) {
-    if (begin.size() <= n) {
-      const std::size_t cap = 2 * n + 16;
-      begin.resize(cap), end.resize(cap);
-      for (auto* v : {&lox, &loy, &loz, &hix, &hiy, &hiz, &hmax}) v->resize(cap);
-    }
-    begin[n] = b, end[n] = e, hmax[n] = hm;
-    lox[n] = l[0], loy[n] = l[1], loz[n] = l[2], hix[n] = h[0], hiy[n] = h[1], hiz[n] = h[2];
-    ++n;
-  }
-};
-
 // Per-thread scratch of kernel_pairs.
 struct Scratch {
+  std::vector<std::uint32_t> flag;   // per source: 1 if r < support * max(h_i, h_j), else 0
   std::vector<std::uint32_t> close;  // indices of the close pairs
-  std::vector<double> gap;           // per near leaf: distance^2 - reach^2
+  void fit(std::size_t n) {
+    if (flag.size() < n) flag.resize(n), close.resize(n);
+  }
 };
 
 // Accepted tree nodes: mass, centre of mass and traceless quadrupole.
@@ -93,8 +77,10 @@ struct Accum {
 };
 
 // Newtonian pairs: every source j with r > 0 and r >= support * max(h_i, h_j) (the rest is left
-// to kernel_pairs). a_i = -sum m_j r_ij / r^3, phi_i = -sum m_j / r.
-inline void newton_pairs(const SourceList& s, const Target& t, double support, Accum& acc) {
+// to kernel_pairs). a_i = -sum m_j r_ij / r^3, phi_i = -sum m_j / r. If `close` is given, it
+// receives 1 for the sources left to kernel_pairs and 0 for the others.
+inline void newton_pairs(const SourceList& s, const Target& t, double support, Accum& acc,
+                         std::uint32_t* __restrict close = nullptr) {
   double ax = 0, ay = 0, az = 0, phi = 0;
   const double s2 = support * support;
   const double* __restrict sx = s.x.data();
@@ -107,7 +93,9 @@ inline void newton_pairs(const SourceList& s, const Target& t, double support, A
     const double dx = t.x - sx[j], dy = t.y - sy[j], dz = t.z - sz[j];
     const double r2 = dx * dx + dy * dy + dz * dz;
     const double hm = t.h > sh[j] ? t.h : sh[j];
-    const bool newton = r2 > 0.0 && r2 >= s2 * hm * hm;
+    const bool inside = r2 < s2 * hm * hm;
+    const bool newton = r2 > 0.0 && !inside;
+    if (close) close[j] = inside ? 1u : 0u;
     const double rinv = newton ? rsqrt(r2) : 0.0;
     const double mr = sm[j] * rinv;
     const double mr3 = mr * rinv * rinv;
@@ -123,54 +111,36 @@ inline void newton_pairs(const SourceList& s, const Target& t, double support, A
 //         -sum_j m_j/2 [zeta_i W'(r,h_i) + zeta_j W'(r,h_j)] rhat        (zeta = zeta/Omega)
 //   phi_i = sum_j m_j [phi(r,h_i) + phi(r,h_j)]/2, including the self term phi(0,h_i) at r = 0.
 template <class S>
-inline void kernel_pairs(const S& soft, const SourceList& s, const NearLeaves& leaves,
-                         const Target& t, Want want, Scratch& scratch, Accum& acc) {
-  // Pass 1, branch free within a leaf: indices of the close pairs (a few tens of the candidates);
-  // leaves whose box is out of reach of this target are skipped whole.
-  const double s2 = soft.support * soft.support;
-  std::vector<std::uint32_t>& close = scratch.close;
-  if (close.size() < s.n) close.resize(s.n);
-  if (scratch.gap.size() < leaves.n) scratch.gap.resize(leaves.n);
+inline void kernel_pairs(const S& soft, const SourceList& s, const Target& t, Want want,
+                         Scratch& scratch, Accum& acc) {
+  // Compaction of the close pairs flagged by newton_pairs (branch free).
   std::size_t nc = 0;
-  // gap < 0: the leaf box is within reach support * max(h_i, h_leaf) of the target (vectorised).
-  double* __restrict gap = scratch.gap.data();
-#pragma omp simd
-  for (std::size_t l = 0; l < leaves.n; ++l) {
-    const double gx = std::max(std::max(leaves.lox[l] - t.x, t.x - leaves.hix[l]), 0.0);
-    const double gy = std::max(std::max(leaves.loy[l] - t.y, t.y - leaves.hiy[l]), 0.0);
-    const double gz = std::max(std::max(leaves.loz[l] - t.z, t.z - leaves.hiz[l]), 0.0);
-    const double hm = t.h > leaves.hmax[l] ? t.h : leaves.hmax[l];
-    gap[l] = gx * gx + gy * gy + gz * gz - s2 * hm * hm;
+  const std::uint32_t* __restrict flag = scratch.flag.data();
+  std::uint32_t* __restrict close = scratch.close.data();
+  for (std::size_t j = 0; j < s.n; ++j) {
+    close[nc] = static_cast<std::uint32_t>(j);
+    nc += flag[j];
   }
-  for (std::size_t l = 0; l < leaves.n; ++l) {
-    if (gap[l] >= 0) continue;
-    for (std::size_t j = leaves.begin[l]; j < leaves.end[l]; ++j) {
-      const double dx = t.x - s.x[j], dy = t.y - s.y[j], dz = t.z - s.z[j];
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      const double hj = t.h > s.h[j] ? t.h : s.h[j];
-      close[nc] = static_cast<std::uint32_t>(j);
-      nc += r2 < s2 * hj * hj ? 1 : 0;
-    }
-  }
-  // Pass 2: the kernel terms of the close pairs.
+  double ax = 0, ay = 0, az = 0, phi = 0;
   for (std::size_t c = 0; c < nc; ++c) {
     const std::size_t j = close[c];
     const double dx = t.x - s.x[j], dy = t.y - s.y[j], dz = t.z - s.z[j];
     const double r2 = dx * dx + dy * dy + dz * dz;
     if (r2 == 0.0) {
-      acc.phi += s.m[j] * 0.5 * (soft.phi0(t.h) + soft.phi0(s.h[j]));
+      phi += s.m[j] * 0.5 * (soft.phi0(t.h) + soft.phi0(s.h[j]));
       continue;
     }
-    const double r = std::sqrt(r2);
+    const double rinv = rsqrt(r2), r = r2 * rinv;
     double pi, gi, wi, pj, gj, wj;
     softened(soft, r, t.h, want, pi, gi, wi);
     softened(soft, r, s.h[j], want, pj, gj, wj);
     double f = 0.5 * (gi + gj);
     if (want.dw) f += 0.5 * (t.zeta * wi + s.zeta[j] * wj);
-    const double fr = s.m[j] * f / r;
-    acc.ax -= fr * dx, acc.ay -= fr * dy, acc.az -= fr * dz;
-    acc.phi += s.m[j] * 0.5 * (pi + pj);
+    const double fr = s.m[j] * f * rinv;
+    ax -= fr * dx, ay -= fr * dy, az -= fr * dz;
+    phi += s.m[j] * 0.5 * (pi + pj);
   }
+  acc.ax += ax, acc.ay += ay, acc.az += az, acc.phi += phi;
 }
 
 // Multipole nodes to quadrupole order, with d = x_i - com and Q traceless:

@@ -43,13 +43,12 @@ double box_box_dist2(const Node& a, const Node& b) {
 struct Lists {
   detail::SourceList far, near;
   detail::NodeList nodes;
-  detail::NearLeaves leaves;         // the leaves of `near`
   detail::Scratch scratch;           // of kernel_pairs
 };
 
 // Builds the interaction lists of target group `g` against the source tree.
 void build_lists(const Tree& src, const Node& g, double support, Lists& L) {
-  L.far.clear(), L.near.clear(), L.nodes.clear(), L.leaves.clear();
+  L.far.clear(), L.near.clear(), L.nodes.clear();
   const auto& nodes = src.nodes();
   const auto nn = static_cast<std::int32_t>(nodes.size());
   for (std::int32_t i = 0; i < nn;) {
@@ -60,13 +59,8 @@ void build_lists(const Tree& src, const Node& g, double support, Lists& L) {
       L.nodes.append(s.com, s.mass, s.quad);
       i = s.next;
     } else if (s.leaf) {
-      if (near) {
-        const auto b = static_cast<std::uint32_t>(L.near.n);
-        L.near.append(src.x(), src.y(), src.z(), src.m(), src.h(), src.zeta(), s.begin, s.end);
-        L.leaves.append(b, static_cast<std::uint32_t>(L.near.n), s.lo, s.hi, s.hmax);
-      } else {
-        L.far.append(src.x(), src.y(), src.z(), src.m(), src.h(), src.zeta(), s.begin, s.end);
-      }
+      (near ? L.near : L.far)
+          .append(src.x(), src.y(), src.z(), src.m(), src.h(), src.zeta(), s.begin, s.end);
       i = s.next;
     } else {
       ++i;
@@ -93,8 +87,13 @@ void walk(const S& soft, const Tree& src, const Tree& tgt, const GasOutput& out)
                                grad_h ? tgt.zeta()[k] : 0.0};
         detail::Accum acc;
         detail::newton_pairs(L.far, t, soft.support, acc);
-        detail::newton_pairs(L.near, t, soft.support, acc);
-        if (soft.support > 0) detail::kernel_pairs(soft, L.near, L.leaves, t, want, L.scratch, acc);
+        if (soft.support > 0) {
+          L.scratch.fit(L.near.n);
+          detail::newton_pairs(L.near, t, soft.support, acc, L.scratch.flag.data());
+          detail::kernel_pairs(soft, L.near, t, want, L.scratch, acc);
+        } else {
+          detail::newton_pairs(L.near, t, soft.support, acc);
+        }
         detail::node_terms(L.nodes, t, acc);
         const std::uint32_t i = tgt.original(k);
         out.ax[i] = G * acc.ax, out.ay[i] = G * acc.ay, out.az[i] = G * acc.az;
