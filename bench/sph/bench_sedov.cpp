@@ -10,6 +10,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -41,6 +42,12 @@ void run(int n, int threads, int steps, KernelKind kernel) {
   sim.run_to(0.005);
   // Reset the phase timers' baseline by recording the totals before the timed steps.
   const auto before = sim.hydro().timers().phases();
+  auto cpu_now = [] {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+  };
+  const double cpu0 = cpu_now();
   const auto t0 = std::chrono::steady_clock::now();
   std::uint64_t pairs = 0, dpairs = 0;
   for (int k = 0; k < steps; ++k) {
@@ -49,6 +56,7 @@ void run(int n, int threads, int steps, KernelKind kernel) {
     dpairs += sim.hydro().density_interactions();
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double cpu = cpu_now() - cpu0;
   const double N = static_cast<double>(sim.gas().size());
   std::size_t bytes = sizeof(std::uint64_t);
   for (const auto& a : sim.gas().named_arrays()) bytes += sizeof(double) * (a.second->size() > 0);
@@ -56,6 +64,10 @@ void run(int n, int threads, int steps, KernelKind kernel) {
               "%.1f neighbours, %zu bytes/particle (state), t = %.4f\n",
               n, sim.gas().size(), std::string(kernel_name(kernel)).c_str(), threads,
               N * steps / wall, pairs / wall, pairs / (N * steps), bytes, sim.time());
+  // On a shared machine wall time includes waiting for a core; CPU time does not. The
+  // "per core" rate x threads is what an idle machine would give with perfect scaling.
+  std::printf("    CPU %.2f s for %.2f s wall (%.2f cores busy): %.3e particle-steps per CPU-second\n",
+              cpu, wall, cpu / wall, N * steps / cpu);
   std::printf("    density kernel sums per particle-step: %.2f (Newton-Raphson iterations)\n",
               dpairs / (pairs / (N * steps)) / (N * steps));
   const auto& after = sim.hydro().timers().phases();

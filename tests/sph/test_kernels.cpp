@@ -78,6 +78,16 @@ TYPED_TEST(KernelTest, CompactSupportAndPositiveInside) {
   EXPECT_DOUBLE_EQ(K::f(0.0), K::f(1e-9));  // smooth (no cusp) at the centre
 }
 
+TYPED_TEST(KernelTest, CombinedValueAndDerivativeAgree) {
+  using K = TypeParam;
+  for (double q = 0.0; q < K::radius * 1.1; q += 0.013) {
+    double f, df;
+    K::f_df(q, f, df);
+    EXPECT_NEAR(f, K::f(q), 1e-13 * (1 + std::abs(K::f(0.0))));
+    EXPECT_NEAR(df, K::df(q), 1e-12 * (1 + std::abs(K::f(0.0))));
+  }
+}
+
 TYPED_TEST(KernelTest, LectureCubicIsExact) {
   using K = TypeParam;
   if constexpr (K::kind == KernelKind::cubic) {

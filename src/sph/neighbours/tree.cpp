@@ -43,6 +43,8 @@ void NeighbourTree::build_node(std::size_t ni, std::uint32_t start, std::uint32_
     for (int a = 0; a < 3; ++a) {
       nd.lo[a] = lo[a];
       nd.hi[a] = hi[a];
+      nd.centre[a] = 0.5 * (lo[a] + hi[a]);
+      nd.half[a] = 0.5 * (hi[a] - lo[a]);
     }
     nd.start = start;
     nd.count = count;
@@ -117,14 +119,19 @@ void NeighbourTree::walk(const double glo[3], const double ghi[3], Accept&& acce
     double d2 = 0, shift[3] = {0, 0, 0};
     bool per_particle = false;
     for (int a = 0; a < 3; ++a) {
-      const double nc = 0.5 * (n.lo[a] + n.hi[a]), ne = 0.5 * (n.hi[a] - n.lo[a]);
-      double dc = nc - gc[a];
+      const double ne = n.half[a];
+      double dc = n.centre[a] - gc[a];
       if (box_.periodic[a]) {
         const double L = box_.length(a);
         if (ne + ge[a] < 0.25 * L) {
-          const double k = std::round(dc / L);
-          dc -= k * L;
-          shift[a] = k * L;
+          // Both centres lie in the box, so |dc| < L and one image shift suffices.
+          if (dc > 0.5 * L) {
+            dc -= L;
+            shift[a] = L;
+          } else if (dc < -0.5 * L) {
+            dc += L;
+            shift[a] = -L;
+          }
         } else {
           // Too large for one image: do not prune on this axis.
           dc = 0;

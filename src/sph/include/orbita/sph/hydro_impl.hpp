@@ -168,9 +168,10 @@ class HydroImpl final : public Hydro {
       if (r2 >= r2max) continue;
       const double q = std::sqrt(r2) * hi;
       const double mj = s.m[c.j[k]];
-      const double f = K::f(q);
+      double f, df;
+      K::f_df(q, f, df);
       rho += mj * f;
-      dr += mj * (Dim * f + q * K::df(q));
+      dr += mj * (Dim * f + q * df);
       ++nn;
     }
     const double norm = Kern::sigma * inverse_power<Dim>(hi);
@@ -188,11 +189,11 @@ class HydroImpl final : public Hydro {
     }
   }
 
-  // Newton-Raphson for h_i with rho(h) = m (eta/h)^d, on candidates cached with 25 % headroom;
+  // Newton-Raphson for h_i with rho(h) = m (eta/h)^d, on candidates cached with 10 % headroom;
   // regathers with a larger radius when h outgrows the cache.
   bool adaptive_leaf(GasState& s, std::size_t l, Candidates& c, std::uint64_t& count) {
     const auto& node = tree_.node(tree_.leaves()[l]);
-    double cache_h = 1.25 * node.hmax;
+    double cache_h = 1.1 * node.hmax;
     for (int attempt = 0; attempt < 8; ++attempt) {
       tree_.gather(l, R * cache_h, 0.0, c);
       bool outgrown = false;

@@ -40,6 +40,7 @@ class NeighbourTree {
  public:
   struct Node {
     double lo[3], hi[3];
+    double centre[3], half[3];  // box centre and half-widths, cached for the walk
     double hmax = 0;  // maximum smoothing length below this node
     std::uint32_t start = 0, count = 0;
     std::int32_t right = -1;  // index of the right child; left child is this + 1; -1 = leaf
@@ -47,7 +48,7 @@ class NeighbourTree {
 
   // Builds the tree over n points. order()[k] is the particle stored at tree position k.
   void build(const double* x, const double* y, const double* z, std::size_t n, const Box& box,
-             int leaf_size = 12);
+             int leaf_size = 16);
   // Declares that the caller permuted its arrays into tree order: indices become positions.
   void set_identity_order();
   // Sets per-node hmax from h, indexed like the arrays given to build (original order).

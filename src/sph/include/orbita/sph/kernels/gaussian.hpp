@@ -32,6 +32,10 @@ struct GaussianKernel {
   static double f(double q) { return q < radius ? std::exp(-q * q) : 0.0; }
   static double df(double q) { return q < radius ? -2.0 * q * std::exp(-q * q) : 0.0; }
   static double df_over_q(double q) { return q < radius ? -2.0 * std::exp(-q * q) : 0.0; }
+  static void f_df(double q, double& f, double& df) {
+    f = q < radius ? std::exp(-q * q) : 0.0;
+    df = -2.0 * q * f;
+  }
 
   // Enclosed mass fraction M(q).
   static double grav_mass(double q) {

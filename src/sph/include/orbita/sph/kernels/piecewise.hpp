@@ -86,6 +86,22 @@ struct PiecewiseShape {
     return s;
   }
 
+  // f and df/dq together (one interval lookup).
+  constexpr void f_df(double q, double& fv, double& dfv) const {
+    if (q >= radius()) {
+      fv = dfv = 0.0;
+      return;
+    }
+    const auto& c = coef[piece(q)];
+    double s = c[Deg], d = 0.0;
+    for (std::size_t k = Deg; k-- > 0;) {
+      d = d * q + s;
+      s = s * q + c[k];
+    }
+    fv = s;
+    dfv = d;
+  }
+
   // (df/dq)/q, finite at q = 0 because every kernel has c_1 = 0 on its first piece
   // (checked in finalize).
   constexpr double df_over_q(double q) const {
