@@ -1,7 +1,7 @@
 # orbita::render: the only target that sees VTK and OSMesa. Public headers (include/) take particle
 # views and io types only; VTK and OSMesa stay PRIVATE so nothing else depends on them.
 find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonColor IOXML IOImage
+  CommonCore CommonDataModel CommonColor IOXML IOImage InteractionStyle
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
   RenderingContext2D RenderingContextOpenGL2 ChartsCore ViewsContext2D
   RenderingVolume RenderingVolumeOpenGL2)

@@ -12,6 +12,7 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkProperty2D.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
@@ -19,6 +20,7 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <iomanip>
@@ -59,7 +61,8 @@ vtkSmartPointer<vtkActor> polyline_actor(const std::vector<Point2>& pts, const d
 vtkSmartPointer<vtkTextActor> text(const std::string& s, int x, int y, int size, bool right) {
   auto t = vtkSmartPointer<vtkTextActor>::New();
   t->SetInput(s.c_str());
-  t->SetDisplayPosition(x, y);
+  t->GetPositionCoordinate()->SetCoordinateSystemToViewport();  // pixels in its renderer
+  t->GetPositionCoordinate()->SetValue(x, y);
   t->GetTextProperty()->SetFontSize(size);
   t->GetTextProperty()->SetColor(0.95, 0.95, 0.95);
   t->GetTextProperty()->SetJustification(right ? VTK_TEXT_RIGHT : VTK_TEXT_LEFT);
@@ -84,7 +87,10 @@ vtkSmartPointer<vtkImageActor> background_actor(const FrameScene& s) {
   return actor;
 }
 
-vtkSmartPointer<vtkScalarBarActor> colour_bar(const FrameScene& s) {
+// Font size in pixels for a picture `height` pixels tall (16 px at 512).
+int font(int height, double at512) { return std::max(9, int(std::lround(at512 * height / 512.0))); }
+
+vtkSmartPointer<vtkScalarBarActor> colour_bar(const FrameScene& s, int height, bool panel) {
   vtkNew<vtkLookupTable> lut;
   lut->SetNumberOfTableValues(256);
   for (int k = 0; k < 256; ++k) {
@@ -95,15 +101,30 @@ vtkSmartPointer<vtkScalarBarActor> colour_bar(const FrameScene& s) {
   if (s.scale.log) lut->SetScaleToLog10();
   auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
   bar->SetLookupTable(lut);
-  bar->SetTitle(s.colour_title.c_str());
   bar->SetNumberOfLabels(5);
   bar->SetLabelFormat(s.scale.log ? "%.2g" : "%.3g");
-  bar->SetPosition(0.86, 0.1);
-  bar->SetWidth(0.12);
-  bar->SetHeight(0.8);
   bar->UnconstrainedFontSizeOn();
-  bar->GetTitleTextProperty()->SetFontSize(13);
-  bar->GetLabelTextProperty()->SetFontSize(12);
+  bar->GetLabelTextProperty()->SetFontSize(font(height, 12));
+  bar->GetLabelTextProperty()->ShadowOff();
+  bar->GetLabelTextProperty()->ItalicOff();
+  if (panel) {
+    // In the side panel (its own viewport): bar on the left, labels right of it; the title is a
+    // separate vertical text (see draw_frame).
+    bar->SetPosition(0.08, 0.08);
+    bar->SetWidth(0.55);
+    bar->SetHeight(0.84);
+    bar->SetBarRatio(0.35);
+  } else {
+    bar->SetTitle(s.colour_title.c_str());
+    bar->GetTitleTextProperty()->SetFontSize(font(height, 12));
+    bar->SetTextPositionToPrecedeScalarBar();
+    bar->SetPosition(0.80, 0.12);
+    bar->SetWidth(0.19);
+    bar->SetHeight(0.74);
+    bar->DrawBackgroundOn();
+    bar->GetBackgroundProperty()->SetColor(0, 0, 0);
+    bar->GetBackgroundProperty()->SetOpacity(0.45);
+  }
   return bar;
 }
 
@@ -130,6 +151,8 @@ RgbImage draw_frame(OffscreenContext& ctx, const FrameScene& s) {
   ren->SetBackground(0.02, 0.02, 0.06);
   win->AddRenderer(ren);
   const int W = ctx.width(), H = ctx.height();
+  const bool panel = s.colour_bar && W > H;
+  const int MW = panel ? H : W;  // width of the map's viewport
 
   if (s.background) ren->AddActor(background_actor(s));
   for (std::size_t b = 0; b < s.trails.size(); ++b)
@@ -144,15 +167,33 @@ RgbImage draw_frame(OffscreenContext& ctx, const FrameScene& s) {
       ren->AddActor(a);
     }
   }
-  if (!s.time_label.empty()) ren->AddActor2D(text(s.time_label, 10, H - 26, 16, false));
+  if (!s.time_label.empty())
+    ren->AddActor2D(text(s.time_label, font(H, 10), H - font(H, 26), font(H, 16), false));
   if (s.scale_bar > 0) {
     const double bx = s.x0 + 0.05 * (s.x1 - s.x0), by = s.y0 + 0.05 * (s.y1 - s.y0);
     const double white[3] = {0.95, 0.95, 0.95};
     ren->AddActor(polyline_actor({{bx, by}, {bx + s.scale_bar, by}}, white, 0.6, 2.5f, 1.0));
-    const int px = int(0.05 * W), py = int(0.05 * H) + 6;
-    ren->AddActor2D(text(s.scale_label, px, py, 14, false));
+    const int px = int(0.05 * MW), py = int(0.05 * H) + 6;
+    ren->AddActor2D(text(s.scale_label, px, py, font(H, 14), false));
   }
-  if (s.colour_bar) ren->AddActor2D(colour_bar(s));
+  // Colour bar: in a side panel when the picture is wider than tall (the map keeps the left
+  // H x H square), else over the map's right edge.
+  vtkNew<vtkRenderer> side;
+  if (panel) {
+    ren->SetViewport(0, 0, double(H) / W, 1);
+    side->SetViewport(double(H) / W, 0, 1, 1);
+    side->SetBackground(0.02, 0.02, 0.06);
+    side->AddActor2D(colour_bar(s, H, true));
+    const int pw = W - H;
+    auto title = text(s.colour_title, int(0.9 * pw), H / 2, font(H, 14), false);
+    title->GetTextProperty()->SetOrientation(90);
+    title->GetTextProperty()->SetJustificationToCentered();
+    title->GetTextProperty()->SetVerticalJustificationToCentered();
+    side->AddActor2D(title);
+    win->AddRenderer(side);
+  } else if (s.colour_bar) {
+    ren->AddActor2D(colour_bar(s, H, false));
+  }
 
   vtkCamera* cam = ren->GetActiveCamera();
   cam->ParallelProjectionOn();
@@ -164,6 +205,7 @@ RgbImage draw_frame(OffscreenContext& ctx, const FrameScene& s) {
   cam->SetClippingRange(1, 20);
   RgbImage img = ctx.capture();
   win->RemoveRenderer(ren);
+  if (panel) win->RemoveRenderer(side);
   return img;
 }
 

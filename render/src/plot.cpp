@@ -14,6 +14,8 @@
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
 
+#include <cmath>
+
 #include "orbita/render/frames.hpp"
 #include "frame.hpp"
 
@@ -30,8 +32,8 @@ RgbImage draw_plot(OffscreenContext& ctx, const PlotSpec& spec) {
   chart->SetTitle(spec.title);
   chart->GetTitleProperties()->SetFontSize(16);
   chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(spec.x_label);
-  chart->GetAxis(vtkAxis::LEFT)->SetTitle(spec.y_label);
-  chart->GetAxis(vtkAxis::LEFT)->SetLogScale(spec.log_y);
+  // Log plots show log10(y) on a linear axis: VTK 9.1's log axes drop the lines of vtkPlotLine.
+  chart->GetAxis(vtkAxis::LEFT)->SetTitle(spec.log_y ? "log10 " + spec.y_label : spec.y_label);
   chart->SetShowLegend(spec.series.size() > 1);
   // Okabe-Ito palette, as in the frames.
   const unsigned char colours[][3] = {{0, 114, 178}, {230, 159, 0}, {0, 158, 115}, {204, 121, 167},
@@ -46,7 +48,7 @@ RgbImage draw_plot(OffscreenContext& ctx, const PlotSpec& spec) {
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
       if (spec.log_y && !(s.y[i] > 0)) continue;
       x->InsertNextValue(s.x[i]);
-      y->InsertNextValue(s.y[i]);
+      y->InsertNextValue(spec.log_y ? std::log10(s.y[i]) : s.y[i]);
     }
     if (x->GetNumberOfTuples() < 2) continue;
     table->AddColumn(x);

@@ -23,6 +23,8 @@ namespace fs = std::filesystem;
 
 // Maps kept between the two passes of a gas run up to this size; beyond it they are recomputed.
 constexpr std::size_t kMapCacheBytes = std::size_t(512) << 20;
+// Size of the time-series charts.
+constexpr int kPlotWidth = 800, kPlotHeight = 500;
 
 struct Outputs {
   fs::path dir, vtk_dir;
@@ -97,7 +99,9 @@ RenderSummary render_run(const fs::path& run_dir, const RenderOptions& o) {
 
   const detail::RunScan scan = detail::scan_run(snapshots, ts, o.axis);
   const std::string prefix = frame_prefix(o, scan.has_gas);
-  FrameRenderer frames(o.resolution, o.resolution);
+  // Gas frames get a side panel for the colour bar.
+  const int panel = scan.has_gas ? 2 * std::max(48, o.resolution / 8) : 0;
+  FrameRenderer frames(o.resolution + panel, o.resolution);
   const std::size_t n = snapshots.size();
   const std::size_t passes = scan.has_gas ? 2 : 1;
   std::optional<Progress> progress;
@@ -177,7 +181,10 @@ RenderSummary render_run(const fs::path& run_dir, const RenderOptions& o) {
       out.summary.vtk_files.push_back(out.dir / "orbits.vtp");
     }
   }
-  if (fs::exists(ts_path)) detail::write_run_plots(frames, ts, scan.units, out.dir, out.summary.pictures);
+  if (fs::exists(ts_path)) {
+    FrameRenderer charts(kPlotWidth, kPlotHeight);
+    detail::write_run_plots(charts, ts, scan.units, out.dir, out.summary.pictures);
+  }
   if (o.movie) {
     const fs::path movie = out.dir / "movie.mp4";
     if (auto why = detail::encode_movie(out.dir, prefix, movie, 10)) {

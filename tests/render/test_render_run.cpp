@@ -112,7 +112,8 @@ TEST_F(RenderRun, GasRunColumnDensityFramesAndVtu) {
   const RenderSummary sum = render_run(run, o);
   for (const char* name : {"Density_column_0000.png", "Density_column_0001.png"}) {
     const RgbImage img = read_png(run / "render" / name);
-    EXPECT_EQ(img.width, 128);
+    EXPECT_EQ(img.width, 128 + 96);  // map + colour-bar panel
+    EXPECT_EQ(img.height, 128);
     EXPECT_GT(luminance_spread(img), 10.0) << name;
   }
   const io::Snapshot s = io::read_snapshot(io::snapshot_path(run, 0));
