@@ -61,7 +61,9 @@ TEST(PointMassGas, PointSeesGasParticleAsKernelDistribution) {
     direct_accelerations(GasView::of(gx, gy, gz, gm, gh), GasView::of(tx, ty, tz, tm, th),
                          TreeOptions{}, GasOutput::of(1, rx, ry, rz));
     EXPECT_NEAR(acc[0].x(), rx[0], 1e-13 * std::abs(rx[0])) << r;
-    if (r >= 2 * h) EXPECT_NEAR(acc[0].x(), -0.7 / (r * r), 1e-14 * 0.7 / (r * r));
+    if (r >= 2 * h) {
+      EXPECT_NEAR(acc[0].x(), -0.7 / (r * r), 1e-14 * 0.7 / (r * r));
+    }
     // Reaction on the gas particle.
     EXPECT_NEAR(ax[0] * 0.7, -acc[0].x() * 1e-6, 1e-13 * std::abs(acc[0].x() * 1e-6));
   }

@@ -101,7 +101,9 @@ TEST(KernelSoftening, EveryKernelForceIsMinusPotentialGradient) {
     for (std::size_t i = 0; i < r.size(); ++i) {
       const double fd = -(pp.phi[i] - pm.phi[i]) / (2 * d);  // = a_x on the +x axis
       EXPECT_NEAR(p.ax[i], fd, 1e-7 * std::abs(fd)) << name << " r/h " << r[i] / h;
-      if (r[i] >= R * h) EXPECT_NEAR(p.phi[i], -2.0 / r[i], 1e-15 * 2.0 / r[i]) << name;  // see above
+      if (r[i] >= R * h) {
+        EXPECT_NEAR(p.phi[i], -2.0 / r[i], 1e-15 * 2.0 / r[i]) << name;  // see above
+      }
       // Softening never deepens the potential below the point-mass value.
       EXPECT_GE(p.phi[i], -2.0 / r[i] * (1 + 1e-15)) << name;
     }

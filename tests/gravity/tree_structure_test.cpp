@@ -35,7 +35,9 @@ TEST(TreeStructure, NodesHoldConsistentMultipolesAndBoxes) {
     EXPECT_NEAR(nd.mass, m, 1e-13 * m);
     for (int a = 0; a < 3; ++a) EXPECT_NEAR(nd.com[a], c[a] / m, 1e-12);
     EXPECT_EQ(nd.hmax, hmax);
-    if (nd.leaf) EXPECT_LE(nd.end - nd.begin, 6u);
+    if (nd.leaf) {
+      EXPECT_LE(nd.end - nd.begin, 6u);
+    }
   }
   for (const int s : seen) EXPECT_EQ(s, 1);  // every particle in exactly one leaf
   // Root quadrupole against its definition.
