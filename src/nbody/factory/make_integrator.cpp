@@ -1,4 +1,5 @@
 // Integrator selection by [nbody] integrator.
+#include "../hybrid/hybrid.hpp"
 #include "../ias15/ias15.hpp"
 #include "../leapfrog/leapfrog.hpp"
 #include "../wh/wisdom_holman.hpp"
@@ -12,9 +13,9 @@ std::unique_ptr<Integrator> make_integrator(const Options& opts) {
     case IntegratorKind::wh: return std::make_unique<detail::WisdomHolman>(opts);
     case IntegratorKind::leapfrog: return std::make_unique<detail::Leapfrog>(opts);
     case IntegratorKind::ias15: return std::make_unique<detail::Ias15>(opts);
-    case IntegratorKind::hybrid: break;
+    case IntegratorKind::hybrid: return std::make_unique<detail::Hybrid>(opts);
   }
-  throw ConfigError("[nbody]", "integrator", "not available in this build yet");
+  throw ConfigError("[nbody]", "integrator", "unknown integrator");
 }
 
 }  // namespace orbita::nbody

@@ -49,6 +49,7 @@ void Ias15::init(const PointMasses& bodies, double t0) {
   t_ = t0;
   ct_ = 0.0;
   dt_done_ = 0.0;
+  dt_ = opts_.dt;  // a fresh start does not depend on earlier runs
   accelerations(x0_, v0_, a0_);
   if (!(dt_ > 0.0)) {
     // No dt given: a hundredth of the shortest dynamical time r^(3/2) / sqrt(G m0) about body 0.
@@ -148,6 +149,9 @@ bool Ias15::try_step(double dt) {
   double dt_new = dt / kSafety;
   if (max_b6 > 0.0 && max_a > 0.0) dt_new = dt * std::pow(opts_.epsilon / (max_b6 / max_a), 1.0 / 7.0);
   if (!std::isfinite(dt_new)) throw RunError("IAS15: non-finite step size (state became NaN?)");
+  if (std::fabs(dt_new) < 1e-15 * std::max(1.0, std::fabs(t_)))
+    throw RunError("IAS15: step size underflow at t = " + std::to_string(t_) +
+                   " (bodies closer than round-off allows; give them radii to collide)");
   if (std::fabs(dt_new) < kSafety * std::fabs(dt)) {
     dt_ = dt_new;  // reject: redo with the smaller step
     predict(dt_done_ != 0.0 ? dt_ / dt_done_ : 0.0);

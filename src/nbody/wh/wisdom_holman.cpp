@@ -114,6 +114,12 @@ void WisdomHolman::synchronize_into(std::vector<Vec3>& xi, std::vector<Vec3>& vi
   to_inertial(sx_.data(), sv_.data(), xi.data(), vi.data());
 }
 
+void WisdomHolman::current_inertial(std::vector<Vec3>& x, std::vector<Vec3>& v) const {
+  x.resize(sys_.n);
+  v.resize(sys_.n);
+  to_inertial(x_.data(), v_.data(), x.data(), v.data());
+}
+
 PointMasses WisdomHolman::synchronized() const {
   std::vector<Vec3> xi(sys_.n), vi(sys_.n), ai(sys_.n);
   synchronize_into(xi, vi);

@@ -31,6 +31,10 @@ class WisdomHolman final : public Integrator {
   void kick(double h, const Vec3* x, Vec3* v) const;   // interaction, impulsive
   void drift(double h, Vec3* x, Vec3* v) const;        // Kepler, exact
   void jump(double h, Vec3* x, const Vec3* v) const;   // democratic heliocentric only
+  // Inertial positions and velocities of the internal (possibly unsynchronised, uncorrected)
+  // state, internal order: cheap, for encounter checks. Also the layout.
+  void current_inertial(std::vector<Vec3>& x, std::vector<Vec3>& v) const;
+  const FlatSystem& system() const { return sys_; }
   // Symplectic corrector of order opts.corrector (Wisdom, Holman & Touma 1996); sign +1 maps real
   // to mapping coordinates, -1 back.
   void apply_corrector(double sign, Vec3* x, Vec3* v) const;
