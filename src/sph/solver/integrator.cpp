@@ -76,11 +76,18 @@ void Integrator::step(GasState& s, double dt) {
     if (evolve_u) s.u[i] = s.uh[i] + hdt * s.dudt[i];
   }
   evaluate(s);  // permutes s into tree order: vh*, uh travel with it
+  const Eos& eos = hydro_.options().eos;
   for (std::size_t i = 0; i < n; ++i) {
     s.vx[i] = s.vhx[i] + hdt * s.ax[i];
     s.vy[i] = s.vhy[i] + hdt * s.ay[i];
     s.vz[i] = s.vhz[i] + hdt * s.az[i];
-    if (evolve_u) s.u[i] = s.uh[i] + hdt * s.dudt[i];
+    if (evolve_u) {
+      s.u[i] = s.uh[i] + hdt * s.dudt[i];
+      // Output consistency: P and c_s from the corrected u (the forces used the predicted u).
+      const auto e = eos.evaluate(s.rho[i], s.u[i], s.x[i], s.y[i]);
+      s.P[i] = e.P;
+      s.cs[i] = e.c;
+    }
   }
   hydro_.update_viscosity(s, dt);
 }
