@@ -88,67 +88,48 @@ void NeighbourTree::update_hmax(const double* h) {
   }
 }
 
-void NeighbourTree::push_leaf(const Node& n, const double shift[3], bool per_particle_image,
-                              double cx, double cy, double cz, Candidates& out) const {
-  for (std::uint32_t k = n.start; k < n.start + n.count; ++k) {
-    double px = xs_[k] - shift[0], py = ys_[k] - shift[1], pz = zs_[k] - shift[2];
-    if (per_particle_image) {
-      // Leaf as large as the box: choose the image nearest the query centre particle by particle.
-      px = cx + box_.separation(0, px - cx);
-      py = cy + box_.separation(1, py - cy);
-      pz = cz + box_.separation(2, pz - cz);
-    }
-    out.push(px, py, pz, order_[k]);
-  }
+void NeighbourTree::push_leaf(const Node& n, const double shift[3], Candidates& out) const {
+  for (std::uint32_t k = n.start; k < n.start + n.count; ++k)
+    out.push(xs_[k] + shift[0], ys_[k] + shift[1], zs_[k] + shift[2], order_[k]);
 }
 
 template <class Accept>
 void NeighbourTree::walk(const double glo[3], const double ghi[3], Accept&& accept,
                          Candidates& out) const {
   if (nodes_.empty() || order_.empty()) return;
-  double gc[3], ge[3];
-  for (int a = 0; a < 3; ++a) {
-    gc[a] = 0.5 * (glo[a] + ghi[a]);
-    ge[a] = 0.5 * (ghi[a] - glo[a]);
-  }
+  double ge[3];
+  for (int a = 0; a < 3; ++a) ge[a] = 0.5 * (ghi[a] - glo[a]);
+  // Periodic images: particles seen at x_j + s, s in {-L, 0, L} per periodic axis; each image
+  // is a separate walk whose root test prunes it unless the group is near that boundary.
+  // (Reaches up to one box length are handled.)
+  int range[3];
+  for (int a = 0; a < 3; ++a) range[a] = box_.periodic[a] ? 1 : 0;
   std::uint32_t stack[128];
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const Node& n = nodes_[stack[--top]];
-    double d2 = 0, shift[3] = {0, 0, 0};
-    bool per_particle = false;
-    for (int a = 0; a < 3; ++a) {
-      const double ne = n.half[a];
-      double dc = n.centre[a] - gc[a];
-      if (box_.periodic[a]) {
-        const double L = box_.length(a);
-        if (ne + ge[a] < 0.25 * L) {
-          // Both centres lie in the box, so |dc| < L and one image shift suffices.
-          if (dc > 0.5 * L) {
-            dc -= L;
-            shift[a] = L;
-          } else if (dc < -0.5 * L) {
-            dc += L;
-            shift[a] = -L;
+  for (int ix = -range[0]; ix <= range[0]; ++ix)
+    for (int iy = -range[1]; iy <= range[1]; ++iy)
+      for (int iz = -range[2]; iz <= range[2]; ++iz) {
+        const double shift[3] = {ix * box_.length(0), iy * box_.length(1), iz * box_.length(2)};
+        double gc[3];
+        for (int a = 0; a < 3; ++a) gc[a] = 0.5 * (glo[a] + ghi[a]) - shift[a];
+        int top = 0;
+        stack[top++] = 0;
+        while (top > 0) {
+          const std::uint32_t ni = stack[--top];
+          const Node& n = nodes_[ni];
+          double d2 = 0;
+          for (int a = 0; a < 3; ++a) {
+            const double d = std::max(0.0, std::abs(n.centre[a] - gc[a]) - n.half[a] - ge[a]);
+            d2 += d * d;
           }
-        } else {
-          // Too large for one image: do not prune on this axis.
-          dc = 0;
-          per_particle = true;
+          if (!accept(d2, n)) continue;
+          if (n.right < 0) {
+            push_leaf(n, shift, out);
+          } else {
+            stack[top++] = static_cast<std::uint32_t>(n.right);
+            stack[top++] = ni + 1;
+          }
         }
       }
-      const double d = std::max(0.0, std::abs(dc) - ne - ge[a]);
-      d2 += d * d;
-    }
-    if (!accept(d2, n)) continue;
-    if (n.right < 0) {
-      push_leaf(n, shift, per_particle, gc[0], gc[1], gc[2], out);
-    } else {
-      stack[top++] = static_cast<std::uint32_t>(n.right);
-      stack[top++] = static_cast<std::uint32_t>(&n - nodes_.data()) + 1;
-    }
-  }
 }
 
 void NeighbourTree::gather(std::size_t leaf, double radius, double kernel_radius,

@@ -69,8 +69,7 @@ class NeighbourTree {
 
  private:
   void build_node(std::size_t node, std::uint32_t start, std::uint32_t count, int leaf_size);
-  void push_leaf(const Node& n, const double shift[3], bool per_particle_image, double cx,
-                 double cy, double cz, Candidates& out) const;
+  void push_leaf(const Node& n, const double shift[3], Candidates& out) const;
   template <class Accept>
   void walk(const double glo[3], const double ghi[3], Accept&& accept, Candidates& out) const;
 
