@@ -7,6 +7,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -25,40 +26,47 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 struct TreeTime {
-  double build, total;  // seconds per call
+  double build, total;  // wall-clock seconds per call
+  double cpu;           // process CPU seconds per call (all threads): insensitive to waiting
 };
 
 // Best of repeated runs (at least `reps`, and for at least 0.3 s): the machine is shared, the
 // minimum is the least disturbed figure. Accelerations only (no potential), as an SPH step calls it.
 TreeTime time_tree(const test::Gas& g, const TreeOptions& o, int reps) {
-  TreeTime best{1e300, 1e300};
+  TreeTime best{1e300, 1e300, 1e300};
   std::vector<double> ax(g.size()), ay(g.size()), az(g.size());
   const auto start = std::chrono::steady_clock::now();
   for (int r = 0; r < reps || seconds_since(start) < 0.3; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     const Tree tree(g.view(), o);
     const double tb = seconds_since(t0);
     tree.accelerations(g.view(), {ax.data(), ay.data(), az.data(), nullptr});
     best.build = std::min(best.build, tb);
     best.total = std::min(best.total, seconds_since(t0));
+    best.cpu = std::min(best.cpu, static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
   }
   return best;
 }
 
 // Direct summation seconds per target particle (all N targets if N <= 4000, else the first 2000
-// against all N sources: the cost per target is exactly proportional to N).
-double time_direct(const test::Gas& g, const TreeOptions& o) {
+// against all N sources: the cost per target is exactly proportional to N). Returns wall-clock
+// time; `cpu` receives the process CPU time per target.
+double time_direct(const test::Gas& g, const TreeOptions& o, double& cpu) {
   const std::size_t nt = g.size() <= 4000 ? g.size() : 2000;
   GasView src = g.view(), tgt = src;
   tgt.n = nt;
   std::vector<double> ax(nt), ay(nt), az(nt);
-  double best = 1e300;
+  double best = 1e300, best_cpu = 1e300;
   const auto start = std::chrono::steady_clock::now();
   for (int r = 0; r < 2 || seconds_since(start) < 0.3; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     direct_accelerations(src, tgt, o, {ax.data(), ay.data(), az.data(), nullptr});
     best = std::min(best, seconds_since(t0));
+    best_cpu = std::min(best_cpu, static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
   }
+  cpu = best_cpu / static_cast<double>(nt);
   return best / static_cast<double>(nt);
 }
 
@@ -90,29 +98,33 @@ int main(int argc, char** argv) {
               " 1-min load average %s (wall-clock figures scale with machine load)\n",
               omp_get_max_threads(), o.theta, load_average().c_str());
 
-  std::printf("\ncrossover scan (us per particle):\n%8s %10s %10s\n", "N", "tree", "direct");
+  std::printf("\ncrossover scan (us per particle, CPU time):\n%8s %10s %10s\n", "N", "tree",
+              "direct");
   std::size_t crossover = 0;
   for (const std::size_t n : {64u, 128u, 256u, 512u, 1024u, 2048u, 4096u}) {
     const test::Gas g = test::plummer(n, 1.0, 1.0, 7);
-    const double tt = time_tree(g, o, 5).total / static_cast<double>(n);
-    const double td = time_direct(g, o);
+    const double tt = time_tree(g, o, 5).cpu / static_cast<double>(n);
+    double td = 0;
+    time_direct(g, o, td);
     std::printf("%8zu %10.3f %10.3f\n", n, 1e6 * tt, 1e6 * td);
     if (crossover == 0 && tt < td) crossover = n;
   }
   std::printf("tree faster than direct from N ~ %zu (first scanned N where it wins)\n", crossover);
 
-  std::printf("\n%8s %10s %10s %10s %12s %10s\n", "N", "build_us", "tree_us", "direct_us",
-              "direct_full_s", "speedup");
+  std::printf("\nwall-clock and CPU (all threads) microseconds per particle; speed-up from CPU time\n"
+              "%8s %10s %10s %12s %10s %12s %12s %10s\n", "N", "build_us", "tree_us", "tree_cpu_us",
+              "direct_us", "direct_cpu_us", "direct_all_s", "speedup");
   std::vector<std::size_t> sizes{10000, 100000};
   if (large) sizes.push_back(1000000);
   for (const std::size_t n : sizes) {
     const test::Gas g = test::plummer(n, 1.0, 1.0, 11);
     const TreeTime t = time_tree(g, o, 1);
-    const double td = time_direct(g, o);
-    const double per = t.total / static_cast<double>(n);
-    std::printf("%8zu %10.3f %10.3f %10.3f %12.2f %10.1f\n", n,
-                1e6 * t.build / static_cast<double>(n), 1e6 * per, 1e6 * td,
-                td * static_cast<double>(n), td / per);
+    double td_cpu = 0;
+    const double td = time_direct(g, o, td_cpu);
+    const double per = t.total / static_cast<double>(n), per_cpu = t.cpu / static_cast<double>(n);
+    std::printf("%8zu %10.3f %10.3f %12.3f %10.3f %12.3f %12.2f %10.1f\n", n,
+                1e6 * t.build / static_cast<double>(n), 1e6 * per, 1e6 * per_cpu, 1e6 * td,
+                1e6 * td_cpu, td * static_cast<double>(n), td_cpu / per_cpu);
   }
 
   // Evrard-collapse size: 10,659 particles, rho ~ 1/r in a unit sphere (r = R u^(1/2)).
@@ -130,8 +142,9 @@ int main(int argc, char** argv) {
     }
     const TreeTime t = time_tree(g, o, 10);
     const WalkCounts c = Tree(g.view(), o).count_interactions();
-    std::printf("\nEvrard sphere N = %zu: tree gravity %.3f us per particle (build %.3f us), %.2f ms "
-                "per step\n", n, 1e6 * t.total / n, 1e6 * t.build / n, 1e3 * t.total);
+    std::printf("\nEvrard sphere N = %zu: tree gravity %.3f us per particle wall (%.3f us CPU, build "
+                "%.3f us), %.2f ms per step\n", n, 1e6 * t.total / n, 1e6 * t.cpu / n,
+                1e6 * t.build / n, 1e3 * t.total);
     std::printf("  per particle: %.0f multipoles, %.0f far + %.0f near particle pairs\n", c.nodes,
                 c.far, c.near);
   }

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "orbita/gravity/kernel_table.hpp"
 #include "orbita/gravity/softening.hpp"
 
 namespace orbita::gravity::detail {
@@ -113,34 +114,55 @@ inline void newton_pairs(const SourceList& s, const Target& t, double support, A
 template <class S>
 inline void kernel_pairs(const S& soft, const SourceList& s, const Target& t, Want want,
                          Scratch& scratch, Accum& acc) {
-  // Compaction of the close pairs flagged by newton_pairs (branch free).
-  std::size_t nc = 0;
-  const std::uint32_t* __restrict flag = scratch.flag.data();
-  std::uint32_t* __restrict close = scratch.close.data();
-  for (std::size_t j = 0; j < s.n; ++j) {
-    close[nc] = static_cast<std::uint32_t>(j);
-    nc += flag[j];
-  }
-  double ax = 0, ay = 0, az = 0, phi = 0;
-  for (std::size_t c = 0; c < nc; ++c) {
-    const std::size_t j = close[c];
-    const double dx = t.x - s.x[j], dy = t.y - s.y[j], dz = t.z - s.z[j];
-    const double r2 = dx * dx + dy * dy + dz * dz;
-    if (r2 == 0.0) {
-      phi += s.m[j] * 0.5 * (soft.phi0(t.h) + soft.phi0(s.h[j]));
-      continue;
+  if constexpr (requires { soft.table; }) {
+    // Compaction of the close pairs flagged by newton_pairs (branch free).
+    std::size_t nc = 0;
+    const std::uint32_t* __restrict flag = scratch.flag.data();
+    std::uint32_t* __restrict close = scratch.close.data();
+    for (std::size_t j = 0; j < s.n; ++j) {
+      close[nc] = static_cast<std::uint32_t>(j);
+      nc += flag[j];
     }
-    const double rinv = rsqrt(r2), r = r2 * rinv;
-    double pi, gi, wi, pj, gj, wj;
-    softened(soft, r, t.h, want, pi, gi, wi);
-    softened(soft, r, s.h[j], want, pj, gj, wj);
-    double f = 0.5 * (gi + gj);
-    if (want.dw) f += 0.5 * (t.zeta * wi + s.zeta[j] * wj);
-    const double fr = s.m[j] * f * rinv;
-    ax -= fr * dx, ay -= fr * dy, az -= fr * dz;
-    phi += s.m[j] * 0.5 * (pi + pj);
+    // Softened pairs from the table, vectorised. r = 0 (the target itself) gives the self
+    // potential -phi_K(0)/h and, through rinv = 0, no force.
+    const KernelTable& tab = *soft.table;
+    const double* __restrict pot = tab.pot.data();
+    const double* __restrict frc = tab.force.data();
+    const double last = tab.last, R = tab.radius, hi_inv = 1.0 / t.h;
+    double ax = 0, ay = 0, az = 0, phi = 0;
+#pragma omp simd reduction(+ : ax, ay, az, phi)
+    for (std::size_t c = 0; c < nc; ++c) {
+      const std::size_t j = close[c];
+      const double dx = t.x - s.x[j], dy = t.y - s.y[j], dz = t.z - s.z[j];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      const double rinv = r2 > 0 ? rsqrt(r2) : 0.0;
+      const double r = r2 * rinv;
+      const double hj_inv = 1.0 / s.h[j];
+      double pi, gi, pj, gj;
+      table_eval(pot, frc, last, R, r * hi_inv, t.h * rinv, pi, gi);
+      table_eval(pot, frc, last, R, r * hj_inv, s.h[j] * rinv, pj, gj);
+      // dphi/dr = g(q)/h^2, phi = -phi_K(q)/h, symmetrised.
+      const double f = 0.5 * (gi * hi_inv * hi_inv + gj * hj_inv * hj_inv);
+      const double fr = s.m[j] * f * rinv;
+      ax -= fr * dx, ay -= fr * dy, az -= fr * dz;
+      phi -= s.m[j] * 0.5 * (pi * hi_inv + pj * hj_inv);
+    }
+    if (want.dw) {
+      // Grad-h term with the exact kernel derivative (scalar; only with adaptive h).
+      for (std::size_t c = 0; c < nc; ++c) {
+        const std::size_t j = close[c];
+        const double dx = t.x - s.x[j], dy = t.y - s.y[j], dz = t.z - s.z[j];
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        if (r2 == 0.0) continue;
+        const double r = std::sqrt(r2);
+        const double fr =
+            s.m[j] * 0.5 * (t.zeta * soft.dwdr(r, t.h) + s.zeta[j] * soft.dwdr(r, s.h[j])) / r;
+        ax -= fr * dx, ay -= fr * dy, az -= fr * dz;
+      }
+    }
+    acc.ax += ax, acc.ay += ay, acc.az += az;
+    if (want.phi) acc.phi += phi;
   }
-  acc.ax += ax, acc.ay += ay, acc.az += az, acc.phi += phi;
 }
 
 // Multipole nodes to quadrupole order, with d = x_i - com and Q traceless:

@@ -60,7 +60,9 @@ TEST(PointMassGas, PointSeesGasParticleAsKernelDistribution) {
     std::vector<double> rx, ry, rz;
     direct_accelerations(GasView::of(gx, gy, gz, gm, gh), GasView::of(tx, ty, tz, tm, th),
                          TreeOptions{}, GasOutput::of(1, rx, ry, rz));
-    EXPECT_NEAR(acc[0].x(), rx[0], 1e-13 * std::abs(rx[0])) << r;
+    // Point forces use the exact kernel shapes, gas-gas close pairs the table (< 5e-12 in
+    // units of G m / h^2, see KernelTable test).
+    EXPECT_NEAR(acc[0].x(), rx[0], 1e-11 * 0.7 / (h * h)) << r;
     if (r >= 2 * h) {
       EXPECT_NEAR(acc[0].x(), -0.7 / (r * r), 1e-14 * 0.7 / (r * r));
     }

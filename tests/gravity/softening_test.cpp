@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "orbita/gravity/gravity.hpp"
+#include "orbita/gravity/kernel_table.hpp"
 #include "orbita/sph/kernels.hpp"
 
 namespace orbita::gravity {
@@ -62,9 +63,10 @@ TEST(KernelSoftening, CubicMatchesAnalyticFormAndIsNewtonianOutside) {
   for (const bool tree : {false, true}) {
     const Probe p = probe(r, m, h, Softening::kernel, sph::KernelKind::cubic, tree);
     for (std::size_t i = 0; i < r.size(); ++i) {
-      // Polynomial evaluation in a different order than the kernel module: a few ulp.
-      EXPECT_NEAR(p.phi[i], G * m * cubic_phi(r[i], h), 1e-13 * std::abs(p.phi[i])) << r[i];
-      EXPECT_NEAR(p.ax[i], -G * m * cubic_dphidr(r[i], h), 1e-12 * std::abs(p.ax[i])) << r[i];
+      // Close pairs are evaluated from the Hermite table (error < 5e-12 in units of the shape
+      // functions, KernelTable test below), so the scale is G m / h and G m / h^2.
+      EXPECT_NEAR(p.phi[i], G * m * cubic_phi(r[i], h), 1e-11 * G * m / h) << r[i];
+      EXPECT_NEAR(p.ax[i], -G * m * cubic_dphidr(r[i], h), 1e-11 * G * m / (h * h)) << r[i];
       EXPECT_EQ(p.ay[i], 0.0);
       // Exactly Newtonian beyond the support, to rounding: 1/r comes from an iterated rsqrt with
       // 2.5e-16 relative error, which the force cubes: 1e-15 is about 5 ulp.
@@ -107,6 +109,32 @@ TEST(KernelSoftening, EveryKernelForceIsMinusPotentialGradient) {
       // Softening never deepens the potential below the point-mass value.
       EXPECT_GE(p.phi[i], -2.0 / r[i] * (1 + 1e-15)) << name;
     }
+  }
+}
+
+TEST(KernelTable, MatchesExactShapes) {
+  // Hermite interpolation with exact node slopes, dq = 1/512: error <= dq^4/384 max|y^(4)|, at
+  // most 5e-12 (Wendland C6); bound 1e-11 in shape units (values ~1). Exact to rounding at the
+  // grid nodes; Newtonian beyond the support.
+  for (const auto& [name, kind] : sph::kernel_names) {
+    sph::with_kernel(kind, [&, name = name](auto k) {
+      using K = decltype(k);
+      const KernelTable t = KernelTable::make<K>();
+      for (double q = 1e-4; q < K::radius + 0.5; q += 1.37e-3) {
+        double p, g;
+        table_eval(t.pot.data(), t.force.data(), t.last, t.radius, q, 1 / q, p, g);
+        EXPECT_NEAR(p, K::grav_potential(q), 1e-11) << name << " q " << q;
+        EXPECT_NEAR(g, K::grav_force(q), 1e-11) << name << " q " << q;
+      }
+      for (int node = 0; node < 50; ++node) {
+        const double q = node * 7.0 / KernelTable::kPerUnit;
+        double p, g;
+        table_eval(t.pot.data(), t.force.data(), t.last, t.radius, q, 1 / q, p, g);
+        if (q < K::radius) {
+          EXPECT_NEAR(p, K::grav_potential(q), 4e-16 * K::grav_potential(0.0)) << name;
+        }
+      }
+    });
   }
 }
 

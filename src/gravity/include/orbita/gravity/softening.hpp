@@ -4,6 +4,7 @@
 // A policy S provides
 //   double support;                    // kernel radius in units of h; r >= support*h is Newtonian
 //   double phi0(double h) const;       // phi(0, h), the self potential (0 = none, as for 1/r)
+//   double dwdr(double r, double h) const;  // density kernel dW/dr (grad-h term)
 //   void inner(double r, double h, Want w, double& phi, double& dphidr, double& dwdr) const;
 //                                      // r < support*h: potential phi(r,h) (-> -1/r outside;
 //                                      // if w.phi), its radial derivative, and (if w.dw) the
@@ -22,6 +23,7 @@ struct Want {
 struct NewtonianSoftening {
   double support = 0.0;
   double phi0(double) const { return 0.0; }
+  double dwdr(double, double) const { return 0.0; }
   void inner(double r, double, Want, double& phi, double& dphidr, double& dwdr) const {
     phi = -1.0 / r;
     dphidr = 1.0 / (r * r);
