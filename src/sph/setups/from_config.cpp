@@ -24,7 +24,7 @@ InitialConditions make_initial_conditions(Section s, const SphOptions& o) {
   switch (type) {
     case SetupType::sod: {
       SodParams p;
-      p.n = s.number("n_particles", p.n, count);
+      p.n = static_cast<double>(s.integer("n_particles", static_cast<std::int64_t>(p.n), count));
       p.rho_l = s.number("rho_left", p.rho_l, Bounds::positive());
       p.P_l = s.number("P_left", p.P_l, Bounds::positive());
       p.rho_r = s.number("rho_right", p.rho_r, Bounds::positive());
@@ -33,7 +33,7 @@ InitialConditions make_initial_conditions(Section s, const SphOptions& o) {
     }
     case SetupType::sedov: {
       SedovParams p;
-      p.n = s.number("n_particles", p.n, count);
+      p.n = static_cast<double>(s.integer("n_particles", static_cast<std::int64_t>(p.n), count));
       p.energy = s.number("energy", p.energy, Bounds::positive());
       p.rho = s.number("rho", p.rho, Bounds::positive());
       p.pressure = s.number("pressure", p.pressure, Bounds::positive());
@@ -42,21 +42,21 @@ InitialConditions make_initial_conditions(Section s, const SphOptions& o) {
     }
     case SetupType::toy_star: {
       ToyStarParams p;
-      p.n = s.number("n_particles", p.n, count);
+      p.n = static_cast<double>(s.integer("n_particles", static_cast<std::int64_t>(p.n), count));
       p.radius = s.number("radius", p.radius, Bounds::positive());
       p.amplitude = s.number("amplitude", p.amplitude, Bounds::any());
       return toy_star_setup(p, o);
     }
     case SetupType::kelvin_helmholtz: {
       KelvinHelmholtzParams p;
-      p.n = s.number("n_particles", p.n, count);
+      p.n = static_cast<double>(s.integer("n_particles", static_cast<std::int64_t>(p.n), count));
       p.amplitude = s.number("amplitude", p.amplitude, Bounds::any());
       p.pressure = s.number("pressure", p.pressure, Bounds::positive());
       return kelvin_helmholtz_setup(p, o);
     }
     case SetupType::gresho: {
       GreshoParams p;
-      p.n = s.number("n_particles", p.n, count);
+      p.n = static_cast<double>(s.integer("n_particles", static_cast<std::int64_t>(p.n), count));
       p.lattice = read_lattice(s, "close_packed");
       return gresho_setup(p, o);
     }
@@ -64,7 +64,7 @@ InitialConditions make_initial_conditions(Section s, const SphOptions& o) {
   }
   UniformParams p;
   p.dim = static_cast<int>(s.integer("dim", 3, Bounds::between(1, 3)));
-  p.n = s.number("n_particles", p.n, count);
+  p.n = static_cast<double>(s.integer("n_particles", static_cast<std::int64_t>(p.n), count));
   p.rho = s.number("rho", p.rho, Bounds::positive());
   p.u = s.number("u", p.u, Bounds::positive());
   p.lattice = read_lattice(s, "close_packed");
