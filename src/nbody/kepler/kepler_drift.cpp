@@ -143,7 +143,9 @@ double solve_universal(const Orbit& o, double dt, double h2) {
     const double ds = -n * F / (Fp + (Fp >= 0.0 ? root : -root));
     if (!std::isfinite(ds)) break;
     s += ds;
-    if (std::fabs(ds) <= 4e-16 * std::fabs(s) || ds == 0.0) return s;
+    // Laguerre-Conway converges cubically: once a correction is below 2e-6 |s| the next would be
+    // ~1e-17 |s|, below round-off, so s is final (the random-case test checks this).
+    if (std::fabs(ds) <= 2e-6 * std::fabs(s) || ds == 0.0) return s;
   }
   return bisect(o, dt, s);
 }
@@ -165,7 +167,7 @@ FG kepler_increments(double mu, const Vec3& r0v, const Vec3& v0v, double dt) {
     const double period = 2.0 * std::numbers::pi * mu / (o.beta * std::sqrt(o.beta));
     if (std::fabs(dt) > period) dt = std::fmod(dt, period);
   }
-  const double h2 = r0v.cross(v0v).squaredNorm();
+  const double h2 = o.beta < 0.0 ? r0v.cross(v0v).squaredNorm() : 0.0;  // hyperbolae only
   const double s = solve_universal(o, dt, h2);
   const GFunctions G = gfunctions(o.beta, s);
   // g has two forms, equal at the root; take the one whose terms are smaller (less cancellation:

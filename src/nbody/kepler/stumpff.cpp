@@ -29,17 +29,21 @@ constexpr std::array<double, 2 * kMaxTerms + 4> inverse_factorials() {
 constexpr auto kInvFact = inverse_factorials();
 
 int terms_for(double az) {
-  if (az < 0.1) return 8;
+  if (az < 0.1) return 7;
   if (az < 1.0) return 11;
   if (az < 4.0) return 14;
   return kMaxTerms;
 }
 
-// c_k(z) = sum_{j < terms} (-z)^j / (k + 2j)!  by Horner's rule.
-double series(int k, double z, int terms) {
-  double s = kInvFact[k + 2 * (terms - 1)];
-  for (int j = terms - 2; j >= 0; --j) s = kInvFact[k + 2 * j] - z * s;
-  return s;
+// c_2 and c_3: sum_{j < terms} (-z)^j / (k + 2j)! by Horner's rule, both chains in one loop.
+void series23(double z, int terms, double& c2, double& c3) {
+  double s2 = kInvFact[2 + 2 * (terms - 1)], s3 = kInvFact[3 + 2 * (terms - 1)];
+  for (int j = terms - 2; j >= 0; --j) {
+    s2 = kInvFact[2 + 2 * j] - z * s2;
+    s3 = kInvFact[3 + 2 * j] - z * s3;
+  }
+  c2 = s2;
+  c3 = s3;
 }
 
 }  // namespace
@@ -47,9 +51,7 @@ double series(int k, double z, int terms) {
 Stumpff stumpff(double z) {
   Stumpff c{};
   if (z > -16.0 && z < 4.0) {
-    const int terms = terms_for(std::fabs(z));
-    c.c3 = series(3, z, terms);
-    c.c2 = series(2, z, terms);
+    series23(z, terms_for(std::fabs(z)), c.c2, c.c3);
     c.c1 = 1.0 - z * c.c3;
     c.c0 = 1.0 - z * c.c2;
   } else if (z > 0.0) {

@@ -1,0 +1,135 @@
+// N-body timings (a timed driver, not a unit test): Wisdom-Holman on the outer solar system, and
+// scaling with the number of planets and of test particles. Prints ns per step and per body-step.
+//   bench_nbody [steps]     (default 1e6 steps for the outer solar system)
+// Reference figures on the development machine (issue): targets 0.45 s (output every 1000 steps)
+// and 0.75 s (output every step) for 1e6 steps; REBOUND WHFast 0.54 s and 0.90 s.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <numbers>
+#include <omp.h>
+
+#include "orbita/core/config.hpp"
+#include "orbita/nbody/elements.hpp"
+#include "orbita/nbody/gravity.hpp"
+#include "orbita/nbody/integrator.hpp"
+#include "orbita/nbody/options.hpp"
+
+using namespace orbita;
+using namespace orbita::nbody;
+
+namespace {
+
+// Process CPU time: on a shared machine wall time measures the neighbours too. (With several
+// threads it is the sum over threads; the threaded runs below also print wall time.)
+double cpu_seconds() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+PointMasses outer_solar_system() {
+  const auto scene = std::filesystem::path(__FILE__).parent_path() / "../../scenes/outer_solar_system.toml";
+  Config c = Config::load(scene);
+  return read_bodies(c.root(), parse_options(c.root().section("nbody")));
+}
+
+// Runs `steps` steps, synchronising every `every` steps; returns seconds. The energy of the last
+// output is accumulated into `sink` so that nothing is optimised away.
+double time_run(const Options& o, const PointMasses& b, long steps, long every, double& sink) {
+  auto in = make_integrator(o);
+  in->init(b, 0.0);
+  const double t0 = cpu_seconds();
+  for (long s = 1; s <= steps; ++s) {
+    in->step();
+    if (s % every == 0) sink += in->synchronized().pos[1].x();
+  }
+  return cpu_seconds() - t0;
+}
+
+// n planets of 1e-7 Msun on near-circular orbits from 1 AU outwards, spaced by 10 mutual Hill radii.
+PointMasses planets(int n, int test_particles) {
+  PointMasses b;
+  b.add("star", 1.0, 0.0, Vec3::Zero(), Vec3::Zero());
+  double a = 1.0;
+  for (int i = 0; i < n; ++i) {
+    Elements el;
+    el.a = a;
+    el.e = 0.01;
+    el.inc = 0.01 * i;
+    el.f = 2.4 * i;
+    const StateVector s = elements_to_cartesian(1.0, el);
+    b.add("p" + std::to_string(i), 1e-7, 0.0, s.r, s.v);
+    a *= 1.0 + 10.0 * std::cbrt(2e-7 / 3.0);
+  }
+  for (int k = 0; k < test_particles; ++k) {
+    Elements el;
+    el.a = 1.5 + 3.0 * (k + 0.5) / test_particles;
+    el.e = 0.05;
+    el.inc = 0.02;
+    el.f = 0.618 * k;
+    const StateVector s = elements_to_cartesian(1.0, el);
+    b.add("t" + std::to_string(k), 0.0, 0.0, s.r, s.v);
+  }
+  return b;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const long steps = argc > 1 ? std::atol(argv[1]) : 1000000;
+  double sink = 0.0;
+  const PointMasses oss = outer_solar_system();
+  const double PJ = 2.0 * std::numbers::pi * std::pow(5.2026, 1.5);
+  std::printf("Outer solar system (Sun + 4 planets + Pluto as test particle), WH Jacobi, dt = P_J/20, %ld steps\n", steps);
+  std::printf("%-28s %12s %12s %14s %16s\n", "configuration", "every 1000", "every step", "ns/step", "ns/planet-step");
+  for (int corrector : {0, 11}) {
+    for (Splitting sp : {Splitting::dkd, Splitting::kdk}) {
+      Options o;
+      o.dt = PJ / 20.0;
+      o.corrector = corrector;
+      o.splitting = sp;
+      const double t1000 = time_run(o, oss, steps, 1000, sink);
+      // Synchronising with corrector 11 costs ~30 steps; time 1/20 of the run and scale.
+      const long st1 = corrector ? steps / 20 : steps;
+      const double t1 = time_run(o, oss, st1, 1, sink) * static_cast<double>(steps) / st1;
+      char label[64];
+      std::snprintf(label, sizeof label, "%s, corrector %d", sp == Splitting::dkd ? "dkd" : "kdk", corrector);
+      std::printf("%-28s %10.3f s %10.3f s %14.1f %16.1f\n", label, t1000, t1, 1e9 * t1000 / steps,
+                  1e9 * t1000 / steps / 5.0);
+    }
+  }
+  std::printf("targets: 0.45 s / 0.75 s; REBOUND WHFast on this machine: 0.54 s / 0.90 s\n\n");
+
+  std::printf("Scaling with the number of planets (WH Jacobi dkd, dt = P(1 AU)/30, output every 1000 steps)\n");
+  std::printf("%8s %12s %16s\n", "planets", "ns/step", "ns/planet-step");
+  for (int n : {2, 5, 10, 20, 50, 100}) {
+    Options o;
+    o.dt = 2.0 * std::numbers::pi / 30.0;
+    const long st = std::max(2000L, 2000000L / (n * n));
+    const double t = time_run(o, planets(n, 0), st, 1000, sink);
+    std::printf("%8d %12.1f %16.1f\n", n, 1e9 * t / st, 1e9 * t / st / n);
+  }
+  const int threads = omp_get_max_threads();
+  std::printf("\nScaling with test particles (5 planets, WH Jacobi dkd; wall time, 1 and %d OpenMP threads)\n", threads);
+  std::printf("%10s %20s %20s\n", "particles", "ns/particle-step (1)", "ns/particle-step (N)");
+  for (int np : {100, 1000, 10000, 100000}) {
+    Options o;
+    o.dt = 2.0 * std::numbers::pi / 30.0;
+    const long st = std::max(20L, 2000000L / np);
+    const PointMasses b = planets(5, np);
+    double per[2];
+    for (int k = 0; k < 2; ++k) {
+      omp_set_num_threads(k == 0 ? 1 : threads);
+      const auto w0 = std::chrono::steady_clock::now();
+      time_run(o, b, st, 1000000, sink);
+      per[k] = 1e9 * std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count() / st / np;
+    }
+    std::printf("%10d %20.1f %20.1f\n", np, per[0], per[1]);
+  }
+  std::printf("(checksum %g)\n", sink);
+  return 0;
+}
