@@ -19,6 +19,7 @@
 #include "orbita/sph/hydro.hpp"
 #include "orbita/sph/hydro_pair.hpp"
 #include "orbita/sph/kernels.hpp"
+#include "orbita/sph/timestep.hpp"
 #include "orbita/sph/tree.hpp"
 
 namespace orbita::sph {
@@ -101,44 +102,9 @@ class HydroImpl final : public Hydro {
     force_interactions_ = count;
   }
 
-  void update_viscosity(GasState& s, double dt) override {
-    if (opt_.av_switch == ViscositySwitch::none || dt <= 0) return;
-    const std::size_t n = s.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      const double tau = s.h[i] / (opt_.av_decay * std::max(s.cs[i], 1e-30));
-      if (opt_.av_switch == ViscositySwitch::morris_monaghan) {
-        // Morris & Monaghan (1997): dalpha/dt = -(alpha - alpha_min)/tau + max(-div v, 0)(alpha_max - alpha),
-        // integrated implicitly (unconditionally stable).
-        const double S = std::max(-s.divv[i], 0.0);
-        s.alpha[i] = (s.alpha[i] + dt * (S * opt_.alpha_max + opt_.alpha_min / tau)) /
-                     (1.0 + dt * (1.0 / tau + S));
-      } else {
-        // Cullen & Dehnen (2010) shock indicator A = max(-d(div v)/dt, 0), as in Phantom:
-        // alpha_loc = alpha_max h^2 A / (h^2 A + c^2); alpha jumps up to alpha_loc, else decays
-        // towards it on the time scale tau.
-        const double A = std::max(-(s.divv[i] - s.divv_prev[i]) / dt, 0.0);
-        const double h2A = s.h[i] * s.h[i] * A;
-        const double loc = opt_.alpha_max * h2A / (h2A + s.cs[i] * s.cs[i] + 1e-300);
-        const double target = std::max(loc, opt_.alpha_min);
-        s.alpha[i] = s.alpha[i] < target ? target
-                                         : target + (s.alpha[i] - target) * std::exp(-dt / tau);
-      }
-      s.divv_prev[i] = s.divv[i];
-    }
-  }
+  void update_viscosity(GasState& s, double dt) override { update_viscosity_switch(opt_, s, dt); }
 
-  double timestep(const GasState& s) const override {
-    double dt = INFINITY;
-    const std::size_t n = s.size();
-#pragma omp parallel for reduction(min : dt) if (n > kParallelMin)
-    for (std::size_t i = 0; i < n; ++i) {
-      const double vs = std::max(s.vsig[i], s.cs[i]);
-      if (vs > 0) dt = std::min(dt, opt_.courant * s.h[i] / vs);
-      const double a = std::sqrt(s.ax[i] * s.ax[i] + s.ay[i] * s.ay[i] + s.az[i] * s.az[i]);
-      if (a > 0) dt = std::min(dt, opt_.force_factor * std::sqrt(s.h[i] / a));
-    }
-    return dt;
-  }
+  double timestep(const GasState& s) const override { return stable_timestep(opt_, s); }
 
   std::uint64_t force_interactions() const override { return force_interactions_; }
   std::uint64_t density_interactions() const override { return density_interactions_; }

@@ -1,0 +1,23 @@
+#pragma once
+// Per-particle rules that do not depend on the kernel: the viscosity switches and the global
+// time step.
+#include "orbita/sph/gas_state.hpp"
+#include "orbita/sph/options.hpp"
+
+namespace orbita::sph {
+
+// Updates alpha_i after a step of length dt from div v (and its change), per o.av_switch:
+//   morris_monaghan (Morris & Monaghan 1997):
+//     dalpha/dt = -(alpha - alpha_min)/tau + max(-div v, 0)(alpha_max - alpha), integrated
+//     implicitly (unconditionally stable), tau = h/(sigma c), sigma = o.av_decay;
+//   cullen_dehnen (Cullen & Dehnen 2010, as in Phantom): shock indicator
+//     A = max(-d(div v)/dt, 0), alpha_loc = alpha_max h^2 A/(h^2 A + c^2); alpha jumps up to
+//     alpha_loc, otherwise decays towards it on the time scale tau.
+// Sets divv_prev = divv for the next call. No-op for switch = none.
+void update_viscosity_switch(const SphOptions& o, GasState& s, double dt);
+
+// min over particles of C_cour h/v_sig and C_force sqrt(h/|a|) (Price et al. 2018, eqs. 73-74),
+// v_sig the largest pair signal speed c_i + c_j - beta min(w_ij, 0) seen in the force loop.
+double stable_timestep(const SphOptions& o, const GasState& s);
+
+}  // namespace orbita::sph
