@@ -5,7 +5,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 scene="${1:-$root/scenes/two_body.toml}"
-bash "$root/scripts/build.sh"
+bash "$root/scripts/build.sh" orbita
 name="$(basename "$scene" .toml)"
 out="$root/runs/$name"
 "$root/build/orbita" run "$scene" --out "$out"
@@ -13,5 +13,7 @@ env -u DISPLAY "$root/build/orbita" render "$out"
 echo
 echo "Results of $scene:"
 echo "  snapshots + time series: $out/"
-ls "$out"/render/*.png 2>/dev/null | tail -n 1 | sed 's/^/  last picture:            /'
-ls "$out"/render/*.pvd 2>/dev/null | sed 's/^/  ParaView time series:    /'
+last_png="$(find "$out/render" -maxdepth 1 -name '*_[0-9]*.png' | sort | tail -n 1)"
+echo "  last picture:            ${last_png:-none}"
+find "$out/render" -maxdepth 1 -name '*.pvd' | sort | sed 's/^/  ParaView time series:    /'
+find "$out/render" -maxdepth 1 -name '*.mp4' | sed 's/^/  movie:                   /'

@@ -5,4 +5,6 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/scripts/build.sh"
 cd "$root/build"
+# The image and CLI tests must pass without a display, as on a fresh server.
+unset DISPLAY
 ctest --output-on-failure -j "$(nproc 2>/dev/null || echo 2)" --timeout 900
