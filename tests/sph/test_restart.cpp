@@ -37,3 +37,38 @@ TEST(Restart, ContinuesBitIdentically) {
 
 }  // namespace
 }  // namespace orbita::sph
+
+#include <omp.h>
+
+namespace orbita::sph {
+namespace {
+
+TEST(Threads, ParallelRunIsBitIdenticalToSerial) {
+  // Each particle's sums are formed by one thread in the tree's candidate order, so the result
+  // must not depend on the thread count; a data race would show up as a difference. 5832
+  // particles is above the serial cut-off (4000), so the OpenMP loops really run in parallel.
+  auto run = [](int threads) {
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    SphOptions o;
+    o.av_switch = ViscositySwitch::cullen_dehnen;
+    SedovParams p;
+    p.n = 18 * 18 * 18;
+    Simulation sim(o, sedov_setup(p, o));
+    for (int k = 0; k < 5; ++k) sim.step(1.0);
+    omp_set_num_threads(saved);
+    return sim.gas();
+  };
+  const GasState a = run(1), b = run(2);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a.id[i], b.id[i]);
+    ASSERT_EQ(a.x[i], b.x[i]);
+    ASSERT_EQ(a.h[i], b.h[i]);
+    ASSERT_EQ(a.u[i], b.u[i]);
+    ASSERT_EQ(a.vz[i], b.vz[i]);
+  }
+}
+
+}  // namespace
+}  // namespace orbita::sph
