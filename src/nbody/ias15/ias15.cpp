@@ -90,6 +90,11 @@ void Ias15::predict(double ratio) {
 }
 
 bool Ias15::try_step(double dt) {
+  // A trial step may be absurdly short right after a rejection (the substeps of a too-long step
+  // can pass through a near-singular configuration); only a step below round-off of t is fatal.
+  if (std::fabs(dt) < 1e-15 * std::max(1.0, std::fabs(t_)))
+    throw RunError("IAS15: step size underflow at t = " + std::to_string(t_) +
+                   " (bodies closer than round-off allows; give them radii to collide)");
   const GaussRadau& gr = gauss_radau();
   const auto& h = GaussRadau::h;
   const std::size_t n = sys_.n;
@@ -140,18 +145,30 @@ bool Ias15::try_step(double dt) {
     prev_error = error;
   }
 
-  // Step-size control: eps_b = max|b6| / max|a| at the last substep.
-  double max_b6 = 0.0, max_a = 0.0;
+  // Step-size control (Pham, Rein & Spiegel 2024, MNRAS 527, 11664): from the acceleration and its
+  // first two time derivatives at the end of the step, y2 = |a|^2, y3 = |da/dt|^2, y4 = |d2a/dt2|^2,
+  // each body has the time scale tau = sqrt(2 y2 / (y3 + sqrt(y2 y4))) and
+  //   dt_new = (7! eps)^(1/7) min tau.
+  // Unlike the original max|b6| / max|a| ratio this uses low derivatives, which are not swamped by
+  // round-off when a close pair sits far from the origin (b6 then stops shrinking with dt).
+  double min_tau2 = 1e300;
   for (std::size_t i = 0; i < n; ++i) {
-    max_b6 = std::max(max_b6, b_[6][i].cwiseAbs().maxCoeff());
-    max_a = std::max(max_a, a_[i].cwiseAbs().maxCoeff());
+    Vec3 a1 = a0_[i], da = Vec3::Zero(), dda = Vec3::Zero();
+    for (int k = 0; k < 7; ++k) {
+      a1 += b_[k][i];
+      da += (k + 1.0) * b_[k][i];
+      if (k > 0) dda += (k + 1.0) * k * b_[k][i];
+    }
+    da /= dt;
+    dda /= dt * dt;
+    const double y2 = a1.squaredNorm(), y3 = da.squaredNorm(), y4 = dda.squaredNorm();
+    const double den = y3 + std::sqrt(y2 * y4);
+    if (y2 > 0.0 && den > 0.0) min_tau2 = std::min(min_tau2, 2.0 * y2 / den);
   }
   double dt_new = dt / kSafety;
-  if (max_b6 > 0.0 && max_a > 0.0) dt_new = dt * std::pow(opts_.epsilon / (max_b6 / max_a), 1.0 / 7.0);
+  if (min_tau2 < 1e300) dt_new = std::copysign(std::pow(5040.0 * opts_.epsilon, 1.0 / 7.0) * std::sqrt(min_tau2), dt);
   if (!std::isfinite(dt_new)) throw RunError("IAS15: non-finite step size (state became NaN?)");
-  if (std::fabs(dt_new) < 1e-15 * std::max(1.0, std::fabs(t_)))
-    throw RunError("IAS15: step size underflow at t = " + std::to_string(t_) +
-                   " (bodies closer than round-off allows; give them radii to collide)");
+
   if (std::fabs(dt_new) < kSafety * std::fabs(dt)) {
     dt_ = dt_new;  // reject: redo with the smaller step
     predict(dt_done_ != 0.0 ? dt_ / dt_done_ : 0.0);

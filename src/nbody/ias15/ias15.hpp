@@ -3,8 +3,8 @@
 // Spiegel 2015, MNRAS 446, 1424). Errors stay below double round-off for smooth problems, so it is
 // the accurate reference for the symplectic schemes and handles close encounters.
 //   Step: predictor-corrector iteration of the b coefficients at the 7 Gauss-Radau substeps until
-//   the last one changes by < 1e-16 relative; step-size control dt_new = dt (eps / eps_b)^(1/7)
-//   with eps_b = max|b6| / max|a| (global), reject if dt_new < dt/4; compensated summation of x, v.
+//   the last one changes by < 1e-16 relative; step-size control from the time scales of a and its
+//   derivatives (Pham, Rein & Spiegel 2024), reject if dt_new < dt/4; compensated summation of x, v.
 #include <array>
 #include <vector>
 
