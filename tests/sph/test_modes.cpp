@@ -129,3 +129,45 @@ TEST(Modes, IsothermalSoundSpeed) {
 
 }  // namespace
 }  // namespace orbita::sph
+
+namespace orbita::sph {
+namespace {
+
+double gresho_vphi_l1(ViscositySwitch sw, double t_end) {
+  SphOptions o;
+  o.kernel = KernelKind::quintic;
+  o.eta = 1.0;
+  o.av_switch = sw;
+  o.conductivity = false;
+  GreshoParams p;
+  p.n = 1600;
+  Simulation sim(o, gresho_setup(p, o));
+  sim.run_to(t_end);
+  double l1 = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < sim.gas().size(); ++i) {
+    const double x = sim.gas().x[i], y = sim.gas().y[i], r = std::hypot(x, y);
+    if (r >= 0.5 || r == 0) continue;
+    const double vphi = (-y * sim.gas().vx[i] + x * sim.gas().vy[i]) / r;
+    const double want = r < 0.2 ? 5 * r : (r < 0.4 ? 2 - 5 * r : 0.0);
+    l1 += std::abs(vphi - want);
+    ++n;
+  }
+  return l1 / n;
+}
+
+TEST(Modes, CullenDehnenPreservesTheGreshoVortexBetter) {
+  // The vortex is a steady solution; constant alpha = 1 viscosity acts on the shear and
+  // spins it down, the switch does not. At t = 0.3 (1600 particles, quintic) the v_phi L1
+  // error must be smaller with the switch. Measured 0.092 (constant) vs 0.084 (switch): at
+  // 40x40 particles the SPH E0 noise dominates both (Dehnen & Aly 2012 report L1 ~ 0.05-0.1 at
+  // this resolution); bound 0.12 on the constant-alpha case.
+  const double none = gresho_vphi_l1(ViscositySwitch::none, 0.3);
+  const double cd = gresho_vphi_l1(ViscositySwitch::cullen_dehnen, 0.3);
+  std::printf("Gresho t = 0.3: L1(v_phi) constant alpha %.4f, Cullen-Dehnen %.4f\n", none, cd);
+  EXPECT_LT(cd, none);
+  EXPECT_LT(none, 0.12);
+}
+
+}  // namespace
+}  // namespace orbita::sph
