@@ -26,9 +26,13 @@ struct Scratch {
   std::vector<ProjectedKernel::Line> hline, vline;
 };
 
-// Particles with h above this many pixels are sampled (below); smaller ones use exact edge sums,
-// whose table error grows like (h / pixel)^2. At 3 both errors are ~1e-5 of the peak.
+// Particles with h up to 3 pixels use exact edge sums (their table error grows like
+// (h / pixel)^2); up to 5 pixels the 2x2 Gauss rule; larger ones the corrected midpoint rule
+// (one table look-up per pixel, error O((pixel / h)^4): 2e-5 of the peak at 7 pixels, 6e-7 at
+// 19, against 1.4e-5 for Gauss at 4 pixels). Both sampled branches are rescaled to the
+// exact mass.
 constexpr double kExactMaxHOverPixel = 3.0;
+constexpr double kGaussMaxHOverPixel = 5.0;
 
 // Exact fraction of the projected kernel in the rectangle [X0, X1] x [Y0, Y1] (units of h,
 // relative to the particle): the four-edge sum of one pixel.
@@ -124,13 +128,55 @@ void deposit_sampled(const ProjectedKernel& k, const PlaneSpec& s, double u, dou
   }
 }
 
+// Large particles on square pixels: corrected midpoint rule in q^2 (no square roots), rescaled to
+// the exact fraction like deposit_sampled.
+void deposit_midpoint(const ProjectedKernel& k, const PlaneSpec& s, double u, double v, double h,
+                      double weight, const PixelBox& bx, double* img, Scratch& sc) {
+  const double dx = (s.x1 - s.x0) / s.nx, dy = (s.y1 - s.y0) / s.ny, hinv = 1.0 / h;
+  const double a2_24 = dx * dx * hinv * hinv / 24.0;
+  const int ni = bx.i1 - bx.i0, nj = bx.j1 - bx.j0;
+  sc.val.resize(std::size_t(ni) * nj);
+  sc.X.resize(ni);
+  for (int a = 0; a < ni; ++a) {
+    const double x = (s.x0 + (bx.i0 + a + 0.5) * dx - u) * hinv;
+    sc.X[a] = x * x;
+  }
+  double sum = 0;
+  for (int b = 0; b < nj; ++b) {
+    const double y = (s.y0 + (bx.j0 + b + 0.5) * dy - v) * hinv, y2 = y * y;
+    double* val = sc.val.data() + std::size_t(b) * ni;
+    double row_sum = 0;
+    for (int a = 0; a < ni; ++a) {
+      const double w = k.pixel_average_q2(sc.X[a] + y2, a2_24);
+      val[a] = w;
+      row_sum += w;
+    }
+    sum += row_sum;
+  }
+  if (!(sum > 0)) return;
+  const double frac = rectangle_fraction(k, (s.x0 + bx.i0 * dx - u) * hinv,
+                                         (s.x0 + bx.i1 * dx - u) * hinv,
+                                         (s.y0 + bx.j0 * dy - v) * hinv,
+                                         (s.y0 + bx.j1 * dy - v) * hinv);
+  const double scale = weight * frac / (sum * dx * dy);
+  for (int b = 0; b < nj; ++b) {
+    double* row = img + std::size_t(bx.j0 + b) * s.nx + bx.i0;
+    const double* val = sc.val.data() + std::size_t(b) * ni;
+    for (int a = 0; a < ni; ++a) row[a] += scale * val[a];
+  }
+}
+
 void deposit(const ProjectedKernel& k, const PlaneSpec& s, double u, double v, double h,
              double weight, double* img, Scratch& sc) {
   const double dx = (s.x1 - s.x0) / s.nx, dy = (s.y1 - s.y0) / s.ny;
   const PixelBox bx = pixel_box(s, u, v, k.radius() * h, dx, dy);
   if (bx.empty()) return;
-  if (h <= kExactMaxHOverPixel * std::min(dx, dy)) deposit_exact(k, s, u, v, h, weight, bx, img, sc);
-  else deposit_sampled(k, s, u, v, h, weight, bx, img, sc);
+  const double pixel = std::min(dx, dy);
+  const bool square = std::abs(dx - dy) <= 1e-12 * pixel;
+  if (h <= kExactMaxHOverPixel * pixel) deposit_exact(k, s, u, v, h, weight, bx, img, sc);
+  else if (h <= kGaussMaxHOverPixel * pixel || !square)
+    deposit_sampled(k, s, u, v, h, weight, bx, img, sc);
+  else deposit_midpoint(k, s, u, v, h, weight, bx, img, sc);
 }
 
 }  // namespace

@@ -38,8 +38,10 @@ GasMap gas_map(const io::Snapshot& s, const RenderOptions& o, const RunScan& sca
       out.title = p.density ? "Column density [" + s.units.label({-2, 1, 0}) + "]"
                             : field_title(s, o) + ", mass-weighted";
       break;
+    case Mode::view3d:
+      throw InputError("render: --mode 3d (orbiting 3D view) is not implemented yet; use slice, "
+                       "column or grid");
     case Mode::slice:
-    case Mode::view3d:  // 3D views colour particles themselves; the slice is their fallback map
       out.map = slice_map(p, plane, scan.kernel, o.shepard);
       out.title = field_title(s, o) + " at w = " + std::to_string(scan.w0).substr(0, 8);
       break;

@@ -33,6 +33,7 @@ double integrate2(const G& g, double a, double b) {
   return 0.5 * (b - a) * (g(c - hw) + g(c + hw));
 }
 
+constexpr int kQ2Nodes = 8193;  // (Y, Laplacian) nodes in q^2
 constexpr int kYNodes = 2049;   // Hermite nodes for Y and F on [0, R]
 constexpr int kZPanels = 24;    // panels for the line-of-sight integral
 constexpr int kGRows = 513;     // d nodes per half of [0, R]
@@ -70,6 +71,28 @@ ProjectedKernel::ProjectedKernel(sph::KernelKind kind) : kind_(kind) {
   const double norm = 1.0 / (2 * M_PI * f_.back());
   for (int i = 0; i < ny_; ++i) y_[i] *= norm, f_[i] *= norm;
   f_.back() = F_max;
+
+  // Y and its Laplacian Y'' + Y'/q on a grid uniform in q^2, for the corrected midpoint rule.
+  // Derivatives of the quadrature Y by central differences (step 1e-3 of R: truncation ~1e-7,
+  // rounding ~1e-13 / 1e-6 relative; they are multiplied by (pixel / h)^2 / 24 < 2e-3).
+  R2_ = R_ * R_;
+  const int nq = kQ2Nodes;
+  q2_scale_ = (nq - 1) / R2_;
+  yq2_.assign(2 * std::size_t(nq + 1), 0.0);
+  const double e = 1e-3 * R_;
+  for (int k = 0; k < nq; ++k) {
+    const double q = std::sqrt(k / q2_scale_);
+    const double y0 = norm * Y_exact(q);
+    yq2_[2 * k] = y0;
+    double lap;
+    if (q < e) {  // at the centre: Laplacian = 2 Y''(0) (both directions), Y even in q
+      lap = 2 * 2 * (norm * Y_exact(e) - y0) / (e * e);
+    } else {
+      const double yp = norm * Y_exact(q + e), ym = norm * Y_exact(q - e);
+      lap = (yp - 2 * y0 + ym) / (e * e) + (yp - ym) / (2 * e * q);
+    }
+    yq2_[2 * k + 1] = lap;
+  }
 
   // G (near) and D (far) by cumulative quadrature along each line.
   nd_ = kGRows;

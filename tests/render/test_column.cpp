@@ -87,10 +87,12 @@ double single_particle_error(double h, int n) {
 }
 
 TEST(Column, SingleParticleMatchesAnalyticProfile) {
-  // Measured: 6e-7 (h = 19 px), 4.5e-7 (1 px), 2.2e-6 (3 px) of the peak.
-  // Sampled branch (h = 19 pixels): 2x2 Gauss error ~ (pixel/h)^4 and the rescaling to the exact
-  // mass; 2e-6 of the peak is a margin of ~3.
+  // Corrected-midpoint branch (h = 19 and 7 px): error O((pixel/h)^4) plus the rescaling to the
+  // exact mass; measured 6e-7 and 1.9e-5 of the peak, bounds with a margin of ~2.5.
   EXPECT_LT(single_particle_error(0.3, 128), 2e-6);
+  EXPECT_LT(single_particle_error(0.11, 128), 5e-5);
+  // 2x2 Gauss branch (h = 4 px): error (pixel/h)^4 / 4320 |d^4 Y|; measured 1.4e-5.
+  EXPECT_LT(single_particle_error(0.0625, 128), 4e-5);
   // Exact-edge branch (h = 1 and 3 pixels): the G table's error (~5e-8 F_max per vertex) divided
   // by the pixel area in units of h^2, so it grows like (h / pixel)^2 up to the 3-pixel switch.
   EXPECT_LT(single_particle_error(0.03125, 64), 2e-6);

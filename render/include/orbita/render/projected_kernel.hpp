@@ -38,6 +38,18 @@ class ProjectedKernel {
   double Y(double q) const;
   double F(double q) const;
 
+  // Pixel average of Y over a square pixel of side a (units of h) centred at q^2 = q2, by the
+  // corrected midpoint rule  Y + a^2/24 Laplacian(Y)  (error O(a^4)); `a2_24` = a^2 / 24. Both are
+  // tabulated in q^2 (no square root; linear interpolation, error ~1e-7 of Y(0)).
+  double pixel_average_q2(double q2, double a2_24) const {
+    if (q2 >= R2_) return 0.0;
+    const double x = q2 * q2_scale_;
+    const int i = int(x);
+    const double fr = x - i;
+    const double* t = yq2_.data() + 2 * std::size_t(i);
+    return (t[0] + fr * (t[2] - t[0])) + a2_24 * (t[1] + fr * (t[3] - t[1]));
+  }
+
   // Per-line data for G: distance d >= 0 from the particle centre to the line. G is smooth in
   // (d, t/t_c) near d = 0 but behaves like sqrt(R - d) near the support; there the deficit
   // D = F_max atan(t/d) - G, which vanishes like a high power of R - d, is tabulated instead.
@@ -97,6 +109,8 @@ class ProjectedKernel {
   double R_ = 2;
   int ny_ = 0;                    // Y/F nodes on [0, R]
   std::vector<double> y_, f_;     // Y and F at the nodes (normalised: 2 pi F(R) = 1)
+  double R2_ = 4, q2_scale_ = 0;
+  std::vector<double> yq2_;       // (Y, Laplacian Y) interleaved at q^2 = k R^2 / (nodes - 1)
   int nd_ = 0, nu_ = 0;           // rows (d) and columns (t/t_c) of each table
   double row_scale_ = 0, u_last_ = 0;
   std::vector<double> near_;      // G(d, u t_c) for d in [0, R/2]

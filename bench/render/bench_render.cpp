@@ -1,0 +1,108 @@
+// Timed driver for the SPH interpolators (own main, prints a table): column projection and slice
+// of 1e5 and 1e6 particles onto 512^2 and 1024^2 pixels, and a 128^3 grid, on 1 and 2 threads.
+// Targets (docs/render.md): 1e6 -> 1024^2 column <= 1 s on 2 threads; 128^3 grid <= 3 s.
+//
+// Particles: a Plummer sphere (scale a = 1, mass 1) with h = 1.2 (m / rho(r))^(1/3) from the
+// analytic density rho = 3 / (4 pi) (1 + r^2)^(-5/2), so h spans ~0.01 .. 1 as in real runs.
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <string>
+
+#include "orbita/render/interpolate.hpp"
+
+using namespace orbita;
+using namespace orbita::render;
+
+namespace {
+
+SphSample plummer(std::size_t n) {
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  SphSample p;
+  const double m = 1.0 / double(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    // Inverse of the enclosed mass M(r) = r^3 / (1 + r^2)^(3/2), truncated at 99 %.
+    const double X = 0.99 * U(rng) + 1e-12;
+    const double r = 1.0 / std::sqrt(std::pow(X, -2.0 / 3.0) - 1.0);
+    const double cz = 2 * U(rng) - 1, phi = 2 * M_PI * U(rng), sz = std::sqrt(1 - cz * cz);
+    p.u.push_back(r * sz * std::cos(phi));
+    p.v.push_back(r * sz * std::sin(phi));
+    p.w.push_back(r * cz);
+    const double rho = 3.0 / (4 * M_PI) * std::pow(1 + r * r, -2.5);
+    p.m.push_back(m);
+    p.rho.push_back(rho);
+    p.h.push_back(1.2 * std::cbrt(m / rho));
+  }
+  return p;
+}
+
+// Pixel-particle pairs a column projection visits: the clipped support boxes (work scales with it).
+double overlaps(const SphSample& p, const PlaneSpec& s) {
+  const double dx = (s.x1 - s.x0) / s.nx;
+  double sum = 0;
+  for (std::size_t j = 0; j < p.u.size(); ++j) {
+    const double R = 2 * p.h[j];
+    auto span = [&](double c, double lo, int n) {
+      const double a = std::max(0.0, std::floor((c - R - lo) / dx));
+      const double b = std::min(double(n), std::floor((c + R - lo) / dx) + 1);
+      return std::max(0.0, b - a);
+    };
+    sum += span(p.u[j], s.x0, s.nx) * span(p.v[j], s.y0, s.ny);
+  }
+  return sum;
+}
+
+template <class F>
+double seconds(F&& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // `bench_render quick` runs only the small cases.
+  const bool quick = argc > 1 && std::string(argv[1]) == "quick";
+  const ProjectedKernel kernel(sph::KernelKind::cubic);
+  std::printf("%-8s %-9s %-8s %7s %10s %12s %10s\n", "what", "particles", "pixels", "threads",
+              "time [s]", "check", "ns/pair");
+  for (std::size_t n : {std::size_t(100000), std::size_t(1000000)}) {
+    if (quick && n > 100000) break;
+    const SphSample p = plummer(n);
+    for (int res : {512, 1024}) {
+      PlaneSpec s;
+      s.nx = s.ny = res;
+      s.x0 = s.y0 = -3, s.x1 = s.y1 = 3;
+      const double pairs = overlaps(p, s);
+      for (int threads : {1, 2}) {
+        omp_set_num_threads(threads);
+        Map2D m;
+        const double tc = seconds([&] { m = column_map(p, s, kernel); });
+        // check: mass in the image (~0.99 minus what lies beyond |x| = 3); ns per pixel-particle
+        // pair and thread.
+        std::printf("%-8s %-9zu %4d^2   %7d %10.3f %12.6f %10.2f\n", "column", n, res, threads, tc,
+                    m.integral(), 1e9 * tc * threads / pairs);
+        const double ts = seconds([&] { m = slice_map(p, s, sph::KernelKind::cubic, false); });
+        std::printf("%-8s %-9zu %4d^2   %7d %10.3f %12.6f\n", "slice", n, res, threads, ts,
+                    m.at(res / 2, res / 2));  // ~ rho(0) = 3/(4 pi) = 0.2387
+      }
+    }
+    for (int threads : {1, 2}) {
+      omp_set_num_threads(threads);
+      Grid3D g;
+      g.n = {128, 128, 128};
+      g.lo = {-3, -3, -3};
+      g.hi = {3, 3, 3};
+      const double tg = seconds([&] { grid_map(p, g, sph::KernelKind::cubic, false); });
+      std::printf("%-8s %-9zu %5s    %7d %10.3f %12.6f\n", "grid", n, "128^3", threads, tg,
+                  g.v[g.index(64, 64, 64)]);
+    }
+  }
+  return EXIT_SUCCESS;
+}
