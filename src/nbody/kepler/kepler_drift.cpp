@@ -46,11 +46,13 @@ double kepler_residual(const Orbit& o, const GFunctions& G, double dt) {
 // Longer ones: the change of eccentric (hyperbolic) anomaly from Danby's starter for Kepler's
 // equation, divided by sqrt(|beta|) (s = dE / sqrt(beta)); near-parabolic: the cubic's leading term.
 double first_guess(const Orbit& o, double dt) {
-  const double tau = o.r0 * std::sqrt(o.r0 / o.mu);  // local dynamical time
-  const double u = dt / o.r0;
-  if (std::fabs(dt) < 0.5 * tau) {
-    const double A = o.eta0 / (2.0 * o.r0), B = o.zeta0 / (6.0 * o.r0);
-    return u - A * u * u + (2.0 * A * A - B) * u * u * u;
+  // Short drift: |dt| < tau / 2 with tau = r0^(3/2) / sqrt(mu) the local dynamical time
+  // (compared squared, no square root).
+  if (4.0 * dt * dt * o.mu < o.r0 * o.r0 * o.r0) {
+    const double inv_r0 = 1.0 / o.r0;
+    const double u = dt * inv_r0;
+    const double A = 0.5 * o.eta0 * inv_r0, B = o.zeta0 * inv_r0 / 6.0;
+    return u * (1.0 - A * u + (2.0 * A * A - B) * u * u);
   }
   const double ecosE = 1.0 - o.r0 * o.beta / o.mu;
   if (std::fabs(o.beta) * o.r0 / o.mu < 1e-6) return std::cbrt(6.0 * dt / o.mu);
@@ -162,10 +164,12 @@ FG kepler_increments(double mu, const Vec3& r0v, const Vec3& v0v, double dt) {
       !(mu > 0.0))
     throw RunError("Kepler drift: invalid two-body state (r = 0, mu <= 0 or non-finite)");
   if (dt == 0.0) return {0.0, 0.0, 0.0, 0.0};
-  if (o.beta > 0.0) {
-    // Bound orbit: the state is periodic, so drop whole periods P = 2 pi mu / beta^(3/2).
-    const double period = 2.0 * std::numbers::pi * mu / (o.beta * std::sqrt(o.beta));
-    if (std::fabs(dt) > period) dt = std::fmod(dt, period);
+  // Bound orbit: the state is periodic, so drop whole periods P = 2 pi mu / beta^(3/2) (the test
+  // |dt| > P is done squared, without the square root, as most drifts are short).
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  if (o.beta > 0.0 && dt * dt * o.beta * o.beta * o.beta > kTwoPi * kTwoPi * mu * mu) {
+    const double period = kTwoPi * mu / (o.beta * std::sqrt(o.beta));
+    dt = std::fmod(dt, period);
   }
   const double h2 = o.beta < 0.0 ? r0v.cross(v0v).squaredNorm() : 0.0;  // hyperbolae only
   const double s = solve_universal(o, dt, h2);
@@ -174,10 +178,11 @@ FG kepler_increments(double mu, const Vec3& r0v, const Vec3& v0v, double dt) {
   // far along a hyperbola r0 G1 and eta0 G2 are huge and nearly opposite).
   const double g_a = o.r0 * G.G1 + o.eta0 * G.G2, g_b = dt - mu * G.G3;
   const bool use_b = std::fabs(dt) + std::fabs(mu * G.G3) < std::fabs(o.r0 * G.G1) + std::fabs(o.eta0 * G.G2);
-  const double fm1 = -mu * G.G2 / o.r0, g = use_b ? g_b : g_a;
+  const double inv_r0 = 1.0 / o.r0;
+  const double fm1 = -mu * G.G2 * inv_r0, g = use_b ? g_b : g_a;
   // r from the new position (accurate once f and g are) rather than from r0 G0 + eta0 G1 + mu G2.
-  const double r = (r0v + fm1 * r0v + g * v0v).norm();
-  return {fm1, g, -mu * G.G1 / (r * o.r0), -mu * G.G2 / r};
+  const double inv_r = 1.0 / (r0v + fm1 * r0v + g * v0v).norm();
+  return {fm1, g, -mu * G.G1 * inv_r * inv_r0, -mu * G.G2 * inv_r};
 }
 
 }  // namespace
