@@ -107,9 +107,13 @@ int main(int argc, char** argv) {
     double td = 0;
     time_direct(g, o, td);
     std::printf("%8zu %10.3f %10.3f\n", n, 1e6 * tt, 1e6 * td);
-    if (crossover == 0 && tt < td) crossover = n;
+    if (tt >= td) crossover = 0;  // crossover = first N from which the tree wins at every larger N
+    else if (crossover == 0) crossover = n;
   }
-  std::printf("tree faster than direct from N ~ %zu (first scanned N where it wins)\n", crossover);
+  if (crossover)
+    std::printf("crossover: the tree is faster for every scanned N >= %zu\n", crossover);
+  else
+    std::printf("crossover: above the scanned range\n");
 
   std::printf("\nwall-clock and CPU (all threads) microseconds per particle; speed-up from CPU time\n"
               "%8s %10s %10s %12s %10s %12s %12s %10s\n", "N", "build_us", "tree_us", "tree_cpu_us",

@@ -25,7 +25,7 @@ struct TreeOptions {
   Softening softening = Softening::kernel;
   sph::KernelKind kernel = sph::KernelKind::cubic;  // must be the SPH density kernel
   bool grad_h = true;     // add the grad-h (zeta) term when GasView::zeta is given
-  int leaf_size = 8;      // max particles in a leaf
+  int leaf_size = 12;     // max particles in a leaf
   int group_size = 32;    // max particles in a target group sharing one interaction list
 
   // Throws InputError on out-of-range values.

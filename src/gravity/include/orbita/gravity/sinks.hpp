@@ -1,0 +1,69 @@
+#pragma once
+// Sink particles (Bate, Bonnell & Price 1995, MNRAS 277, 362): point masses that replace gas
+// which has collapsed beyond what the resolution can follow.
+//
+// Creation (BBP95 sec. 2.2), for the densest gas particle i not yet tested:
+//   (1) rho_i > rho_threshold;
+//   (2) i is not within the accretion radius of an existing sink (and no sink lies within 2 r_acc);
+//   (3) the flow converges: div v_i < 0;
+//   (4) the group of particles within r_acc of i is bound and collapsing:
+//       alpha = E_th/|E_grav| <= 1/2,  alpha + beta <= 1  (beta = E_rot/|E_grav|),
+//       E_kin + E_th + E_grav < 0,
+//       with E_grav the group's own (softened) pairwise energy and E_kin, E_rot about its centre
+//       of mass.
+// The group becomes one sink at the group's centre of mass with its total mass and momentum; its
+// angular momentum about the centre of mass becomes the sink's spin.
+//
+// Accretion (BBP95 sec. 2.3): a gas particle inside a sink's accretion radius and bound to it
+// (specific two-body energy < 0) is added to the nearest such sink:
+//   M' = M + m,  x' = (M x + m x_j)/M',  v' = (M v + m v_j)/M',
+//   S' = S + M (x - x') x (v - v') + m (x_j - x') x (v_j - v'),
+// which conserves mass, linear momentum and total angular momentum sum m x x v + S exactly (in
+// exact arithmetic; to round-off in floating point).
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "orbita/core/particles.hpp"
+#include "orbita/core/vec3.hpp"
+#include "orbita/sph/gas_state.hpp"
+
+namespace orbita::gravity {
+
+struct SinkParams {
+  double rho_threshold = 1e10;  // creation density (code units)
+  double radius = 0.01;         // accretion radius r_acc (also the sink's softening)
+  double G = 1.0;
+};
+
+// Sinks as point masses plus their spins (intrinsic angular momentum) and accretion radii.
+struct Sinks {
+  PointMasses points;
+  std::vector<Vec3> spin;
+  std::vector<double> radius;
+
+  std::size_t size() const { return points.size(); }
+  void add(std::uint64_t id, double m, const Vec3& x, const Vec3& v, const Vec3& s, double r);
+  // Total mass, momentum and angular momentum (about the origin, including spins).
+  double mass() const;
+  Vec3 momentum() const;
+  Vec3 angular_momentum() const;
+};
+
+// Removes the gas particles with remove[i] != 0 (every array of GasState, order preserved).
+void remove_gas(sph::GasState& g, const std::vector<char>& remove);
+
+// Tests the creation criteria and creates at most one sink (the densest candidate that passes),
+// removing its gas. Returns a description of the sink made, or "" when none was.
+std::string create_sink(sph::GasState& g, Sinks& sinks, const SinkParams& p, std::uint64_t id);
+
+// Accretes bound gas inside the sinks' radii. Returns the number of particles accreted.
+std::size_t accrete(sph::GasState& g, Sinks& sinks, double G = 1.0);
+
+// Same accretion onto plain point masses (stars, planets) with accretion radii r_acc and no spin
+// bookkeeping beyond the returned spin change (added to `spin` if not null). Mass, momentum and
+// centre of mass are updated as above.
+std::size_t accrete_onto(sph::GasState& g, PointMasses& points, const std::vector<double>& r_acc,
+                         std::vector<Vec3>* spin, double G = 1.0);
+
+}  // namespace orbita::gravity
