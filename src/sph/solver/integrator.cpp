@@ -8,6 +8,7 @@ void Integrator::evaluate(GasState& s) {
   hydro_.density(s);
   hydro_.forces(s);
   add_external_acceleration(hydro_.options(), s);
+  if (coupling_) coupling_->add_forces(s);
 }
 
 void Integrator::initialise(GasState& s) {
@@ -50,6 +51,10 @@ void Integrator::step(GasState& s, double dt) {
       s.vhz[i] = s.vz[i];
     }
     drift(s, s.vhx, s.vhy, s.vhz, dt);
+    if (coupling_) {
+      coupling_->drift(dt);
+      coupling_->kick(dt);
+    }
     for (std::size_t i = 0; i < n; ++i) {
       s.vx[i] += dt * s.ax[i];
       s.vy[i] += dt * s.ay[i];
@@ -67,7 +72,9 @@ void Integrator::step(GasState& s, double dt) {
     s.vhz[i] = s.vz[i] + hdt * s.az[i];
     s.uh[i] = evolve_u ? s.u[i] + hdt * s.dudt[i] : s.u[i];
   }
+  if (coupling_) coupling_->kick(hdt);
   drift(s, s.vhx, s.vhy, s.vhz, dt);
+  if (coupling_) coupling_->drift(dt);
   // Predictor for the velocity- and energy-dependent terms at the end of the step.
   for (std::size_t i = 0; i < n; ++i) {
     s.vx[i] = s.vhx[i] + hdt * s.ax[i];
@@ -89,6 +96,7 @@ void Integrator::step(GasState& s, double dt) {
       s.cs[i] = e.c;
     }
   }
+  if (coupling_) coupling_->kick(hdt);
   hydro_.update_viscosity(s, dt);
 }
 

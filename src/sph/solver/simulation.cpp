@@ -1,6 +1,7 @@
 #include "orbita/sph/simulation.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -38,6 +39,7 @@ double Simulation::step(double t_max) {
   time_ = (dt == left) ? t_max : time_ + dt;
   ++steps_;
   dt_next_ = hydro_->timestep(gas_);
+  if (integrator_.coupling()) dt_next_ = std::min(dt_next_, integrator_.coupling()->timestep());
   for (std::size_t i = 0; i < gas_.size(); i += 97)
     if (!std::isfinite(gas_.x[i]) || !std::isfinite(gas_.u[i]))
       throw RunError("SPH state became non-finite at t = " + std::to_string(time_));
@@ -60,7 +62,19 @@ Conserved Simulation::conserved() const {
     c.angular_momentum += g.m[i] * x.cross(v);
   }
   c.potential = external_potential_energy(options(), g);
+  if (integrator_.coupling()) c.potential += integrator_.coupling()->potential_energy(g);
   return c;
+}
+
+void Simulation::set_coupling(Coupling* c) {
+  integrator_.set_coupling(c);
+  refresh();
+}
+
+void Simulation::refresh() {
+  integrator_.refresh(gas_);
+  dt_next_ = hydro_->timestep(gas_);
+  if (integrator_.coupling()) dt_next_ = std::min(dt_next_, integrator_.coupling()->timestep());
 }
 
 void Simulation::set_clock(double t, double dt_next, std::uint64_t steps) {

@@ -38,6 +38,12 @@ class Simulation {
   const Box& box() const { return hydro_->box(); }
   std::uint64_t steps() const { return steps_; }
 
+  // Attaches (non-owning) physics integrated with the gas, e.g. self-gravity and point masses;
+  // recomputes the forces and the next step. nullptr detaches.
+  void set_coupling(Coupling* c);
+  // Recomputes density, forces and the next step after the state was edited (e.g. accretion).
+  void refresh();
+
   // Restart: overwrite time and step counters (state arrays are restored through gas()).
   void set_clock(double t, double dt_next, std::uint64_t steps);
 
