@@ -139,13 +139,12 @@ inline void kernel_pairs(const S& soft, const SourceList& s, const Target& t, Wa
       const double r = r2 * rinv;
       const double hj_inv = 1.0 / s.h[j];
       double pi, gi, pj, gj;
-      table_eval(pot, frc, last, R, r * hi_inv, t.h * rinv, pi, gi);
-      table_eval(pot, frc, last, R, r * hj_inv, s.h[j] * rinv, pj, gj);
-      // dphi/dr = g(q)/h^2, phi = -phi_K(q)/h, symmetrised.
-      const double f = 0.5 * (gi * hi_inv * hi_inv + gj * hj_inv * hj_inv);
-      const double fr = s.m[j] * f * rinv;
+      table_eval(pot, frc, last, R, r * hi_inv, hi_inv, rinv, pi, gi);
+      table_eval(pot, frc, last, R, r * hj_inv, hj_inv, rinv, pj, gj);
+      // dphi/dr = g_K(q)/h^2 and phi = -phi_K(q)/h, symmetrised over h_i and h_j.
+      const double fr = s.m[j] * 0.5 * (gi + gj) * rinv;
       ax -= fr * dx, ay -= fr * dy, az -= fr * dz;
-      phi -= s.m[j] * 0.5 * (pi * hi_inv + pj * hj_inv);
+      phi -= s.m[j] * 0.5 * (pi + pj);
     }
     if (want.dw) {
       // Grad-h term with the exact kernel derivative (scalar; only with adaptive h).
@@ -155,8 +154,9 @@ inline void kernel_pairs(const S& soft, const SourceList& s, const Target& t, Wa
         const double r2 = dx * dx + dy * dy + dz * dz;
         if (r2 == 0.0) continue;
         const double r = std::sqrt(r2);
-        const double fr =
-            s.m[j] * 0.5 * (t.zeta * soft.dwdr(r, t.h) + s.zeta[j] * soft.dwdr(r, s.h[j])) / r;
+        const double wi = t.h > 0 ? t.zeta * soft.dwdr(r, t.h) : 0.0;
+        const double wj = s.h[j] > 0 ? s.zeta[j] * soft.dwdr(r, s.h[j]) : 0.0;
+        const double fr = s.m[j] * 0.5 * (wi + wj) / r;
         ax -= fr * dx, ay -= fr * dy, az -= fr * dz;
       }
     }

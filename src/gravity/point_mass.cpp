@@ -40,7 +40,8 @@ double point_mass_gas_forces(const GasView& gas, const PointView& points, const 
           if (r > 0) {
             softened(soft, r, hk, Want{true, false}, pot, dpdr, dwdr);
           } else {
-            pot = soft.phi0(hk), dpdr = 0;  // coincident: no force, finite (or no) potential
+            // Coincident: no force; the kernel's central potential, none if unsoftened.
+            pot = hk > 0 ? soft.phi0(hk) : 0.0, dpdr = 0;
           }
           // a_i = -G m_k phi'(r) rhat_ki,  a_k = +G m_i phi'(r) rhat_ki.
           const double f = r > 0 ? dpdr / r : 0.0;

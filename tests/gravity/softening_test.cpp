@@ -121,21 +121,34 @@ TEST(KernelTable, MatchesExactShapes) {
       using K = decltype(k);
       const KernelTable t = KernelTable::make<K>();
       for (double q = 1e-4; q < K::radius + 0.5; q += 1.37e-3) {
-        double p, g;
-        table_eval(t.pot.data(), t.force.data(), t.last, t.radius, q, 1 / q, p, g);
+        double p, g;  // h = 1, r = q
+        table_eval(t.pot.data(), t.force.data(), t.last, t.radius, q, 1.0, 1 / q, p, g);
         EXPECT_NEAR(p, K::grav_potential(q), 1e-11) << name << " q " << q;
         EXPECT_NEAR(g, K::grav_force(q), 1e-11) << name << " q " << q;
       }
       for (int node = 0; node < 50; ++node) {
         const double q = node * 7.0 / KernelTable::kPerUnit;
         double p, g;
-        table_eval(t.pot.data(), t.force.data(), t.last, t.radius, q, 1 / q, p, g);
+        table_eval(t.pot.data(), t.force.data(), t.last, t.radius, q, 1.0, 1 / q, p, g);
         if (q < K::radius) {
           EXPECT_NEAR(p, K::grav_potential(q), 4e-16 * K::grav_potential(0.0)) << name;
         }
       }
     });
   }
+}
+
+TEST(KernelSoftening, ZeroSmoothingLengthPairIsHalfNewtonian) {
+  // Source with h = 0 (a point-like gas particle), target with h: the symmetrised pair is the
+  // mean of the kernel form (target's h) and plain 1/r (source's h = 0).
+  const double h = 0.4, r = 0.3;
+  const std::vector<double> sx{0.0}, sy{0.0}, sz{0.0}, sm{1.0}, sh{0.0};
+  const std::vector<double> tx{r}, ty{0.0}, tz{0.0}, tm{1.0}, th{h};
+  std::vector<double> ax, ay, az, phi;
+  direct_accelerations(GasView::of(sx, sy, sz, sm, sh), GasView::of(tx, ty, tz, tm, th),
+                       TreeOptions{}, GasOutput::of(1, ax, ay, az, &phi));
+  EXPECT_NEAR(phi[0], 0.5 * (cubic_phi(r, h) - 1 / r), 1e-11 / h);
+  EXPECT_NEAR(ax[0], -0.5 * (cubic_dphidr(r, h) + 1 / (r * r)), 1e-11 / (h * h));
 }
 
 TEST(KernelSoftening, NewtonianOptionIsPlainInverseSquare) {

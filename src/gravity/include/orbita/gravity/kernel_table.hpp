@@ -54,10 +54,11 @@ struct KernelTable {
   }
 };
 
-// phi_K(q) and g_K(q) from the table for q < R, Newtonian 1/q and 1/q^2 beyond (qinv = 1/q).
-// Branch free so that it vectorises.
+// Softened potential and force of a unit mass at distance r with softening length h, from the
+// table: phi_K(q)/h and g_K(q)/h^2 for q = r/h < R, Newtonian 1/r and 1/r^2 beyond (rinv = 1/r).
+// Branch free so that it vectorises; h = 0 (hinv = inf) selects the Newtonian branch.
 inline void table_eval(const double* __restrict pot, const double* __restrict force, double last,
-                       double radius, double q, double qinv, double& phi, double& g) {
+                       double radius, double q, double hinv, double rinv, double& phi, double& g) {
   // Cell k = floor(q * 512) clamped to the last cell (q >= R is replaced below, and clamping x
   // first keeps the conversion defined for any q).
   double x = q * KernelTable::kPerUnit;
@@ -71,8 +72,8 @@ inline void table_eval(const double* __restrict pot, const double* __restrict fo
   const double pt = a[0] + t * (a[1] + t * (a[2] + t * a[3]));
   const double gt = b[0] + t * (b[1] + t * (b[2] + t * b[3]));
   const bool in = q < radius;
-  phi = in ? pt : qinv;
-  g = in ? gt : qinv * qinv;
+  phi = in ? pt * hinv : rinv;
+  g = in ? gt * hinv * hinv : rinv * rinv;
 }
 
 }  // namespace orbita::gravity
