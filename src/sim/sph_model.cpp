@@ -12,7 +12,12 @@ namespace {
 
 class SphModel final : public Model {
  public:
-  SphModel(sph::SphOptions o, sph::InitialConditions ic) : sim_(o, std::move(ic)) {}
+  // `coupling` (optional): self-gravity / point masses integrated with the gas (sph::Coupling).
+  SphModel(sph::SphOptions o, sph::InitialConditions ic,
+           std::unique_ptr<sph::Coupling> coupling = nullptr)
+      : sim_(o, std::move(ic)), coupling_(std::move(coupling)) {
+    if (coupling_) sim_.set_coupling(coupling_.get());
+  }
 
   double time() const override { return sim_.time(); }
   double dt() const override { return sim_.next_dt(); }
@@ -84,10 +89,13 @@ class SphModel final : public Model {
     if (clock.size() != 4) throw InputError("SPH checkpoint clock is malformed");
     sim_.set_clock(clock[0], clock[1], static_cast<std::uint64_t>(clock[2]));
     sim_.hydro().set_global_h(clock[3]);
+    // The derivatives (ax, dudt, ...) were restored with the state, so no refresh: the next
+    // step continues bit for bit.
   }
 
  private:
   sph::Simulation sim_;
+  std::unique_ptr<sph::Coupling> coupling_;
 };
 
 }  // namespace
@@ -95,6 +103,8 @@ class SphModel final : public Model {
 std::unique_ptr<Model> make_sph_model(Section root, const UnitSystem& /*units*/) {
   sph::SphOptions o = sph::read_options(root, 3);
   sph::InitialConditions ic = sph::make_initial_conditions(root.section("setup"), o);
+  // Self-gravity and point masses plug in here as an sph::Coupling built from [gravity]
+  // (src/sim/coupling); without one a [gravity] table is reported as unknown.
   return std::make_unique<SphModel>(o, std::move(ic));
 }
 
