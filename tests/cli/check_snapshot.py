@@ -40,6 +40,11 @@ with h5py.File(series, "r") as f:
     for d in ("time", "position", "velocity", "semi_major_axis", "eccentricity", "inclination"):
         if d not in f["orbits"]:
             missing.append("orbits/" + d)
+    for group in ("diagnostics", "orbits"):
+        for name, ds in f[group].items():
+            for a in ("units", "description"):
+                if a not in ds.attrs:
+                    missing.append(f"{group}/{name}@{a}")
     t = f["orbits/position"].shape
     if len(t) != 3 or t[2] != 3:
         missing.append("orbits/position shape T x N x 3")

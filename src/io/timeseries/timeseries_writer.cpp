@@ -95,6 +95,8 @@ TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& path, const Unit
       if (nb > 0) {
         h5::Group o = root.create_group("orbits");
         o.write_strings("names", body_names);
+        o.dataset_attr("names", "units", "1");
+        o.dataset_attr("names", "description", "Name of each point mass (the column order)");
         auto addo = [&](const char* n, std::vector<hsize_t> inner, std::string units, const char* desc) {
           m.orbits.emplace(n, Column{ExtendibleDataset(o, n, std::move(inner), units, desc), {}});
         };
