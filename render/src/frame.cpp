@@ -19,6 +19,8 @@
 #include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkPointData.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <cmath>
@@ -128,6 +130,34 @@ vtkSmartPointer<vtkScalarBarActor> colour_bar(const FrameScene& s, int height, b
   return bar;
 }
 
+// Particles as small shaded spheres (point sprites), coloured on the CPU with the run's scale.
+vtkSmartPointer<vtkActor> cloud_actor(const FrameScene& s, int height) {
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkUnsignedCharArray> colours;
+  colours->SetNumberOfComponents(3);
+  vtkNew<vtkCellArray> verts;
+  const auto& xyz = *s.cloud;
+  for (std::size_t i = 0; i < xyz.size(); ++i) {
+    const vtkIdType id = points->InsertNextPoint(xyz[i][0], xyz[i][1], xyz[i][2]);
+    verts->InsertNextCell(1, &id);
+    const Rgb c = sample(s.cmap, s.scale.normalise((*s.cloud_values)[i]));
+    colours->InsertNextTypedTuple(c.data());
+  }
+  vtkNew<vtkPolyData> pd;
+  pd->SetPoints(points);
+  pd->SetVerts(verts);
+  pd->GetPointData()->SetScalars(colours);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(pd);
+  mapper->SetColorModeToDirectScalars();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetPointSize(std::max(1.5f, 2.5f * float(height) / 512.0f));
+  actor->GetProperty()->RenderPointsAsSpheresOn();
+  return actor;
+}
+
 }  // namespace
 
 std::pair<double, std::string> nice_scale_bar(double width, double length_per_code,
@@ -155,6 +185,7 @@ RgbImage draw_frame(OffscreenContext& ctx, const FrameScene& s) {
   const int MW = panel ? H : W;  // width of the map's viewport
 
   if (s.background) ren->AddActor(background_actor(s));
+  if (s.cloud) ren->AddActor(cloud_actor(s, H));
   for (std::size_t b = 0; b < s.trails.size(); ++b)
     if (s.trails[b].size() > 1)
       ren->AddActor(polyline_actor(s.trails[b], kBodyColours[b % 8], 0.0, 1.5f, 0.75));
@@ -169,7 +200,7 @@ RgbImage draw_frame(OffscreenContext& ctx, const FrameScene& s) {
   }
   if (!s.time_label.empty())
     ren->AddActor2D(text(s.time_label, font(H, 10), H - font(H, 26), font(H, 16), false));
-  if (s.scale_bar > 0) {
+  if (s.scale_bar > 0 && !s.cloud) {
     const double bx = s.x0 + 0.05 * (s.x1 - s.x0), by = s.y0 + 0.05 * (s.y1 - s.y0);
     const double white[3] = {0.95, 0.95, 0.95};
     ren->AddActor(polyline_actor({{bx, by}, {bx + s.scale_bar, by}}, white, 0.6, 2.5f, 1.0));
@@ -203,6 +234,17 @@ RgbImage draw_frame(OffscreenContext& ctx, const FrameScene& s) {
   cam->SetViewUp(0, 1, 0);
   cam->SetParallelScale(0.5 * (s.y1 - s.y0));
   cam->SetClippingRange(1, 20);
+  if (s.cloud) {  // perspective, orbiting the centre
+    const double size = s.x1 - s.x0;
+    cam->ParallelProjectionOff();
+    cam->SetFocalPoint(cx, cy, s.w0);
+    cam->SetPosition(cx, cy, s.w0 + 1.9 * size);
+    cam->SetViewAngle(30);
+    cam->Elevation(s.elevation);
+    cam->Azimuth(s.azimuth);
+    cam->OrthogonalizeViewUp();
+    ren->ResetCameraClippingRange();
+  }
   RgbImage img = ctx.capture();
   win->RemoveRenderer(ren);
   if (panel) win->RemoveRenderer(side);

@@ -26,6 +26,11 @@ struct FrameScene {
   ColourScale scale;
   Colormap cmap = Colormap::viridis;
   std::string colour_title;
+  // 3D view instead of the image plane: particles (u, v, w) coloured by `cloud_values` seen by a
+  // perspective camera at `azimuth`/`elevation` degrees around the extent's centre at depth w0.
+  const std::vector<std::array<double, 3>>* cloud = nullptr;
+  const std::vector<double>* cloud_values = nullptr;
+  double azimuth = 0, elevation = 25, w0 = 0;
 };
 
 RgbImage draw_frame(OffscreenContext& ctx, const FrameScene& s);

@@ -76,6 +76,23 @@ RgbImage FrameRenderer::map(const Map2D& m, const ColourScale& scale, Colormap c
   return detail::draw_frame(impl_->ctx, s);
 }
 
+RgbImage FrameRenderer::particles3d(const std::vector<std::array<double, 3>>& uvw,
+                                    const std::vector<double>& values, const ColourScale& scale,
+                                    Colormap cmap, const std::string& title, const FrameInfo& info,
+                                    double w0, double azimuth_deg) {
+  if (values.size() != uvw.size()) throw InputError("render: one value per particle needed");
+  detail::FrameScene s = base_scene(nullptr, {}, info);
+  s.cloud = &uvw;
+  s.cloud_values = &values;
+  s.w0 = w0;
+  s.azimuth = azimuth_deg;
+  s.colour_bar = true;
+  s.scale = scale;
+  s.cmap = cmap;
+  s.colour_title = title;
+  return detail::draw_frame(impl_->ctx, s);
+}
+
 RgbImage FrameRenderer::plot(const PlotSpec& spec) { return detail::draw_plot(impl_->ctx, spec); }
 
 }  // namespace orbita::render

@@ -8,8 +8,6 @@
 #include "snapshot_view.hpp"
 
 namespace orbita::render::detail {
-namespace {
-
 std::string field_title(const io::Snapshot& s, const RenderOptions& o) {
   const std::string base = o.field.substr(0, o.field.rfind('.') == std::string::npos
                                                  ? o.field.size()
@@ -20,7 +18,19 @@ std::string field_title(const io::Snapshot& s, const RenderOptions& o) {
   return o.field + " [" + unit + "]";
 }
 
-}  // namespace
+std::vector<double> particle_values(const io::Snapshot& s, const RenderOptions& o,
+                                    std::vector<std::array<double, 3>>& uvw) {
+  const ParticleGroupView gas = group_view(s.gas, "gas");
+  SphSample p = gather(gas, o.field, o.axis);
+  uvw.resize(p.u.size());
+  for (std::size_t i = 0; i < p.u.size(); ++i) uvw[i] = {p.u[i], p.v[i], p.w[i]};
+  if (!p.density) return std::move(p.a);
+  const FieldView* rho = gas.find("Density");
+  if (!rho) throw InputError("render: gas has no Density field");
+  std::vector<double> v(gas.count);
+  for (std::size_t i = 0; i < gas.count; ++i) v[i] = rho->at(i);
+  return v;
+}
 
 GasMap gas_map(const io::Snapshot& s, const RenderOptions& o, const RunScan& scan,
                const ProjectedKernel& kernel) {
@@ -39,8 +49,7 @@ GasMap gas_map(const io::Snapshot& s, const RenderOptions& o, const RunScan& sca
                             : field_title(s, o) + ", mass-weighted";
       break;
     case Mode::view3d:
-      throw InputError("render: --mode 3d (orbiting 3D view) is not implemented yet; use slice, "
-                       "column or grid");
+      throw InputError("render: 3d views are particle pictures, not maps (use particles3d)");
     case Mode::slice:
       out.map = slice_map(p, plane, scan.kernel, o.shepard);
       out.title = field_title(s, o) + " at w = " + std::to_string(scan.w0).substr(0, 8);

@@ -133,6 +133,11 @@ RenderSummary render_run(const fs::path& run_dir, const RenderOptions& o) {
         save(frames.orbits(detail::group_view(s.points, "point_masses"), ts,
                            frame_info(s, scan, o.axis)),
              prefix + label + ".png");
+    } else if (s.gas.count > 0 && o.mode == Mode::view3d) {
+      std::vector<std::array<double, 3>> uvw;
+      const Map2D values{1, 1, 0, 1, 0, 1, detail::particle_values(s, o, uvw)};
+      widen(range, any, values, o.log);
+      title = detail::field_title(s, o);
     } else if (s.gas.count > 0) {
       detail::GasMap g = detail::gas_map(s, o, scan, *kernel);
       if (g.grid) {
@@ -152,7 +157,19 @@ RenderSummary render_run(const fs::path& run_dir, const RenderOptions& o) {
   // Pass 2: gas frames with one colour range for the whole run.
   if (scan.has_gas) {
     std::size_t c = 0;
-    for (std::size_t k = 0; k < n; ++k) {
+    for (std::size_t k = 0; k < n && o.mode == Mode::view3d; ++k) {
+      // 3D view: the camera goes once around the gas over the run.
+      const io::Snapshot s = io::read_snapshot(snapshots[k]);
+      if (s.gas.count == 0) continue;
+      std::vector<std::array<double, 3>> uvw;
+      const std::vector<double> values = detail::particle_values(s, o, uvw);
+      const double azimuth = 360.0 * double(k) / double(n);
+      save(frames.particles3d(uvw, values, range, o.cmap, title, frame_info(s, scan, o.axis),
+                              scan.w0, azimuth),
+           prefix + scan.labels[k] + ".png");
+      tick(n + k, scan.labels[k]);
+    }
+    for (std::size_t k = 0; k < n && o.mode != Mode::view3d; ++k) {
       Map2D map;
       if (keep) {
         if (c >= cache.size()) break;

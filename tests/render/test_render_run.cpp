@@ -138,6 +138,20 @@ TEST_F(RenderRun, GridModeWritesVtiWithTheInterpolatedField) {
   EXPECT_NEAR(centre, 1.9099e-3, 0.1 * 1.9099e-3);
 }
 
+TEST_F(RenderRun, ThreeDViewOrbitsTheGas) {
+  const fs::path run = testing::make_run("view3d", {2, 2000, 10});
+  RenderOptions o = quiet_options();
+  o.mode = Mode::view3d;
+  o.field = "InternalEnergy";  // u = 1 + x: a gradient across the ball
+  o.vtk = false;
+  render_run(run, o);
+  const RgbImage a = read_png(run / "render" / "InternalEnergy_3d_0000.png");
+  const RgbImage b = read_png(run / "render" / "InternalEnergy_3d_0001.png");
+  EXPECT_GT(luminance_spread(a), 10.0);
+  // The camera moved half a turn between the two frames: the pictures differ.
+  EXPECT_GT(rms_difference(a, b), 5.0);
+}
+
 TEST_F(RenderRun, MovieWithFfmpegOrANoteWithout) {
   const fs::path run = testing::make_run("movie", {3, 0, 20});
   RenderOptions o = quiet_options();

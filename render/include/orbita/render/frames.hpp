@@ -1,7 +1,9 @@
 #pragma once
 // Pictures of one snapshot, drawn off-screen (OSMesa, no X server). A FrameRenderer owns one
 // OpenGL context and is reused for every frame of a run; use it from one thread.
+#include <array>
 #include <memory>
+#include <vector>
 #include <string>
 
 #include "orbita/core/field.hpp"
@@ -37,6 +39,13 @@ class FrameRenderer {
   // point masses and trails drawn over it when `points` is not null.
   RgbImage map(const Map2D& m, const ColourScale& scale, Colormap cmap, const std::string& title,
                const ParticleGroupView* points, const io::Timeseries& ts, const FrameInfo& info);
+
+  // Perspective view of particles (u, v, w) coloured by `values`, camera at `azimuth_deg` around
+  // the extent's centre at depth `w0` (25 degrees above the image plane), with colour bar.
+  RgbImage particles3d(const std::vector<std::array<double, 3>>& uvw,
+                       const std::vector<double>& values, const ColourScale& scale, Colormap cmap,
+                       const std::string& title, const FrameInfo& info, double w0,
+                       double azimuth_deg);
 
   // A line chart of the series (white background).
   RgbImage plot(const PlotSpec& spec);
