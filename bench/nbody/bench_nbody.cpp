@@ -3,6 +3,8 @@
 //   bench_nbody [steps]     (default 1e6 steps for the outer solar system)
 // Reference figures on the development machine (issue): targets 0.45 s (output every 1000 steps)
 // and 0.75 s (output every step) for 1e6 steps; REBOUND WHFast 0.54 s and 0.90 s.
+#include <omp.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -10,7 +12,6 @@
 #include <ctime>
 #include <filesystem>
 #include <numbers>
-#include <omp.h>
 
 #include "orbita/core/config.hpp"
 #include "orbita/nbody/elements.hpp"
@@ -32,7 +33,8 @@ double cpu_seconds() {
 }
 
 PointMasses outer_solar_system() {
-  const auto scene = std::filesystem::path(__FILE__).parent_path() / "../../scenes/outer_solar_system.toml";
+  const auto scene =
+      std::filesystem::path(__FILE__).parent_path() / "../../scenes/outer_solar_system.toml";
   Config c = Config::load(scene);
   return read_bodies(c.root(), parse_options(c.root().section("nbody")));
 }
@@ -50,7 +52,8 @@ double time_run(const Options& o, const PointMasses& b, long steps, long every, 
   return cpu_seconds() - t0;
 }
 
-// n planets of 1e-7 Msun on near-circular orbits from 1 AU outwards, spaced by 10 mutual Hill radii.
+// n planets of 1e-7 Msun on near-circular orbits from 1 AU outwards, spaced by 10 mutual Hill
+// radii.
 PointMasses planets(int n, int test_particles) {
   PointMasses b;
   b.add("star", 1.0, 0.0, Vec3::Zero(), Vec3::Zero());
@@ -84,8 +87,12 @@ int main(int argc, char** argv) {
   double sink = 0.0;
   const PointMasses oss = outer_solar_system();
   const double PJ = 2.0 * std::numbers::pi * std::pow(5.2026, 1.5);
-  std::printf("Outer solar system (Sun + 4 planets + Pluto as test particle), WH Jacobi, dt = P_J/20, %ld steps\n", steps);
-  std::printf("%-28s %12s %12s %14s %16s\n", "configuration", "every 1000", "every step", "ns/step", "ns/planet-step");
+  std::printf(
+      "Outer solar system (Sun + 4 planets + Pluto as test particle), WH Jacobi, dt = P_J/20, %ld "
+      "steps\n",
+      steps);
+  std::printf("%-28s %12s %12s %14s %16s\n", "configuration", "every 1000", "every step", "ns/step",
+              "ns/planet-step");
   for (int corrector : {0, 11}) {
     for (Splitting sp : {Splitting::dkd, Splitting::kdk}) {
       Options o;
@@ -97,14 +104,17 @@ int main(int argc, char** argv) {
       const long st1 = corrector ? steps / 20 : steps;
       const double t1 = time_run(o, oss, st1, 1, sink) * static_cast<double>(steps) / st1;
       char label[64];
-      std::snprintf(label, sizeof label, "%s, corrector %d", sp == Splitting::dkd ? "dkd" : "kdk", corrector);
+      std::snprintf(label, sizeof label, "%s, corrector %d", sp == Splitting::dkd ? "dkd" : "kdk",
+                    corrector);
       std::printf("%-28s %10.3f s %10.3f s %14.1f %16.1f\n", label, t1000, t1, 1e9 * t1000 / steps,
                   1e9 * t1000 / steps / 5.0);
     }
   }
   std::printf("targets: 0.45 s / 0.75 s; REBOUND WHFast on this machine: 0.54 s / 0.90 s\n\n");
 
-  std::printf("Scaling with the number of planets (WH Jacobi dkd, dt = P(1 AU)/30, output every 1000 steps)\n");
+  std::printf(
+      "Scaling with the number of planets (WH Jacobi dkd, dt = P(1 AU)/30, output every 1000 "
+      "steps)\n");
   std::printf("%8s %12s %16s\n", "planets", "ns/step", "ns/planet-step");
   for (int n : {2, 5, 10, 20, 50, 100}) {
     Options o;
@@ -114,7 +124,10 @@ int main(int argc, char** argv) {
     std::printf("%8d %12.1f %16.1f\n", n, 1e9 * t / st, 1e9 * t / st / n);
   }
   const int threads = omp_get_max_threads();
-  std::printf("\nScaling with test particles (5 planets, WH Jacobi dkd; wall time, 1 and %d OpenMP threads)\n", threads);
+  std::printf(
+      "\nScaling with test particles (5 planets, WH Jacobi dkd; wall time, 1 and %d OpenMP "
+      "threads)\n",
+      threads);
   std::printf("%10s %20s %20s\n", "particles", "ns/particle-step (1)", "ns/particle-step (N)");
   for (int np : {100, 1000, 10000, 100000}) {
     Options o;
@@ -126,7 +139,8 @@ int main(int argc, char** argv) {
       omp_set_num_threads(k == 0 ? 1 : threads);
       const auto w0 = std::chrono::steady_clock::now();
       time_run(o, b, st, 1000000, sink);
-      per[k] = 1e9 * std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count() / st / np;
+      per[k] = 1e9 * std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count() /
+               st / np;
     }
     std::printf("%10d %20.1f %20.1f\n", np, per[0], per[1]);
   }

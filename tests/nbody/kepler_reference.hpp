@@ -18,7 +18,9 @@ struct LState {
   LVec r, v;
 };
 
-inline long double ldot(const LVec& a, const LVec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline long double ldot(const LVec& a, const LVec& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 
 // Safeguarded Newton on an increasing function with bracket [lo, hi].
 template <class F, class DF>

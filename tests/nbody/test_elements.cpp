@@ -13,7 +13,9 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-double angle_diff(double a, double b) { return std::fabs(std::remainder(a - b, 2.0 * kPi)); }
+double angle_diff(double a, double b) {
+  return std::fabs(std::remainder(a - b, 2.0 * kPi));
+}
 
 TEST(Elements, CircularEquatorialOrbitByHand) {
   // a = 2, mu = 1: r = (2, 0, 0), v = (0, sqrt(1/2), 0) exactly.
@@ -58,7 +60,8 @@ TEST(Elements, KeplerEquationAllConics) {
       // f = 2 atan(sqrt((1+e)/(1-e)) tan(E/2)) amplifies round-off by sqrt((1+e)/|1-e|) as
       // e -> 1 (the parabola itself, Barker's closed form, is well conditioned).
       const double cond = e == 1.0 ? 1.0 : std::sqrt((1.0 + e) / std::fabs(1.0 - e));
-      EXPECT_NEAR(back, expect, 1e-13 * cond * std::max(1.0, std::fabs(M))) << "e " << e << " M " << M;
+      EXPECT_NEAR(back, expect, 1e-13 * cond * std::max(1.0, std::fabs(M)))
+          << "e " << e << " M " << M;
     }
   }
 }

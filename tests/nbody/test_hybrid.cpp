@@ -27,7 +27,8 @@ double max_energy_error(Integrator& in, const PointMasses& b, long steps, int* e
   double worst = 0.0;
   for (long s = 1; s <= steps; ++s) {
     in.step();
-    if (s % 10 == 0) worst = std::max(worst, std::fabs(total_energy(in.synchronized()) - E0) / std::fabs(E0));
+    if (s % 10 == 0)
+      worst = std::max(worst, std::fabs(total_energy(in.synchronized()) - E0) / std::fabs(E0));
     for (const Event& e : in.take_events()) *encounters += e.kind == Event::Kind::encounter_start;
   }
   return worst;

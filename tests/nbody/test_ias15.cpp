@@ -113,7 +113,8 @@ TEST(Ias15, WisdomHolmanWithCorrectorAgreesAt1e4Years) {
     std::printf("  %-8s %.2e\n", p.name[i].c_str(), d);
     worst = std::max(worst, d);
   }
-  std::printf("WH+corrector 11 vs IAS15 at 1e4 yr: worst relative position difference %.2e\n", worst);
+  std::printf("WH+corrector 11 vs IAS15 at 1e4 yr: worst relative position difference %.2e\n",
+              worst);
   EXPECT_LE(worst, 3e-5);
 }
 

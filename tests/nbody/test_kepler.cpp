@@ -16,7 +16,9 @@ namespace {
 
 using test::LVec;
 
-LVec to_l(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+LVec to_l(const Vec3& v) {
+  return {v.x(), v.y(), v.z()};
+}
 double rel_err(const Vec3& x, const LVec& ref) {
   long double d2 = 0, r2 = 0;
   for (int c = 0; c < 3; ++c) {
@@ -28,7 +30,8 @@ double rel_err(const Vec3& x, const LVec& ref) {
 
 TEST(Stumpff, IdentitiesAndClosedForms) {
   // c_k(z) = 1/k! - z c_{k+2}(z) on both sides of the series/closed-form switches.
-  for (double z : {-50.0, -16.0000001, -15.9999999, -4.0, -1e-3, 0.0, 1e-3, 0.9999999, 3.9999999, 4.0000001, 30.0}) {
+  for (double z : {-50.0, -16.0000001, -15.9999999, -4.0, -1e-3, 0.0, 1e-3, 0.9999999, 3.9999999,
+                   4.0000001, 30.0}) {
     const Stumpff c = stumpff(z);
     EXPECT_NEAR(c.c0, 1.0 - z * c.c2, 1e-15 * std::max(1.0, std::fabs(z * c.c2))) << z;
     EXPECT_NEAR(c.c1, 1.0 - z * c.c3, 1e-15 * std::max(1.0, std::fabs(z * c.c3))) << z;
@@ -75,9 +78,9 @@ Case random_case(std::mt19937_64& rng, bool hyperbolic) {
 }
 
 // Intrinsic sensitivity of the case: the spread of the reference when the double inputs (r0, v0
-// and dt) are moved by one unit in the last place. No double-precision algorithm can do better than this (a drift
-// over 1e3 periods of an e = 0.9999 orbit amplifies input round-off by ~1e4 and more), so the
-// tolerance is max(stated, 8 x this floor).
+// and dt) are moved by one unit in the last place. No double-precision algorithm can do better than
+// this (a drift over 1e3 periods of an e = 0.9999 orbit amplifies input round-off by ~1e4 and
+// more), so the tolerance is max(stated, 8 x this floor).
 double conditioning_floor(const Case& c, const test::LState& ref) {
   double spread = 0.0;
   for (int k = 0; k < 7; ++k) {
@@ -86,15 +89,18 @@ double conditioning_floor(const Case& c, const test::LState& ref) {
     double& q = k < 3 ? r[k] : (k < 6 ? v[k - 3] : dt);
     q = std::nextafter(q, k % 2 ? 1e300 : -1e300);
     const test::LState p = test::reference_drift(1.0L, to_l(r), to_l(v), dt);
-    const Vec3 pr(static_cast<double>(p.r[0]), static_cast<double>(p.r[1]), static_cast<double>(p.r[2]));
-    const Vec3 pv(static_cast<double>(p.v[0]), static_cast<double>(p.v[1]), static_cast<double>(p.v[2]));
+    const Vec3 pr(static_cast<double>(p.r[0]), static_cast<double>(p.r[1]),
+                  static_cast<double>(p.r[2]));
+    const Vec3 pv(static_cast<double>(p.v[0]), static_cast<double>(p.v[1]),
+                  static_cast<double>(p.v[2]));
     spread = std::max({spread, rel_err(pr, ref.r), rel_err(pv, ref.v)});
   }
   return spread;
 }
 
 // The solver evaluates beta = 2 mu / r0 - v0^2, the period and the reduced time with about ten
-// roundings, so its error is a few times the one-ulp input floor (measured worst: 6.6x in 1e5 cases).
+// roundings, so its error is a few times the one-ulp input floor (measured worst: 6.6x in 1e5
+// cases).
 double floor_factor() {
   if (const char* s = std::getenv("ORBITA_KEPLER_FLOOR")) return std::atof(s);
   return 8.0;
@@ -135,7 +141,8 @@ TEST(KeplerDrift, RandomCasesAgainstLongDoubleReference) {
       if (std::getenv("ORBITA_KEPLER_VERBOSE")) {
         const Elements el = cartesian_to_elements(1.0, c.r, c.v);
         std::printf("case %ld: a %.3g e %.8f f %.3f dt/P %.3g err %.2e floor %.2e\n", i, el.a, el.e,
-                    el.f, c.dt / (2 * std::numbers::pi * std::pow(std::fabs(el.a), 1.5)), err, floor);
+                    el.f, c.dt / (2 * std::numbers::pi * std::pow(std::fabs(el.a), 1.5)), err,
+                    floor);
       }
     }
     worst_ratio = std::max(worst_ratio, err / tol);
@@ -160,9 +167,11 @@ TEST(KeplerDrift, RandomCasesAgainstLongDoubleReference) {
                               << cartesian_to_elements(1.0, c.r, c.v).f;
   }
   RecordProperty("worst_relative_error", std::to_string(worst_plain));
-  std::printf("kepler: %ld cases, worst error %.2e, %ld above 1e-13 (all within 8x their "
-              "conditioning floor; worst error/tolerance %.2f, round trip %.2f; worst error/floor %.2f, trip/floor %.2f)\n",
-              n, worst_plain, limited, worst_ratio, worst_trip, worst_over_floor, worst_trip_over_floor);
+  std::printf(
+      "kepler: %ld cases, worst error %.2e, %ld above 1e-13 (all within 8x their "
+      "conditioning floor; worst error/tolerance %.2f, round trip %.2f; worst error/floor %.2f, "
+      "trip/floor %.2f)\n",
+      n, worst_plain, limited, worst_ratio, worst_trip, worst_over_floor, worst_trip_over_floor);
 }
 
 TEST(KeplerDrift, ParabolaMatchesBarker) {
@@ -176,7 +185,7 @@ TEST(KeplerDrift, ParabolaMatchesBarker) {
     const double w = std::cbrt(1.5 * M + std::sqrt(1.0 + 2.25 * M * M));
     const double D = w - 1.0 / w;
     const Vec3 expect(q * (1.0 - D * D), 2.0 * q * D, 0.0);
-    EXPECT_LE((rr - expect).norm() / expect.norm(), 1e-13) << t;  // Barker is closed form
+    EXPECT_LE((rr - expect).norm() / expect.norm(), 1e-13) << t;        // Barker is closed form
     EXPECT_NEAR(0.5 * vv.squaredNorm() - 1.0 / rr.norm(), 0.0, 1e-13);  // zero energy
   }
 }

@@ -45,9 +45,11 @@ TEST(Kozai, EccentricityMaximaMatchIas15AndQuadrupoleTheory) {
   const std::vector<double> m_ref = eccentricity_maxima(*ias, b, t_end, sample);
   ASSERT_GE(m_ref.size(), 2u);
   ASSERT_EQ(m_wh.size(), m_ref.size());
-  const double theory = std::sqrt(1.0 - 5.0 / 3.0 * std::pow(std::cos(65.0 * std::numbers::pi / 180), 2));
+  const double theory =
+      std::sqrt(1.0 - 5.0 / 3.0 * std::pow(std::cos(65.0 * std::numbers::pi / 180), 2));
   for (std::size_t k = 0; k < m_ref.size(); ++k) {
-    std::printf("Kozai maximum %zu: WH %.5f IAS15 %.5f quadrupole theory %.3f\n", k, m_wh[k], m_ref[k], theory);
+    std::printf("Kozai maximum %zu: WH %.5f IAS15 %.5f quadrupole theory %.3f\n", k, m_wh[k],
+                m_ref[k], theory);
     EXPECT_LE(std::fabs(m_wh[k] - m_ref[k]) / m_ref[k], 0.01);  // the 1 %
     // Test-particle quadrupole theory neglects the planet's mass, the octupole of the inner orbit
     // and short-period terms (a_out / a_in = 10 only): 5 %.

@@ -21,7 +21,8 @@ TEST(Options, DefaultsAndChoices) {
   EXPECT_EQ(o.integrator, IntegratorKind::wh);
   EXPECT_EQ(o.coordinates, Coordinates::jacobi);
   EXPECT_EQ(o.corrector, 0);
-  const Options h = opts_of("[nbody]\nintegrator = \"hybrid\"\ndt = 0.1\nencounter_hill_radii = 5\n");
+  const Options h =
+      opts_of("[nbody]\nintegrator = \"hybrid\"\ndt = 0.1\nencounter_hill_radii = 5\n");
   EXPECT_EQ(h.encounter_hill_radii, 5.0);
   EXPECT_EQ(opts_of("[nbody]\nintegrator = \"ias15\"\n").dt, 0.0);  // adaptive: dt optional
 }
@@ -30,8 +31,9 @@ TEST(Options, BadValuesAreConfigErrors) {
   EXPECT_THROW(opts_of("[nbody]\n"), ConfigError);  // WH without dt
   EXPECT_THROW(opts_of("[nbody]\ndt = 1\ncorrector = 4\n"), ConfigError);
   EXPECT_THROW(opts_of("[nbody]\ndt = 1\nintegrator = \"rk4\"\n"), ConfigError);
-  EXPECT_THROW(opts_of("[nbody]\ndt = 1\ncorrector = 11\ncoordinates = \"democratic_heliocentric\"\n"),
-               ConfigError);
+  EXPECT_THROW(
+      opts_of("[nbody]\ndt = 1\ncorrector = 11\ncoordinates = \"democratic_heliocentric\"\n"),
+      ConfigError);
 }
 
 PointMasses bodies_of(const std::string& toml) {
@@ -93,13 +95,17 @@ angles = "rad"
 }
 
 TEST(ReadBodies, ErrorsNameTheKey) {
-  EXPECT_THROW(bodies_of("[[bodies]]\nname='a'\nmass=1\n[[bodies]]\nname='a'\nmass=0\na=1\n"), ConfigError);
-  EXPECT_THROW(bodies_of("[[bodies]]\nmass=1\n[[bodies]]\nmass=0\na=1\nposition=[1,0,0]\nvelocity=[0,1,0]\n"),
+  EXPECT_THROW(bodies_of("[[bodies]]\nname='a'\nmass=1\n[[bodies]]\nname='a'\nmass=0\na=1\n"),
                ConfigError);
+  EXPECT_THROW(
+      bodies_of(
+          "[[bodies]]\nmass=1\n[[bodies]]\nmass=0\na=1\nposition=[1,0,0]\nvelocity=[0,1,0]\n"),
+      ConfigError);
   EXPECT_THROW(bodies_of("[[bodies]]\nmass=1\n[[bodies]]\nmass=0\na=1\ne=1.5\n"), ConfigError);
   EXPECT_THROW(bodies_of("[[bodies]]\nmass=0\n"), ConfigError);
   EXPECT_THROW(bodies_of("[[bodies]]\nmass=1\n[[bodies]]\nmass=0\na=1\nM=1\nf=1\n"), ConfigError);
-  EXPECT_THROW(bodies_of("[[bodies]]\nmass=1\n[[bodies]]\nmass=0\na=1\nangles='grad'\n"), ConfigError);
+  EXPECT_THROW(bodies_of("[[bodies]]\nmass=1\n[[bodies]]\nmass=0\na=1\nangles='grad'\n"),
+               ConfigError);
   try {
     bodies_of("[[bodies]]\nmass=1\n[[bodies]]\nmass=0\nvelocity=[0,1,0]\n");
     FAIL() << "missing position accepted";

@@ -49,7 +49,8 @@ TEST(ExternalForce, UniformFieldAcceleratesTheCentreOfMass) {
   // motion alone; every integrator applies it in its kick, exactly for a uniform field.
   const PointMasses b = test::scene_bodies("outer_solar_system.toml");
   const Vec3 g(1e-6, -2e-6, 0.5e-6);
-  for (IntegratorKind kind : {IntegratorKind::wh, IntegratorKind::leapfrog, IntegratorKind::ias15}) {
+  for (IntegratorKind kind :
+       {IntegratorKind::wh, IntegratorKind::leapfrog, IntegratorKind::ias15}) {
     for (Coordinates c : {Coordinates::jacobi, Coordinates::democratic_heliocentric}) {
       if (kind != IntegratorKind::wh && c != Coordinates::jacobi) continue;
       Options o;
@@ -71,7 +72,8 @@ TEST(ExternalForce, UniformFieldAcceleratesTheCentreOfMass) {
       }
       com /= M;
       const double t = in->time();
-      EXPECT_LT((com - 0.5 * t * t * g).norm(), 1e-12 * (0.5 * t * t * g.norm()) + 1e-13) << in->name();
+      EXPECT_LT((com - 0.5 * t * t * g).norm(), 1e-12 * (0.5 * t * t * g.norm()) + 1e-13)
+          << in->name();
     }
   }
 }

@@ -9,7 +9,8 @@ namespace orbita::nbody {
 namespace {
 
 TEST(Scenes, AllNbodyScenesParse) {
-  for (const char* s : {"outer_solar_system.toml", "solar_system.toml", "kozai.toml", "close_encounter.toml"}) {
+  for (const char* s :
+       {"outer_solar_system.toml", "solar_system.toml", "kozai.toml", "close_encounter.toml"}) {
     Options o;
     const PointMasses b = test::scene_bodies(s, &o);
     EXPECT_GE(b.size(), 3u) << s;

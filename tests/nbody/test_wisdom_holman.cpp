@@ -35,20 +35,21 @@ TEST(WisdomHolman, TwoBodyIsExactToRoundOff) {
   // round-off of ~1e-16 per step random-walks the energy (sqrt(1000) e-16), which shifts the
   // phase by ~1.5 n t sqrt(N) eps ~ 4e-12 at t = 900: tolerance 2e-11.
   for (int corr : {0, 11}) {
-   for (Splitting sp : {Splitting::dkd, Splitting::kdk}) {
-    const PointMasses b = two_body();
-    Options o = wh(0.9, corr);
-    o.splitting = sp;
-    auto in = make_integrator(o);
-    in->init(b, 0.0);
-    for (int i = 0; i < 1000; ++i) in->step();
-    const PointMasses s = in->synchronized();
-    Vec3 r = b.pos[1] - b.pos[0], v = b.vel[1] - b.vel[0];
-    kepler_drift(1.0 + 1e-3, r, v, in->time());
-    EXPECT_LT(((s.pos[1] - s.pos[0]) - r).norm() / r.norm(), 2e-11) << in->name() << " corrector " << corr;
-    EXPECT_LT(((s.vel[1] - s.vel[0]) - v).norm() / v.norm(), 2e-11);
-    EXPECT_LT((s.mass[0] * s.pos[0] + s.mass[1] * s.pos[1]).norm(), 1e-14);  // barycentre at rest
-   }
+    for (Splitting sp : {Splitting::dkd, Splitting::kdk}) {
+      const PointMasses b = two_body();
+      Options o = wh(0.9, corr);
+      o.splitting = sp;
+      auto in = make_integrator(o);
+      in->init(b, 0.0);
+      for (int i = 0; i < 1000; ++i) in->step();
+      const PointMasses s = in->synchronized();
+      Vec3 r = b.pos[1] - b.pos[0], v = b.vel[1] - b.vel[0];
+      kepler_drift(1.0 + 1e-3, r, v, in->time());
+      EXPECT_LT(((s.pos[1] - s.pos[0]) - r).norm() / r.norm(), 2e-11)
+          << in->name() << " corrector " << corr;
+      EXPECT_LT(((s.vel[1] - s.vel[0]) - v).norm() / v.norm(), 2e-11);
+      EXPECT_LT((s.mass[0] * s.pos[0] + s.mass[1] * s.pos[1]).norm(), 1e-14);  // barycentre at rest
+    }
   }
 }
 
@@ -66,9 +67,10 @@ TEST(WisdomHolman, OuterSolarSystemEnergyWithAndWithoutCorrector) {
   const test::EnergyTrace e0 = test::run_energy(*plain, b, steps, 1000);
   auto corr = make_integrator(wh(PJ / 20.0, 11));
   const test::EnergyTrace e11 = test::run_energy(*corr, b, steps, 1000);
-  std::printf("outer solar system, 1e6 steps of P_J/20: max|dE/E| %.2e plain, %.2e corrector 11; "
-              "secular change %.1e, %.1e\n",
-              e0.max_abs(), e11.max_abs(), e0.secular_change(), e11.secular_change());
+  std::printf(
+      "outer solar system, 1e6 steps of P_J/20: max|dE/E| %.2e plain, %.2e corrector 11; "
+      "secular change %.1e, %.1e\n",
+      e0.max_abs(), e11.max_abs(), e0.secular_change(), e11.secular_change());
   EXPECT_LE(e0.max_abs(), 3.5e-6);
   EXPECT_LE(e11.max_abs(), 3e-9);
   EXPECT_GT(e0.max_abs(), 100.0 * e11.max_abs());  // the corrector does remove the oscillation

@@ -78,18 +78,21 @@ void FlatSystem::restore(const std::map<std::string, std::vector<double>>& s,
   // Rebuild the metadata in the saved external order, then the internal layout from it.
   std::vector<std::size_t> by_ext(count);
   for (std::size_t k = 0; k < count; ++k) by_ext[k] = k;
-  std::sort(by_ext.begin(), by_ext.end(), [&](std::size_t a, std::size_t b) { return order[a] < order[b]; });
+  std::sort(by_ext.begin(), by_ext.end(),
+            [&](std::size_t a, std::size_t b) { return order[a] < order[b]; });
   PointMasses kept;
   for (std::size_t k : by_ext) {
     std::size_t j = 0;
     while (j < bodies.size() && static_cast<double>(bodies.id[j]) != ids[k]) ++j;
-    if (j == bodies.size()) throw InputError("checkpoint: body id " + std::to_string(ids[k]) + " unknown");
+    if (j == bodies.size())
+      throw InputError("checkpoint: body id " + std::to_string(ids[k]) + " unknown");
     kept.add(bodies.name[j], mass[k], radius[k], bodies.pos[j], bodies.vel[j]);
     kept.id.back() = bodies.id[j];
   }
   build(kept);
   for (std::size_t k = 0; k < n; ++k)
-    if (static_cast<double>(ext[k]) != order[k]) throw InputError("checkpoint: inconsistent body order");
+    if (static_cast<double>(ext[k]) != order[k])
+      throw InputError("checkpoint: inconsistent body order");
 }
 
 std::vector<double> flatten(const std::vector<Vec3>& v) {

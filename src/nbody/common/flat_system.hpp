@@ -13,10 +13,10 @@
 namespace orbita::nbody::detail {
 
 struct FlatSystem {
-  PointMasses meta;               // the driver's bodies (names, ids, radii), external order
-  std::vector<std::size_t> ext;   // internal index -> external index
-  std::vector<double> m;          // masses, internal order
-  std::size_t n = 0, nm = 0;      // all bodies, massive bodies
+  PointMasses meta;              // the driver's bodies (names, ids, radii), external order
+  std::vector<std::size_t> ext;  // internal index -> external index
+  std::vector<double> m;         // masses, internal order
+  std::size_t n = 0, nm = 0;     // all bodies, massive bodies
 
   // Builds the layout. Throws InputError if body 0 is not massive or the set is empty.
   void build(const PointMasses& bodies);

@@ -48,7 +48,8 @@ std::vector<Event> collide_and_eject(PointMasses& b, double t, double G, double 
         b.vel[keep] = (b.mass[keep] * b.vel[keep] + b.mass[gone] * b.vel[gone]) / m;
         b.radius[keep] = std::cbrt(std::pow(b.radius[keep], 3) + std::pow(b.radius[gone], 3));
         b.mass[keep] = m;
-        events.push_back({Event::Kind::collision, t, b.name[gone] + " merged into " + b.name[keep]});
+        events.push_back(
+            {Event::Kind::collision, t, b.name[gone] + " merged into " + b.name[keep]});
         b.remove(gone);
         merged = true;
       }
@@ -66,9 +67,11 @@ std::vector<Event> collide_and_eject(PointMasses& b, double t, double G, double 
       const double d = (b.pos[i] - com).norm();
       if (d <= ejection_distance) continue;
       const double r = (b.pos[i] - b.pos[0]).norm();
-      const double energy = 0.5 * (b.vel[i] - b.vel[0]).squaredNorm() - G * (b.mass[0] + b.mass[i]) / r;
+      const double energy =
+          0.5 * (b.vel[i] - b.vel[0]).squaredNorm() - G * (b.mass[0] + b.mass[i]) / r;
       if (energy <= 0.0) continue;  // bound: it will come back
-      events.push_back({Event::Kind::ejection, t, b.name[i] + " ejected (r = " + format_distance(d) + ")"});
+      events.push_back(
+          {Event::Kind::ejection, t, b.name[i] + " ejected (r = " + format_distance(d) + ")"});
       b.remove(i);
     }
   }

@@ -10,7 +10,8 @@
 namespace orbita::nbody::detail {
 
 // Hill radius of body i about body 0 (the lecture's R_H = a (m_i / m_0)^(1/3)), with a the current
-// heliocentric distance (the osculating a is undefined on unbound orbits, exactly where it matters).
+// heliocentric distance (the osculating a is undefined on unbound orbits, exactly where it
+// matters).
 double hill_radius(double m0, double mi, const Vec3& xi, const Vec3& x0);
 
 // True if two non-central bodies (at least one massive) are within

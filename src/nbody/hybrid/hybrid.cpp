@@ -36,8 +36,9 @@ bool Hybrid::encounter_now(const PointMasses& b) const {
 // (Re)starts the integrator of the current mode from a synchronised barycentric state.
 void Hybrid::start(const PointMasses& bodies, double t, bool encounter) {
   if (encounter != encounter_)
-    events_.push_back({encounter ? Event::Kind::encounter_start : Event::Kind::encounter_end, t,
-                       encounter ? "close encounter: switching to IAS15" : "encounter over: back to WH"});
+    events_.push_back(
+        {encounter ? Event::Kind::encounter_start : Event::Kind::encounter_end, t,
+         encounter ? "close encounter: switching to IAS15" : "encounter over: back to WH"});
   encounter_ = encounter;
   if (encounter) {
     ias_.init(bodies, t);
@@ -60,8 +61,10 @@ void Hybrid::init(const PointMasses& bodies, double t0) {
 void Hybrid::ias_steps_to(double t_next) {
   // IAS15 steps (the last one shortened onto the grid), with a collision check after each.
   while (ias_.time() < t_next) {
-    if (ias_.time() + ias_.next_dt() >= t_next) ias_.integrate_to(t_next);
-    else ias_.step();
+    if (ias_.time() + ias_.next_dt() >= t_next)
+      ias_.integrate_to(t_next);
+    else
+      ias_.step();
     PointMasses b = ias_.synchronized();
     const std::size_t before = b.size();
     auto ev = collide_and_eject(b, ias_.time(), opts_.G, opts_.ejection_distance);
@@ -108,7 +111,9 @@ void Hybrid::step() {
   }
 }
 
-PointMasses Hybrid::synchronized() const { return encounter_ ? ias_.synchronized() : wh_.synchronized(); }
+PointMasses Hybrid::synchronized() const {
+  return encounter_ ? ias_.synchronized() : wh_.synchronized();
+}
 
 std::vector<Event> Hybrid::take_events() {
   std::vector<Event> out;
@@ -124,7 +129,8 @@ std::map<std::string, std::vector<double>> Hybrid::save() const {
   return s;
 }
 
-void Hybrid::restore(const std::map<std::string, std::vector<double>>& s, const PointMasses& bodies) {
+void Hybrid::restore(const std::map<std::string, std::vector<double>>& s,
+                     const PointMasses& bodies) {
   const auto& h = field(s, "hybrid", 3);
   t0_ = h[0];
   steps_ = static_cast<long long>(h[1]);
@@ -132,8 +138,10 @@ void Hybrid::restore(const std::map<std::string, std::vector<double>>& s, const 
   std::map<std::string, std::vector<double>> inner;
   for (auto& [k, v] : s)
     if (k.rfind("inner.", 0) == 0) inner[k.substr(6)] = v;
-  if (encounter_) ias_.restore(inner, bodies);
-  else wh_.restore(inner, bodies);
+  if (encounter_)
+    ias_.restore(inner, bodies);
+  else
+    wh_.restore(inner, bodies);
 }
 
 }  // namespace orbita::nbody::detail

@@ -76,8 +76,13 @@ void Ias15::predict(double ratio) {
   double qp[8];
   qp[0] = 1.0;
   for (int k = 1; k < 8; ++k) qp[k] = qp[k - 1] * ratio;
-  static constexpr double binom[8][8] = {{1}, {1, 1}, {1, 2, 1}, {1, 3, 3, 1}, {1, 4, 6, 4, 1},
-                                         {1, 5, 10, 10, 5, 1}, {1, 6, 15, 20, 15, 6, 1},
+  static constexpr double binom[8][8] = {{1},
+                                         {1, 1},
+                                         {1, 2, 1},
+                                         {1, 3, 3, 1},
+                                         {1, 4, 6, 4, 1},
+                                         {1, 5, 10, 10, 5, 1},
+                                         {1, 6, 15, 20, 15, 6, 1},
                                          {1, 7, 21, 35, 35, 21, 7, 1}};
   for (std::size_t i = 0; i < n; ++i) {
     for (int k = 0; k < 7; ++k) {
@@ -98,7 +103,8 @@ bool Ias15::try_step(double dt) {
   const GaussRadau& gr = gauss_radau();
   const auto& h = GaussRadau::h;
   const std::size_t n = sys_.n;
-  // g from the predicted b: invert b_j = sum_{k>=j} c[k][j] g_k (upper triangular, back substitution).
+  // g from the predicted b: invert b_j = sum_{k>=j} c[k][j] g_k (upper triangular, back
+  // substitution).
   for (std::size_t i = 0; i < n; ++i)
     for (int k = 6; k >= 0; --k) {
       Vec3 s = b_[k][i];
@@ -115,14 +121,28 @@ bool Ias15::try_step(double dt) {
       for (std::size_t i = 0; i < n; ++i) {
         const auto& B = b_;
         const Vec3 xs = ((((((B[6][i] * (7.0 * hs / 9.0) + B[5][i]) * (6.0 * hs / 8.0) + B[4][i]) *
-                                (5.0 * hs / 7.0) + B[3][i]) * (4.0 * hs / 6.0) + B[2][i]) *
-                              (3.0 * hs / 5.0) + B[1][i]) * (2.0 * hs / 4.0) + B[0][i]) *
-                            (hs / 3.0) + a0_[i];
+                                (5.0 * hs / 7.0) +
+                            B[3][i]) *
+                               (4.0 * hs / 6.0) +
+                           B[2][i]) *
+                              (3.0 * hs / 5.0) +
+                          B[1][i]) *
+                             (2.0 * hs / 4.0) +
+                         B[0][i]) *
+                            (hs / 3.0) +
+                        a0_[i];
         x_[i] = x0_[i] + dt * hs * v0_[i] + (dt * dt * hs * hs / 2.0) * xs;
         const Vec3 vs = ((((((B[6][i] * (7.0 * hs / 8.0) + B[5][i]) * (6.0 * hs / 7.0) + B[4][i]) *
-                                (5.0 * hs / 6.0) + B[3][i]) * (4.0 * hs / 5.0) + B[2][i]) *
-                              (3.0 * hs / 4.0) + B[1][i]) * (2.0 * hs / 3.0) + B[0][i]) *
-                            (hs / 2.0) + a0_[i];
+                                (5.0 * hs / 6.0) +
+                            B[3][i]) *
+                               (4.0 * hs / 5.0) +
+                           B[2][i]) *
+                              (3.0 * hs / 4.0) +
+                          B[1][i]) *
+                             (2.0 * hs / 3.0) +
+                         B[0][i]) *
+                            (hs / 2.0) +
+                        a0_[i];
         v_[i] = v0_[i] + dt * hs * vs;
       }
       accelerations(x_, v_, a_);
@@ -146,8 +166,8 @@ bool Ias15::try_step(double dt) {
   }
 
   // Step-size control (Pham, Rein & Spiegel 2024, MNRAS 527, 11664): from the acceleration and its
-  // first two time derivatives at the end of the step, y2 = |a|^2, y3 = |da/dt|^2, y4 = |d2a/dt2|^2,
-  // each body has the time scale tau = sqrt(2 y2 / (y3 + sqrt(y2 y4))) and
+  // first two time derivatives at the end of the step, y2 = |a|^2, y3 = |da/dt|^2, y4 =
+  // |d2a/dt2|^2, each body has the time scale tau = sqrt(2 y2 / (y3 + sqrt(y2 y4))) and
   //   dt_new = (7! eps)^(1/7) min tau.
   // Unlike the original max|b6| / max|a| ratio this uses low derivatives, which are not swamped by
   // round-off when a close pair sits far from the origin (b6 then stops shrinking with dt).
@@ -166,7 +186,8 @@ bool Ias15::try_step(double dt) {
     if (y2 > 0.0 && den > 0.0) min_tau2 = std::min(min_tau2, 2.0 * y2 / den);
   }
   double dt_new = dt / kSafety;
-  if (min_tau2 < 1e300) dt_new = std::copysign(std::pow(5040.0 * opts_.epsilon, 1.0 / 7.0) * std::sqrt(min_tau2), dt);
+  if (min_tau2 < 1e300)
+    dt_new = std::copysign(std::pow(5040.0 * opts_.epsilon, 1.0 / 7.0) * std::sqrt(min_tau2), dt);
   if (!std::isfinite(dt_new)) throw RunError("IAS15: non-finite step size (state became NaN?)");
 
   if (std::fabs(dt_new) < kSafety * std::fabs(dt)) {
@@ -176,7 +197,8 @@ bool Ias15::try_step(double dt) {
   }
   if (std::fabs(dt_new) > std::fabs(dt) / kSafety) dt_new = dt / kSafety;
 
-  // Accept: x1 = x0 + dt v0 + dt^2 (a0/2 + b0/6 + b1/12 + ... + b6/72), v1 = v0 + dt (a0 + b0/2 + ... + b6/8).
+  // Accept: x1 = x0 + dt v0 + dt^2 (a0/2 + b0/6 + b1/12 + ... + b6/72), v1 = v0 + dt (a0 + b0/2 +
+  // ... + b6/8).
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 dx = a0_[i] / 2.0, dv = a0_[i];
     for (int k = 0; k < 7; ++k) {

@@ -4,7 +4,8 @@
 // the accurate reference for the symplectic schemes and handles close encounters.
 //   Step: predictor-corrector iteration of the b coefficients at the 7 Gauss-Radau substeps until
 //   the last one changes by < 1e-16 relative; step-size control from the time scales of a and its
-//   derivatives (Pham, Rein & Spiegel 2024), reject if dt_new < dt/4; compensated summation of x, v.
+//   derivatives (Pham, Rein & Spiegel 2024), reject if dt_new < dt/4; compensated summation of x,
+//   v.
 #include <array>
 #include <vector>
 

@@ -25,7 +25,8 @@ std::map<std::string, std::vector<double>> Ias15::save() const {
   return s;
 }
 
-void Ias15::restore(const std::map<std::string, std::vector<double>>& s, const PointMasses& bodies) {
+void Ias15::restore(const std::map<std::string, std::vector<double>>& s,
+                    const PointMasses& bodies) {
   sys_.restore(s, bodies);
   allocate();
   const auto& clock = field(s, "clock", 4);

@@ -64,10 +64,11 @@ double mean_to_true_anomaly(double M, double e) {
     // |H| <= asinh(|M| / (e - 1)) because e sinh H - H >= (e - 1) sinh H for H >= 0.
     const double hi = std::asinh(std::fabs(M) / (e - 1.0));
     const double H0 = std::log(2.0 * std::fabs(M) / e + 1.8);
-    const double H = safeguarded_newton([&](double H) { return e * std::sinh(H) - H - std::fabs(M); },
-                                        [&](double H) { return e * std::cosh(H) - 1.0; },
-                                        std::min(H0, hi), 0.0, hi);
-    return (M < 0.0 ? -2.0 : 2.0) * std::atan(std::sqrt((e + 1.0) / (e - 1.0)) * std::tanh(0.5 * H));
+    const double H = safeguarded_newton(
+        [&](double H) { return e * std::sinh(H) - H - std::fabs(M); },
+        [&](double H) { return e * std::cosh(H) - 1.0; }, std::min(H0, hi), 0.0, hi);
+    return (M < 0.0 ? -2.0 : 2.0) *
+           std::atan(std::sqrt((e + 1.0) / (e - 1.0)) * std::tanh(0.5 * H));
   }
   // Barker: D + D^3/3 = M solved in closed form, D = w - 1/w, w = cbrt(3M/2 + sqrt(1 + 9M^2/4)).
   const double w = std::cbrt(1.5 * M + std::sqrt(1.0 + 2.25 * M * M));

@@ -1,12 +1,13 @@
 // Osculating elements <-> Cartesian state (Murray & Dermott 1999, sec. 2.8). The eccentricity
 // vector e = ((v^2 - mu/r) r - (r.v) v)/mu points to pericentre, h = r x v is normal to the orbit,
 // n = z x h points to the ascending node, 1/a = 2/r - v^2/mu (vis-viva).
+#include "orbita/nbody/elements.hpp"
+
 #include <cmath>
 #include <limits>
 #include <numbers>
 
 #include "orbita/core/errors.hpp"
-#include "orbita/nbody/elements.hpp"
 
 namespace orbita::nbody {
 

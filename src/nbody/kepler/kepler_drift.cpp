@@ -9,10 +9,9 @@
 //     fdot = -mu G1 / (r r0),  gdot = 1 - mu G2 / r.
 // F is monotonic, so after Laguerre-Conway iterations (Conway 1986, CeMec 39, 199) fail a
 // bisection on a bracket always converges. Elliptic drifts are first reduced modulo the period.
+#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
-
-#include <Eigen/Geometry>
 
 #include "orbita/core/errors.hpp"
 #include "orbita/nbody/kepler.hpp"
@@ -44,7 +43,8 @@ double kepler_residual(const Orbit& o, const GFunctions& G, double dt) {
 
 // First guess of s. Short drifts: series inversion of dt = r0 s + eta0 s^2/2 + zeta0 s^3/6.
 // Longer ones: the change of eccentric (hyperbolic) anomaly from Danby's starter for Kepler's
-// equation, divided by sqrt(|beta|) (s = dE / sqrt(beta)); near-parabolic: the cubic's leading term.
+// equation, divided by sqrt(|beta|) (s = dE / sqrt(beta)); near-parabolic: the cubic's leading
+// term.
 double first_guess(const Orbit& o, double dt) {
   // Short drift: |dt| < tau / 2 with tau = r0^(3/2) / sqrt(mu) the local dynamical time
   // (compared squared, no square root).
@@ -141,7 +141,8 @@ double solve_universal(const Orbit& o, double dt, double h2) {
     const double F = kepler_residual(o, G, dt);
     const double Fp = o.r0 * G.G0 + o.eta0 * G.G1 + o.mu * G.G2;
     const double Fpp = o.eta0 * G.G0 + o.zeta0 * G.G1;
-    const double root = std::sqrt(std::fabs((n - 1.0) * (n - 1.0) * Fp * Fp - n * (n - 1.0) * F * Fpp));
+    const double root =
+        std::sqrt(std::fabs((n - 1.0) * (n - 1.0) * Fp * Fp - n * (n - 1.0) * F * Fpp));
     const double ds = -n * F / (Fp + (Fp >= 0.0 ? root : -root));
     if (!std::isfinite(ds)) break;
     s += ds;
@@ -177,7 +178,8 @@ FG kepler_increments(double mu, const Vec3& r0v, const Vec3& v0v, double dt) {
   // g has two forms, equal at the root; take the one whose terms are smaller (less cancellation:
   // far along a hyperbola r0 G1 and eta0 G2 are huge and nearly opposite).
   const double g_a = o.r0 * G.G1 + o.eta0 * G.G2, g_b = dt - mu * G.G3;
-  const bool use_b = std::fabs(dt) + std::fabs(mu * G.G3) < std::fabs(o.r0 * G.G1) + std::fabs(o.eta0 * G.G2);
+  const bool use_b =
+      std::fabs(dt) + std::fabs(mu * G.G3) < std::fabs(o.r0 * G.G1) + std::fabs(o.eta0 * G.G2);
   const double inv_r0 = 1.0 / o.r0;
   const double fm1 = -mu * G.G2 * inv_r0, g = use_b ? g_b : g_a;
   // r from the new position (accurate once f and g are) rather than from r0 G0 + eta0 G1 + mu G2.

@@ -37,7 +37,9 @@ void Leapfrog::step() {
   ++steps_;
 }
 
-PointMasses Leapfrog::synchronized() const { return sys_.scatter(x_.data(), v_.data(), a_.data()); }
+PointMasses Leapfrog::synchronized() const {
+  return sys_.scatter(x_.data(), v_.data(), a_.data());
+}
 
 std::map<std::string, std::vector<double>> Leapfrog::save() const {
   std::map<std::string, std::vector<double>> s;

@@ -18,12 +18,14 @@ Options parse_options(Section s) {
                                            {"ias15", IntegratorKind::ias15},
                                            {"leapfrog", IntegratorKind::leapfrog},
                                            {"hybrid", IntegratorKind::hybrid}});
-  o.coordinates = s.choice<Coordinates>(
-      "coordinates", "jacobi",
-      {{"jacobi", Coordinates::jacobi}, {"democratic_heliocentric", Coordinates::democratic_heliocentric}});
+  o.coordinates =
+      s.choice<Coordinates>("coordinates", "jacobi",
+                            {{"jacobi", Coordinates::jacobi},
+                             {"democratic_heliocentric", Coordinates::democratic_heliocentric}});
   if ((o.integrator == IntegratorKind::wh || o.integrator == IntegratorKind::hybrid) &&
       o.coordinates == Coordinates::jacobi)
-    o.splitting = s.choice<Splitting>("splitting", "dkd", {{"dkd", Splitting::dkd}, {"kdk", Splitting::kdk}});
+    o.splitting =
+        s.choice<Splitting>("splitting", "dkd", {{"dkd", Splitting::dkd}, {"kdk", Splitting::kdk}});
   o.dt = s.number("dt", 0.0, Bounds::non_negative());
   if (o.dt == 0.0 && o.integrator != IntegratorKind::ias15)
     s.fail("dt", "a fixed-step integrator needs dt > 0");
@@ -33,7 +35,8 @@ Options parse_options(Section s) {
     s.fail("corrector", "must be one of 0, 3, 5, 7, 11, 17");
   if (o.corrector != 0 && o.coordinates != Coordinates::jacobi)
     s.fail("corrector", "symplectic correctors are only defined for Jacobi coordinates");
-  if (o.corrector != 0 && o.integrator != IntegratorKind::wh && o.integrator != IntegratorKind::hybrid)
+  if (o.corrector != 0 && o.integrator != IntegratorKind::wh &&
+      o.integrator != IntegratorKind::hybrid)
     s.fail("corrector", "correctors apply to the Wisdom-Holman integrators only");
   // Keys that only mean something for some integrators are read only for those, so that the
   // resolved configuration shows what was used (and a stray key is reported as unknown).

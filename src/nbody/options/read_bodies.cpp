@@ -66,7 +66,8 @@ PointMasses read_bodies(Section root, const Options& opts) {
       b.fail("position", "give either position + velocity or orbital elements, not both");
     if (has_elements(b)) {
       if (i == 0) b.fail("a", "body 0 is the centre of the elements and cannot have elements");
-      const Frame frame = b.choice<Frame>("frame", "heliocentric", {{"heliocentric", Frame::heliocentric}});
+      const Frame frame =
+          b.choice<Frame>("frame", "heliocentric", {{"heliocentric", Frame::heliocentric}});
       (void)frame;  // elements are always relative to body 0
       const StateVector s = state_from_elements(b, opts.G * (out.mass[0] + m));
       x = out.pos[0] + s.r;

@@ -4,7 +4,8 @@
 //   (dv'_i/dt)_int = -(1/m'_i) dH_int/dr'_i.
 // Jacobi: H_int = H - H_Kepler = Phi(r) + sum_i G m_i eta_{i-1} / r'_i, where Phi is the full
 // potential. The Jacobi map is linear, so -(1/m'_i) dPhi/dr'_i is the Jacobi transform of the
-// inertial accelerations a_k (Rein & Tamayo 2015, eq. 11), and the Kepler term adds +mu_i r'_i/r'^3:
+// inertial accelerations a_k (Rein & Tamayo 2015, eq. 11), and the Kepler term adds +mu_i
+// r'_i/r'^3:
 //   a'_i,int = J(a)_i + mu_i r'_i / r'_i^3.
 // Democratic heliocentric: H_int = -sum_{0<i<j} G m_i m_j / |Q_i - Q_j|, so the kick is the mutual
 // attraction of the non-central bodies only.
@@ -15,7 +16,6 @@
 #include <cmath>
 
 #include "../common/parallel.hpp"
-
 #include "orbita/core/errors.hpp"
 #include "orbita/nbody/coordinates.hpp"
 #include "orbita/nbody/gravity.hpp"
@@ -72,7 +72,8 @@ void WisdomHolman::drift(double h, Vec3* x, Vec3* v) const {
       failed = true;
     }
   });
-  if (failed) throw RunError("Wisdom-Holman drift: a body has an invalid Kepler orbit (r = 0 or NaN)");
+  if (failed)
+    throw RunError("Wisdom-Holman drift: a body has an invalid Kepler orbit (r = 0 or NaN)");
 }
 
 void WisdomHolman::jump(double h, Vec3* x, const Vec3* v) const {

@@ -8,7 +8,9 @@
 namespace orbita::nbody::detail {
 
 WisdomHolman::WisdomHolman(const Options& o)
-    : opts_(o), dt_(o.dt), dkd_(o.coordinates == Coordinates::jacobi && o.splitting == Splitting::dkd) {
+    : opts_(o),
+      dt_(o.dt),
+      dkd_(o.coordinates == Coordinates::jacobi && o.splitting == Splitting::dkd) {
   if (!(dt_ > 0.0)) throw ConfigError("[nbody]", "dt", "the Wisdom-Holman integrator needs dt > 0");
 }
 
@@ -65,7 +67,8 @@ void WisdomHolman::init(const PointMasses& bodies, double t0) {
   if (opts_.corrector != 0 && !dkd_) {
     // Real -> mapping coordinates. The correctors are derived for the drift-kick-drift map D(h/2)
     // K(h) D(h/2); the kick-drift-kick map is its conjugate by T = K(h/2) D(h/2):
-    //   (KDK)^n = T (DKD)^n T^-1, so real -> C -> D(-h/2) -> K(-h/2) -> (KDK)^n -> K(h/2) D(h/2) C^-1.
+    //   (KDK)^n = T (DKD)^n T^-1, so real -> C -> D(-h/2) -> K(-h/2) -> (KDK)^n -> K(h/2) D(h/2)
+    //   C^-1.
     apply_corrector(+1.0, x_.data(), v_.data());
     drift(-0.5 * dt_, x_.data(), v_.data());
     kick(-0.5 * dt_, x_.data(), v_.data());

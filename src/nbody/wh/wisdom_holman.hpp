@@ -2,9 +2,10 @@
 // Wisdom-Holman mapping (Wisdom & Holman 1991, AJ 102, 1528), in Jacobi coordinates either
 //   step(h) = Drift(h/2) o Kick(h) o Drift(h/2)     (splitting "dkd", default)  or
 //   step(h) = Kick(h/2) o Drift(h) o Kick(h/2)      (splitting "kdk")
-// Kick = exp(h L_{H_interaction}) (impulsive velocity change), Drift = exp(h L_{H_Kepler}) (each body
-// moves on its Kepler orbit, solved exactly with f and g functions). In democratic heliocentric
-// coordinates the star's kinetic energy is a third operator, the Jump (Duncan et al. 1998):
+// Kick = exp(h L_{H_interaction}) (impulsive velocity change), Drift = exp(h L_{H_Kepler}) (each
+// body moves on its Kepler orbit, solved exactly with f and g functions). In democratic
+// heliocentric coordinates the star's kinetic energy is a third operator, the Jump (Duncan et al.
+// 1998):
 //   step(h) = Kick(h/2) o Jump(h/2) o Drift(h) o Jump(h/2) o Kick(h/2).
 // Consecutive outer half operators are merged; synchronized() applies the pending half operator
 // (and the inverse symplectic corrector) to a copy of the state.
@@ -28,9 +29,9 @@ class WisdomHolman final : public Integrator {
                const PointMasses& bodies) override;
 
   // The named operators, acting on canonical coordinates (x, v) of this integrator's set.
-  void kick(double h, const Vec3* x, Vec3* v) const;   // interaction, impulsive
-  void drift(double h, Vec3* x, Vec3* v) const;        // Kepler, exact
-  void jump(double h, Vec3* x, const Vec3* v) const;   // democratic heliocentric only
+  void kick(double h, const Vec3* x, Vec3* v) const;  // interaction, impulsive
+  void drift(double h, Vec3* x, Vec3* v) const;       // Kepler, exact
+  void jump(double h, Vec3* x, const Vec3* v) const;  // democratic heliocentric only
   // Inertial positions and velocities of the internal (possibly unsynchronised, uncorrected)
   // state, internal order: cheap, for encounter checks. Also the layout.
   void current_inertial(std::vector<Vec3>& x, std::vector<Vec3>& v) const;
@@ -52,7 +53,7 @@ class WisdomHolman final : public Integrator {
   bool synced_ = true;  // false: the outer half operator (kick or drift) is pending
   bool dkd_ = true;     // Jacobi with splitting "dkd"
   FlatSystem sys_;
-  std::vector<double> mu_;  // Kepler gravitational parameter of each canonical body
+  std::vector<double> mu_;   // Kepler gravitational parameter of each canonical body
   std::vector<Vec3> x_, v_;  // canonical state
   // Work arrays (mutable: synchronized() is const but needs scratch; no allocation per step).
   mutable std::vector<Vec3> xi_, vi_, ai_, aj_, sx_, sv_;

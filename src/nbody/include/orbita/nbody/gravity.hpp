@@ -3,9 +3,8 @@
 //   H = sum_i p_i^2 / (2 m_i) - sum_{i<j} G m_i m_j / r_ij,
 // gives a_i = -sum_{j != i} G m_j (x_i - x_j) / r_ij^3). Massive bodies occupy [0, nm), test
 // particles [nm, n): they feel the massive bodies and exert nothing.
-#include <cstddef>
-
 #include <Eigen/Geometry>  // cross products
+#include <cstddef>
 
 #include "orbita/core/particles.hpp"
 
