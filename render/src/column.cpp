@@ -142,11 +142,18 @@ void deposit_midpoint(const ProjectedKernel& k, const PlaneSpec& s, double u, do
     sc.X[a] = x * x;
   }
   double sum = 0;
+  const double R = k.radius();
   for (int b = 0; b < nj; ++b) {
     const double y = (s.y0 + (bx.j0 + b + 0.5) * dy - v) * hinv, y2 = y * y;
     double* val = sc.val.data() + std::size_t(b) * ni;
+    std::fill(val, val + ni, 0.0);
+    if (y2 >= R * R) continue;
+    // Only the pixel centres on this row's chord of the support: |x| < sqrt(R^2 - y^2).
+    const double chord = std::sqrt(R * R - y2) * h;
+    const int a0 = std::max(0, int(std::ceil((u - chord - s.x0) / dx - 0.5)) - bx.i0);
+    const int a1 = std::min(ni, int(std::floor((u + chord - s.x0) / dx - 0.5)) + 1 - bx.i0);
     double row_sum = 0;
-    for (int a = 0; a < ni; ++a) {
+    for (int a = a0; a < a1; ++a) {
       const double w = k.pixel_average_q2(sc.X[a] + y2, a2_24);
       val[a] = w;
       row_sum += w;
