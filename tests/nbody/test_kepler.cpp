@@ -168,10 +168,11 @@ TEST(KeplerDrift, RandomCasesAgainstLongDoubleReference) {
   }
   RecordProperty("worst_relative_error", std::to_string(worst_plain));
   std::printf(
-      "kepler: %ld cases, worst error %.2e, %ld above 1e-13 (all within 8x their "
-      "conditioning floor; worst error/tolerance %.2f, round trip %.2f; worst error/floor %.2f, "
-      "trip/floor %.2f)\n",
-      n, worst_plain, limited, worst_ratio, worst_trip, worst_over_floor, worst_trip_over_floor);
+      "kepler: %ld cases, worst error %.2e, %ld above 1e-13 (allowed: %.0fx their conditioning "
+      "floor, round trips %.0fx); worst error/tolerance %.2f, round trip %.2f; worst error/floor "
+      "%.2f, trip/floor %.2f\n",
+      n, worst_plain, limited, kFloorFactor, kTripFactor, worst_ratio, worst_trip, worst_over_floor,
+      worst_trip_over_floor);
 }
 
 TEST(KeplerDrift, ParabolaMatchesBarker) {
