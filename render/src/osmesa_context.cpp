@@ -34,9 +34,10 @@ namespace {
 struct DummyDisplay {
   int unused = 0;
 };
-DummyDisplay dummy_display;  // address only; never read or written
+const DummyDisplay dummy_display;  // only its address is handed out; never read or written
+void* dummy_display_address() { return const_cast<DummyDisplay*>(&dummy_display); }
 
-extern "C" void* orbita_glXGetCurrentDisplay() { return &dummy_display; }
+extern "C" void* orbita_glXGetCurrentDisplay() { return dummy_display_address(); }
 }  // namespace
 
 extern "C" {
@@ -48,7 +49,7 @@ GlxProc glXGetProcAddressARB(const unsigned char* name) {
   return reinterpret_cast<GlxProc>(OSMesaGetProcAddress(n));
 }
 GlxProc glXGetProcAddress(const unsigned char* name) { return glXGetProcAddressARB(name); }
-void* glXGetCurrentDisplay() { return &dummy_display; }
+void* glXGetCurrentDisplay() { return dummy_display_address(); }
 int glXQueryVersion(void*, int* major, int* minor) {
   if (major) *major = 1;
   if (minor) *minor = 4;
