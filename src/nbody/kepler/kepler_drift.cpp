@@ -105,13 +105,13 @@ double bisect(const Orbit& o, double dt, double s_hint) {
 // Starting far along a hyperbola (|H0| large) the terms of F cancel (r0 G1 and eta0 G2 grow like
 // e^|H0| while dt does not), and a residual-based solve loses digits. There the absolute
 // hyperbolic Kepler equation M = e sinh H - H is well conditioned: solve it for H1 and take
-// s = (H1 - H0) / sqrt(-beta). Returns NaN if the start is not far out (|H0| < 2).
+// s = (H1 - H0) / sqrt(-beta). Returns NaN if the start is not far out (|H0| < 1).
 double far_hyperbolic(const Orbit& o, double dt, double h2) {
   const double sq = std::sqrt(-o.beta);
   const double e = std::sqrt(1.0 - h2 * o.beta / (o.mu * o.mu));  // from e^2 = 1 + 2 E h^2 / mu^2
   const double esinhH0 = o.eta0 * sq / o.mu;
   const double H0 = std::asinh(esinhH0 / e);
-  if (std::fabs(H0) < 2.0) return std::nan("");
+  if (std::fabs(H0) < 1.0) return std::nan("");
   const double M = esinhH0 - H0 + (-o.beta) * sq / o.mu * dt;
   const double aM = std::fabs(M);
   double lo = 0.0, hi = std::asinh(aM / std::max(e - 1.0, 1e-300)) + 1.0;
