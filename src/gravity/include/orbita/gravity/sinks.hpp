@@ -25,6 +25,8 @@
 #include <vector>
 
 #include "orbita/core/particles.hpp"
+#include <Eigen/Geometry>
+
 #include "orbita/core/vec3.hpp"
 #include "orbita/sph/gas_state.hpp"
 

@@ -1,0 +1,93 @@
+// CoupledModel: the sim::Model face of CoupledSystem.
+#include "coupled_model.hpp"
+
+#include "coupled_system.hpp"
+#include "orbita/nbody/options.hpp"
+#include "setups.hpp"
+
+namespace orbita::sim::coupling {
+
+namespace {
+
+class CoupledModel final : public Model {
+ public:
+  CoupledModel(const sph::SphOptions& o, sph::InitialConditions ic, CouplingConfig c, PointMasses b)
+      : sys_(o, std::move(ic), std::move(c), std::move(b)) {}
+
+  double time() const override { return sys_.time(); }
+  double dt() const override { return sys_.next_dt(); }
+  void step(double t_max) override { sys_.step(t_max); }
+
+  GasParticles gas() const override {
+    const sph::GasState& s = sys_.gas();
+    GasParticles g;
+    g.id = s.id;
+    g.x = s.x, g.y = s.y, g.z = s.z;
+    g.vx = s.vx, g.vy = s.vy, g.vz = s.vz;
+    g.ax = s.ax, g.ay = s.ay, g.az = s.az;
+    g.m = s.m, g.h = s.h, g.rho = s.rho, g.P = s.P, g.u = s.u;
+    return g;
+  }
+  PointMasses bodies() const override { return sys_.points(); }
+
+  Diagnostics diagnostics() const override {
+    const Energies e = sys_.energies();
+    Diagnostics d;
+    d.time = sys_.time();
+    d.dt = sys_.next_dt();
+    d.energy_kinetic = e.kinetic;
+    d.energy_thermal = e.thermal;
+    d.energy_potential = e.potential;
+    d.momentum = e.momentum;
+    d.angular_momentum = e.angular_momentum;
+    return d;
+  }
+  std::vector<std::string> take_messages() override { return sys_.take_messages(); }
+  const PhaseTimers& timers() const override { return sys_.timers(); }
+  State save() const override { return sys_.save(); }
+  void restore(const State& s) override { sys_.restore(s); }
+
+ private:
+  CoupledSystem sys_;
+};
+
+}  // namespace
+
+bool wants_coupled_model(Section root) {
+  if (root.has("gravity") || root.has("sinks")) return true;
+  if ((root.has("sph") || root.has("setup")) && root.has("bodies")) return true;
+  return root.has("setup") && is_gravity_setup(root.section("setup"));
+}
+
+std::unique_ptr<Model> make_coupled_model(Section root, const UnitSystem& /*units*/) {
+  sph::SphOptions o = sph::read_options(root, 3);
+  CouplingConfig c;
+  c.gravity = read_gravity_config(root, o);
+  Section gs = root.section("gravity");
+  c.gas_on_points = gs.boolean("gas_on_points", true);
+  PointMasses bodies;
+  if (root.has("bodies")) {
+    c.nbody = nbody::parse_options(root.section("nbody"));
+    bodies = nbody::read_bodies(root, c.nbody);
+    c.mode = gs.choice<PointMode>("bodies", "wisdom_holman",
+                                  {{"wisdom_holman", PointMode::wisdom_holman},
+                                   {"leapfrog", PointMode::leapfrog}});
+    // Accretion radii: the star's (body 0) and every other body's, absolute lengths.
+    const double rs = gs.number("star_accretion_radius", 0.0, Bounds::non_negative());
+    const double rp = gs.number("planet_accretion_radius", 0.0, Bounds::non_negative());
+    c.accretion_radius.assign(bodies.size(), rp);
+    if (!c.accretion_radius.empty()) c.accretion_radius[0] = rs;
+  }
+  Section sk = root.section("sinks");
+  c.sinks = sk.boolean("enabled", root.has("sinks"));
+  c.sink.rho_threshold = sk.number("rho_threshold", c.sink.rho_threshold, Bounds::positive());
+  c.sink.radius = sk.number("radius", c.sink.radius, Bounds::positive());
+  if (c.sinks && c.mode == PointMode::wisdom_holman && bodies.size() > 0)
+    sk.fail("enabled", "sink creation needs [gravity] bodies = \"leapfrog\"");
+  Section setup = root.section("setup");
+  sph::InitialConditions ic = is_gravity_setup(setup) ? make_gravity_setup(setup, bodies, o)
+                                                      : sph::make_initial_conditions(setup, o);
+  return std::make_unique<CoupledModel>(o, std::move(ic), std::move(c), std::move(bodies));
+}
+
+}  // namespace orbita::sim::coupling

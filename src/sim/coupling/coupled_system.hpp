@@ -1,0 +1,110 @@
+#pragma once
+// Gas (SPH) + self-gravity + point masses advanced together.
+//
+// Gas: kick-drift-kick leapfrog (Price et al. 2018, eqs. 68-72) with the acceleration
+//   a = a_hydro + a_external + a_self (tree or direct, kernel softened) [+ a_points].
+// Point masses, two ways:
+//   leapfrog      : sinks (and any points) are kicked and drifted with the gas in the same KDK
+//                   step; gas <-> point and point <-> point forces are evaluated with the gas.
+//                   The step is the gas's adaptive global step, also limited by the points.
+//   wisdom_holman : star and planets move by the WH integrator (fixed step dt from [nbody],
+//                   DKD splitting). One coupled step of length dt is the symmetric composition
+//                     G(dt/2) . [WH drift dt/2, kick dt, drift dt/2 ; gas kick dt] . G(dt/2)
+//                   where G is the gas leapfrog (hydro + self-gravity only, sub-cycled at its own
+//                   stable step) and the middle kick uses the gas-point forces evaluated once, at
+//                   mid-step positions, for both the gas and the bodies (the bodies receive theirs
+//                   through nbody::Integrator::set_external_force). Each pair force acts at the
+//                   same instant on both sides, so momentum exchange is exact and the planets stay
+//                   on the symplectic WH map; with massless gas the bodies follow the pure WH orbit.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "orbita/core/particles.hpp"
+#include "orbita/core/timer.hpp"
+#include "orbita/gravity/sinks.hpp"
+#include "orbita/nbody/integrator.hpp"
+#include "orbita/sph/hydro.hpp"
+#include "orbita/sph/setups.hpp"
+
+#include "gravity_config.hpp"
+
+namespace orbita::sim::coupling {
+
+enum class PointMode { leapfrog, wisdom_holman };
+
+struct CouplingConfig {
+  GravityConfig gravity;
+  PointMode mode = PointMode::leapfrog;
+  nbody::Options nbody;               // wisdom_holman mode (integrator wh, splitting dkd)
+  std::vector<double> accretion_radius;  // per initial point mass (0 = does not accrete)
+  bool sinks = false;                 // create sinks (leapfrog mode)
+  bool gas_on_points = true;          // the gas's gravity acts on the points (false: passive
+                                      // disc, the bodies follow the pure N-body orbit)
+  gravity::SinkParams sink;
+};
+
+struct Energies {
+  double kinetic = 0, thermal = 0, potential = 0;
+  Vec3 momentum = Vec3::Zero(), angular_momentum = Vec3::Zero();
+  double total() const { return kinetic + thermal + potential; }
+};
+
+class CoupledSystem {
+ public:
+  CoupledSystem(const sph::SphOptions& o, sph::InitialConditions ic, CouplingConfig c,
+                PointMasses points);
+
+  double time() const { return time_; }
+  double next_dt() const;
+  // One step (adaptive in leapfrog mode, landing exactly on t_max; fixed dt in WH mode).
+  double step(double t_max);
+  void run_to(double t_end) {
+    while (time_ < t_end) step(t_end);
+  }
+
+  const sph::GasState& gas() const { return gas_; }
+  sph::GasState& gas() { return gas_; }
+  // Stars, planets and sinks at time(); sinks carry their accretion radius in `radius`.
+  const PointMasses& points() const { return points_; }
+  const std::vector<Vec3>& spins() const { return spin_; }
+  Energies energies() const;
+  std::vector<std::string> take_messages() { return std::move(messages_); }
+  const PhaseTimers& timers() const { return timers_; }
+  std::uint64_t steps() const { return steps_; }
+  const CouplingConfig& config() const { return cfg_; }
+
+  // Checkpoint: gas arrays, points, spins, clock and the WH state; restore(save()) continues
+  // bit-identically.
+  std::map<std::string, std::vector<double>> save() const;
+  void restore(const std::map<std::string, std::vector<double>>& st);
+
+ private:
+  void evaluate();                          // forces at the current state
+  void self_gravity();                      // adds a_self to gas a, fills phi_
+  void point_forces();                      // leapfrog mode: gas <-> points, points <-> points
+  void leapfrog(double dt);                 // one KDK step of gas (and leapfrog points)
+  void gas_interval(double T);              // sub-cycled gas leapfrog over T (WH mode)
+  double gas_dt() const;
+  void wh_step();
+  void after_step();                        // sinks and accretion
+  void restart_wh();
+  std::vector<double> point_eps() const;
+
+  std::unique_ptr<sph::Hydro> hydro_;
+  CouplingConfig cfg_;
+  sph::GasState gas_;
+  PointMasses points_;
+  std::vector<Vec3> spin_;
+  std::vector<double> racc_;
+  std::unique_ptr<nbody::Integrator> wh_;
+  std::vector<double> phi_, gx_, gy_, gz_, zeta_;  // self-gravity potential and scratch
+  std::vector<double> pgx_, pgy_, pgz_;     // WH mode: gas acceleration from the points
+  double time_ = 0;
+  std::uint64_t steps_ = 0, next_sink_id_ = 1000000;
+  std::vector<std::string> messages_;
+  mutable PhaseTimers timers_;
+};
+
+}  // namespace orbita::sim::coupling

@@ -1,0 +1,47 @@
+#include "grad_h.hpp"
+
+#include "orbita/sph/kernels.hpp"
+#include "orbita/sph/tree.hpp"
+
+namespace orbita::sim::coupling {
+
+void grad_h_zeta(const sph::GasState& g, sph::KernelKind kernel, std::vector<double>& zo) {
+  const std::size_t n = g.size();
+  zo.assign(n, 0.0);
+  if (n == 0) return;
+  sph::NeighbourTree tree;
+  const double big = 1e300;
+  const sph::Box open{{-big, -big, -big}, {big, big, big}, {false, false, false}};
+  tree.build(g.x.data(), g.y.data(), g.z.data(), n, open);
+  sph::with_kernel(kernel, [&](auto k) {
+    using K = decltype(k);
+    using SG = sph::SoftenedGravity<K>;
+    const auto& leaves = tree.leaves();
+    const auto& order = tree.order();
+#pragma omp parallel
+    {
+      sph::Candidates c;
+#pragma omp for schedule(dynamic, 8)
+      for (std::size_t l = 0; l < leaves.size(); ++l) {
+        const auto& node = tree.node(leaves[l]);
+        double hmax = 0;
+        for (std::uint32_t s = node.start; s < node.start + node.count; ++s) hmax = std::max(hmax, g.h[order[s]]);
+        c.clear();
+        tree.gather(l, K::radius * hmax, 0.0, c);
+        for (std::uint32_t s = node.start; s < node.start + node.count; ++s) {
+          const std::uint32_t i = order[s];
+          const double hi = g.h[i], r2max = K::radius * K::radius * hi * hi;
+          double sum = 0;
+          for (std::size_t a = 0; a < c.size(); ++a) {
+            const double dx = c.x[a] - g.x[i], dy = c.y[a] - g.y[i], dz = c.z[a] - g.z[i];
+            const double r2 = dx * dx + dy * dy + dz * dz;
+            if (r2 < r2max) sum += g.m[c.j[a]] * SG::dphidh(std::sqrt(r2), hi);
+          }
+          zo[i] = hi / (3.0 * g.rho[i]) * sum / g.omega[i];
+        }
+      }
+    }
+  });
+}
+
+}  // namespace orbita::sim::coupling
