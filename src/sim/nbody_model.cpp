@@ -18,17 +18,19 @@ class NBodyModel final : public Model {
   }
 
   double time() const override { return integrator_->time(); }
-  double dt() const override { return opts_.dt; }
-  void step(double /*t_max*/) override {
+  double dt() const override { return dt_last_; }
+  void step(double t_max) override {
     auto s = timers_.scope("nbody step");
-    integrator_->step();
+    const double t0 = integrator_->time();
+    integrator_->step_toward(t_max);
+    dt_last_ = integrator_->time() - t0;
     ++steps_;
   }
   PointMasses bodies() const override { return synchronized(); }
   Diagnostics diagnostics() const override {
     Diagnostics d = point_mass_diagnostics(synchronized());
     d.time = time();
-    d.dt = opts_.dt;
+    d.dt = dt_last_;
     return d;
   }
   std::vector<std::string> take_messages() override {
@@ -59,6 +61,7 @@ class NBodyModel final : public Model {
   std::unique_ptr<nbody::Integrator> integrator_;
   PhaseTimers timers_;
   std::uint64_t steps_ = 0;
+  double dt_last_ = 0.0;
   mutable std::uint64_t cache_step_ = ~std::uint64_t{0};
   mutable PointMasses cache_;
 };

@@ -231,28 +231,29 @@ void Ias15::step() {
   throw RunError("IAS15: step rejected 64 times in a row at t = " + std::to_string(t_));
 }
 
-void Ias15::integrate_to(double t) {
-  while (t_ < t) {
-    const double remaining = t - t_;
-    if (dt_ < remaining) {
-      step();
-      continue;
-    }
-    // Shorten the step to land on t (re-predicting b for the new length), then restore dt.
-    const double dt_keep = dt_;
-    dt_ = remaining;
-    predict(dt_done_ != 0.0 ? dt_ / dt_done_ : 0.0);
+void Ias15::step_toward(double t) {
+  const double remaining = t - t_;
+  if (!(remaining > 0.0) || dt_ < remaining) {
     step();
-    if (std::fabs(t - t_) <= 4e-16 * std::fabs(t)) {
-      t_ = t;
-      ct_ = 0.0;
-      if (dt_ < dt_keep) {
-        dt_ = dt_keep;
-        predict(dt_ / dt_done_);
-      }
-      return;
+    return;
+  }
+  // Shorten the step to land on t (re-predicting b for the new length), then restore dt.
+  const double dt_keep = dt_;
+  dt_ = remaining;
+  predict(dt_done_ != 0.0 ? dt_ / dt_done_ : 0.0);
+  step();
+  if (std::fabs(t - t_) <= 4e-16 * std::fabs(t)) {
+    t_ = t;
+    ct_ = 0.0;
+    if (dt_ < dt_keep) {
+      dt_ = dt_keep;
+      predict(dt_ / dt_done_);
     }
   }
+}
+
+void Ias15::integrate_to(double t) {
+  while (t_ < t) step_toward(t);
 }
 
 PointMasses Ias15::synchronized() const {

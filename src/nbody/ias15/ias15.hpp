@@ -21,6 +21,7 @@ class Ias15 final : public Integrator {
   void init(const PointMasses& bodies, double t0) override;
   void step() override;
   void integrate_to(double t) override;
+  void step_toward(double t_max) override;
   double time() const override { return t_; }
   PointMasses synchronized() const override;
   std::map<std::string, std::vector<double>> save() const override;

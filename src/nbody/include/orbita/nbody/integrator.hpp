@@ -39,6 +39,9 @@ class Integrator {
   // Steps until time() reaches t. Adaptive integrators shorten the last step to end exactly at t;
   // fixed-step ones stop at the last step boundary not beyond t (within dt/2 of it).
   virtual void integrate_to(double t);
+  // One step, except that an adaptive integrator shortens it so as not to pass t_max (output
+  // times then land exactly). Fixed-step integrators take their ordinary step.
+  virtual void step_toward(double t_max) { (void)t_max; step(); }
   virtual double time() const = 0;
   // Barycentric state at time(), synchronised and with correctors applied, without disturbing
   // the (possibly unsynchronised) internal state.
