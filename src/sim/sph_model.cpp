@@ -5,6 +5,7 @@
 #include "orbita/core/errors.hpp"
 #include "orbita/sim/model.hpp"
 #include "orbita/sph/simulation.hpp"
+#include "coupling/coupled_model.hpp"
 
 namespace orbita::sim {
 
@@ -100,7 +101,10 @@ class SphModel final : public Model {
 
 }  // namespace
 
-std::unique_ptr<Model> make_sph_model(Section root, const UnitSystem& /*units*/) {
+std::unique_ptr<Model> make_sph_model(Section root, const UnitSystem& units) {
+  // Self-gravity, point masses, sinks and the gravity setups (evrard, cloud, disc): gas, gravity
+  // and bodies advanced together by coupling::CoupledSystem.
+  if (coupling::wants_coupled_model(root)) return coupling::make_coupled_model(root, units);
   sph::SphOptions o = sph::read_options(root, 3);
   sph::InitialConditions ic = sph::make_initial_conditions(root.section("setup"), o);
   // Self-gravity and point masses plug in here as an sph::Coupling built from [gravity]

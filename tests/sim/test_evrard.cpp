@@ -39,13 +39,13 @@ TEST(Evrard, SetupHasTheAnalyticProfile) {
   EXPECT_NEAR(static_cast<double>(ic.gas.size()), 4000.0, 200.0);
 }
 
-// N ~ 1500, to t = 3 with energies sampled every 0.1. Tolerances: at this resolution the energy
+// N ~ 1000, to t = 3 with energies sampled every 0.1. Tolerances: at this resolution the energy
 // error of the adaptive-h, no-grad-h-gravity scheme is dominated by the bounce (t ~ 1.1); 1 % is the
 // issue's bound and Phantom reaches 5e-3 at N = 10^4. The thermal peak / potential minimum lie
 // at t ~ 1.0-1.2 (Evrard 1988, fig. 2; Springel 2005): checked in [0.85, 1.35] given the
 // sampling interval of 0.1 and low-resolution softening of the central density peak.
 TEST(Evrard, EnergyConservedAndBounceNearUnitTime) {
-  CoupledSystem sys = make_evrard(1500);
+  CoupledSystem sys = make_evrard(1000);
   const double E0 = sys.energies().total();
   EXPECT_NEAR(sys.energies().potential, -2.0 / 3.0, 0.05);  // -(2/3) G M^2 / R for rho ∝ 1/r
   double t_umax = 0, umax = 0, t_wmin = 0, wmin = 0, max_err = 0;
