@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <cstdlib>
 #include <random>
 #include <string>
@@ -57,41 +58,72 @@ double overlaps(const SphSample& p, const PlaneSpec& s) {
   return sum;
 }
 
+// Wall and process CPU seconds (all threads) of f(): the machine is shared, so CPU time per pair
+// is the figure to compare between runs.
+struct Times {
+  double wall, cpu;
+};
 template <class F>
-double seconds(F&& f) {
+Times seconds(F&& f) {
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return {std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+          double(std::clock() - c0) / CLOCKS_PER_SEC};
+}
+
+// Mass the image must hold: sum_j m_j x (exact kernel fraction in the image rectangle), from the
+// edge decomposition of ProjectedKernel::G (projected_kernel.hpp), independent of the deposit.
+double mass_in_image(const SphSample& p, const PlaneSpec& s, const ProjectedKernel& k) {
+  double sum = 0;
+  for (std::size_t j = 0; j < p.u.size(); ++j) {
+    const double hi = 1 / p.h[j];
+    const double X0 = (s.x0 - p.u[j]) * hi, X1 = (s.x1 - p.u[j]) * hi;
+    const double Y0 = (s.y0 - p.v[j]) * hi, Y1 = (s.y1 - p.v[j]) * hi;
+    auto e = [&](double d, double t0, double t1) {
+      return std::copysign(1.0, d) * (k.G(std::abs(d), t1) - k.G(std::abs(d), t0));
+    };
+    sum += p.m[j] * (e(Y1, X0, X1) - e(Y0, X0, X1) + e(X1, Y0, Y1) - e(X0, Y0, Y1));
+  }
+  return sum;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  // `bench_render quick` runs only the small cases.
+  // `bench_render quick` runs only the small cases; `bench_render N RES` one column/slice case.
   const bool quick = argc > 1 && std::string(argv[1]) == "quick";
+  const bool one = argc > 2;
+  const std::size_t n_one = one ? std::size_t(std::atof(argv[1])) : 0;
+  const int res_one = one ? std::atoi(argv[2]) : 0;
   const ProjectedKernel kernel(sph::KernelKind::cubic);
-  std::printf("%-8s %-9s %-8s %7s %10s %12s %10s\n", "what", "particles", "pixels", "threads",
-              "time [s]", "check", "ns/pair");
+  std::printf("%-8s %-9s %-8s %7s %10s %10s %12s %12s\n", "what", "particles", "pixels",
+              "threads", "wall [s]", "cpu [s]", "check", "cpu ns/pair");
   for (std::size_t n : {std::size_t(100000), std::size_t(1000000)}) {
     if (quick && n > 100000) break;
+    if (one) n = n_one;
     const SphSample p = plummer(n);
     for (int res : {512, 1024}) {
+      if (one) res = res_one;
       PlaneSpec s;
       s.nx = s.ny = res;
       s.x0 = s.y0 = -3, s.x1 = s.y1 = 3;
-      const double pairs = overlaps(p, s);
+      const double pairs = overlaps(p, s), mass = mass_in_image(p, s, kernel);
+      std::printf("# %zu -> %d^2: %.3g direct pixel-particle pairs, mass in image %.9f\n", n, res,
+                  pairs, mass);
       for (int threads : {1, 2}) {
         omp_set_num_threads(threads);
         Map2D m;
-        const double tc = seconds([&] { m = column_map(p, s, kernel); });
-        // check: mass in the image (~0.99 minus what lies beyond |x| = 3); ns per pixel-particle
-        // pair and thread.
-        std::printf("%-8s %-9zu %4d^2   %7d %10.3f %12.6f %10.2f\n", "column", n, res, threads, tc,
-                    m.integral(), 1e9 * tc * threads / pairs);
-        const double ts = seconds([&] { m = slice_map(p, s, sph::KernelKind::cubic, false); });
-        std::printf("%-8s %-9zu %4d^2   %7d %10.3f %12.6f\n", "slice", n, res, threads, ts,
-                    m.at(res / 2, res / 2));  // ~ rho(0) = 3/(4 pi) = 0.2387
+        const Times tc = seconds([&] { m = column_map(p, s, kernel); });
+        // check: relative mass error of the image against mass_in_image; CPU ns per direct pair
+        // (the work of the direct method, so the pyramid's gain shows).
+        std::printf("%-8s %-9zu %4d^2   %7d %10.3f %10.3f %12.2e %12.3f\n", "column", n, res,
+                    threads, tc.wall, tc.cpu, m.integral() / mass - 1, 1e9 * tc.cpu / pairs);
+        const Times ts = seconds([&] { m = slice_map(p, s, sph::KernelKind::cubic, false); });
+        std::printf("%-8s %-9zu %4d^2   %7d %10.3f %10.3f %12.6f\n", "slice", n, res, threads,
+                    ts.wall, ts.cpu, m.at(res / 2, res / 2));  // ~ rho(0) = 3/(4 pi) = 0.2387
       }
+      if (one) return EXIT_SUCCESS;
     }
     for (int threads : {1, 2}) {
       omp_set_num_threads(threads);
@@ -99,9 +131,9 @@ int main(int argc, char** argv) {
       g.n = {128, 128, 128};
       g.lo = {-3, -3, -3};
       g.hi = {3, 3, 3};
-      const double tg = seconds([&] { grid_map(p, g, sph::KernelKind::cubic, false); });
-      std::printf("%-8s %-9zu %5s    %7d %10.3f %12.6f\n", "grid", n, "128^3", threads, tg,
-                  g.v[g.index(64, 64, 64)]);
+      const Times tg = seconds([&] { grid_map(p, g, sph::KernelKind::cubic, false); });
+      std::printf("%-8s %-9zu %5s    %7d %10.3f %10.3f %12.6f\n", "grid", n, "128^3", threads,
+                  tg.wall, tg.cpu, g.v[g.index(64, 64, 64)]);
     }
   }
   return EXIT_SUCCESS;

@@ -24,6 +24,7 @@ void check(const PlaneSpec& s) {
 struct Scratch {
   std::vector<double> X, Y, phi, psi, val;
   std::vector<ProjectedKernel::Line> hline, vline;
+  std::vector<int> span;
 };
 
 // Particles with h up to 3 pixels use exact edge sums (their table error grows like
@@ -72,13 +73,45 @@ void deposit_exact(const ProjectedKernel& k, const PlaneSpec& s, double u, doubl
     sc.Y[b] = (s.y0 + (bx.j0 + b) * dy - v) * hinv;
     sc.hline[b] = k.line(std::abs(sc.Y[b]));
   }
+  // Pixels of row b that meet the support disc (radius R): [lo[b], hi[b]). The others hold
+  // exactly zero kernel; their edge sums are sums of F_max atan differences that cancel to
+  // rounding, so leaving them out changes the deposited mass by rounding only. Only the vertices
+  // of the kept pixels are evaluated.
+  const double R = k.radius();
+  sc.span.assign(2 * std::size_t(nj), 0);
+  for (int b = 0; b + 1 < nj; ++b) {
+    const double ymin = (sc.Y[b] <= 0 && sc.Y[b + 1] >= 0) ? 0.0
+                                                           : std::min(std::abs(sc.Y[b]),
+                                                                      std::abs(sc.Y[b + 1]));
+    if (ymin >= R) continue;
+    const double c = std::sqrt(R * R - ymin * ymin);
+    int lo = 0, hi = ni - 1;
+    while (lo < ni - 1 && sc.X[lo + 1] <= -c) ++lo;
+    while (hi > lo && sc.X[hi - 1] >= c) --hi;
+    sc.span[2 * b] = lo, sc.span[2 * b + 1] = hi;
+  }
   sc.phi.resize(std::size_t(ni) * nj), sc.psi.resize(std::size_t(ni) * nj);
-  for (int b = 0; b < nj; ++b)
-    for (int a = 0; a < ni; ++a) {
+  constexpr double kHalfPi = 1.5707963267948966192;
+  for (int b = 0; b < nj; ++b) {
+    // Vertices on line b serve the pixel rows b - 1 and b.
+    int lo = ni, hi = 0;
+    for (int r = std::max(0, b - 1); r <= std::min(b, nj - 2); ++r)
+      if (sc.span[2 * r + 1] > sc.span[2 * r])
+        lo = std::min(lo, sc.span[2 * r]), hi = std::max(hi, sc.span[2 * r + 1]);
+    const double Y = sc.Y[b], ay = std::abs(Y);
+    for (int a = lo; a <= hi && a < ni; ++a) {
       const std::size_t q = std::size_t(b) * ni + a;
-      sc.phi[q] = std::copysign(1.0, sc.Y[b]) * k.G(sc.hline[b], sc.X[a]);
-      sc.psi[q] = std::copysign(1.0, sc.X[a]) * k.G(sc.vline[a], sc.Y[b]);
+      const double X = sc.X[a], ax = std::abs(X);
+      // One atan per vertex: atan(|X|/|Y|) + atan(|Y|/|X|) = pi/2.
+      double tx = 0, ty = 0;  // atan(|X| / |Y|), atan(|Y| / |X|)
+      if (ax > 0 && ay > 0) {
+        if (ax <= ay) tx = std::atan(ax / ay), ty = kHalfPi - tx;
+        else ty = std::atan(ay / ax), tx = kHalfPi - ty;
+      }
+      sc.phi[q] = std::copysign(1.0, Y) * k.G_atan(sc.hline[b], X, tx);
+      sc.psi[q] = std::copysign(1.0, X) * k.G_atan(sc.vline[a], Y, ty);
     }
+  }
   const double scale = weight / (dx * dy);
   for (int b = 0; b + 1 < nj; ++b) {
     double* row = img + std::size_t(bx.j0 + b) * s.nx + bx.i0;
@@ -86,7 +119,7 @@ void deposit_exact(const ProjectedKernel& k, const PlaneSpec& s, double u, doubl
     const double* p1 = p0 + ni;
     const double* q0 = sc.psi.data() + std::size_t(b) * ni;
     const double* q1 = q0 + ni;
-    for (int a = 0; a + 1 < ni; ++a) {
+    for (int a = sc.span[2 * b]; a < sc.span[2 * b + 1]; ++a) {
       const double frac = (p1[a + 1] - p1[a]) - (p0[a + 1] - p0[a]) + (q1[a + 1] - q0[a + 1]) -
                           (q1[a] - q0[a]);
       row[a] += scale * frac;
@@ -96,24 +129,36 @@ void deposit_exact(const ProjectedKernel& k, const PlaneSpec& s, double u, doubl
 
 // Large particles: the pixel average of Y by the 2 x 2 Gauss rule (error ~ (pixel/h)^4), then
 // rescaled so that the particle deposits exactly weight x (its exact fraction in the pixel box).
+// Y from its q^2 table: four look-ups per pixel from per-column and per-row squares.
 void deposit_sampled(const ProjectedKernel& k, const PlaneSpec& s, double u, double v, double h,
                      double weight, const PixelBox& bx, double* img, Scratch& sc) {
   const double dx = (s.x1 - s.x0) / s.nx, dy = (s.y1 - s.y0) / s.ny, hinv = 1.0 / h;
   const double g = 0.5 / std::sqrt(3.0);  // Gauss points at the pixel centre +- g dx
   const int ni = bx.i1 - bx.i0, nj = bx.j1 - bx.j0;
   sc.val.resize(std::size_t(ni) * nj);
+  sc.X.resize(2 * std::size_t(ni));
+  double* xa2 = sc.X.data();
+  double* xb2 = xa2 + ni;
+  for (int a = 0; a < ni; ++a) {
+    const double cx = s.x0 + (bx.i0 + a + 0.5) * dx - u;
+    const double xa = (cx - g * dx) * hinv, xb = (cx + g * dx) * hinv;
+    xa2[a] = xa * xa, xb2[a] = xb * xb;
+  }
   double sum = 0;
   for (int b = 0; b < nj; ++b) {
     const double cy = s.y0 + (bx.j0 + b + 0.5) * dy - v;
     const double ya = (cy - g * dy) * hinv, yb = (cy + g * dy) * hinv;
+    const double ya2 = ya * ya, yb2 = yb * yb;
+    double* val = sc.val.data() + std::size_t(b) * ni;
+    double row_sum = 0;
+#pragma omp simd reduction(+ : row_sum)
     for (int a = 0; a < ni; ++a) {
-      const double cx = s.x0 + (bx.i0 + a + 0.5) * dx - u;
-      const double xa = (cx - g * dx) * hinv, xb = (cx + g * dx) * hinv;
-      const double y = 0.25 * (k.Y(std::sqrt(xa * xa + ya * ya)) + k.Y(std::sqrt(xb * xb + ya * ya)) +
-                               k.Y(std::sqrt(xa * xa + yb * yb)) + k.Y(std::sqrt(xb * xb + yb * yb)));
-      sc.val[std::size_t(b) * ni + a] = y;
-      sum += y;
+      const double y = 0.25 * ((k.Y_q2(xa2[a] + ya2) + k.Y_q2(xb2[a] + ya2)) +
+                               (k.Y_q2(xa2[a] + yb2) + k.Y_q2(xb2[a] + yb2)));
+      val[a] = y;
+      row_sum += y;
     }
+    sum += row_sum;
   }
   if (!(sum > 0)) return;
   const double frac = rectangle_fraction(k, (s.x0 + bx.i0 * dx - u) * hinv,
@@ -143,18 +188,22 @@ void deposit_midpoint(const ProjectedKernel& k, const PlaneSpec& s, double u, do
   }
   double sum = 0;
   const double R = k.radius();
+  sc.span.assign(2 * std::size_t(nj), 0);  // per row: the chord's [a0, a1)
   for (int b = 0; b < nj; ++b) {
     const double y = (s.y0 + (bx.j0 + b + 0.5) * dy - v) * hinv, y2 = y * y;
     double* val = sc.val.data() + std::size_t(b) * ni;
-    std::fill(val, val + ni, 0.0);
     if (y2 >= R * R) continue;
     // Only the pixel centres on this row's chord of the support: |x| < sqrt(R^2 - y^2).
     const double chord = std::sqrt(R * R - y2) * h;
     const int a0 = std::max(0, int(std::ceil((u - chord - s.x0) / dx - 0.5)) - bx.i0);
     const int a1 = std::min(ni, int(std::floor((u + chord - s.x0) / dx - 0.5)) + 1 - bx.i0);
+    sc.span[2 * b] = a0, sc.span[2 * b + 1] = std::max(a0, a1);
+    // Independent per pixel: a SIMD loop (gathers from the q^2 table) with a reduction.
     double row_sum = 0;
+    const double* X2 = sc.X.data();
+#pragma omp simd reduction(+ : row_sum)
     for (int a = a0; a < a1; ++a) {
-      const double w = k.pixel_average_q2(sc.X[a] + y2, a2_24);
+      const double w = k.pixel_average_q2_inside(X2[a] + y2, a2_24);
       val[a] = w;
       row_sum += w;
     }
@@ -169,7 +218,7 @@ void deposit_midpoint(const ProjectedKernel& k, const PlaneSpec& s, double u, do
   for (int b = 0; b < nj; ++b) {
     double* row = img + std::size_t(bx.j0 + b) * s.nx + bx.i0;
     const double* val = sc.val.data() + std::size_t(b) * ni;
-    for (int a = 0; a < ni; ++a) row[a] += scale * val[a];
+    for (int a = sc.span[2 * b]; a < sc.span[2 * b + 1]; ++a) row[a] += scale * val[a];
   }
 }
 
@@ -186,34 +235,179 @@ void deposit(const ProjectedKernel& k, const PlaneSpec& s, double u, double v, d
   else deposit_midpoint(k, s, u, v, h, weight, bx, img, sc);
 }
 
+// Multi-resolution deposit. Level l has pixels 2^l times larger than the image's (same extent,
+// nx / 2^l x ny / 2^l, so every coarse pixel is exactly 4^l image pixels). A particle with
+// h > kPyramidHOverPixel image pixels goes to the finest level where h <= kPyramidHOverPixel
+// coarse pixels (so it spans 3..6 coarse pixels in h, the sampled branches above), keeping its
+// exact, mass-normalised deposit there. Work per particle is then bounded by ~(4 x 6 + 1)^2
+// pixels whatever its size.
+constexpr double kPyramidHOverPixel = 8.0;
+constexpr int kMaxLevels = 12;
+
+struct Pyramid {
+  int levels = 1;                          // level 0 = the image
+  int nx[kMaxLevels], ny[kMaxLevels];
+  std::size_t offset[kMaxLevels + 1];      // level l occupies [offset[l], offset[l+1])
+};
+
+Pyramid make_pyramid(const PlaneSpec& s, const std::vector<double>& h, bool enabled) {
+  Pyramid py;
+  py.nx[0] = s.nx, py.ny[0] = s.ny, py.offset[0] = 0;
+  py.offset[1] = std::size_t(s.nx) * s.ny;
+  if (!enabled) return py;
+  double hmax = 0;
+  for (double x : h) hmax = std::max(hmax, x);
+  const double pixel = std::min((s.x1 - s.x0) / s.nx, (s.y1 - s.y0) / s.ny);
+  // Coarser levels only while both sides halve exactly (coarse pixels tile the image) and a level
+  // can hold a particle: the largest h needs no level beyond log2(hmax / (K pixel)) + 1.
+  while (py.levels < kMaxLevels && py.nx[py.levels - 1] % 2 == 0 && py.ny[py.levels - 1] % 2 == 0 &&
+         py.nx[py.levels - 1] >= 4 && py.ny[py.levels - 1] >= 4 &&
+         hmax > kPyramidHOverPixel * pixel * double(1 << (py.levels - 1))) {
+    const int l = py.levels++;
+    py.nx[l] = py.nx[l - 1] / 2, py.ny[l] = py.ny[l - 1] / 2;
+    py.offset[l + 1] = py.offset[l] + std::size_t(py.nx[l]) * py.ny[l];
+  }
+  return py;
+}
+
+// Level for smoothing length h (image pixel `pixel`).
+int level_of(const Pyramid& py, double h, double pixel) {
+  int l = 0;
+  while (l + 1 < py.levels && h > kPyramidHOverPixel * pixel * double(1 << l)) ++l;
+  return l;
+}
+
+// Conservative refinement by two along a line of cell averages c (stride st, n cells): the right
+// child of cell i averages c_i + D_i, the left one c_i - D_i, with D from the unique quartic
+// whose averages over five neighbouring cells are those cells' values (average-interpolating
+// subdivision, Donoho 1992; Harten's reconstruction via primitive function). Interior:
+//   D_i = [22 (c_{i+1} - c_{i-1}) - 3 (c_{i+2} - c_{i-2})] / 128,
+// shifted one-sided five-cell stencils at the two cells next to each end (same quartic
+// exactness, coefficients from the same moment conditions). Fewer than five cells: the
+// quadratic version (c_{i+1} - c_{i-1}) / 8, one-sided at the ends, or zero for one cell.
+inline double refine_delta(const double* c, int i, int n, std::ptrdiff_t st) {
+  auto at = [&](int o) { return c[o * st]; };
+  if (n >= 5) {
+    if (i >= 2 && i + 2 < n) return (22 * (at(1) - at(-1)) - 3 * (at(2) - at(-2))) / 128;
+    if (i == 0) return (-65 * at(0) + 122 * at(1) - 88 * at(2) + 38 * at(3) - 7 * at(4)) / 128;
+    if (i == 1) return (-7 * at(-1) - 30 * at(0) + 52 * at(1) - 18 * at(2) + 3 * at(3)) / 128;
+    if (i == n - 2) return (-3 * at(-3) + 18 * at(-2) - 52 * at(-1) + 30 * at(0) + 7 * at(1)) / 128;
+    return (7 * at(-4) - 38 * at(-3) + 88 * at(-2) - 122 * at(-1) + 65 * at(0)) / 128;
+  }
+  if (n == 1) return 0.0;
+  if (n == 2) return (i == 0 ? at(1) - at(0) : at(0) - at(-1)) / 4;
+  if (i == 0) return (-3 * at(0) + 4 * at(1) - at(2)) / 8;
+  if (i == n - 1) return (3 * at(0) - 4 * at(-1) + at(-2)) / 8;
+  return (at(1) - at(-1)) / 8;
+}
+
+// Adds to the fine level (2 cnx x 2 cny) the conservative prolongation of the coarse level
+// (cnx x cny), the tensor product of refine_delta: child (a, b) in {-1, 1}^2 of coarse pixel C
+// gets  C + a Dx + b Dy + a b Dxy  (Dxy = the y-refinement of the Dx field). The four children
+// average exactly C, so each coarse pixel's mass is kept to rounding; the child averages are exact
+// for maps polynomial of degree 4 in each direction, so the error is O((pixel / h)^5) of a
+// particle's peak. Where a child would be negative (support edges; C >= 0) the three deltas are
+// scaled down together until the smallest child is 0 (a Zhang & Shu 2010, J. Comp. Phys. 229,
+// 3091, style positivity limiter; conservation unaffected).
+void prolong_add(const double* coarse, int cnx, int cny, double* fine, std::vector<double>& dx) {
+  const int fnx = 2 * cnx;
+  dx.resize(std::size_t(cnx) * cny);
+#pragma omp parallel for schedule(static)
+  for (int j = 0; j < cny; ++j)
+    for (int i = 0; i < cnx; ++i) {
+      const std::size_t q = std::size_t(j) * cnx + i;
+      dx[q] = refine_delta(coarse + q, i, cnx, 1);
+    }
+#pragma omp parallel for schedule(static)
+  for (int j = 0; j < cny; ++j) {
+    double* f0 = fine + std::size_t(2 * j) * fnx;
+    double* f1 = f0 + fnx;
+    for (int i = 0; i < cnx; ++i) {
+      const std::size_t q = std::size_t(j) * cnx + i;
+      const double c = coarse[q];
+      double ax = dx[q], ay = refine_delta(coarse + q, j, cny, cnx),
+             axy = refine_delta(dx.data() + q, j, cny, cnx);
+      const double dmin = std::min(std::min(-ax - ay + axy, ax - ay - axy),
+                                   std::min(-ax + ay - axy, ax + ay + axy));
+      if (c >= 0 && c + dmin < 0) {
+        const double r = c / -dmin;
+        ax *= r, ay *= r, axy *= r;
+      }
+      f0[2 * i] += c - ax - ay + axy;
+      f0[2 * i + 1] += c + ax - ay - axy;
+      f1[2 * i] += c - ax + ay - axy;
+      f1[2 * i + 1] += c + ax + ay + axy;
+    }
+  }
+}
+
+// Particle indices ordered by the 64 x 64-pixel tile holding their centre (counting sort; off-image
+// centres go to the nearest border tile). Consecutive particles then write to nearby pixels, so
+// each thread's chunk stays in cache instead of scattering over the whole image; the sum is the
+// same set of deposits, so this changes results only by the order of additions (rounding).
+std::vector<std::size_t> tile_order(const SphSample& p, const PlaneSpec& s) {
+  constexpr int kTile = 64;
+  const int tx = (s.nx + kTile - 1) / kTile, ty = (s.ny + kTile - 1) / kTile;
+  const double fx = s.nx / (s.x1 - s.x0) / kTile, fy = s.ny / (s.y1 - s.y0) / kTile;
+  const std::size_t n = p.u.size();
+  std::vector<int> key(n);
+  std::vector<std::size_t> start(std::size_t(tx) * ty + 1, 0), order(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const int a = int(std::clamp((p.u[j] - s.x0) * fx, 0.0, tx - 1.0));
+    const int b = int(std::clamp((p.v[j] - s.y0) * fy, 0.0, ty - 1.0));
+    key[j] = b * tx + a;
+    ++start[key[j] + 1];
+  }
+  for (std::size_t t = 1; t < start.size(); ++t) start[t] += start[t - 1];
+  for (std::size_t j = 0; j < n; ++j) order[start[key[j]]++] = j;
+  return order;
+}
+
 }  // namespace
 
 Map2D column_sum(const SphSample& p, const std::vector<double>& weight, const PlaneSpec& s,
-                 const ProjectedKernel& k) {
+                 const ProjectedKernel& k, ColumnMethod method) {
   check(s);
   if (weight.size() != p.u.size()) throw InputError("render: column_sum weights size mismatch");
   Map2D out{s.nx, s.ny, s.x0, s.x1, s.y0, s.y1, {}};
-  detail::ThreadImages images(std::size_t(s.nx) * s.ny, 1);
+  const Pyramid py = make_pyramid(s, p.h, method == ColumnMethod::pyramid);
+  const double pixel = std::min((s.x1 - s.x0) / s.nx, (s.y1 - s.y0) / s.ny);
+  PlaneSpec level_spec[kMaxLevels];
+  for (int l = 0; l < py.levels; ++l) level_spec[l] = s, level_spec[l].nx = py.nx[l],
+                                      level_spec[l].ny = py.ny[l];
+  detail::ThreadImages images(py.offset[py.levels], 1);
+  const std::vector<std::size_t> order = tile_order(p, s);
   const auto n = std::ptrdiff_t(p.u.size());
 #pragma omp parallel
   {
     Scratch sc;
     double* img = images.mine(0);
-#pragma omp for schedule(dynamic, 256)
-    for (std::ptrdiff_t j = 0; j < n; ++j)
-      if (weight[j] != 0) deposit(k, s, p.u[j], p.v[j], p.h[j], weight[j], img, sc);
+#pragma omp for schedule(dynamic, 64)
+    for (std::ptrdiff_t jj = 0; jj < n; ++jj)
+      if (const std::size_t j = order[jj]; weight[j] != 0) {
+        const int l = level_of(py, p.h[j], pixel);
+        deposit(k, level_spec[l], p.u[j], p.v[j], p.h[j], weight[j], img + py.offset[l], sc);
+      }
   }
-  images.merge(0, out.v);
+  std::vector<double> all;
+  images.merge(0, all);
+  std::vector<double> slopes;
+  for (int l = py.levels - 1; l > 0; --l)
+    prolong_add(all.data() + py.offset[l], py.nx[l], py.ny[l], all.data() + py.offset[l - 1],
+                slopes);
+  all.resize(py.offset[1]);
+  out.v = std::move(all);
   return out;
 }
 
-Map2D column_map(const SphSample& p, const PlaneSpec& s, const ProjectedKernel& k) {
-  Map2D sigma = column_sum(p, p.m, s, k);
+Map2D column_map(const SphSample& p, const PlaneSpec& s, const ProjectedKernel& k,
+                 ColumnMethod method) {
+  Map2D sigma = column_sum(p, p.m, s, k, method);
   if (p.density) return sigma;
   // Mass-weighted line-of-sight average: sum m A Y / sum m Y.
   std::vector<double> ma(p.m.size());
   for (std::size_t j = 0; j < ma.size(); ++j) ma[j] = p.m[j] * p.a[j];
-  Map2D num = column_sum(p, ma, s, k);
+  Map2D num = column_sum(p, ma, s, k, method);
   for (std::size_t q = 0; q < num.v.size(); ++q)
     num.v[q] = sigma.v[q] > 0 ? num.v[q] / sigma.v[q] : 0.0;
   return num;

@@ -56,12 +56,12 @@ TEST(ProjectedKernel, NormalisedAndMatchesDirectIntegral) {
 // column density, for one particle of smoothing length h on an n^2 image of [-1, 1]^2.
 // Reference: the pixel average of m/h^2 Sigma_1(r/h) by a composite rule, 4x4 sub-cells with 4x4
 // Gauss points each (the kernel's kinks at r = h, 2h make a single Gauss rule inaccurate).
-double single_particle_error(double h, int n) {
+double single_particle_error(double h, int n, ColumnMethod method = ColumnMethod::direct) {
   const double m = 2.0, cu = 0.013, cv = -0.021;
   const SphSample p = particles({{cu, cv, m, h}});
   PlaneSpec s;
   s.nx = s.ny = n;
-  const Map2D map = column_sum(p, p.m, s, ProjectedKernel(KernelKind::cubic));
+  const Map2D map = column_sum(p, p.m, s, ProjectedKernel(KernelKind::cubic), method);
   const double gx[4] = {-0.8611363115940526, -0.33998104358485626, 0.33998104358485626,
                         0.8611363115940526};
   const double gw[4] = {0.34785484513745385, 0.6521451548625461, 0.6521451548625461,
@@ -87,6 +87,7 @@ double single_particle_error(double h, int n) {
 }
 
 TEST(Column, SingleParticleMatchesAnalyticProfile) {
+  // The direct deposit (every particle on the image's own pixels), branch by branch.
   // Corrected-midpoint branch (h = 19 and 7 px): error O((pixel/h)^4) plus the rescaling to the
   // exact mass; measured 6e-7 and 1.9e-5 of the peak, bounds with a margin of ~2.5.
   EXPECT_LT(single_particle_error(0.3, 128), 2e-6);
@@ -97,6 +98,53 @@ TEST(Column, SingleParticleMatchesAnalyticProfile) {
   // by the pixel area in units of h^2, so it grows like (h / pixel)^2 up to the 3-pixel switch.
   EXPECT_LT(single_particle_error(0.03125, 64), 2e-6);
   EXPECT_LT(single_particle_error(0.09375, 64), 1e-5);
+}
+
+// The pyramid (default) against the same analytic pixel averages, for particles from 6 to 58
+// pixels (levels 0..4; h = 0.9 covers more than the 8 x 8-pixel level it lands on, so one-sided
+// stencils act at its borders). The prolongation is exact for quartic maps, so its error is
+// O((pixel / h)^5) of the peak; measured 1.8e-5 (levels 0), 9e-5 / 3.1e-4 (h = 6.4 / 4.8 coarse
+// pixels), 5.2e-4 (h = 0.9). Bound: 1e-3 of the particle's peak (the brief's figure, ~2x margin).
+TEST(Column, PyramidSingleParticleError) {
+  for (double h : {0.1, 0.11, 0.2, 0.3, 0.5, 0.9})
+    EXPECT_LT(single_particle_error(h, 128, ColumnMethod::pyramid), 1e-3) << "h = " << h;
+}
+
+// A Plummer-like cluster (scale 0.15, mass 1, h = 1.2 (m / rho)^(1/3), so h spans ~1 .. 60
+// pixels at 256^2) on [-1, 1]^2: the pyramid against the direct deposit over the whole image
+// (an independent reference: direct uses no coarse levels and no prolongation).
+TEST(Column, PyramidAgreesWithDirectOnACluster) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  SphSample p;
+  const int n = 20000;
+  const double a = 0.15;
+  for (int i = 0; i < n; ++i) {
+    const double X = 0.99 * U(rng) + 1e-12;
+    const double r = a / std::sqrt(std::pow(X, -2.0 / 3.0) - 1.0);
+    const double cz = 2 * U(rng) - 1, phi = 2 * M_PI * U(rng), sz = std::sqrt(1 - cz * cz);
+    const double rho = 3.0 / (4 * M_PI * a * a * a) * std::pow(1 + r * r / (a * a), -2.5);
+    p.u.push_back(r * sz * std::cos(phi)), p.v.push_back(r * sz * std::sin(phi));
+    p.w.push_back(r * cz), p.m.push_back(1.0 / n), p.h.push_back(1.2 * std::cbrt(1.0 / n / rho));
+  }
+  PlaneSpec s;
+  s.nx = s.ny = 256;
+  const ProjectedKernel k(KernelKind::cubic);
+  const Map2D d = column_sum(p, p.m, s, k, ColumnMethod::direct);
+  const Map2D y = column_sum(p, p.m, s, k, ColumnMethod::pyramid);
+  double peak = 0, worst = 0, worst_rel = 0;
+  for (double x : d.v) peak = std::max(peak, x);
+  for (std::size_t q = 0; q < d.v.size(); ++q) {
+    worst = std::max(worst, std::abs(y.v[q] - d.v[q]));
+    if (d.v[q] > 1e-3 * peak) worst_rel = std::max(worst_rel, std::abs(y.v[q] / d.v[q] - 1));
+  }
+  // Large particles carry little column density next to the dense core, so against the image
+  // peak the difference is far below the single-particle bound: measured 1.8e-6; relative
+  // difference on pixels above 1e-3 of the peak 2.7e-4 (halo pixels made of many large
+  // particles). Bounds ~4x those. Both methods put exactly the same mass in the image.
+  EXPECT_LT(worst / peak, 1e-5);
+  EXPECT_LT(worst_rel, 1e-3);
+  EXPECT_NEAR(y.integral(), d.integral(), 1e-12 * d.integral());
 }
 
 // Particles from far below to far above the pixel size, all with supports inside the image.

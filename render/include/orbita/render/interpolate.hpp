@@ -43,12 +43,23 @@ struct PlaneSpec {
   double w0 = 0;
 };
 
+// How column projections deposit particles much larger than a pixel.
+//   direct:  every particle on the image itself (pixel averages to ~1e-5 of the particle's peak;
+//            work ~ sum over particles of (4 h / pixel)^2).
+//   pyramid: particles with h > 6 pixels on a level 2^l coarser where h is 3..6 pixels, with the
+//            same exact-mass deposit; levels added into the image by a conservative limited
+//            piecewise-linear prolongation. Same mass in the image to rounding; pixel values
+//            differ from direct by O((pixel / h)^2) of the large particles' peaks (tests bound
+//            it); work bounded by ~600 pixels per particle.
+enum class ColumnMethod { direct, pyramid };
+
 // Column projection: Sigma for Density, else mass-weighted <A> (0 where no particle reaches).
-Map2D column_map(const SphSample& p, const PlaneSpec& s, const ProjectedKernel& k);
+Map2D column_map(const SphSample& p, const PlaneSpec& s, const ProjectedKernel& k,
+                 ColumnMethod method = ColumnMethod::pyramid);
 // Column density of arbitrary per-particle weights: sum_j weight_j exact-pixel-average Y_j / h_j^2
 // (weights = m_j gives Sigma). Exposed for tests and other projections.
 Map2D column_sum(const SphSample& p, const std::vector<double>& weight, const PlaneSpec& s,
-                 const ProjectedKernel& k);
+                 const ProjectedKernel& k, ColumnMethod method = ColumnMethod::pyramid);
 
 // Cross-section at depth w0.
 Map2D slice_map(const SphSample& p, const PlaneSpec& s, sph::KernelKind kernel, bool shepard);

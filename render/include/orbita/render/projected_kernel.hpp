@@ -17,6 +17,7 @@
 // ones are sampled (interpolate.hpp). Neighbouring
 // pixels share edge values with opposite signs, so the sum over pixels telescopes: a particle's
 // deposited mass equals m times the exact kernel fraction inside the image to rounding error.
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -44,6 +45,24 @@ class ProjectedKernel {
   double pixel_average_q2(double q2, double a2_24) const {
     if (q2 >= R2_) return 0.0;
     const double x = q2 * q2_scale_;
+    const int i = int(x);
+    const double fr = x - i;
+    const double* t = yq2_.data() + 2 * std::size_t(i);
+    return (t[0] + fr * (t[2] - t[0])) + a2_24 * (t[1] + fr * (t[3] - t[1]));
+  }
+
+  // Y at q^2 = q2 from the same q^2 table, for q2 >= 0 (0 beyond the support: the table's last
+  // node, at q = R, is exactly 0 and q2 is clamped to it). No branch, no square root.
+  double Y_q2(double q2) const {
+    const double x = std::min(q2, R2_) * q2_scale_;
+    const int i = int(x);
+    const double fr = x - i;
+    const double* t = yq2_.data() + 2 * std::size_t(i);
+    return t[0] + fr * (t[2] - t[0]);
+  }
+  // pixel_average_q2 without the support test, for callers that only pass q2 <= R^2.
+  double pixel_average_q2_inside(double q2, double a2_24) const {
+    const double x = std::min(q2, R2_) * q2_scale_;
     const int i = int(x);
     const double fr = x - i;
     const double* t = yq2_.data() + 2 * std::size_t(i);
@@ -89,6 +108,21 @@ class ProjectedKernel {
     return t < 0 ? -g : g;
   }
   double G(double d, double t) const { return G(line(d), t); }
+  // G with atan(|t| / d) supplied by the caller (`at`; d > 0), e.g. from the identity
+  // atan(x) + atan(1/x) = pi/2 shared by the two lines through a pixel vertex.
+  double G_atan(const Line& l, double t, double at) const {
+    const double a = std::abs(t);
+    double g;
+    if (l.d == 0) return 0.0;
+    switch (l.region) {
+      case Line::misses: g = F_max * at; break;
+      case Line::near:
+        g = a < l.tc ? table(near_, l.row, a / l.tc * u_last_) : l.outside_constant + F_max * at;
+        break;
+      default: g = F_max * at - table(far_, l.row, std::min(a / l.tc, 1.0) * u_last_);
+    }
+    return t < 0 ? -g : g;
+  }
 
   // G by direct quadrature (slow; for tests of the table).
   double G_quadrature(double d, double t) const;
