@@ -18,12 +18,14 @@ void slice_deposit(const SphSample& p, const PlaneSpec& s, bool shepard,
   using W3 = sph::Kernel<K, 3>;
   const double dx = (s.x1 - s.x0) / s.nx, dy = (s.y1 - s.y0) / s.ny;
   const auto n = std::ptrdiff_t(p.u.size());
+  const std::vector<std::size_t> order = detail::tile_order(p, s);
 #pragma omp parallel
   {
     double* num = images.mine(0);
     double* den = shepard ? images.mine(1) : nullptr;
 #pragma omp for schedule(dynamic, 256)
-    for (std::ptrdiff_t j = 0; j < n; ++j) {
+    for (std::ptrdiff_t jj = 0; jj < n; ++jj) {
+      const std::size_t j = order[jj];
       const double h = p.h[j], R = K::radius * h, dz = s.w0 - p.w[j];
       if (std::abs(dz) >= R) continue;
       const double Rxy = std::sqrt(R * R - dz * dz);
@@ -37,9 +39,9 @@ void slice_deposit(const SphSample& p, const PlaneSpec& s, bool shepard,
         const double ey = s.y0 + (k + 0.5) * dy - p.v[j];
         for (int i = i0; i <= i1; ++i) {
           const double ex = s.x0 + (i + 0.5) * dx - p.u[j];
-          const double r = std::sqrt(ex * ex + ey * ey + dz * dz);
-          if (r >= R) continue;
-          const double w = W3::W(r, h);
+          const double r2 = ex * ex + ey * ey + dz * dz;
+          if (r2 >= R * R) continue;  // corners of the box: no square root
+          const double w = W3::W(std::sqrt(r2), h);
           num[std::size_t(k) * s.nx + i] += c * w;
           if (den) den[std::size_t(k) * s.nx + i] += vol * w;
         }
