@@ -21,8 +21,11 @@ E choose(const std::string& what, const std::string& s,
   throw InputError("render: unknown " + what + " '" + s + "' (valid: " + valid + ")");
 }
 
-constexpr std::array<std::pair<const char*, Mode>, 4> kModes{
-    {{"slice", Mode::slice}, {"column", Mode::column}, {"grid", Mode::grid}, {"3d", Mode::view3d}}};
+constexpr std::array<std::pair<const char*, Mode>, 5> kModes{{{"slice", Mode::slice},
+                                                              {"column", Mode::column},
+                                                              {"grid", Mode::grid},
+                                                              {"3d", Mode::view3d},
+                                                              {"profile", Mode::profile}}};
 constexpr std::array<std::pair<const char*, Axis>, 3> kAxes{
     {{"x", Axis::x}, {"y", Axis::y}, {"z", Axis::z}}};
 constexpr std::array<std::pair<const char*, Colormap>, 4> kMaps{{{"viridis", Colormap::viridis},

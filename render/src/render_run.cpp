@@ -6,6 +6,7 @@
 
 #include "gas_maps.hpp"
 #include "movie.hpp"
+#include "profile.hpp"
 #include "orbita/core/errors.hpp"
 #include "orbita/core/progress.hpp"
 #include "orbita/io/snapshot.hpp"
@@ -23,8 +24,9 @@ namespace fs = std::filesystem;
 
 // Maps kept between the two passes of a gas run up to this size; beyond it they are recomputed.
 constexpr std::size_t kMapCacheBytes = std::size_t(512) << 20;
-// Size of the time-series charts.
+// Size of the time-series charts, and of each of the four panels of a profile picture.
 constexpr int kPlotWidth = 800, kPlotHeight = 500;
+constexpr int kPanelWidth = 640, kPanelHeight = 400;
 
 struct Outputs {
   fs::path dir, vtk_dir;
@@ -97,7 +99,13 @@ RenderSummary render_run(const fs::path& run_dir, const RenderOptions& o) {
   if (o.vtk || o.mode == Mode::grid) make_dir(out.vtk_dir);
   out.summary.snapshots = snapshots.size();
 
-  const detail::RunScan scan = detail::scan_run(snapshots, ts, o.axis);
+  const detail::RunScan scan0 = detail::scan_run(snapshots, ts, o.axis);
+  // --mode profile draws only the profiles: the gas maps are skipped as if there were no gas
+  // (N-body frames of the point masses are still drawn).
+  const bool profile_only = o.mode == Mode::profile;
+  detail::RunScan scan = scan0;
+  if (profile_only) scan.has_gas = false;
+  std::optional<detail::ProfilePlotter> profiles;
   const std::string prefix = frame_prefix(o, scan.has_gas);
   // Gas frames get a side panel for the colour bar.
   const int panel = scan.has_gas ? 2 * std::max(48, o.resolution / 8) : 0;
@@ -128,7 +136,14 @@ RenderSummary render_run(const fs::path& run_dir, const RenderOptions& o) {
     const io::Snapshot s = io::read_snapshot(snapshots[k]);
     const std::string& label = scan.labels[k];
     if (o.vtk) write_particles(s, label, out);
-    if (!scan.has_gas) {
+    // Profiles: always for shock tubes (their maps say little), on request for any gas run.
+    if (s.gas.count > 0 && (profile_only || detail::is_shock_tube(s))) {
+      if (!profiles) profiles.emplace(kPanelWidth, kPanelHeight);
+      save(profiles->draw(s), "profile_" + label + ".png");
+    }
+    if (profile_only && scan0.has_gas) {
+      // no maps and no orbit frames over gas
+    } else if (!scan.has_gas) {
       if (s.points.count > 0)
         save(frames.orbits(detail::group_view(s.points, "point_masses"), ts,
                            frame_info(s, scan, o.axis)),

@@ -3,14 +3,14 @@
 
 #include <cmath>
 
-#include "exact_riemann.hpp"
+#include "orbita/sph/riemann.hpp"
 #include "orbita/sph/simulation.hpp"
 
 namespace orbita::sph {
 namespace {
 
-using test::ExactRiemann;
-using test::Primitive;
+using orbita::sph::ExactRiemann;
+using orbita::sph::Primitive;
 
 struct SodResult {
   double l1_rho, shock_x, contact_x, h_shock, h_contact;

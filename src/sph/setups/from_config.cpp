@@ -29,6 +29,12 @@ InitialConditions make_initial_conditions(Section s, const SphOptions& o) {
       p.P_l = s.number("P_left", p.P_l, Bounds::positive());
       p.rho_r = s.number("rho_right", p.rho_r, Bounds::positive());
       p.P_r = s.number("P_right", p.P_r, Bounds::positive());
+      p.dim = static_cast<int>(s.integer("dim", p.dim, Bounds::between(1, 3)));
+      if (p.dim == 2) s.fail("dim", "must be 1 (line) or 3 (tube)");
+      if (p.dim == 3) {
+        p.width = s.number("width", p.width, Bounds::positive());
+        p.lattice = read_lattice(s, "close_packed");
+      }
       return sod_setup(p, o);
     }
     case SetupType::sedov: {

@@ -6,6 +6,8 @@
 namespace orbita::sph {
 
 InitialConditions sod_setup(const SodParams& p, const SphOptions& o) {
+  if (p.dim == 3) return sod_tube_setup(p, o);
+  if (p.dim != 1) throw InputError("sod setup: dim must be 1 or 3");
   if (o.eos.type != EosType::adiabatic) throw InputError("sod setup needs an adiabatic EOS");
   InitialConditions ic;
   ic.dim = 1;

@@ -13,7 +13,9 @@ enum class Mode {
   slice,   // cross-section through the centre plane: SPH interpolant of the field
   column,  // line-of-sight integral (column density, or column-weighted field)
   grid,    // 3D grid (.vti) of the interpolated field, plus its central slice as PNG
-  view3d   // perspective view of the particles with an orbiting camera
+  view3d,  // perspective view of the particles with an orbiting camera
+  profile  // only profile_NNNN.png: rho, P, v_x, u against x (exact Riemann line for Sod runs);
+           // Sod runs (setup.type = "sod") get these profiles in every mode
 };
 // Line of sight: z looks at the (x, y) plane, y at (x, z), x at (y, z).
 enum class Axis { x, y, z };
@@ -33,7 +35,7 @@ struct RenderOptions {
   bool quiet = false;      // no progress line
 };
 
-Mode parse_mode(const std::string& s);          // "slice" | "column" | "grid" | "3d"
+Mode parse_mode(const std::string& s);  // "slice" | "column" | "grid" | "3d" | "profile"
 Axis parse_axis(const std::string& s);          // "x" | "y" | "z"
 Colormap parse_colormap(const std::string& s);  // "viridis" | "inferno" | "magma" | "diverging"
 // "lo:hi" with lo < hi (both finite; with --log both > 0 is checked by validate()).

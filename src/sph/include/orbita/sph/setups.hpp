@@ -26,11 +26,18 @@ InitialConditions uniform_setup(const UniformParams& p, const SphOptions& o);
 
 // Sod (1978) shock tube in 1D, periodic on [-1, 1): left state on [-1, 0), right on [0, 1)
 // (the second interface at x = +-1 does not reach |x| < 0.5 before t = 0.2).
+// dim = 3 (sod_tube_setup): the same problem in a tube [-1, 1) x [0, width)^2, periodic on
+// every axis, each half filled with a lattice (close-packed by default) of about n rho_K /
+// (rho_l + rho_r) particles, i.e. equal masses; n picks the nearest lattice.
 struct SodParams {
   double n = 900;
   double rho_l = 1.0, P_l = 1.0, rho_r = 0.125, P_r = 0.1;
+  int dim = 1;                                        // 1 (line) or 3 (tube)
+  double width = 0.125;                               // tube cross-section side (dim = 3)
+  LatticeType lattice = LatticeType::close_packed;    // dim = 3
 };
 InitialConditions sod_setup(const SodParams& p, const SphOptions& o);
+InitialConditions sod_tube_setup(const SodParams& p, const SphOptions& o);
 
 // Sedov-Taylor blast: energy E injected kernel-weighted into the particles near the centre of a
 // periodic unit cube of density rho and pressure P (Rosswog & Price 2007 style).
