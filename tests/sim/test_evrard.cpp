@@ -36,7 +36,8 @@ TEST(Evrard, SetupHasTheAnalyticProfile) {
   for (std::size_t i = 0; i < ic.gas.size(); ++i)
     inside += std::hypot(ic.gas.x[i], ic.gas.y[i], ic.gas.z[i]) < 0.5;
   EXPECT_NEAR(static_cast<double>(inside) / ic.gas.size(), 0.25, 0.01);
-  EXPECT_NEAR(static_cast<double>(ic.gas.size()), 4000.0, 200.0);
+  // The lattice spacing snaps to tile the cube exactly, so the count is n to within ~20 %.
+  EXPECT_NEAR(static_cast<double>(ic.gas.size()), 4000.0, 800.0);
 }
 
 // N ~ 1000, to t = 3 with energies sampled every 0.1. Tolerances: at this resolution the energy

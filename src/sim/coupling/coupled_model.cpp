@@ -65,13 +65,14 @@ std::unique_ptr<Model> make_coupled_model(Section root, const UnitSystem& /*unit
   c.gravity = read_gravity_config(root, o);
   Section gs = root.section("gravity");
   c.gas_on_points = gs.boolean("gas_on_points", true);
+  // How point masses move: [[bodies]] default to Wisdom-Holman; sinks always move by leapfrog.
+  c.mode = gs.choice<PointMode>("bodies", root.has("bodies") ? "wisdom_holman" : "leapfrog",
+                                {{"wisdom_holman", PointMode::wisdom_holman},
+                                 {"leapfrog", PointMode::leapfrog}});
   PointMasses bodies;
   if (root.has("bodies")) {
     c.nbody = nbody::parse_options(root.section("nbody"));
     bodies = nbody::read_bodies(root, c.nbody);
-    c.mode = gs.choice<PointMode>("bodies", "wisdom_holman",
-                                  {{"wisdom_holman", PointMode::wisdom_holman},
-                                   {"leapfrog", PointMode::leapfrog}});
     // Accretion radii: the star's (body 0) and every other body's, absolute lengths.
     const double rs = gs.number("star_accretion_radius", 0.0, Bounds::non_negative());
     const double rp = gs.number("planet_accretion_radius", 0.0, Bounds::non_negative());
