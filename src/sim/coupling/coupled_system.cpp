@@ -78,12 +78,15 @@ void CoupledSystem::self_gravity() {
     phi_.assign(gas_.size(), 0.0);
     return;
   }
-  auto s = timers_.scope("self-gravity");
   // grad-h term only where h is tied to rho by h = eta (m/rho)^(1/3).
   const bool grad_h = cfg_.gravity.tree.grad_h && cfg_.gravity.tree.softening == gravity::Softening::kernel &&
                       hydro_->options().h_mode == sph::HMode::adaptive;
-  if (grad_h) grad_h_zeta(gas_, hydro_->options().kernel, zeta_);
+  if (grad_h) {
+    auto t = timers_.scope("grad-h zeta");
+    grad_h_zeta(gas_, hydro_->options().kernel, zeta_);
+  }
   const auto gv = gravity::GasView::of(gas_.x, gas_.y, gas_.z, gas_.m, gas_.h, grad_h ? &zeta_ : nullptr);
+  auto t = timers_.scope("self-gravity");
   const auto out = gravity::GasOutput::of(gas_.size(), gx_, gy_, gz_, &phi_);
   if (cfg_.gravity.method == GravityMethod::tree)
     gravity::tree_accelerations(gv, cfg_.gravity.tree, out);
