@@ -50,6 +50,8 @@ GasMap gas_map(const io::Snapshot& s, const RenderOptions& o, const RunScan& sca
       break;
     case Mode::view3d:
       throw InputError("render: 3d views are particle pictures, not maps (use particles3d)");
+    case Mode::profile:
+      throw InputError("render: profiles are plots against x, not maps (see profile.cpp)");
     case Mode::slice:
       out.map = slice_map(p, plane, scan.kernel, o.shepard);
       out.title = field_title(s, o) + " at w = " + std::to_string(scan.w0).substr(0, 8);

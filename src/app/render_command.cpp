@@ -15,7 +15,7 @@ namespace orbita::app {
 void add_render_options(CLI::App& cmd, RenderArgs& a) {
   cmd.add_option("run_dir", a.run_dir, "Run directory written by `orbita run`")->required();
   cmd.add_option("--field", a.field, "Gas field to map: Density, Pressure, InternalEnergy, ...");
-  cmd.add_option("--mode", a.mode, "slice | column | grid | 3d");
+  cmd.add_option("--mode", a.mode, "slice | column | grid | 3d | profile");
   cmd.add_option("--axis", a.axis, "Line of sight: x | y | z");
   cmd.add_option("--resolution", a.resolution, "Pixels along the longer image side");
   cmd.add_option("--range", a.range, "Fixed colour range lo:hi (code units)");

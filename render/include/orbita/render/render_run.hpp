@@ -4,6 +4,8 @@
 //   N-body runs:  orbits_NNNN.png (trails, bodies, time stamp, scale bar)
 //   gas runs:     FIELD_MODE_NNNN.png (colour map with colour bar, point masses and trails over it;
 //                 one colour range for the whole run), grid mode also vtk/FIELD_grid_NNNN.vti
+//   Sod runs (setup.type = "sod") and --mode profile: profile_NNNN.png (rho, P, v_x, u against x,
+//                 with the exact Riemann solution for Sod)
 //   --vtk:        vtk/gas_NNNN.vtu, vtk/points_NNNN.vtu, snapshots.pvd, orbits.vtp
 //   --movie:      movie.mp4 from the PNG frames (needs the ffmpeg program)
 //   timeseries.h5 present: energy_error.png and, with orbits, eccentricity.png
