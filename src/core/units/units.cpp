@@ -20,32 +20,30 @@ void append(std::string& out, const std::string& label, int power) {
 
 UnitSystem UnitSystem::code() { return UnitSystem{}; }
 
-UnitSystem UnitSystem::solar() {
+namespace {
+// An astronomical system: G = 1 fixes time; times are shown in `display` units.
+UnitSystem astronomical(std::string name, double length_cgs, std::string length_label,
+                        std::string time_label, double display_cgs, std::string display_label) {
   UnitSystem u;
-  u.name = "solar";
-  u.length_cgs = kAuCm;
+  u.name = std::move(name);
+  u.length_cgs = length_cgs;
   u.mass_cgs = kSolarMassG;
-  u.time_cgs = time_from(kAuCm, kSolarMassG);
-  u.length_label = "AU";
+  u.time_cgs = time_from(length_cgs, kSolarMassG);
+  u.length_label = std::move(length_label);
   u.mass_label = "Msun";
-  u.time_label = "yr/2pi";
-  u.display_time_cgs = kYearS;
-  u.display_time_label = "yr";
+  u.time_label = std::move(time_label);
+  u.display_time_cgs = display_cgs;
+  u.display_time_label = std::move(display_label);
   return u;
+}
+}  // namespace
+
+UnitSystem UnitSystem::solar() {
+  return astronomical("solar", kAuCm, "AU", "yr/2pi", kYearS, "yr");
 }
 
 UnitSystem UnitSystem::parsec() {
-  UnitSystem u;
-  u.name = "parsec";
-  u.length_cgs = kParsecCm;
-  u.mass_cgs = kSolarMassG;
-  u.time_cgs = time_from(kParsecCm, kSolarMassG);
-  u.length_label = "pc";
-  u.mass_label = "Msun";
-  u.time_label = "T_pc";
-  u.display_time_cgs = 1e6 * kYearS;
-  u.display_time_label = "Myr";
-  return u;
+  return astronomical("parsec", kParsecCm, "pc", "T_pc", 1e6 * kYearS, "Myr");
 }
 
 UnitSystem UnitSystem::custom(double length_cgs, double mass_cgs) {

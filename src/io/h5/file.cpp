@@ -16,36 +16,33 @@ Handle fapl() {
 }  // namespace
 
 File File::create(const std::filesystem::path& path) {
-  silence_errors();
-  File f;
-  f.name_ = path.string();
-  Handle p = fapl();
-  hid_t id = H5Fcreate(f.name_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, p.id());
-  if (id < 0) throw FileError("cannot create HDF5 file " + f.name_);
-  f.h_ = Handle(id, H5Fclose);
-  return f;
+  return File::open_with(path, [](const char* name, hid_t fapl) {
+    return H5Fcreate(name, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  }, "cannot create HDF5 file ");
 }
 
 File File::open_read(const std::filesystem::path& path) {
-  silence_errors();
-  File f;
-  f.name_ = path.string();
-  if (!std::filesystem::exists(path)) throw FileError("no such file: " + f.name_);
-  if (H5Fis_hdf5(f.name_.c_str()) <= 0) throw FileError("not an HDF5 file: " + f.name_);
-  Handle p = fapl();
-  hid_t id = H5Fopen(f.name_.c_str(), H5F_ACC_RDONLY, p.id());
-  if (id < 0) throw FileError("cannot open HDF5 file " + f.name_);
-  f.h_ = Handle(id, H5Fclose);
-  return f;
+  if (!std::filesystem::exists(path)) throw FileError("no such file: " + path.string());
+  if (H5Fis_hdf5(path.string().c_str()) <= 0) throw FileError("not an HDF5 file: " + path.string());
+  return File::open_with(path, [](const char* name, hid_t fapl) {
+    return H5Fopen(name, H5F_ACC_RDONLY, fapl);
+  }, "cannot open HDF5 file ");
 }
 
 File File::open_write(const std::filesystem::path& path) {
+  return File::open_with(path, [](const char* name, hid_t fapl) {
+    return H5Fopen(name, H5F_ACC_RDWR, fapl);
+  }, "cannot open HDF5 file for writing: ");
+}
+
+File File::open_with(const std::filesystem::path& path, hid_t (*opener)(const char*, hid_t),
+                     const char* failure) {
   silence_errors();
   File f;
   f.name_ = path.string();
   Handle p = fapl();
-  hid_t id = H5Fopen(f.name_.c_str(), H5F_ACC_RDWR, p.id());
-  if (id < 0) throw FileError("cannot open HDF5 file for writing: " + f.name_);
+  const hid_t id = opener(f.name_.c_str(), p.id());
+  if (id < 0) throw FileError(failure + f.name_);
   f.h_ = Handle(id, H5Fclose);
   return f;
 }

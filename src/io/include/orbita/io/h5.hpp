@@ -53,6 +53,9 @@ class File {
   void close() { h_.reset(); }
 
  private:
+  // Opens or creates with the shared file-access list (where an MPI-IO driver would be set).
+  static File open_with(const std::filesystem::path& path, hid_t (*opener)(const char*, hid_t),
+                        const char* failure);
   Handle h_;
   std::string name_;
 };
