@@ -1,15 +1,20 @@
 #!/usr/bin/env bash
-# README command 1: install what is missing, build, run the default scene and render it.
-# Leaves PNGs and ParaView files and prints where they are.
-# Usage: scripts/demo.sh [SCENE.toml]   (default: scenes/two_body.toml)
+# README command 1: install what is missing, build, run a scene and render it (PNG frames, a movie,
+# ParaView files), then print where they are.
+# Usage: scripts/demo.sh [SCENE.toml [orbita run options...]]
+#   default: the Evrard collapse at 3,000 particles (about two minutes on 2 cores)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-scene="${1:-$root/scenes/two_body.toml}"
+if [ $# -eq 0 ]; then
+  set -- "$root/scenes/evrard_collapse.toml" --set setup.n_particles=3000
+fi
+scene="$1"
+shift
 bash "$root/scripts/build.sh" orbita
 name="$(basename "$scene" .toml)"
 out="$root/runs/$name"
-"$root/build/orbita" run "$scene" --out "$out"
-env -u DISPLAY "$root/build/orbita" render "$out"
+"$root/build/orbita" run "$scene" --out "$out" "$@"
+env -u DISPLAY "$root/build/orbita" render "$out" --movie
 echo
 echo "Results of $scene:"
 echo "  snapshots + time series: $out/"

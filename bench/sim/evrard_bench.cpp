@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <string>
 
-#include "../../src/sim/coupling/coupled_model.hpp"
+#include "orbita/sim/coupling/coupled_model.hpp"
 #include "orbita/core/config.hpp"
 
 int main(int argc, char** argv) {

@@ -5,7 +5,7 @@
 #include "orbita/core/errors.hpp"
 #include "orbita/sim/model.hpp"
 #include "orbita/sph/simulation.hpp"
-#include "coupling/coupled_model.hpp"
+#include "orbita/sim/coupling/coupled_model.hpp"
 
 namespace orbita::sim {
 

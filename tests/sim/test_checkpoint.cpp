@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "../../src/sim/coupling/coupled_model.hpp"
+#include "orbita/sim/coupling/coupled_model.hpp"
 #include "orbita/core/config.hpp"
 
 namespace {

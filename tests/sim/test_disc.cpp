@@ -7,7 +7,7 @@
 #include <cmath>
 #include <string>
 
-#include "../../src/sim/coupling/coupled_model.hpp"
+#include "orbita/sim/coupling/coupled_model.hpp"
 #include "orbita/core/config.hpp"
 #include "orbita/nbody/integrator.hpp"
 #include "orbita/nbody/options.hpp"

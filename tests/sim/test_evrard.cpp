@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "../../src/sim/coupling/coupled_system.hpp"
-#include "../../src/sim/coupling/setups.hpp"
+#include "orbita/sim/coupling/coupled_system.hpp"
+#include "orbita/sim/coupling/setups.hpp"
 
 namespace {
 

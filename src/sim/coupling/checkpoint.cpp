@@ -2,7 +2,7 @@
 #include <string>
 
 #include "orbita/core/errors.hpp"
-#include "coupled_system.hpp"
+#include "orbita/sim/coupling/coupled_system.hpp"
 
 namespace orbita::sim::coupling {
 

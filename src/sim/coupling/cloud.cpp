@@ -2,7 +2,7 @@
 #include <cmath>
 
 #include "ball_lattice.hpp"
-#include "setups.hpp"
+#include "orbita/sim/coupling/setups.hpp"
 
 namespace orbita::sim::coupling {
 

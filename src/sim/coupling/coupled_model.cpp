@@ -1,9 +1,9 @@
 // CoupledModel: the sim::Model face of CoupledSystem.
-#include "coupled_model.hpp"
+#include "orbita/sim/coupling/coupled_model.hpp"
 
-#include "coupled_system.hpp"
+#include "orbita/sim/coupling/coupled_system.hpp"
 #include "orbita/nbody/options.hpp"
-#include "setups.hpp"
+#include "orbita/sim/coupling/setups.hpp"
 
 namespace orbita::sim::coupling {
 

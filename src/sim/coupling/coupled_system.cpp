@@ -1,5 +1,5 @@
 // CoupledSystem: construction, force evaluation and energies (stepping in coupled_step.cpp).
-#include "coupled_system.hpp"
+#include "orbita/sim/coupling/coupled_system.hpp"
 
 #include <Eigen/Geometry>
 #include <cmath>

@@ -3,7 +3,7 @@
 #include <random>
 
 #include "orbita/core/errors.hpp"
-#include "setups.hpp"
+#include "orbita/sim/coupling/setups.hpp"
 
 namespace orbita::sim::coupling {
 

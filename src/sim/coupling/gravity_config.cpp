@@ -1,4 +1,4 @@
-#include "gravity_config.hpp"
+#include "orbita/sim/coupling/gravity_config.hpp"
 
 namespace orbita::sim::coupling {
 

@@ -1,6 +1,6 @@
 // [setup] reading for the self-gravitating scenes.
 #include "orbita/core/errors.hpp"
-#include "setups.hpp"
+#include "orbita/sim/coupling/setups.hpp"
 
 namespace orbita::sim::coupling {
 

@@ -28,7 +28,7 @@
 #include "orbita/sph/hydro.hpp"
 #include "orbita/sph/setups.hpp"
 
-#include "gravity_config.hpp"
+#include "orbita/sim/coupling/gravity_config.hpp"
 
 namespace orbita::sim::coupling {
 
