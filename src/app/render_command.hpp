@@ -10,7 +10,7 @@ struct RenderArgs {
   std::filesystem::path run_dir;
   std::string field, mode, axis, range, cmap;
   int resolution = 0;
-  bool log = false, movie = false, vtk = true, shepard = false;
+  bool log = false, linear = false, movie = false, vtk = true, shepard = false;
 };
 
 void add_render_options(CLI::App& cmd, RenderArgs& a);
