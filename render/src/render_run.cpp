@@ -113,7 +113,7 @@ RenderSummary render_run(const fs::path& run_dir, const RenderOptions& o) {
   const std::size_t n = snapshots.size();
   const std::size_t passes = scan.has_gas ? 2 : 1;
   std::optional<Progress> progress;
-  if (!o.quiet) progress.emplace("render", double(passes * n), stderr, 2.0);
+  if (!o.quiet) progress.emplace(Progress::counting("render", "frame", passes * n, stderr, 2.0));
   auto tick = [&](std::size_t k, const std::string& what) {
     if (progress) progress->update(k + 1, double(k + 1), what);
   };

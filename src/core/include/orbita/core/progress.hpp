@@ -11,6 +11,10 @@ class Progress {
  public:
   // `t_end` is the simulated end time; `label` names the task ("run", "render").
   Progress(std::string label, double t_end, std::FILE* out = stderr, double interval_s = 10.0);
+  // A progress line over `total` items named `unit` ("frame 3 / 61 ... frames/s"), for tasks
+  // that count work rather than simulated time; pass the item count as both step and t.
+  static Progress counting(std::string label, std::string unit, std::size_t total,
+                           std::FILE* out = stderr, double interval_s = 10.0);
   // Reports the state after a step; prints only when due (cheap to call every step).
   void update(std::uint64_t step, double t, const std::string& extra = {});
   // Final line with totals.
@@ -20,6 +24,7 @@ class Progress {
  private:
   void print(std::uint64_t step, double t, const std::string& extra, bool final);
   std::string label_;
+  std::string unit_;  // empty: simulated-time mode
   double t_end_;
   std::FILE* out_;
   double interval_;
