@@ -127,6 +127,28 @@ void deposit_exact(const ProjectedKernel& k, const PlaneSpec& s, double u, doubl
   }
 }
 
+// Adds the sampled pixel values sc.val, rescaled so that the particle deposits exactly its
+// fraction inside the pixel box (the exact edge sums), into the image. `span` (per row [a0, a1))
+// limits each row to the support's chord; null means whole rows.
+void add_rescaled(const ProjectedKernel& k, const PlaneSpec& s, double u, double v, double hinv,
+                  double weight, const PixelBox& bx, double sum, const int* span, double* img,
+                  const Scratch& sc) {
+  if (!(sum > 0)) return;
+  const double dx = (s.x1 - s.x0) / s.nx, dy = (s.y1 - s.y0) / s.ny;
+  const int ni = bx.i1 - bx.i0, nj = bx.j1 - bx.j0;
+  const double frac = rectangle_fraction(k, (s.x0 + bx.i0 * dx - u) * hinv,
+                                         (s.x0 + bx.i1 * dx - u) * hinv,
+                                         (s.y0 + bx.j0 * dy - v) * hinv,
+                                         (s.y0 + bx.j1 * dy - v) * hinv);
+  const double scale = weight * frac / (sum * dx * dy);
+  for (int b = 0; b < nj; ++b) {
+    double* row = img + std::size_t(bx.j0 + b) * s.nx + bx.i0;
+    const double* val = sc.val.data() + std::size_t(b) * ni;
+    const int a0 = span ? span[2 * b] : 0, a1 = span ? span[2 * b + 1] : ni;
+    for (int a = a0; a < a1; ++a) row[a] += scale * val[a];
+  }
+}
+
 // Large particles: the pixel average of Y by the 2 x 2 Gauss rule (error ~ (pixel/h)^4), then
 // rescaled so that the particle deposits exactly weight x (its exact fraction in the pixel box).
 // Y from its q^2 table: four look-ups per pixel from per-column and per-row squares.
@@ -160,17 +182,7 @@ void deposit_sampled(const ProjectedKernel& k, const PlaneSpec& s, double u, dou
     }
     sum += row_sum;
   }
-  if (!(sum > 0)) return;
-  const double frac = rectangle_fraction(k, (s.x0 + bx.i0 * dx - u) * hinv,
-                                         (s.x0 + bx.i1 * dx - u) * hinv,
-                                         (s.y0 + bx.j0 * dy - v) * hinv,
-                                         (s.y0 + bx.j1 * dy - v) * hinv);
-  const double scale = weight * frac / (sum * dx * dy);
-  for (int b = 0; b < nj; ++b) {
-    double* row = img + std::size_t(bx.j0 + b) * s.nx + bx.i0;
-    const double* val = sc.val.data() + std::size_t(b) * ni;
-    for (int a = 0; a < ni; ++a) row[a] += scale * val[a];
-  }
+  add_rescaled(k, s, u, v, hinv, weight, bx, sum, nullptr, img, sc);
 }
 
 // Large particles on square pixels: corrected midpoint rule in q^2 (no square roots), rescaled to
@@ -209,17 +221,7 @@ void deposit_midpoint(const ProjectedKernel& k, const PlaneSpec& s, double u, do
     }
     sum += row_sum;
   }
-  if (!(sum > 0)) return;
-  const double frac = rectangle_fraction(k, (s.x0 + bx.i0 * dx - u) * hinv,
-                                         (s.x0 + bx.i1 * dx - u) * hinv,
-                                         (s.y0 + bx.j0 * dy - v) * hinv,
-                                         (s.y0 + bx.j1 * dy - v) * hinv);
-  const double scale = weight * frac / (sum * dx * dy);
-  for (int b = 0; b < nj; ++b) {
-    double* row = img + std::size_t(bx.j0 + b) * s.nx + bx.i0;
-    const double* val = sc.val.data() + std::size_t(b) * ni;
-    for (int a = sc.span[2 * b]; a < sc.span[2 * b + 1]; ++a) row[a] += scale * val[a];
-  }
+  add_rescaled(k, s, u, v, hinv, weight, bx, sum, sc.span.data(), img, sc);
 }
 
 void deposit(const ProjectedKernel& k, const PlaneSpec& s, double u, double v, double h,
