@@ -24,26 +24,7 @@ class SphModel final : public Model {
   double dt() const override { return sim_.next_dt(); }
   void step(double t_max) override { sim_.step(t_max); }
 
-  GasParticles gas() const override {
-    const sph::GasState& s = sim_.gas();
-    GasParticles g;
-    g.id = s.id;
-    g.x = s.x;
-    g.y = s.y;
-    g.z = s.z;
-    g.vx = s.vx;
-    g.vy = s.vy;
-    g.vz = s.vz;
-    g.ax = s.ax;
-    g.ay = s.ay;
-    g.az = s.az;
-    g.m = s.m;
-    g.h = s.h;
-    g.rho = s.rho;
-    g.P = s.P;
-    g.u = s.u;
-    return g;
-  }
+  GasParticles gas() const override { return sim_.gas().output_fields(); }
 
   Diagnostics diagnostics() const override {
     const sph::Conserved c = sim_.conserved();

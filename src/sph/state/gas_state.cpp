@@ -36,4 +36,14 @@ void GasState::permute(const std::vector<std::uint32_t>& order) {
   id.swap(ids);
 }
 
+GasParticles GasState::output_fields() const {
+  GasParticles g;
+  g.id = id;
+  g.x = x, g.y = y, g.z = z;
+  g.vx = vx, g.vy = vy, g.vz = vz;
+  g.ax = ax, g.ay = ay, g.az = az;
+  g.m = m, g.h = h, g.rho = rho, g.P = P, g.u = u;
+  return g;
+}
+
 }  // namespace orbita::sph

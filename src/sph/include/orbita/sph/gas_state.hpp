@@ -6,6 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include "orbita/core/particles.hpp"
+
 namespace orbita::sph {
 
 struct GasState {
@@ -29,6 +31,8 @@ struct GasState {
   // Every double array with its name, for permutation, checkpoints and tests.
   std::vector<std::pair<const char*, std::vector<double>*>> named_arrays();
   std::vector<std::pair<const char*, const std::vector<double>*>> named_arrays() const;
+  // The output-contract fields (positions, velocities, accelerations, m, h, rho, P, u) as a copy.
+  GasParticles output_fields() const;
 };
 
 }  // namespace orbita::sph
