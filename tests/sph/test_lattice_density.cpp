@@ -1,6 +1,7 @@
 // Density of perfect periodic lattices: the solver against the infinite-lattice sum, and the
 // discreteness error of each kernel at its Phantom default eta (Price et al. 2018, table of
-// hfact: cubic 1.2, quartic 1.1, quintic 1.0, Wendland C2 1.3, C4 1.5, C6 1.6).
+// hfact: cubic 1.2, quartic 1.1, quintic 1.0, Wendland C2 1.3, C4 1.5, C6 1.6), with and without
+// the Dehnen & Aly (2012) self-contribution correction ([sph] self_correction).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -29,12 +30,14 @@ UniformParams periodic_lattice(int dim, LatticeType type) {
   return p;
 }
 
-// Mean and maximum of |rho/rho0 - 1| from the solver's adaptive-h density.
-double solver_error(KernelKind k, double eta, int dim, LatticeType type, double* spread) {
+// Mean of rho/rho0 - 1 from the solver's adaptive-h density; *spread = its max - min.
+double solver_error(KernelKind k, double eta, int dim, LatticeType type, double* spread,
+                    SelfCorrection mode = SelfCorrection::automatic) {
   SphOptions o;
   o.kernel = k;
   o.eta = eta;
   o.h_mode = HMode::adaptive;
+  o.self_correction = mode;
   const UniformParams p = periodic_lattice(dim, type);
   Simulation sim(o, uniform_setup(p, o));
   const GasState& g = sim.gas();
@@ -64,18 +67,25 @@ TEST(LatticeDensity, SolverMatchesInfiniteLatticeSum) {
   // spread across particles is round-off plus the h tolerance (1e-6 in h changes rho only through
   // the aliasing term, < 1e-7); the triangular lattice carries a 0.1 % strain (cells tile the
   // unit box), which shifts its aliasing sum by up to ~1e-5 of rho. Hence 2e-7 (5e-5 strained).
+  // Uncorrected for every kernel; with the Dehnen & Aly correction for the Wendland kernels in
+  // 3D (the lattice reference solves the same rho = sum - eps m W(0, h) self-consistently).
   for (const Case& c : phantom_defaults)
     for (int dim : {1, 2, 3})
-      for (LatticeType t : {LatticeType::cubic, LatticeType::close_packed}) {
-        if (dim == 1 && t == LatticeType::close_packed) continue;
-        double spread = 0;
-        const double got = solver_error(c.kernel, c.eta, dim, t, &spread);
-        const double want = lattice_density_error(c.kernel, t, dim, c.eta);
-        const bool strained = dim == 2 && t == LatticeType::close_packed;
-        EXPECT_NEAR(got, want, strained ? 5e-5 : 2e-7)
-            << kernel_name(c.kernel) << " dim " << dim << " lattice " << static_cast<int>(t);
-        EXPECT_LT(spread, strained ? 5e-5 : 2e-7) << kernel_name(c.kernel) << " dim " << dim;
-      }
+      for (LatticeType t : {LatticeType::cubic, LatticeType::close_packed})
+        for (bool corrected : {false, true}) {
+          if (dim == 1 && t == LatticeType::close_packed) continue;
+          if (corrected && (dim != 3 || !is_wendland(c.kernel))) continue;
+          double spread = 0;
+          const double got =
+              solver_error(c.kernel, c.eta, dim, t, &spread,
+                           corrected ? SelfCorrection::dehnen_aly : SelfCorrection::none);
+          const double want = lattice_density_error(c.kernel, t, dim, c.eta, corrected);
+          const bool strained = dim == 2 && t == LatticeType::close_packed;
+          EXPECT_NEAR(got, want, strained ? 5e-5 : 2e-7)
+              << kernel_name(c.kernel) << " dim " << dim << " lattice " << static_cast<int>(t)
+              << " corrected " << corrected;
+          EXPECT_LT(spread, strained ? 5e-5 : 2e-7) << kernel_name(c.kernel) << " dim " << dim;
+        }
 }
 
 TEST(LatticeDensity, TenthOfAPercentAtPhantomDefaults) {
@@ -84,8 +94,9 @@ TEST(LatticeDensity, TenthOfAPercentAtPhantomDefaults) {
   //   gaussian 1.2:  <= 2.3e-4 everywhere         quartic 1.1:  <= 8.1e-4 everywhere
   //   quintic 1.0:   <= 1.7e-4 everywhere         cubic 1.2: square -2.4e-4, triangular -8.8e-4,
   //   simple cubic +8.3e-4; but fcc -2.0e-3 and the 1D line +1.8e-3 (see MeasuredExceedances).
-  //   Wendland: +0.2 % to +1 % everywhere uncorrected; with the Dehnen & Aly correction, fcc
-  //   C2 -7.5e-4, C4 +5.3e-5, C6 +2.2e-5 (SelfContributionCorrection below).
+  //   Wendland: +0.2 % to +1 % everywhere uncorrected; with the Dehnen & Aly correction (the
+  //   default, self_correction = "auto", in 3D): fcc C2 -7.5e-4, C4 +5.3e-5, C6 +2.2e-5, simple
+  //   cubic C6 +8.2e-4; simple cubic C2 +2.0e-3 and C4 +1.08e-3 exceed it (MeasuredExceedances).
   struct Where {
     KernelKind kernel;
     double eta;
@@ -100,6 +111,10 @@ TEST(LatticeDensity, TenthOfAPercentAtPhantomDefaults) {
           cases.push_back({k, k == KernelKind::gaussian ? 1.2 : (k == KernelKind::quartic ? 1.1 : 1.0), dim, t});
   for (int dim : {2, 3}) cases.push_back({KernelKind::cubic, 1.2, dim, LatticeType::cubic});
   cases.push_back({KernelKind::cubic, 1.2, 2, LatticeType::close_packed});
+  cases.push_back({KernelKind::wendland_c2, 1.3, 3, LatticeType::close_packed});
+  cases.push_back({KernelKind::wendland_c4, 1.5, 3, LatticeType::close_packed});
+  cases.push_back({KernelKind::wendland_c6, 1.6, 3, LatticeType::close_packed});
+  cases.push_back({KernelKind::wendland_c6, 1.6, 3, LatticeType::cubic});
   for (const Where& w : cases) {
     double spread = 0;
     EXPECT_LT(std::abs(solver_error(w.kernel, w.eta, w.dim, w.type, &spread)), 1e-3)
@@ -114,6 +129,10 @@ TEST(LatticeDensity, MeasuredExceedances) {
   // on fcc, 1.0 and 2.0 on the line). A regression in the kernel or the lattice moves these.
   EXPECT_NEAR(lattice_density_error(KernelKind::cubic, LatticeType::close_packed, 3, 1.2), -2.0e-3, 1e-4);
   EXPECT_NEAR(lattice_density_error(KernelKind::cubic, LatticeType::cubic, 1, 1.2), 1.8e-3, 1e-4);
+  // Dehnen & Aly's eps is fitted on glasses: it removes the fcc bias (within 0.1 %) but leaves
+  // part of the larger simple-cubic one (uncorrected +9.8e-3 and +2.9e-3).
+  EXPECT_NEAR(lattice_density_error(KernelKind::wendland_c2, LatticeType::cubic, 3, 1.3, true), 2.0e-3, 1e-4);
+  EXPECT_NEAR(lattice_density_error(KernelKind::wendland_c4, LatticeType::cubic, 3, 1.5, true), 1.08e-3, 5e-5);
   // Partition of unity of the B-splines on a line at h = spacing: exact to round-off.
   EXPECT_NEAR(lattice_density_error(KernelKind::cubic, LatticeType::cubic, 1, 1.0), 0.0, 1e-13);
   EXPECT_NEAR(lattice_density_error(KernelKind::quintic, LatticeType::cubic, 1, 2.0), 0.0, 1e-13);
@@ -133,18 +152,20 @@ TEST(LatticeDensity, WendlandBiasIsPositiveAndShrinksWithNeighbours) {
     }
 }
 
-TEST(LatticeDensity, SelfContributionCorrection) {
-  // With rho -= epsilon(N_H) m W(0, h) (Dehnen & Aly 2012; fitted on glasses, not lattices) the
-  // fcc densities at the Phantom defaults fall within the 0.1 % bound, from 0.69 %, 0.19 % and
-  // 0.12 % uncorrected; the solver does not apply the correction (see the report to the lead).
+TEST(LatticeDensity, SelfContributionCorrectionIsTheDefaultForWendlandIn3D) {
+  // "auto" applies it: the solver's fcc density is then within 0.1 % (TenthOfAPercent above),
+  // from 0.69 %, 0.19 % and 0.12 % with self_correction = "none". Here: auto is bit for bit the
+  // explicit "dehnen_aly" in 3D, and "none" on the same lattice keeps the uncorrected bias.
+  double spread = 0;
+  const double automatic = solver_error(KernelKind::wendland_c4, 1.5, 3, LatticeType::close_packed, &spread);
+  const double explicit_on = solver_error(KernelKind::wendland_c4, 1.5, 3, LatticeType::close_packed,
+                                          &spread, SelfCorrection::dehnen_aly);
+  EXPECT_EQ(automatic, explicit_on);
+  EXPECT_LT(std::abs(automatic), 1e-4);
   for (const Case& c : phantom_defaults) {
-    if (c.kernel != KernelKind::wendland_c2 && c.kernel != KernelKind::wendland_c4 &&
-        c.kernel != KernelKind::wendland_c6)
-      continue;
+    if (!is_wendland(c.kernel)) continue;
     const double raw = lattice_density_error(c.kernel, LatticeType::close_packed, 3, c.eta);
-    const double fixed = lattice_density_error(c.kernel, LatticeType::close_packed, 3, c.eta, true);
     EXPECT_GT(raw, 1e-3) << kernel_name(c.kernel);
-    EXPECT_LT(std::abs(fixed), 1e-3) << kernel_name(c.kernel);
   }
 }
 

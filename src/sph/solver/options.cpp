@@ -1,5 +1,7 @@
 #include "orbita/sph/options.hpp"
 
+#include <string>
+
 #include "orbita/sph/kernels.hpp"
 
 namespace orbita::sph {
@@ -23,6 +25,15 @@ SphOptions read_options(Section root, int dim) {
   o.eta = s.number("eta", 1.2, Bounds::between(0.5, 3.0));
   o.h0 = s.number("h0", 0.0, Bounds::non_negative());
   o.h_tolerance = s.number("h_tolerance", 1e-6, Bounds{0.0, 1e-2, true, false});
+  o.self_correction = s.choice<SelfCorrection>("self_correction", "auto",
+                                               {{"auto", SelfCorrection::automatic},
+                                                {"dehnen_aly", SelfCorrection::dehnen_aly},
+                                                {"none", SelfCorrection::none}});
+  // The dimension is the setup's (checked again when the solver is built); the kernel is known.
+  if (o.self_correction == SelfCorrection::dehnen_aly && !is_wendland(o.kernel))
+    s.fail("self_correction", "\"dehnen_aly\" is fitted for the Wendland kernels only (kernel = \"" +
+                                  std::string(kernel_name(o.kernel)) +
+                                  "\"); use \"auto\" or \"none\"");
   o.force = s.choice<ForceForm>("force", "symmetric",
                                 {{"symmetric", ForceForm::symmetric}, {"lecture", ForceForm::lecture}});
   o.viscosity = s.boolean("viscosity", true);

@@ -1,8 +1,12 @@
 #pragma once
 // Implementation of Hydro for kernel K in Dim dimensions (instantiated in hydro_<kernel>.cpp).
 //
-// Density (Price 2012, eqs. 10, 30):  rho_i = sum_j m_j W(r_ij, h_i),
-//   Omega_i = 1 + h_i/(d rho_i) sum_j m_j dW(r_ij, h_i)/dh.
+// Density (Price 2012, eqs. 10, 30):  rho_i = sum_j m_j W(r_ij, h_i) - eps m_i W(0, h_i),
+//   Omega_i = 1 + (h_i/(d rho_i)) d rho_i/dh,
+//   d rho_i/dh = sum_j m_j dW(r_ij, h_i)/dh + d eps m_i W(0, h_i)/h_i,
+// eps the Dehnen & Aly (2012, sec. 5.1) self-contribution correction (kernels/self_correction.hpp;
+// 0 unless on): a constant of the run, so it has no position gradient (forces unchanged but for
+// rho and Omega, momentum still exact) and Omega stays the derivative of the rho actually used.
 // Adaptive h solves rho_i = m_i (eta/h_i)^d by Newton-Raphson on f(h) = m (eta/h)^d - rho(h).
 // Symmetric momentum and energy equations (Price 2012, eqs. 35 and 37):
 //   dv_i/dt = -sum_j m_j [P_i/(Omega_i rho_i^2) grad_i W(h_i) + P_j/(Omega_j rho_j^2) grad_i W(h_j)]
@@ -33,7 +37,8 @@ class HydroImpl final : public Hydro {
   static constexpr std::size_t kParallelMin = 4000;
 
  public:
-  HydroImpl(const SphOptions& o, const Box& b) : opt_(o), box_(b) {}
+  HydroImpl(const SphOptions& o, const Box& b)
+      : opt_(o), box_(b), self_eps_(self_correction_epsilon(o.self_correction, o.kernel, Dim, R, o.eta)) {}
 
   void density(GasState& s) override {
     const std::size_t n = s.size();
@@ -49,6 +54,14 @@ class HydroImpl final : public Hydro {
     if (opt_.h_mode == HMode::global) {
       if (h_global_ <= 0) h_global_ = s.h.empty() ? 0.0 : s.h[0];
       std::fill(s.h.begin(), s.h.end(), h_global_);
+      // h = h0 / <rho>^(1/d) = eta_eff (<m>/<rho>)^(1/d): the correction's N_H follows h0.
+      if (opt_.h0 > 0 && self_eps_ > 0 && n > 0) {
+        double mmean = 0;
+        for (std::size_t i = 0; i < n; ++i) mmean += s.m[i];
+        mmean /= static_cast<double>(n);
+        self_eps_ = self_correction_epsilon(opt_.self_correction, opt_.kernel, Dim, R,
+                                            opt_.h0 / std::pow(mmean, 1.0 / Dim));
+      }
     }
     tree_.update_hmax(s.h.data());
     std::uint64_t count = 0;
@@ -155,8 +168,12 @@ class HydroImpl final : public Hydro {
     int n = 0;
   };
 
+  // The sums at h over the candidates (the particle itself among them, at r = 0), with the self
+  // term reduced by self_m = eps m_i (Dehnen & Aly 2012): rho -= self_m W(0, h) and, as
+  // dW(0, h)/dh = -d W(0, h)/h, d rho/dh += d self_m W(0, h)/h. self_m = 0 leaves both sums
+  // bit for bit unchanged.
   static Sum kernel_sum(const GasState& s, double xi, double yi, double zi, double h,
-                        const Candidates& c) {
+                        const Candidates& c, double self_m) {
     const double hi = 1.0 / h;
     const double r2max = R * R * h * h;
     double rho = 0, dr = 0;
@@ -173,6 +190,11 @@ class HydroImpl final : public Hydro {
       rho += mj * f;
       dr += mj * (Dim * f + q * df);
       ++nn;
+    }
+    if (self_m != 0) {
+      const double f0 = K::f(0.0);
+      rho -= self_m * f0;
+      dr -= Dim * self_m * f0;  // q f'(q) = 0 at q = 0
     }
     const double norm = Kern::sigma * inverse_power<Dim>(hi);
     return {rho * norm, -dr * norm * hi, nn};
@@ -246,7 +268,7 @@ class HydroImpl final : public Hydro {
     tree_.gather(l, R * node.hmax, 0.0, c);
     for (std::uint32_t i = node.start; i < node.start + node.count; ++i) {
       if (!s.active[i]) continue;
-      const Sum sm = kernel_sum(s, s.x[i], s.y[i], s.z[i], s.h[i], c);
+      const Sum sm = kernel_sum(s, s.x[i], s.y[i], s.z[i], s.h[i], c, self_eps_ * s.m[i]);
       s.rho[i] = sm.rho;
       s.omega[i] = 1.0;
       count += static_cast<std::uint64_t>(sm.n);
@@ -269,7 +291,7 @@ class HydroImpl final : public Hydro {
         // below the root and negative above it, so each evaluation narrows [lo, hi].
         double lo = 0.0, hi = INFINITY;
         for (int it = 0; it < 100; ++it) {
-          const Sum sm = kernel_sum(s, s.x[i], s.y[i], s.z[i], h, c);
+          const Sum sm = kernel_sum(s, s.x[i], s.y[i], s.z[i], h, c, self_eps_ * s.m[i]);
           count += static_cast<std::uint64_t>(sm.n);
           const double rho_h = s.m[i] * std::pow(opt_.eta / h, Dim);
           const double f = rho_h - sm.rho;
@@ -386,6 +408,7 @@ class HydroImpl final : public Hydro {
   std::vector<std::uint8_t> leaf_active_;
   std::vector<double> caps_;
   double h_global_ = 0;
+  double self_eps_ = 0;  // Dehnen & Aly eps (0: no correction)
   std::uint64_t force_interactions_ = 0, density_interactions_ = 0;
 };
 
