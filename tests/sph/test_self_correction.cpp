@@ -211,11 +211,12 @@ Budget conservation(SelfCorrection mode, double courant, int steps) {
 
 TEST(SelfCorrection, MomentumAndEnergyConserved) {
   // The self term has no gradient: pair forces stay antisymmetric, net force at round-off
-  // (1e-13 of sum |m a|, as in test_conservation.cpp; measured 8e-17). Energy: an Omega that
-  // were not the derivative of the corrected rho would add a drift that does not shrink with dt
-  // (the same span of time is integrated); measured with the correction 1.20e-4 at courant 0.3
-  // and 1.11e-5 at 0.15 (off: 1.21e-4, 1.11e-5). Bounds: within 10 % of the uncorrected error,
-  // and at least the 4x of a second-order integrator on halving the step.
+  // (1e-13 of sum |m a|, as in test_conservation.cpp; measured 8e-17). Energy: the correction
+  // must not degrade conservation; measured with it 1.20e-4 at courant 0.3 and 1.11e-5 at 0.15
+  // (off: 1.21e-4, 1.11e-5). Bounds: within 10 % of the uncorrected error, and at least the 4x of
+  // a second-order integrator on halving the step. (This is not the sharp test of Omega: an
+  // Omega without the correction's d rho/dh term moves the energy error by only 2 % over these
+  // 40 steps, while OmegaMakesContinuityExact fails by 860x; both Omega tests catch it.)
   const Budget on = conservation(SelfCorrection::dehnen_aly, 0.3, 40);
   const Budget off = conservation(SelfCorrection::none, 0.3, 40);
   const Budget half = conservation(SelfCorrection::dehnen_aly, 0.15, 80);
@@ -224,6 +225,28 @@ TEST(SelfCorrection, MomentumAndEnergyConserved) {
   EXPECT_LE(on.net_force, 1e-13);
   EXPECT_NEAR(on.energy / off.energy, 1.0, 0.1);
   EXPECT_LT(half.energy, on.energy / 4.0);
+}
+
+TEST(SelfCorrection, RemovesTheWendlandBiasOnAGlass) {
+  // Dehnen & Aly fitted eps on glasses: on a 1000-point C2 glass at eta 1.3 (relaxed with C2,
+  // seed 1) the mean density error falls from +7.7e-3 to +3.8e-5 (2744 points: +7.7e-3 ->
+  // +3.9e-6; C4 +2.5e-3 -> +6.3e-4, C6 +1.7e-3 -> +5.0e-4). Bounds: the 0.1 % corrected,
+  // and the uncorrected bias above 0.5 % (so the test fails if the correction is not applied).
+  const SphOptions on = wendland_c2(SelfCorrection::automatic);
+  UniformParams p;
+  p.n = 1000;
+  p.lattice = LatticeType::glass;
+  const InitialConditions glass = uniform_setup(p, on);
+  auto mean_error = [&](const SphOptions& o) {
+    Simulation sim(o, glass);
+    double sum = 0;
+    for (std::size_t i = 0; i < sim.gas().size(); ++i) sum += sim.gas().rho[i] / p.rho - 1.0;
+    return sum / static_cast<double>(sim.gas().size());
+  };
+  const double corrected = mean_error(on), raw = mean_error(wendland_c2(SelfCorrection::none));
+  std::printf("C2 glass mean density error: %.3e corrected, %.3e uncorrected\n", corrected, raw);
+  EXPECT_LT(std::abs(corrected), 1e-3);
+  EXPECT_GT(raw, 5e-3);
 }
 
 TEST(SelfCorrection, NoneAndAutoWithoutFitAreBitForBit) {
