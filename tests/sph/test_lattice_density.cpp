@@ -21,8 +21,9 @@ UniformParams periodic_lattice(int dim, LatticeType type) {
   p.dim = dim;
   p.lattice = type;
   p.rho = 2.5;
-  p.n = dim == 1 ? 60 : dim == 2 ? (type == LatticeType::cubic ? 900 : 780)
-                                 : (type == LatticeType::cubic ? 4096 : 4000);
+  p.n = dim == 1   ? 60
+        : dim == 2 ? (type == LatticeType::cubic ? 900 : 780)
+                   : (type == LatticeType::cubic ? 4096 : 4000);
   for (int a = dim; a < 3; ++a) {
     p.box.lo[a] = p.box.hi[a] = 0;
     p.box.periodic[a] = false;
@@ -108,7 +109,9 @@ TEST(LatticeDensity, TenthOfAPercentAtPhantomDefaults) {
     for (int dim : {1, 2, 3})
       for (LatticeType t : {LatticeType::cubic, LatticeType::close_packed})
         if (dim > 1 || t == LatticeType::cubic)
-          cases.push_back({k, k == KernelKind::gaussian ? 1.2 : (k == KernelKind::quartic ? 1.1 : 1.0), dim, t});
+          cases.push_back({k,
+                           k == KernelKind::gaussian ? 1.2 : (k == KernelKind::quartic ? 1.1 : 1.0),
+                           dim, t});
   for (int dim : {2, 3}) cases.push_back({KernelKind::cubic, 1.2, dim, LatticeType::cubic});
   cases.push_back({KernelKind::cubic, 1.2, 2, LatticeType::close_packed});
   cases.push_back({KernelKind::wendland_c2, 1.3, 3, LatticeType::close_packed});
@@ -127,12 +130,15 @@ TEST(LatticeDensity, MeasuredExceedances) {
   // the solver reproduces the lattice sum (above) and the sum's value is pinned here to 5 % of
   // itself (the Poisson-sum aliasing of M4 at h = 1.2 spacing; it changes sign at eta = 1.24
   // on fcc, 1.0 and 2.0 on the line). A regression in the kernel or the lattice moves these.
-  EXPECT_NEAR(lattice_density_error(KernelKind::cubic, LatticeType::close_packed, 3, 1.2), -2.0e-3, 1e-4);
+  EXPECT_NEAR(lattice_density_error(KernelKind::cubic, LatticeType::close_packed, 3, 1.2), -2.0e-3,
+              1e-4);
   EXPECT_NEAR(lattice_density_error(KernelKind::cubic, LatticeType::cubic, 1, 1.2), 1.8e-3, 1e-4);
   // Dehnen & Aly's eps is fitted on glasses: it removes the fcc bias (within 0.1 %) but leaves
   // part of the larger simple-cubic one (uncorrected +9.8e-3 and +2.9e-3).
-  EXPECT_NEAR(lattice_density_error(KernelKind::wendland_c2, LatticeType::cubic, 3, 1.3, true), 2.0e-3, 1e-4);
-  EXPECT_NEAR(lattice_density_error(KernelKind::wendland_c4, LatticeType::cubic, 3, 1.5, true), 1.08e-3, 5e-5);
+  EXPECT_NEAR(lattice_density_error(KernelKind::wendland_c2, LatticeType::cubic, 3, 1.3, true),
+              2.0e-3, 1e-4);
+  EXPECT_NEAR(lattice_density_error(KernelKind::wendland_c4, LatticeType::cubic, 3, 1.5, true),
+              1.08e-3, 5e-5);
   // Partition of unity of the B-splines on a line at h = spacing: exact to round-off.
   EXPECT_NEAR(lattice_density_error(KernelKind::cubic, LatticeType::cubic, 1, 1.0), 0.0, 1e-13);
   EXPECT_NEAR(lattice_density_error(KernelKind::quintic, LatticeType::cubic, 1, 2.0), 0.0, 1e-13);
@@ -157,9 +163,11 @@ TEST(LatticeDensity, SelfContributionCorrectionIsTheDefaultForWendlandIn3D) {
   // from 0.69 %, 0.19 % and 0.12 % with self_correction = "none". Here: auto is bit for bit the
   // explicit "dehnen_aly" in 3D, and "none" on the same lattice keeps the uncorrected bias.
   double spread = 0;
-  const double automatic = solver_error(KernelKind::wendland_c4, 1.5, 3, LatticeType::close_packed, &spread);
-  const double explicit_on = solver_error(KernelKind::wendland_c4, 1.5, 3, LatticeType::close_packed,
-                                          &spread, SelfCorrection::dehnen_aly);
+  const double automatic =
+      solver_error(KernelKind::wendland_c4, 1.5, 3, LatticeType::close_packed, &spread);
+  const double explicit_on =
+      solver_error(KernelKind::wendland_c4, 1.5, 3, LatticeType::close_packed, &spread,
+                   SelfCorrection::dehnen_aly);
   EXPECT_EQ(automatic, explicit_on);
   EXPECT_LT(std::abs(automatic), 1e-4);
   for (const Case& c : phantom_defaults) {

@@ -43,18 +43,29 @@ TEST(SelfCorrection, SceneKey) {
 TEST(SelfCorrection, EpsilonPerModeKernelAndDimension) {
   // auto: on for the Wendland kernels in 3D only; explicit dehnen_aly elsewhere is an error.
   const double eps = dehnen_aly_epsilon(KernelKind::wendland_c2, neighbours_in_support(2.0, 1.3));
-  EXPECT_EQ(self_correction_epsilon(SelfCorrection::automatic, KernelKind::wendland_c2, 3, 2.0, 1.3), eps);
-  EXPECT_EQ(self_correction_epsilon(SelfCorrection::dehnen_aly, KernelKind::wendland_c2, 3, 2.0, 1.3), eps);
-  EXPECT_EQ(self_correction_epsilon(SelfCorrection::automatic, KernelKind::wendland_c2, 2, 2.0, 1.3), 0.0);
-  EXPECT_EQ(self_correction_epsilon(SelfCorrection::automatic, KernelKind::cubic, 3, 2.0, 1.2), 0.0);
-  EXPECT_EQ(self_correction_epsilon(SelfCorrection::none, KernelKind::wendland_c6, 3, 2.0, 1.6), 0.0);
-  EXPECT_THROW(self_correction_epsilon(SelfCorrection::dehnen_aly, KernelKind::wendland_c2, 2, 2.0, 1.3),
-               InputError);
-  EXPECT_THROW(self_correction_epsilon(SelfCorrection::dehnen_aly, KernelKind::quintic, 3, 3.0, 1.0),
-               InputError);
+  EXPECT_EQ(
+      self_correction_epsilon(SelfCorrection::automatic, KernelKind::wendland_c2, 3, 2.0, 1.3),
+      eps);
+  EXPECT_EQ(
+      self_correction_epsilon(SelfCorrection::dehnen_aly, KernelKind::wendland_c2, 3, 2.0, 1.3),
+      eps);
+  EXPECT_EQ(
+      self_correction_epsilon(SelfCorrection::automatic, KernelKind::wendland_c2, 2, 2.0, 1.3),
+      0.0);
+  EXPECT_EQ(self_correction_epsilon(SelfCorrection::automatic, KernelKind::cubic, 3, 2.0, 1.2),
+            0.0);
+  EXPECT_EQ(self_correction_epsilon(SelfCorrection::none, KernelKind::wendland_c6, 3, 2.0, 1.6),
+            0.0);
+  EXPECT_THROW(
+      self_correction_epsilon(SelfCorrection::dehnen_aly, KernelKind::wendland_c2, 2, 2.0, 1.3),
+      InputError);
+  EXPECT_THROW(
+      self_correction_epsilon(SelfCorrection::dehnen_aly, KernelKind::quintic, 3, 3.0, 1.0),
+      InputError);
   // C6 at eta 0.6 has N_H = 7: eps = 3.8 would make the self term negative.
-  EXPECT_THROW(self_correction_epsilon(SelfCorrection::automatic, KernelKind::wendland_c6, 3, 2.0, 0.6),
-               InputError);
+  EXPECT_THROW(
+      self_correction_epsilon(SelfCorrection::automatic, KernelKind::wendland_c6, 3, 2.0, 0.6),
+      InputError);
   SphOptions o;
   o.dim = 2;
   o.kernel = KernelKind::wendland_c4;
@@ -117,15 +128,17 @@ TEST(SelfCorrection, SolverDensityAndOmegaAgainstBruteForce) {
     std::unique_ptr<Hydro> hydro = make_hydro(o, ic.box);
     GasState g = ic.gas;
     hydro->density(g);
-    const double eps =
-        mode == SelfCorrection::none ? 0.0 : dehnen_aly_epsilon(o.kernel, neighbours_in_support(2.0, o.eta));
+    const double eps = mode == SelfCorrection::none
+                           ? 0.0
+                           : dehnen_aly_epsilon(o.kernel, neighbours_in_support(2.0, o.eta));
     double shift = 0;
     for (std::size_t i = 0; i < g.size(); ++i) {
       const double h = g.h[i];
       EXPECT_NEAR(g.rho[i] / brute_rho(g, ic.box, i, h, eps), 1.0, 1e-13) << i;
       EXPECT_NEAR(g.m[i] * std::pow(o.eta / h, 3) / g.rho[i], 1.0, 1e-10) << i;
       const double dh = 1e-5 * h;
-      const double drho = (brute_rho(g, ic.box, i, h + dh, eps) - brute_rho(g, ic.box, i, h - dh, eps)) / (2 * dh);
+      const double drho =
+          (brute_rho(g, ic.box, i, h + dh, eps) - brute_rho(g, ic.box, i, h - dh, eps)) / (2 * dh);
       EXPECT_NEAR(g.omega[i], 1.0 + h / (3.0 * g.rho[i]) * drho, 1e-6) << i;
       using W = Kernel<WendlandC2Kernel, 3>;
       shift = std::max(shift, eps * g.m[i] * W::W(0.0, h) / g.rho[i]);
@@ -282,7 +295,8 @@ TEST(SelfCorrection, FixedHModesSubtractTheSelfTerm) {
   // corrected and uncorrected densities of one configuration differ by exactly that (round-off
   // of the subtraction: 1e-14 relative). Global h with h0 set: eps follows h0 / <m>^(1/3).
   for (HMode hm : {HMode::global, HMode::evolved}) {
-    SphOptions on = wendland_c2(SelfCorrection::dehnen_aly), off = wendland_c2(SelfCorrection::none);
+    SphOptions on = wendland_c2(SelfCorrection::dehnen_aly),
+               off = wendland_c2(SelfCorrection::none);
     on.h_mode = off.h_mode = hm;
     if (hm == HMode::global) on.h0 = off.h0 = 0.2;
     InitialConditions ic = disordered(on, 500, 17);

@@ -18,10 +18,9 @@ SphOptions read_options(Section root, int dim) {
                                    {"wendland_c2", KernelKind::wendland_c2},
                                    {"wendland_c4", KernelKind::wendland_c4},
                                    {"wendland_c6", KernelKind::wendland_c6}});
-  o.h_mode = s.choice<HMode>("h_mode", "adaptive",
-                             {{"adaptive", HMode::adaptive},
-                              {"global", HMode::global},
-                              {"evolved", HMode::evolved}});
+  o.h_mode = s.choice<HMode>(
+      "h_mode", "adaptive",
+      {{"adaptive", HMode::adaptive}, {"global", HMode::global}, {"evolved", HMode::evolved}});
   o.eta = s.number("eta", 1.2, Bounds::between(0.5, 3.0));
   o.h0 = s.number("h0", 0.0, Bounds::non_negative());
   o.h_tolerance = s.number("h_tolerance", 1e-6, Bounds{0.0, 1e-2, true, false});
@@ -31,11 +30,11 @@ SphOptions read_options(Section root, int dim) {
                                                 {"none", SelfCorrection::none}});
   // The dimension is the setup's (checked again when the solver is built); the kernel is known.
   if (o.self_correction == SelfCorrection::dehnen_aly && !is_wendland(o.kernel))
-    s.fail("self_correction", "\"dehnen_aly\" is fitted for the Wendland kernels only (kernel = \"" +
-                                  std::string(kernel_name(o.kernel)) +
-                                  "\"); use \"auto\" or \"none\"");
-  o.force = s.choice<ForceForm>("force", "symmetric",
-                                {{"symmetric", ForceForm::symmetric}, {"lecture", ForceForm::lecture}});
+    s.fail("self_correction",
+           "\"dehnen_aly\" is fitted for the Wendland kernels only (kernel = \"" +
+               std::string(kernel_name(o.kernel)) + "\"); use \"auto\" or \"none\"");
+  o.force = s.choice<ForceForm>(
+      "force", "symmetric", {{"symmetric", ForceForm::symmetric}, {"lecture", ForceForm::lecture}});
   o.viscosity = s.boolean("viscosity", true);
   o.alpha = s.number("alpha", 1.0, Bounds::non_negative());
   o.alpha_min = s.number("alpha_min", 0.0, Bounds::non_negative());
@@ -69,7 +68,8 @@ SphOptions read_options(Section root, int dim) {
 
   Section in = root.section("integrator");
   o.integrator = in.choice<IntegratorType>(
-      "type", "leapfrog", {{"leapfrog", IntegratorType::leapfrog}, {"euler", IntegratorType::euler}});
+      "type", "leapfrog",
+      {{"leapfrog", IntegratorType::leapfrog}, {"euler", IntegratorType::euler}});
   o.courant = in.number("courant", 0.3, Bounds{0.0, 1.0, true, false});
   o.force_factor = in.number("force_factor", 0.25, Bounds{0.0, 1.0, true, false});
   o.individual_timesteps = in.boolean("individual_timesteps", false);

@@ -38,7 +38,9 @@ class HydroImpl final : public Hydro {
 
  public:
   HydroImpl(const SphOptions& o, const Box& b)
-      : opt_(o), box_(b), self_eps_(self_correction_epsilon(o.self_correction, o.kernel, Dim, R, o.eta)) {}
+      : opt_(o),
+        box_(b),
+        self_eps_(self_correction_epsilon(o.self_correction, o.kernel, Dim, R, o.eta)) {}
 
   void density(GasState& s) override {
     const std::size_t n = s.size();

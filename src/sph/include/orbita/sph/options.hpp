@@ -21,8 +21,8 @@ struct SphOptions {
   int dim = 3;
   KernelKind kernel = KernelKind::cubic;
   HMode h_mode = HMode::adaptive;
-  double eta = 1.2;       // h = eta (m/rho)^(1/d)
-  double h0 = 0;          // lecture's global-h constant (0: derived from eta)
+  double eta = 1.2;           // h = eta (m/rho)^(1/d)
+  double h0 = 0;              // lecture's global-h constant (0: derived from eta)
   double h_tolerance = 1e-6;  // relative convergence of the Newton-Raphson h iteration
   // Dehnen & Aly (2012) self-contribution correction of the density (kernels/self_correction.hpp):
   // auto = on for the Wendland kernels in 3D, off otherwise.

@@ -34,10 +34,17 @@ inline double neighbours_in_support(double radius, double eta) {
 inline double dehnen_aly_epsilon(KernelKind k, double n_h) {
   double e0 = 0, p = 0;
   switch (k) {
-    case KernelKind::wendland_c2: e0 = 0.0294, p = 0.977; break;
-    case KernelKind::wendland_c4: e0 = 0.01216, p = 1.579; break;
-    case KernelKind::wendland_c6: e0 = 0.0116, p = 2.236; break;
-    default: return 0.0;
+    case KernelKind::wendland_c2:
+      e0 = 0.0294, p = 0.977;
+      break;
+    case KernelKind::wendland_c4:
+      e0 = 0.01216, p = 1.579;
+      break;
+    case KernelKind::wendland_c6:
+      e0 = 0.0116, p = 2.236;
+      break;
+    default:
+      return 0.0;
   }
   return e0 * std::pow(n_h / 100.0, -p);
 }
@@ -59,10 +66,11 @@ inline double self_correction_epsilon(SelfCorrection mode, KernelKind k, int dim
   if (mode == SelfCorrection::none) return 0.0;
   const bool fitted = is_wendland(k) && dim == 3;
   if (mode == SelfCorrection::dehnen_aly && !fitted)
-    throw InputError(std::string("[sph] self_correction = \"dehnen_aly\": Dehnen & Aly (2012) fitted "
-                                 "the correction for the Wendland kernels in 3D only, not kernel \"") +
-                     std::string(kernel_name(k)) + "\" in " + std::to_string(dim) +
-                     "D (use \"auto\" or \"none\")");
+    throw InputError(
+        std::string("[sph] self_correction = \"dehnen_aly\": Dehnen & Aly (2012) fitted "
+                    "the correction for the Wendland kernels in 3D only, not kernel \"") +
+        std::string(kernel_name(k)) + "\" in " + std::to_string(dim) +
+        "D (use \"auto\" or \"none\")");
   if (!fitted) return 0.0;
   const double eps = dehnen_aly_epsilon(k, neighbours_in_support(radius, eta));
   if (!(eps < 1.0))
