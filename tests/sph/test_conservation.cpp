@@ -68,8 +68,9 @@ TEST(Conservation, LectureFormDoesNotConserveMomentum) {
 TEST(Conservation, LeapfrogConservesEnergyBetterThanEuler) {
   // Inviscid adiabatic evolution of the disordered box conserves total energy (kinetic +
   // thermal) for the symmetric form; leapfrog errors stay at the O(dt^2) level and oscillate,
-  // forward Euler drifts secularly. Measured over the same 40 steps: leapfrog 2.8e-5,
-  // Euler 7.3e-3 relative; we require leapfrog < 1e-4 and Euler worse by > 5x.
+  // forward Euler drifts secularly. Measured over the same 40 steps at the default courant
+  // 0.3 (Phantom's signal speed, max(c_i, c_j) - beta w): leapfrog 1.03e-4, Euler 1.3e-2
+  // relative; we require leapfrog < 2e-4 and Euler worse by > 5x.
   auto run = [](IntegratorType it) {
     SphOptions o;
     o.viscosity = false;
@@ -86,7 +87,7 @@ TEST(Conservation, LeapfrogConservesEnergyBetterThanEuler) {
   };
   const double lf = run(IntegratorType::leapfrog), eu = run(IntegratorType::euler);
   std::printf("energy error over 40 steps: leapfrog %.3e, euler %.3e\n", lf, eu);
-  EXPECT_LT(lf, 1e-4);
+  EXPECT_LT(lf, 2e-4);
   EXPECT_GT(eu, 5.0 * lf);
 }
 

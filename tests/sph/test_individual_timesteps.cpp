@@ -78,7 +78,7 @@ TEST(IndividualTimesteps, SedovMatchesGlobalStepsAndSelfSimilarSolution) {
   const SedovRun ind = sedov(true, 0.3);
   const SedovRun glob = sedov(false, 0.3);
   // The blast's stable steps span > 10^3 (hot centre vs cold ambient gas): several bins must
-  // really be used (measured: 4), or the test exercises nothing.
+  // really be used (measured: 3), or the test exercises nothing.
   EXPECT_GE(ind.bins, 3);
   // Shock radius within 2 % of the self-similar solution (the brief; test_sedov.cpp) and within
   // one density bin (1.4 %) of the global-step run: 2 %.
@@ -87,24 +87,24 @@ TEST(IndividualTimesteps, SedovMatchesGlobalStepsAndSelfSimilarSolution) {
   // Kinetic energy fraction of the blast (the partition of E between u and v) agrees with the
   // global-step run to 2 % (measured 0.1 %): the bins change the integration, not the solution.
   EXPECT_NEAR(ind.kinetic_fraction / glob.kinetic_fraction, 1.0, 0.02);
-  // The point of the exercise: fewer particle updates (measured 0.56 of the global run).
+  // The point of the exercise: fewer particle updates (measured 0.67 of the global run).
   EXPECT_LT(static_cast<double>(ind.updates), 0.75 * static_cast<double>(glob.updates));
-  // Energy: measured 2.3e-3 with individual steps against 9.1e-4 with global steps at this
+  // Energy: measured 1.3e-3 with individual steps against 7.8e-4 with global steps at this
   // courant. The excess is the artificial conductivity at the initial u jump (x 1e5): a hot
   // particle and its colder neighbour one bin coarser integrate the same pairwise heat flux
   // with different quadrature nodes; without conductivity the individual run gives 2.2e-4
-  // (docs/sph.md). Bound 3e-3: ~30 % above the measurement.
-  EXPECT_LE(ind.worst_dE, 3e-3);
+  // (docs/sph.md). Bound 2e-3: ~50 % above the measurement.
+  EXPECT_LE(ind.worst_dE, 2e-3);
 }
 
 TEST(IndividualTimesteps, SedovEnergyAtSmallCourant) {
-  // The Sedov energy bound 2e-4 is stated for global steps at courant 0.1 (test_sedov:
-  // 1.6e-4 measured). With individual steps at courant 0.1 we measure 2.3e-4; the error falls
-  // as courant^2 (2.3e-3 at 0.3), the order of the leapfrog. Bound 3e-4.
+  // The Sedov energy bound 2e-4 is stated for global steps (test_sedov: 1.4e-4 at
+  // courant 0.06). With individual steps at courant 0.1 we measure 1.2e-4; the error falls
+  // roughly as courant^2 (1.3e-3 at 0.3), the order of the leapfrog. Bound 2e-4, the issue's.
   const SedovRun ind = sedov(true, 0.1);
   EXPECT_GE(ind.bins, 3);
   EXPECT_NEAR(ind.r_shock / kExact, 1.0, 0.02);
-  EXPECT_LE(ind.worst_dE, 3e-4);
+  EXPECT_LE(ind.worst_dE, 2e-4);
 }
 
 }  // namespace

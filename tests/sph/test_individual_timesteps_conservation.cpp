@@ -66,13 +66,13 @@ TEST(IndividualTimesteps, MomentumErrorIsSecondOrderInTheStep) {
   // Individual steps: a pair across two bins is evaluated at the finer particle's step ends
   // only on one side, so Newton's third law holds per evaluation but not per kick: the scheme
   // (Phantom's) conserves momentum only to its truncation error, second order in dt. Measured
-  // 1.4e-4 at courant 0.3 and 2.6e-5 at 0.15 (ratio 0.18; 0.25 for exact second order).
-  // Bounds: 4e-4 (factor ~3 above the measurement) and a ratio below 0.4 (at least ~1.3th
+  // 1.0e-4 at courant 0.3 and 2.7e-5 at 0.15 (ratio 0.27; 0.25 for exact second order).
+  // Bounds: 3e-4 (factor ~3 above the measurement) and a ratio below 0.4 (at least ~1.3th
   // order), which an inconsistent kick (first-order error) would fail.
   const MomentumRun coarse = momentum_drift(true, 0.3);
   const MomentumRun fine = momentum_drift(true, 0.15);
   EXPECT_GE(coarse.bins, 3);
-  EXPECT_LE(coarse.dP, 4e-4);
+  EXPECT_LE(coarse.dP, 3e-4);
   EXPECT_LE(fine.dP, 0.4 * coarse.dP);
 }
 

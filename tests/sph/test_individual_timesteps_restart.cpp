@@ -19,7 +19,7 @@ TEST(IndividualTimesteps, RestartFromNamedArraysIsBitIdentical) {
   p.n = 12 * 12 * 12;
   Simulation a(o, sedov_setup(p, o));
   auto advance = [](Simulation& s, int blocks) {
-    for (int k = 0; k < blocks; ++k) s.step(s.time() + 0.002);
+    for (int k = 0; k < blocks; ++k) s.step(s.time() + 0.005);
   };
   advance(a, 4);
   ASSERT_GT(a.substeps(), a.steps());  // several bins were in use

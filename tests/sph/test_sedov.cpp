@@ -16,10 +16,11 @@ TEST(Sedov, ShockRadiusAndEnergyConservation) {
   // The shock is located as the peak of the radially binned density (bins of 0.005 = 1.4 % of
   // R): SPH smears the jump over ~2 h but the peak sits at the shock, within 2 % (the brief).
   // Energy: the blast starts from a discontinuous state and the leapfrog error is dominated by
-  // the first steps, ~ dt^2; with courant = 0.1 the worst relative error over the run is
-  // measured at 1.6e-4, bound 2e-4 (the brief). With the default 0.3 it is 1e-3.
+  // the first steps, ~ dt^2; with courant = 0.06 the worst relative error over the run is
+  // measured at 1.4e-4 (1.9e-4 at 0.07), bound 2e-4 (the brief). With the default 0.3 it is
+  // about 1e-3 (Courant steps use Phantom's signal speed max(c_i, c_j) - beta w).
   SphOptions o;
-  o.courant = 0.1;
+  o.courant = 0.06;
   SedovParams p;
   p.n = 16 * 16 * 16;
   Simulation sim(o, sedov_setup(p, o));

@@ -21,9 +21,8 @@ double exact_period(double A0, double K, double nu) {
     da = 4 * K * c - nu * nu - a * a;
     dc = -3 * a * c;
   };
-  // Period = time between successive upward crossings of A = A0 (the same estimator as applied
-  // to the SPH run; t = 0 itself is not a crossing, A is at its maximum there).
-  bool was_negative = false;
+  // Period = time between successive upward crossings of A = 0 (the same estimator as applied
+  // to the SPH run; A starts at its maximum A0 > 0).
   double first = -1;
   while (t < 100) {
     double k1a, k1c, k2a, k2c, k3a, k3c, k4a, k4c;
@@ -33,12 +32,10 @@ double exact_period(double A0, double K, double nu) {
     rhs(A + dt * k3a, C + dt * k3c, k4a, k4c);
     const double An = A + dt / 6 * (k1a + 2 * k2a + 2 * k3a + k4a);
     C += dt / 6 * (k1c + 2 * k2c + 2 * k3c + k4c);
-    if (A < 0) was_negative = true;
-    if (was_negative && A < A0 && An >= A0) {
-      const double tc = t + dt * (A0 - A) / (An - A);
+    if (A < 0 && An >= 0) {
+      const double tc = t - dt * A / (An - A);
       if (first >= 0) return tc - first;
       first = tc;
-      was_negative = false;
     }
     A = An;
     t += dt;
@@ -49,7 +46,8 @@ double exact_period(double A0, double K, double nu) {
 TEST(ToyStar, BreathingModeFrequency) {
   // 200 particles, cubic kernel, no viscosity (the flow is smooth), P = rho^2/4, nu = 1,
   // A0 = 0.05. The SPH period is measured from the times at which the fitted A = sum m x v /
-  // sum m x^2 crosses A0 upwards, averaged over two periods. Monaghan & Price (2004) find the
+  // sum m x^2 crosses zero upwards, averaged over two periods (crossings of A0, the
+  // maximum, would hinge on the run's amplitude error). Monaghan & Price (2004) find the
   // breathing mode within ~0.5 % at this resolution; the brief asks 1 % (measured: 3e-5).
   SphOptions o;
   o.viscosity = false;
@@ -75,17 +73,12 @@ TEST(ToyStar, BreathingModeFrequency) {
   const double E0 = sim.conserved().total();
   std::vector<double> returns;
   double prev = A0, prev_t = 0;
-  bool was_negative = false;
   double worst_dE = 0;
   while (sim.time() < 14.0 && returns.size() < 3) {
     sim.step(14.0);
     worst_dE = std::max(worst_dE, std::abs(sim.conserved().total() / E0 - 1));
     const double A = fitted_A();
-    if (A < 0) was_negative = true;
-    if (was_negative && prev < A0 && A >= A0) {
-      returns.push_back(prev_t + (sim.time() - prev_t) * (A0 - prev) / (A - prev));
-      was_negative = false;
-    }
+    if (prev < 0 && A >= 0) returns.push_back(prev_t - (sim.time() - prev_t) * prev / (A - prev));
     prev = A;
     prev_t = sim.time();
   }

@@ -21,7 +21,8 @@ void update_viscosity_switch(const SphOptions& o, GasState& s, double dt);
 void update_viscosity_switch(const SphOptions& o, GasState& s, const std::vector<double>& dt);
 
 // min over particles of C_cour h/v_sig and C_force sqrt(h/|a|) (Price et al. 2018, eqs. 73-74),
-// v_sig the largest pair signal speed c_i + c_j - beta min(w_ij, 0) seen in the force loop.
+// v_sig the largest pair signal speed max(c_i, c_j) - beta w_ij seen in the force loop (at
+// least c_i).
 double stable_timestep(const SphOptions& o, const GasState& s);
 // The same criterion per particle: dt[i] (resized to s.size()).
 void particle_stable_timesteps(const SphOptions& o, const GasState& s, std::vector<double>& dt);
