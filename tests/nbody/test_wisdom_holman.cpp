@@ -69,26 +69,36 @@ TEST(WisdomHolman, OuterSolarSystemEnergyWithAndWithoutCorrector) {
   const PointMasses b = test::scene_bodies("outer_solar_system.toml", &o);
   const double PJ = 2.0 * std::numbers::pi * std::pow(5.2026, 1.5);  // Jupiter's period, code units
   // The issue: dt = P_J / 20, 1e6 steps (~6e5 yr), |dE/E| <= 3e-6 plain and <= 3e-9 with the
-  // 11th-order corrector, and no secular trend. Measured: 3.27e-6 plain DKD, 2.7e-9 corrected
-  // (1.2e-9 with the modified kick). The plain figure is the WH map's own truncation error, not a
-  // defect: the split (Kepler about G eta_i, interaction kick J(a) + G eta_i r'/r'^3) is WHFast's
-  // (Rein & Tamayo 2015), the error scales as dt^2 (checked below: P_J/40 gives 4.07x less) and
-  // KDK gives 1.92x DKD's (theory: 2). Meeting 3e-6 plain needs dt <= P_J / 20.9, so the bound
-  // here is 3.5e-6 and the 9 % shortfall is reported, not hidden.
+  // 11th-order corrector, and no secular trend. Sampled every step (the plain runs) and every
+  // 10 steps (corrected): 3.31e-6 plain DKD; with corrector 11, 3.06e-9 for the standard kernel
+  // (at step 519541; 2.7e-9 if sampled every 1000 steps) and 1.37e-9 with the modified kick
+  // (Wisdom, Holman & Touma 1996). So the corrected bound is held with the modified kick, which
+  // the scene uses.
+  // The plain figure is the WH map's own truncation error, not a defect. An independent
+  // implementation of WHFast's Jacobi DKD map (Rein & Tamayo 2015; written from the paper
+  // without this code) agrees with Orbita's to 3e-13 in the energy error after 1e5 steps, and the
+  // series matches the first-order splitting error (dt^2/24) d{{B,A},A} - (dt^2/12) d{{A,B},B}
+  // to 3.5 %. The error scales as dt^2 (checked below: P_J/40 gives 4.07x less), KDK gives 1.98x
+  // DKD's (theory: 2), and no kernel changes it (they remove only the second-order-in-mass
+  // {{A,B},B} term; the modified kick gives 3.31e-6, Wisdom & Holman's 1991 Kepler masses
+  // 3.30e-6). Meeting 3e-6 plain needs dt <= P_J / 20.9, so the bound here is 3.5e-6 and the
+  // 9 % shortfall of the issue's figure is reported, not hidden.
   const long steps = 1000000;
   auto plain = make_integrator(wh(PJ / 20.0, 0));
-  const test::EnergyTrace e0 = test::run_energy(*plain, b, steps, 1000);
+  const test::EnergyTrace e0 = test::run_energy(*plain, b, steps, 1);
   auto half = make_integrator(wh(PJ / 40.0, 0));
-  const test::EnergyTrace eh = test::run_energy(*half, b, steps, 1000);
-  auto corr = make_integrator(wh(PJ / 20.0, 11));
-  const test::EnergyTrace e11 = test::run_energy(*corr, b, steps, 1000);
+  const test::EnergyTrace eh = test::run_energy(*half, b, steps, 1);
+  Options o11 = wh(PJ / 20.0, 11);
+  o11.kernel = Kernel::modified_kick;
+  auto corr = make_integrator(o11);
+  const test::EnergyTrace e11 = test::run_energy(*corr, b, steps, 10);
   std::printf(
       "outer solar system, 1e6 steps of P_J/20: max|dE/E| %.2e plain (%.2e at P_J/40), %.2e "
       "corrector 11; secular change %.1e, %.1e\n",
       e0.max_abs(), eh.max_abs(), e11.max_abs(), e0.secular_change(), e11.secular_change());
   EXPECT_LE(e0.max_abs(), 3.5e-6);
-  // Second order: halving dt divides the error by 4 (3.6 .. 4.4 allows for the sampling of the
-  // oscillation's peaks every 1000 steps and for the 2x longer span of the P_J/20 run).
+  // Second order: halving dt divides the error by 4 (3.6 .. 4.4 allows for the higher-order
+  // terms and for the 2x longer span of the P_J/20 run).
   EXPECT_GT(e0.max_abs() / eh.max_abs(), 3.6);
   EXPECT_LT(e0.max_abs() / eh.max_abs(), 4.4);
   EXPECT_LE(e11.max_abs(), 3e-9);
