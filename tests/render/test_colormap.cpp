@@ -57,7 +57,9 @@ TEST(Colormap, DivergingMapPeaksInTheMiddle) {
     EXPECT_LT(lo, mid);
     EXPECT_LT(hi, mid);
     EXPECT_NEAR(lo, hi, 6.0) << "d = " << d;
-    if (k > 1) EXPECT_LT(lo, lightness(sample(Colormap::diverging, 0.5 - d + 1 / 32.0)));
+    if (k > 1) {
+      EXPECT_LT(lo, lightness(sample(Colormap::diverging, 0.5 - d + 1 / 32.0)));
+    }
   }
 }
 

@@ -211,7 +211,9 @@ TEST(Column, MassWeightedFieldOfUniformValueIsThatValue) {
   const Map2D map = column_map(p, s, ProjectedKernel(KernelKind::cubic));
   const Map2D sigma = column_sum(p, p.m, s, ProjectedKernel(KernelKind::cubic));
   for (std::size_t q = 0; q < map.v.size(); ++q)
-    if (sigma.v[q] > 1e-6) ASSERT_NEAR(map.v[q], 4.25, 1e-9);
+    if (sigma.v[q] > 1e-6) {
+      ASSERT_NEAR(map.v[q], 4.25, 1e-9);
+    }
 }
 
 TEST(Column, WeightedProjectionsOfTwoStackedParticles) {
@@ -265,7 +267,9 @@ TEST(Column, DensityWeightedFieldOfUniformValueIsThatValue) {
   const Map2D map = column_map(p, s, k, ColumnMethod::pyramid, ProjectionWeight::density);
   const Map2D sigma = column_sum(p, p.m, s, k);
   for (std::size_t q = 0; q < map.v.size(); ++q)
-    if (sigma.v[q] > 1e-6) ASSERT_NEAR(map.v[q], 4.25, 1e-9);
+    if (sigma.v[q] > 1e-6) {
+      ASSERT_NEAR(map.v[q], 4.25, 1e-9);
+    }
 }
 
 TEST(Column, WeightedMeansStayWithinTheFieldRange) {
