@@ -1,9 +1,11 @@
 // Neighbour search against brute force, open and periodic, with strongly varying h.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <numeric>
 #include <set>
 
 #include "orbita/sph/tree.hpp"
@@ -76,6 +78,95 @@ void check(const Box& box) {
     }
   }
   EXPECT_GT(tested, 500u);
+}
+
+// n(c) = 1 for c <= L, else internal + n(c/2) + n(c - c/2), by direct recursion.
+std::size_t direct_subtree(std::uint32_t c, std::uint32_t L, int internal) {
+  if (c <= L) return 1;
+  return internal + direct_subtree(c / 2, L, internal) + direct_subtree(c - c / 2, L, internal);
+}
+
+TEST(NeighbourTree, SubtreeSizeMatchesDirectRecursion) {
+  for (std::uint32_t L : {1u, 2u, 3u, 16u})
+    for (std::uint32_t c = 1; c < 3000; ++c)
+      for (int internal : {0, 1})
+        ASSERT_EQ(NeighbourTree::subtree_size(c, L, internal), direct_subtree(c, L, internal))
+            << "count " << c << " leaf size " << L << " internal " << internal;
+}
+
+// Walks the pre-order node array from the root and checks the layout the walk and the solver
+// rely on: left child = parent + 1, children split the parent's slot range at the median of
+// the widest axis, leaves (at most leaf_size points) listed left to right in leaves(), every
+// node reached once, node boxes tight around their points; order() a permutation.
+void check_structure(const NeighbourTree& t, const Cloud& c, std::uint32_t leaf_size) {
+  std::vector<std::uint32_t> perm = t.order();
+  std::sort(perm.begin(), perm.end());
+  std::vector<std::uint32_t> want(c.x.size());
+  std::iota(want.begin(), want.end(), 0u);
+  ASSERT_EQ(perm, want);
+  const double* pos[3] = {c.x.data(), c.y.data(), c.z.data()};
+  std::vector<std::uint32_t> stack{0}, leaves;
+  std::size_t visited = 0;
+  while (!stack.empty()) {
+    const std::uint32_t ni = stack.back();
+    stack.pop_back();
+    ASSERT_LT(ni, t.node_count());
+    ++visited;
+    const auto& nd = t.node(ni);
+    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (std::uint32_t k = nd.start; k < nd.start + nd.count; ++k)
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = std::min(lo[a], pos[a][t.order()[k]]);
+        hi[a] = std::max(hi[a], pos[a][t.order()[k]]);
+      }
+    for (int a = 0; a < 3; ++a) {
+      ASSERT_EQ(nd.lo[a], lo[a]);
+      ASSERT_EQ(nd.hi[a], hi[a]);
+    }
+    if (nd.right < 0) {
+      ASSERT_LE(nd.count, leaf_size);
+      leaves.push_back(ni);
+      continue;
+    }
+    const auto& left = t.node(ni + 1);
+    const auto& right = t.node(static_cast<std::size_t>(nd.right));
+    ASSERT_EQ(left.start, nd.start);
+    ASSERT_EQ(left.count, nd.count / 2);
+    ASSERT_EQ(right.start, nd.start + left.count);
+    ASSERT_EQ(right.count, nd.count - left.count);
+    int axis = 0;
+    for (int a = 1; a < 3; ++a)
+      if (hi[a] - lo[a] > hi[axis] - lo[axis]) axis = a;
+    ASSERT_LE(left.hi[axis], right.lo[axis]) << "node " << ni;
+    stack.push_back(static_cast<std::uint32_t>(nd.right));
+    stack.push_back(ni + 1);
+  }
+  EXPECT_EQ(visited, t.node_count());
+  ASSERT_EQ(leaves, t.leaves());
+}
+
+TEST(NeighbourTree, LayoutIsConsistentAndIndependentOfThreads) {
+  // 200k points: above the size (32k) at which subtrees are built as parallel tasks.
+  const Box box{{0, 0, 0}, {1, 1, 1}, {true, true, true}};
+  const Cloud c = make_cloud(200000, 3, box);
+  const int saved = omp_get_max_threads();
+  NeighbourTree serial, parallel;
+  omp_set_num_threads(1);
+  serial.build(c.x.data(), c.y.data(), c.z.data(), c.x.size(), box, 16);
+  omp_set_num_threads(2);
+  parallel.build(c.x.data(), c.y.data(), c.z.data(), c.x.size(), box, 16);
+  omp_set_num_threads(saved);
+  check_structure(parallel, c, 16);
+  ASSERT_EQ(serial.order(), parallel.order());
+  ASSERT_EQ(serial.leaves(), parallel.leaves());
+  ASSERT_EQ(serial.node_count(), parallel.node_count());
+  for (std::size_t i = 0; i < serial.node_count(); ++i)
+    ASSERT_EQ(serial.node(i).right, parallel.node(i).right);
+  // Odd leaf size and a count that is not a power of two (uneven splits).
+  NeighbourTree odd;
+  const Cloud c2 = make_cloud(1237, 8, box);
+  odd.build(c2.x.data(), c2.y.data(), c2.z.data(), c2.x.size(), box, 5);
+  check_structure(odd, c2, 5);
 }
 
 TEST(NeighbourTree, MatchesBruteForceOpen) {

@@ -3,72 +3,97 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <utility>
 
 namespace orbita::sph {
+
+namespace {
+
+// Subtrees over more points than this are built as separate OpenMP tasks.
+constexpr std::uint32_t kTaskMin = 32768;
+
+// {n(c), n(c + 1)} for n(c) = 1 if c <= L, else internal + n(c/2) + n(c - c/2). With k = c/2 both
+// c and c + 1 split into halves from {k, k + 1}, so the pair follows from {n(k), n(k + 1)}: the
+// recursion is O(log c) instead of visiting every node.
+std::pair<std::size_t, std::size_t> size_pair(std::uint32_t c, std::uint32_t L, int internal) {
+  if (c + 1 <= L) return {1, 1};
+  const auto [a, b] = size_pair(c / 2, L, internal);
+  if (c % 2 == 0) return {c <= L ? 1 : internal + 2 * a, internal + a + b};
+  return {c <= L ? 1 : internal + a + b, internal + 2 * b};
+}
+
+}  // namespace
+
+std::size_t NeighbourTree::subtree_size(std::uint32_t count, std::uint32_t leaf_size,
+                                        int internal) {
+  return size_pair(count, std::max(1u, leaf_size), internal).first;
+}
 
 void NeighbourTree::build(const double* x, const double* y, const double* z, std::size_t n,
                           const Box& box, int leaf_size) {
   box_ = box;
+  const std::uint32_t L = static_cast<std::uint32_t>(std::max(1, leaf_size));
+  const auto count = static_cast<std::uint32_t>(n);
+  points_.resize(n);
   order_.resize(n);
-  std::iota(order_.begin(), order_.end(), 0u);
-  xs_.assign(x, x + n);
-  ys_.assign(y, y + n);
-  zs_.assign(z, z + n);
-  nodes_.clear();
-  leaves_.clear();
-  nodes_.reserve(4 * n / std::max(1, leaf_size) + 4);
-  nodes_.emplace_back();
-  if (n > 0) build_node(0, 0, static_cast<std::uint32_t>(n), std::max(1, leaf_size));
-  // Positions into tree order.
-  std::vector<double> tmp(n);
-  for (auto* a : {&xs_, &ys_, &zs_}) {
-    for (std::size_t k = 0; k < n; ++k) tmp[k] = (*a)[order_[k]];
-    a->swap(tmp);
+  nodes_.assign(n > 0 ? subtree_size(count, L, 1) : 0, Node{});
+  leaves_.assign(n > 0 ? subtree_size(count, L, 0) : 0, 0u);
+  if (n == 0) return;
+#pragma omp parallel if (n > kTaskMin)
+  {
+#pragma omp for schedule(static)
+    for (std::size_t k = 0; k < n; ++k)
+      points_[k] = Point{{x[k], y[k], z[k]}, static_cast<std::uint32_t>(k)};
+#pragma omp single
+    build_node(0, 0, 0, count, L);
+#pragma omp for schedule(static)
+    for (std::size_t k = 0; k < n; ++k) order_[k] = points_[k].index;
   }
 }
 
-void NeighbourTree::build_node(std::size_t ni, std::uint32_t start, std::uint32_t count,
-                               int leaf_size) {
+void NeighbourTree::build_node(std::size_t ni, std::size_t leaf, std::uint32_t start,
+                               std::uint32_t count, std::uint32_t leaf_size) {
   double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-  const double* pos[3] = {xs_.data(), ys_.data(), zs_.data()};
-  for (std::uint32_t k = start; k < start + count; ++k) {
-    const std::uint32_t p = order_[k];
+  const auto first = points_.begin() + start, last = first + count;
+  for (auto p = first; p != last; ++p)
     for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], pos[a][p]);
-      hi[a] = std::max(hi[a], pos[a][p]);
+      lo[a] = std::min(lo[a], p->x[a]);
+      hi[a] = std::max(hi[a], p->x[a]);
     }
+  Node& nd = nodes_[ni];
+  for (int a = 0; a < 3; ++a) {
+    nd.lo[a] = lo[a];
+    nd.hi[a] = hi[a];
+    nd.centre[a] = 0.5 * (lo[a] + hi[a]);
+    nd.half[a] = 0.5 * (hi[a] - lo[a]);
   }
-  {
-    Node& nd = nodes_[ni];
-    for (int a = 0; a < 3; ++a) {
-      nd.lo[a] = lo[a];
-      nd.hi[a] = hi[a];
-      nd.centre[a] = 0.5 * (lo[a] + hi[a]);
-      nd.half[a] = 0.5 * (hi[a] - lo[a]);
-    }
-    nd.start = start;
-    nd.count = count;
-    nd.right = -1;
-  }
-  if (count <= static_cast<std::uint32_t>(leaf_size)) {
-    leaves_.push_back(static_cast<std::uint32_t>(ni));
+  nd.start = start;
+  nd.count = count;
+  nd.right = -1;
+  if (count <= leaf_size) {
+    leaves_[leaf] = static_cast<std::uint32_t>(ni);
     return;
   }
   int axis = 0;
   for (int a = 1; a < 3; ++a)
     if (hi[a] - lo[a] > hi[axis] - lo[axis]) axis = a;
   const std::uint32_t half = count / 2;
-  const double* pa = pos[axis];
-  std::nth_element(order_.begin() + start, order_.begin() + start + half,
-                   order_.begin() + start + count,
-                   [pa](std::uint32_t i, std::uint32_t j) { return pa[i] < pa[j]; });
-  const std::size_t left = nodes_.size();
-  nodes_.emplace_back();
-  build_node(left, start, half, leaf_size);
-  const std::size_t right = nodes_.size();
-  nodes_.emplace_back();
-  nodes_[ni].right = static_cast<std::int32_t>(right);
-  build_node(right, start + half, count - half, leaf_size);
+  std::nth_element(first, first + half, last,
+                   [axis](const Point& p, const Point& q) { return p.x[axis] < q.x[axis]; });
+  // Pre-order layout: the left child follows its parent, the right child follows the left
+  // subtree; leaves are numbered left to right.
+  const std::size_t right = ni + 1 + subtree_size(half, leaf_size, 1);
+  const std::size_t right_leaf = leaf + subtree_size(half, leaf_size, 0);
+  nd.right = static_cast<std::int32_t>(right);
+  if (count > kTaskMin) {
+#pragma omp task default(shared) firstprivate(ni, leaf, start, half, leaf_size)
+    build_node(ni + 1, leaf, start, half, leaf_size);
+    build_node(right, right_leaf, start + half, count - half, leaf_size);
+#pragma omp taskwait
+  } else {
+    build_node(ni + 1, leaf, start, half, leaf_size);
+    build_node(right, right_leaf, start + half, count - half, leaf_size);
+  }
 }
 
 void NeighbourTree::set_identity_order() { std::iota(order_.begin(), order_.end(), 0u); }
@@ -90,7 +115,8 @@ void NeighbourTree::update_hmax(const double* h) {
 
 void NeighbourTree::push_leaf(const Node& n, const double shift[3], Candidates& out) const {
   for (std::uint32_t k = n.start; k < n.start + n.count; ++k)
-    out.push(xs_[k] + shift[0], ys_[k] + shift[1], zs_[k] + shift[2], order_[k]);
+    out.push(points_[k].x[0] + shift[0], points_[k].x[1] + shift[1], points_[k].x[2] + shift[2],
+             order_[k]);
 }
 
 template <class Accept>

@@ -8,7 +8,10 @@
 // Two gather criteria:
 //   gather    : nodes within `radius` of the leaf box (density: |r_ij| < R h_i),
 //   symmetric : nodes within max(radius, R hmax_node) (forces: |r_ij| < R max(h_i, h_j)).
-// Build cost O(N log N); each query visits O(neighbours) nodes at fixed neighbour number.
+// Build cost O(N log N): median splits (std::nth_element) on contiguous position records, the
+// subtrees above ~32k points built as OpenMP tasks into a node array whose layout follows from
+// the point counts alone (subtree_size), so the result does not depend on the thread count.
+// Each query visits O(neighbours) nodes at fixed neighbour number.
 // Extra (halo) particles are simply appended to the arrays passed to build().
 #include <cstdint>
 #include <vector>
@@ -49,6 +52,9 @@ class NeighbourTree {
   // Builds the tree over n points. order()[k] is the particle stored at tree position k.
   void build(const double* x, const double* y, const double* z, std::size_t n, const Box& box,
              int leaf_size = 16);
+  // Nodes (internal = 1) or leaves (internal = 0) of the subtree over `count` points split at
+  // the median until at most leaf_size remain.
+  static std::size_t subtree_size(std::uint32_t count, std::uint32_t leaf_size, int internal);
   // Declares that the caller permuted its arrays into tree order: indices become positions.
   void set_identity_order();
   // Sets per-node hmax from h, indexed like the arrays given to build (original order).
@@ -57,6 +63,7 @@ class NeighbourTree {
   const std::vector<std::uint32_t>& order() const { return order_; }
   const std::vector<std::uint32_t>& leaves() const { return leaves_; }
   const Node& node(std::size_t i) const { return nodes_[i]; }
+  std::size_t node_count() const { return nodes_.size(); }
   std::size_t size() const { return order_.size(); }
 
   // Candidates around leaf `leaf` (index into leaves()). kernel_radius > 0 selects the symmetric
@@ -68,7 +75,13 @@ class NeighbourTree {
                     Candidates& out) const;
 
  private:
-  void build_node(std::size_t node, std::uint32_t start, std::uint32_t count, int leaf_size);
+  // Position and particle index of tree slot k (AoS: the build partitions these in place).
+  struct Point {
+    double x[3];
+    std::uint32_t index;
+  };
+  void build_node(std::size_t node, std::size_t leaf, std::uint32_t start, std::uint32_t count,
+                  std::uint32_t leaf_size);
   void push_leaf(const Node& n, const double shift[3], Candidates& out) const;
   template <class Accept>
   void walk(const double glo[3], const double ghi[3], Accept&& accept, Candidates& out) const;
@@ -77,7 +90,7 @@ class NeighbourTree {
   std::vector<Node> nodes_;
   std::vector<std::uint32_t> leaves_;
   std::vector<std::uint32_t> order_;
-  std::vector<double> xs_, ys_, zs_;  // positions in tree order
+  std::vector<Point> points_;  // positions in tree order
 };
 
 }  // namespace orbita::sph
