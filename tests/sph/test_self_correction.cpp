@@ -119,8 +119,8 @@ TEST(SelfCorrection, SolverDensityAndOmegaAgainstBruteForce) {
   // For each particle: rho_i equals the brute-force corrected sum at the solver's h_i (summation
   // order only: 1e-13 relative); h_i solves rho = m (eta/h)^3 (h tolerance 1e-12, so rho to
   // ~1e-11); Omega_i = 1 + h/(3 rho) d rho/dh by a central difference of the brute-force sum
-  // (step 1e-5 h: truncation ~1e-10, round-off ~1e-11 / 1e-5 = 1e-6 of d rho/dh; bound 1e-6 on
-  // Omega ~ 1). The correction moves Omega by eps m W(0, h)/rho = 0.0076 here, 7000x the bound.
+  // (step 1e-5 h: truncation ~(1e-5)^2, round-off ~1e-16 / 1e-5 = 1e-11 of d rho/dh; bound 1e-8
+  // on Omega ~ 1). The correction moves Omega by eps m W(0, h)/rho = 0.0076 here.
   for (SelfCorrection mode : {SelfCorrection::dehnen_aly, SelfCorrection::none}) {
     SphOptions o = wendland_c2(mode);
     o.h_tolerance = 1e-12;
@@ -139,7 +139,7 @@ TEST(SelfCorrection, SolverDensityAndOmegaAgainstBruteForce) {
       const double dh = 1e-5 * h;
       const double drho =
           (brute_rho(g, ic.box, i, h + dh, eps) - brute_rho(g, ic.box, i, h - dh, eps)) / (2 * dh);
-      EXPECT_NEAR(g.omega[i], 1.0 + h / (3.0 * g.rho[i]) * drho, 1e-6) << i;
+      EXPECT_NEAR(g.omega[i], 1.0 + h / (3.0 * g.rho[i]) * drho, 1e-8) << i;
       using W = Kernel<WendlandC2Kernel, 3>;
       shift = std::max(shift, eps * g.m[i] * W::W(0.0, h) / g.rho[i]);
     }
