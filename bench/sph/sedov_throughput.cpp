@@ -79,6 +79,13 @@ InitialConditions warm_state(const ThroughputParams& p, int threads) {
               static_cast<unsigned long long>(sim.substeps()),
               static_cast<double>(sim.particle_updates()) / static_cast<double>(sim.gas().size()),
               seconds_since(w0), cpu_seconds() - c0, threads);
+  std::printf("    warm-up phases (including the first pass):");
+  double phases = 0;
+  for (const auto& [name, t] : sim.hydro().timers().phases()) {
+    std::printf(" %s %.1f s", name.c_str(), t);
+    phases += t;
+  }
+  std::printf(", rest %.1f s (integrator, time steps)\n", seconds_since(w0) - setup - phases);
   std::fflush(stdout);
   return InitialConditions{3, sim.box(), sim.gas()};
 }

@@ -8,6 +8,7 @@
 #include <numeric>
 #include <set>
 
+#include "orbita/core/errors.hpp"
 #include "orbita/sph/tree.hpp"
 
 namespace orbita::sph {
@@ -49,10 +50,27 @@ std::set<std::uint32_t> brute(const Cloud& c, const Box& box, std::size_t i, dou
   return s;
 }
 
-void check(const Box& box) {
-  const Cloud c = make_cloud(3000, 11, box);
+// Moves every point by up to `step` per axis, wrapped into the box on periodic axes.
+void drift(Cloud& c, const Box& box, double step, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-step, step);
+  for (std::size_t i = 0; i < c.x.size(); ++i) {
+    c.x[i] = box.wrap(0, c.x[i] + u(rng));
+    c.y[i] = box.wrap(1, c.y[i] + u(rng));
+    c.z[i] = box.wrap(2, c.z[i] + u(rng));
+  }
+}
+
+// Gathered candidates, filtered by the criterion, equal the brute-force neighbours. refit_step
+// > 0: the tree is built, then the points drift by up to refit_step and the tree is refitted.
+void check(const Box& box, double refit_step = 0) {
+  Cloud c = make_cloud(3000, 11, box);
   NeighbourTree t;
   t.build(c.x.data(), c.y.data(), c.z.data(), c.x.size(), box);
+  if (refit_step > 0) {
+    drift(c, box, refit_step, 4);
+    t.refit(c.x.data(), c.y.data(), c.z.data(), c.x.size());
+  }
   t.update_hmax(c.h.data());
   const double R = 2.0;
   Candidates cand;
@@ -179,6 +197,42 @@ TEST(NeighbourTree, MatchesBruteForcePeriodic) {
 
 TEST(NeighbourTree, MatchesBruteForceMixedPeriodicity) {
   check(Box{{0, 0, 0}, {1, 2, 1}, {true, false, true}});
+}
+
+// A refitted tree answers exactly for moved points: 0.02 is ~2 leaf widths of the 3000-point
+// cloud, and some points cross the periodic boundaries (their leaves then span the box).
+TEST(NeighbourTree, RefitAfterDriftMatchesBruteForceOpen) {
+  check(Box{{0, 0, 0}, {1, 1, 1}, {false, false, false}}, 0.02);
+}
+
+TEST(NeighbourTree, RefitAfterDriftMatchesBruteForcePeriodic) {
+  check(Box{{-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}, {true, true, true}}, 0.02);
+}
+
+TEST(NeighbourTree, RefitKeepsOrderAndGivesTightLeafBoxes) {
+  const Box box{{0, 0, 0}, {1, 1, 1}, {true, true, true}};
+  Cloud c = make_cloud(50000, 9, box);
+  NeighbourTree t;
+  t.build(c.x.data(), c.y.data(), c.z.data(), c.x.size(), box);
+  const std::vector<std::uint32_t> order = t.order();
+  drift(c, box, 0.01, 6);
+  t.refit(c.x.data(), c.y.data(), c.z.data(), c.x.size());
+  ASSERT_EQ(t.order(), order);
+  const double* pos[3] = {c.x.data(), c.y.data(), c.z.data()};
+  for (std::size_t i = 0; i < t.node_count(); ++i) {
+    const auto& nd = t.node(i);
+    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (std::uint32_t k = nd.start; k < nd.start + nd.count; ++k)
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = std::min(lo[a], pos[a][order[k]]);
+        hi[a] = std::max(hi[a], pos[a][order[k]]);
+      }
+    for (int a = 0; a < 3; ++a) {
+      ASSERT_EQ(nd.lo[a], lo[a]) << "node " << i;
+      ASSERT_EQ(nd.hi[a], hi[a]) << "node " << i;
+    }
+  }
+  EXPECT_THROW(t.refit(c.x.data(), c.y.data(), c.z.data(), c.x.size() - 1), RunError);
 }
 
 TEST(NeighbourTree, PointQueryFindsEveryKernelReachingThePoint) {

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <string>
 #include <utility>
+
+#include "orbita/core/errors.hpp"
 
 namespace orbita::sph {
 
@@ -51,25 +54,32 @@ void NeighbourTree::build(const double* x, const double* y, const double* z, std
   }
 }
 
-void NeighbourTree::build_node(std::size_t ni, std::size_t leaf, std::uint32_t start,
-                               std::uint32_t count, std::uint32_t leaf_size) {
+// Tight box of tree slots [start, start + count), with its cached centre and half-widths.
+void NeighbourTree::set_box(Node& nd, std::uint32_t start, std::uint32_t count) const {
   double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-  const auto first = points_.begin() + start, last = first + count;
-  for (auto p = first; p != last; ++p)
+  for (std::uint32_t k = start; k < start + count; ++k)
     for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], p->x[a]);
-      hi[a] = std::max(hi[a], p->x[a]);
+      lo[a] = std::min(lo[a], points_[k].x[a]);
+      hi[a] = std::max(hi[a], points_[k].x[a]);
     }
-  Node& nd = nodes_[ni];
   for (int a = 0; a < 3; ++a) {
     nd.lo[a] = lo[a];
     nd.hi[a] = hi[a];
     nd.centre[a] = 0.5 * (lo[a] + hi[a]);
     nd.half[a] = 0.5 * (hi[a] - lo[a]);
   }
+}
+
+void NeighbourTree::build_node(std::size_t ni, std::size_t leaf, std::uint32_t start,
+                               std::uint32_t count, std::uint32_t leaf_size) {
+  Node& nd = nodes_[ni];
+  set_box(nd, start, count);
   nd.start = start;
   nd.count = count;
   nd.right = -1;
+  const double* lo = nd.lo;
+  const double* hi = nd.hi;
+  const auto first = points_.begin() + start, last = first + count;
   if (count <= leaf_size) {
     leaves_[leaf] = static_cast<std::uint32_t>(ni);
     return;
@@ -93,6 +103,41 @@ void NeighbourTree::build_node(std::size_t ni, std::size_t leaf, std::uint32_t s
   } else {
     build_node(ni + 1, leaf, start, half, leaf_size);
     build_node(right, right_leaf, start + half, count - half, leaf_size);
+  }
+}
+
+void NeighbourTree::refit(const double* x, const double* y, const double* z, std::size_t n) {
+  if (n != order_.size())
+    throw RunError("NeighbourTree::refit: " + std::to_string(n) + " points for a tree of " +
+                   std::to_string(order_.size()));
+  const std::size_t nl = leaves_.size();
+#pragma omp parallel if (n > kTaskMin)
+  {
+#pragma omp for schedule(static)
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t i = order_[k];
+      points_[k].x[0] = x[i];
+      points_[k].x[1] = y[i];
+      points_[k].x[2] = z[i];
+    }
+#pragma omp for schedule(static)
+    for (std::size_t l = 0; l < nl; ++l) {
+      Node& nd = nodes_[leaves_[l]];
+      set_box(nd, nd.start, nd.count);
+    }
+  }
+  // Pre-order: a reverse sweep meets both children before their parent.
+  for (std::size_t i = nodes_.size(); i-- > 0;) {
+    Node& nd = nodes_[i];
+    if (nd.right < 0) continue;
+    const Node& l = nodes_[i + 1];
+    const Node& r = nodes_[nd.right];
+    for (int a = 0; a < 3; ++a) {
+      nd.lo[a] = std::min(l.lo[a], r.lo[a]);
+      nd.hi[a] = std::max(l.hi[a], r.hi[a]);
+      nd.centre[a] = 0.5 * (nd.lo[a] + nd.hi[a]);
+      nd.half[a] = 0.5 * (nd.hi[a] - nd.lo[a]);
+    }
   }
 }
 

@@ -55,6 +55,12 @@ class NeighbourTree {
   // Nodes (internal = 1) or leaves (internal = 0) of the subtree over `count` points split at
   // the median until at most leaf_size remain.
   static std::size_t subtree_size(std::uint32_t count, std::uint32_t leaf_size, int internal);
+  // Keeps the topology and tree order of the last build and recomputes every node's box from
+  // moved positions (indexed like the arrays given to build; the same n, else RunError). O(N)
+  // with no selection: for the substeps of individual time steps, where particles move a small
+  // fraction of a leaf. Queries stay exact; boxes grow as particles drift (a particle wrapped
+  // across a periodic boundary stretches its leaf over the box), so rebuild every full step.
+  void refit(const double* x, const double* y, const double* z, std::size_t n);
   // Declares that the caller permuted its arrays into tree order: indices become positions.
   void set_identity_order();
   // Sets per-node hmax from h, indexed like the arrays given to build (original order).
@@ -80,6 +86,7 @@ class NeighbourTree {
     double x[3];
     std::uint32_t index;
   };
+  void set_box(Node& nd, std::uint32_t start, std::uint32_t count) const;
   void build_node(std::size_t node, std::size_t leaf, std::uint32_t start, std::uint32_t count,
                   std::uint32_t leaf_size);
   void push_leaf(const Node& n, const double shift[3], Candidates& out) const;
