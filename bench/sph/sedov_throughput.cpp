@@ -64,15 +64,17 @@ InitialConditions warm_state(const ThroughputParams& p, int threads) {
   Simulation sim(o, std::move(ic));
   const double init = seconds_since(w0) - setup;
   std::printf("sedov %d^3: first density/forces:", p.n);
-  for (const auto& [name, t] : sim.hydro().timers().phases()) std::printf(" %s %.2f s", name.c_str(), t);
+  for (const auto& [name, t] : sim.hydro().timers().phases())
+    std::printf(" %s %.2f s", name.c_str(), t);
   std::printf(", %.1f density kernel sums per particle\n",
               static_cast<double>(sim.hydro().density_interactions()) /
                   static_cast<double>(sim.gas().size()));
-  const double dt0 = *std::min_element(sim.gas().dt_stable.begin(), sim.gas().dt_stable.end());
+  const auto& dts = sim.gas().dt_stable;
+  const double dt0 = *std::min_element(dts.begin(), dts.end());
   sim.run_to(p.t_warm);
   std::printf("sedov %d^3: setup %.2f s, first density/forces %.2f s, warm-up to t = %g with %s "
-              "steps (smallest first step %.2e): %llu steps, %llu substeps, %.1f updates/particle, %.1f s "
-              "wall, %.1f s CPU (%d threads)\n",
+              "steps (smallest first step %.2e): %llu steps, %llu substeps, %.1f updates/particle, "
+              "%.1f s wall, %.1f s CPU (%d threads)\n",
               p.n, setup, init, p.t_warm,
               p.warmup == Warmup::individual ? "individual" : "global", dt0,
               static_cast<unsigned long long>(sim.steps()),
