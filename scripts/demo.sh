@@ -2,11 +2,11 @@
 # README command 1: install what is missing, build, run a scene and render it (PNG frames, a movie,
 # ParaView files), then print where they are.
 # Usage: scripts/demo.sh [SCENE.toml [orbita run options...]]
-#   default: the Evrard collapse at 3,000 particles (about two minutes on 2 cores)
+#   default: the Evrard collapse at the scene's 10,000 particles (about 1.5 minutes on 2 cores)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 if [ $# -eq 0 ]; then
-  set -- "$root/scenes/evrard_collapse.toml" --set setup.n_particles=3000
+  set -- "$root/scenes/evrard_collapse.toml"
 fi
 scene="$1"
 shift

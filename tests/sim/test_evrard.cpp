@@ -27,17 +27,27 @@ CoupledSystem make_evrard(double n) {
 }
 
 TEST(Evrard, SetupHasTheAnalyticProfile) {
-  orbita::sph::SphOptions o;
-  EvrardParams p;
-  p.n = 4000;
-  const auto ic = evrard_setup(p, o);
-  // M(<r) = r^2 for M = R = 1: the fraction inside r = 0.5 is 1/4 (lattice noise ~1/sqrt(N_shell)).
-  std::size_t inside = 0;
-  for (std::size_t i = 0; i < ic.gas.size(); ++i)
-    inside += std::hypot(ic.gas.x[i], ic.gas.y[i], ic.gas.z[i]) < 0.5;
-  EXPECT_NEAR(static_cast<double>(inside) / ic.gas.size(), 0.25, 0.01);
-  // The lattice spacing snaps to tile the cube exactly, so the count is n to within ~20 %.
-  EXPECT_NEAR(static_cast<double>(ic.gas.size()), 4000.0, 800.0);
+  // M(<r) = r^2 for M = R = 1. The stretch mapping puts the k-th point by distance at the mass
+  // fraction (k + 1/2)/n, so for any arrangement (the default glass, or a lattice) the setup has
+  // exactly n particles and the fraction inside r = 0.5 is 1/4 to 1/n.
+  for (auto lattice : {orbita::sph::LatticeType::glass, orbita::sph::LatticeType::close_packed}) {
+    orbita::sph::SphOptions o;
+    EvrardParams p;
+    p.n = 4000;
+    p.lattice = lattice;
+    const auto ic = evrard_setup(p, o);
+    ASSERT_EQ(ic.gas.size(), 4000u);
+    std::size_t inside = 0;
+    double rmax = 0;
+    for (std::size_t i = 0; i < ic.gas.size(); ++i) {
+      const double r = std::hypot(ic.gas.x[i], ic.gas.y[i], ic.gas.z[i]);
+      inside += r < 0.5;
+      rmax = std::max(rmax, r);
+    }
+    EXPECT_NEAR(static_cast<double>(inside) / ic.gas.size(), 0.25, 1.0 / 4000);
+    EXPECT_LT(rmax, 1.0);
+    EXPECT_GT(rmax, 0.999);  // the last point at fraction 1 - 1/(2n): r = (1 - 1/8000)^(1/2)
+  }
 }
 
 // N ~ 1000, to t = 3 with energies sampled every 0.1. Tolerances: at this resolution the energy

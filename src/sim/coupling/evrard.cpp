@@ -1,41 +1,42 @@
 // Evrard (1988) collapse initial conditions.
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
-#include "ball_lattice.hpp"
 #include "orbita/sim/coupling/setups.hpp"
+#include "orbita/sph/setups.hpp"
 
 namespace orbita::sim::coupling {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
-
 sph::InitialConditions evrard_setup(const EvrardParams& p, const sph::SphOptions& o) {
-  // Lattice in the cube [-R, R]^3 sized so that about n points fall inside the ball (pi/6).
+  // rho = M / (2 pi R^2 r): exactly round(n) equal masses M/n on a uniform arrangement (a glass
+  // relaxed with the run's kernel and eta by default, or a lattice) stretched radially so that
+  // the k-th point by distance encloses the mass fraction (k + 1/2)/n, r = R q^(1/2)
+  // (sph::power_law_sphere with slope 1). A lattice keeps its planes: its cut surface is faceted
+  // and the collapse turns it into a rounded cube; the glass is isotropic.
   const double R = p.radius;
-  const sph::LatticePoints pts = ball_lattice(R, p.n);
+  sph::SphereParams sp;
+  sp.radius = R;
+  sp.n = p.n;
+  sp.lattice = p.lattice;
+  sp.glass.kernel = o.kernel;
+  sp.glass.eta = o.eta;
+  const sph::LatticePoints pts = sph::power_law_sphere(sp, 1.0);
   sph::InitialConditions ic;
   ic.dim = 3;
   ic.box = sph::Box{{-100 * R, -100 * R, -100 * R}, {100 * R, 100 * R, 100 * R}, {false, false, false}};
-  std::vector<std::size_t> in;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    const double r2 = pts.x[i] * pts.x[i] + pts.y[i] * pts.y[i] + pts.z[i] * pts.z[i];
-    if (r2 < R * R) in.push_back(i);
-  }
   sph::GasState& g = ic.gas;
-  g.resize(in.size());
-  std::vector<double> rho(in.size());
-  for (std::size_t k = 0; k < in.size(); ++k) {
-    const std::size_t i = in[k];
-    const double ru = std::sqrt(pts.x[i] * pts.x[i] + pts.y[i] * pts.y[i] + pts.z[i] * pts.z[i]);
-    const double s = ru > 0 ? std::sqrt(ru / R) : 0.0;  // r/r_u = (r_u/R)^(1/2)
-    g.x[k] = pts.x[i] * s;
-    g.y[k] = pts.y[i] * s;
-    g.z[k] = pts.z[i] * s;
-    g.m[k] = p.mass / static_cast<double>(in.size());
+  g.resize(pts.size());
+  std::vector<double> rho(pts.size());
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    g.x[k] = pts.x[k];
+    g.y[k] = pts.y[k];
+    g.z[k] = pts.z[k];
+    g.m[k] = p.mass / static_cast<double>(pts.size());
     g.u[k] = p.u0 * p.mass / R;  // G = 1
-    const double r = std::max(ru * s, 1e-3 * R);
-    rho[k] = p.mass / (2.0 * kPi * R * R * r);
+    const double r = std::max(std::sqrt(pts.x[k] * pts.x[k] + pts.y[k] * pts.y[k] + pts.z[k] * pts.z[k]),
+                              1e-3 * R);
+    rho[k] = p.mass / (2.0 * std::numbers::pi * R * R * r);  // first guess of h only
   }
   sph::finish_particles(g, 3, o.eta, rho);
   return ic;

@@ -1,6 +1,7 @@
 // [setup] reading for the self-gravitating scenes.
 #include "orbita/core/errors.hpp"
 #include "orbita/sim/coupling/setups.hpp"
+#include "orbita/sph/setups.hpp"
 
 namespace orbita::sim::coupling {
 
@@ -31,6 +32,7 @@ sph::InitialConditions make_gravity_setup(Section s, const PointMasses& bodies, 
       p.mass = s.number("mass", p.mass, Bounds::positive());
       p.radius = s.number("radius", p.radius, Bounds::positive());
       p.u0 = s.number("u0", p.u0, Bounds::positive());
+      p.lattice = sph::read_lattice(s, "glass");
       return evrard_setup(p, o);
     }
     case GravitySetup::cloud: {

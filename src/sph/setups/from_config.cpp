@@ -2,15 +2,15 @@
 
 namespace orbita::sph {
 
-namespace {
-enum class SetupType { uniform, sod, sedov, toy_star, kelvin_helmholtz, gresho };
-
 LatticeType read_lattice(Section& s, const char* fallback) {
   return s.choice<LatticeType>("lattice", fallback,
                                {{"cubic", LatticeType::cubic},
                                 {"close_packed", LatticeType::close_packed},
                                 {"glass", LatticeType::glass}});
 }
+
+namespace {
+enum class SetupType { uniform, sod, sedov, toy_star, kelvin_helmholtz, gresho };
 }  // namespace
 
 InitialConditions make_initial_conditions(Section s, const SphOptions& o) {

@@ -111,6 +111,9 @@ LatticePoints stretched_sphere(const SphereParams& p,
 // rho ~ r^-slope (slope < 3): mass fraction (r/R)^(3 - slope); slope = 1 is Evrard's sphere.
 LatticePoints power_law_sphere(const SphereParams& p, double slope);
 
+// Reads the key `lattice` = "cubic" | "close_packed" | "glass" of a [setup] section.
+LatticeType read_lattice(Section& s, const char* fallback);
+
 // Reads [setup] type = "uniform" | "sod" | "sedov" | "toy_star" | "kelvin_helmholtz" | "gresho"
 // and its parameters (n_particles, ...).
 InitialConditions make_initial_conditions(Section setup, const SphOptions& o);

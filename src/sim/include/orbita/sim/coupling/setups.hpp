@@ -11,6 +11,7 @@ namespace orbita::sim::coupling {
 // r = R (r_u / R)^(3/2), which maps the uniform M(r_u) ∝ r_u^3 onto M(r) = M (r/R)^2.
 struct EvrardParams {
   double n = 10000, mass = 1.0, radius = 1.0, u0 = 0.05;
+  sph::LatticeType lattice = sph::LatticeType::glass;  // [setup] lattice: the uniform arrangement stretched
 };
 sph::InitialConditions evrard_setup(const EvrardParams& p, const sph::SphOptions& o);
 
