@@ -25,7 +25,7 @@ std::vector<std::string> split_path(const std::string& path) {
       cur.clear();
     } else if (c == '[') {
       if (!cur.empty()) parts.push_back(cur);
-      cur = "[";
+      cur.assign(1, '[');  // (not cur = "[": gcc 12 -Wrestrict false positive)
     } else if (c == ']') {
       cur += ']';
       parts.push_back(cur);

@@ -13,8 +13,16 @@ void append(std::string& out, const std::string& label, int power) {
   if (power == 0) return;
   if (!out.empty()) out += " ";
   const bool compound = label.find_first_of(" /") != std::string::npos;
-  out += compound && power != 1 ? "(" + label + ")" : label;
-  if (power != 1) out += "^" + std::to_string(power);
+  // Appended piecewise: "(" + label + ")" and "^" + std::to_string(...) trip a gcc 12
+  // -Wrestrict false positive.
+  const bool paren = compound && power != 1;
+  if (paren) out += '(';
+  out += label;
+  if (paren) out += ')';
+  if (power != 1) {
+    out += '^';
+    out += std::to_string(power);
+  }
 }
 }  // namespace
 
