@@ -76,6 +76,13 @@ double min_run(int repeats, const Options& o, const PointMasses& b, long steps, 
 
 // n planets of 1e-7 Msun on near-circular orbits from 1 AU outwards, spaced by 10 mutual Hill
 // radii.
+// "p7", "t12": built piecewise ("p" + std::to_string(i) trips gcc 12's -Wrestrict false positive).
+std::string body_name(char prefix, int i) {
+  std::string s(1, prefix);
+  s += std::to_string(i);
+  return s;
+}
+
 PointMasses planets(int n, int test_particles) {
   PointMasses b;
   b.add("star", 1.0, 0.0, Vec3::Zero(), Vec3::Zero());
@@ -87,7 +94,7 @@ PointMasses planets(int n, int test_particles) {
     el.inc = 0.01 * i;
     el.f = 2.4 * i;
     const StateVector s = elements_to_cartesian(1.0, el);
-    b.add("p" + std::to_string(i), 1e-7, 0.0, s.r, s.v);
+    b.add(body_name('p', i), 1e-7, 0.0, s.r, s.v);
     a *= 1.0 + 10.0 * std::cbrt(2e-7 / 3.0);
   }
   for (int k = 0; k < test_particles; ++k) {
@@ -97,7 +104,7 @@ PointMasses planets(int n, int test_particles) {
     el.inc = 0.02;
     el.f = 0.618 * k;
     const StateVector s = elements_to_cartesian(1.0, el);
-    b.add("t" + std::to_string(k), 0.0, 0.0, s.r, s.v);
+    b.add(body_name('t', k), 0.0, 0.0, s.r, s.v);
   }
   return b;
 }
