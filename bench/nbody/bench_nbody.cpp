@@ -112,7 +112,12 @@ PointMasses planets(int n, int test_particles) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // bench_nbody [steps = 1e6]
   const long steps = argc > 1 ? std::atol(argv[1]) : 1000000;
+  if (steps < 1) {
+    std::fprintf(stderr, "usage: bench_nbody [steps >= 1, default 1000000] (got '%s')\n", argv[1]);
+    return 2;
+  }
   double sink = 0.0;
   const PointMasses oss = outer_solar_system();
   const double PJ = 2.0 * std::numbers::pi * std::pow(5.2026, 1.5);
