@@ -7,7 +7,7 @@
 // For each lattice size n^3: runs the blast to t = 0.005 (so that the shock is resolved and h
 // varies; by default with individual time steps, which costs ~1-3 updates per particle instead
 // of ~N^(1/3) full steps), then for each thread count times `steps` global steps from that state
-// (default: about 1e7 particle-steps, 3 to 20 steps) and reports particle-steps/s, force-loop
+// (default: 1e7 / N steps clamped to 3..20, i.e. 20 steps up to 64^3 and 5 at 128^3) and reports particle-steps/s, force-loop
 // pair interactions/s, both also per CPU-second, time per phase (orbita::PhaseTimers) and bytes
 // per particle (sedov_throughput.hpp). --big adds 128^3. Reference (this machine): Phantom,
 // 44,928 particles, cubic kernel, 2 threads: 1.56e5 particle-steps/s.

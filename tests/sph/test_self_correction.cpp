@@ -40,6 +40,25 @@ TEST(SelfCorrection, SceneKey) {
   }
 }
 
+TEST(SelfCorrection, EpsilonIsDehnenAlysFit) {
+  // eps = e0 (N_H/100)^(-p) with Dehnen & Aly's (2012, sec. 5.1) constants: at N_H = 100 it is
+  // e0 itself, at 200 e0 2^-p. Pinned to round-off so that a mistyped constant fails here, not
+  // only through the 0.1 % density bounds (which a 10 % error in eps would still pass).
+  struct Fit {
+    KernelKind k;
+    double e0, p;
+  };
+  for (const Fit& f : {Fit{KernelKind::wendland_c2, 0.0294, 0.977},
+                       Fit{KernelKind::wendland_c4, 0.01216, 1.579},
+                       Fit{KernelKind::wendland_c6, 0.0116, 2.236}}) {
+    EXPECT_NEAR(dehnen_aly_epsilon(f.k, 100.0), f.e0, 1e-15) << kernel_name(f.k);
+    EXPECT_NEAR(dehnen_aly_epsilon(f.k, 200.0), f.e0 * std::pow(2.0, -f.p), 1e-15);
+  }
+  EXPECT_EQ(dehnen_aly_epsilon(KernelKind::cubic, 100.0), 0.0);
+  // N_H = (4 pi / 3) (R eta)^3: C2 (R = 2) at eta = 1.3 has 73.6 neighbours.
+  EXPECT_NEAR(neighbours_in_support(2.0, 1.3), 4.0 * M_PI / 3.0 * 2.6 * 2.6 * 2.6, 1e-12);
+}
+
 TEST(SelfCorrection, EpsilonPerModeKernelAndDimension) {
   // auto: on for the Wendland kernels in 3D only; explicit dehnen_aly elsewhere is an error.
   const double eps = dehnen_aly_epsilon(KernelKind::wendland_c2, neighbours_in_support(2.0, 1.3));

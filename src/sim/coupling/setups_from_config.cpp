@@ -16,9 +16,9 @@ GravitySetup setup_type(Section& s) {
   return GravitySetup::other;
 }
 
-double count(Section& s, double fallback) {
+double count(Section& s, double fallback, double at_least = 1) {
   return static_cast<double>(s.integer("n_particles", static_cast<std::int64_t>(fallback),
-                                       Bounds{1.0, 1e9, false, false}));
+                                       Bounds{at_least, 1e9, false, false}));
 }
 }  // namespace
 
@@ -28,7 +28,9 @@ sph::InitialConditions make_gravity_setup(Section s, const PointMasses& bodies, 
   switch (setup_type(s)) {
     case GravitySetup::evrard: {
       EvrardParams p;
-      p.n = count(s, p.n);
+      // Fewer particles than about one kernel's neighbours (~58 at eta 1.2) make no SPH sphere
+      // (the glass cannot relax, the h iteration cannot converge): refused at the key.
+      p.n = count(s, p.n, 64);
       p.mass = s.number("mass", p.mass, Bounds::positive());
       p.radius = s.number("radius", p.radius, Bounds::positive());
       p.u0 = s.number("u0", p.u0, Bounds::positive());

@@ -25,10 +25,11 @@ void update_alpha(const SphOptions& o, GasState& s, std::size_t i, double dt) {
   s.divv_prev[i] = s.divv[i];
 }
 
-// C_cour h / max(v_sig, c) and C_force sqrt(h / |a|) (Price et al. 2018, eqs. 73-74).
+// C_cour h / (max(v_sig, c) max(alpha, 1)) and C_force sqrt(h / |a|) (Price et al. 2018,
+// eqs. 73-74; the max(alpha, 1) factor as in Phantom's force routine).
 double particle_dt(const SphOptions& o, const GasState& s, std::size_t i) {
   double dt = INFINITY;
-  const double vs = std::max(s.vsig[i], s.cs[i]);
+  const double vs = courant_signal_speed(s, i);
   if (vs > 0) dt = o.courant * s.h[i] / vs;
   const double a = std::sqrt(s.ax[i] * s.ax[i] + s.ay[i] * s.ay[i] + s.az[i] * s.az[i]);
   if (a > 0) dt = std::min(dt, o.force_factor * std::sqrt(s.h[i] / a));

@@ -61,8 +61,15 @@ class HydroImpl final : public Hydro {
         double mmean = 0;
         for (std::size_t i = 0; i < n; ++i) mmean += s.m[i];
         mmean /= static_cast<double>(n);
-        self_eps_ = self_correction_epsilon(opt_.self_correction, opt_.kernel, Dim, R,
-                                            opt_.h0 / std::pow(mmean, 1.0 / Dim));
+        const double eta_eff = opt_.h0 / std::pow(mmean, 1.0 / Dim);
+        try {
+          self_eps_ = self_correction_epsilon(opt_.self_correction, opt_.kernel, Dim, R, eta_eff);
+        } catch (const InputError&) {  // the same eps >= 1 failure, but the key to change is h0
+          throw InputError("[sph] h0 = " + std::to_string(opt_.h0) + " gives h = " +
+                           std::to_string(eta_eff) +
+                           " (m/rho)^(1/3): too few neighbours for the Dehnen & Aly correction "
+                           "(eps >= 1); raise h0 or set self_correction = \"none\"");
+        }
       }
     }
     tree_.update_hmax(s.h.data());
@@ -254,7 +261,7 @@ class HydroImpl final : public Hydro {
   void limit_pairs(const GasState& s, std::uint32_t i, const std::vector<std::uint32_t>& nb,
                    double capi) {
     const double factor = std::ldexp(1.0, opt_.bin_difference);
-    const double vs = std::max(s.vsig[i], s.cs[i]);
+    const double vs = courant_signal_speed(s, i);
     const double a = std::sqrt(s.ax[i] * s.ax[i] + s.ay[i] * s.ay[i] + s.az[i] * s.az[i]);
     double own = s.dt_stable[i];
     if (vs > 0) own = std::min(own, opt_.courant * s.h[i] / vs);

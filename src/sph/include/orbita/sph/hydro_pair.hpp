@@ -16,10 +16,11 @@ inline double viscous_pi(double w, double ci, double cj, double alpha_ij, double
   return -0.5 * alpha_ij * vsig * w / rho_mean;
 }
 
-// Signal speed of the pair for the Courant condition, as Phantom takes it (Price et al. 2018,
-// PASA 35, e031, eqs. 41 and 73): the larger of the two sound speeds plus beta times the
-// approach speed, max(c_i, c_j) - beta w_ij (a receding pair lowers it; the Courant step floors
-// it at c_i). The viscosity's c_i + c_j - beta w (above) is the dissipation's speed, not the
+// Signal speed of the pair for the Courant condition (Price et al. 2018, PASA 35, e031, eq. 73),
+// as Phantom's force routine computes it: max(c_i - beta w, c_j - beta w) =
+// max(c_i, c_j) - beta w_ij, the larger sound speed plus beta times the approach speed (a
+// receding pair lowers it; the Courant step floors it at c_i and scales it by max(alpha_i, 1),
+// timestep.hpp). The viscosity's c_i + c_j - beta w (above) is the dissipation's speed, not the
 // one information crosses a kernel with; with it the step would be ~2x shorter in subsonic gas
 // for no gain in accuracy.
 inline double signal_speed(double w, double ci, double cj, double beta) {

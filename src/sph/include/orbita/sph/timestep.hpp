@@ -1,6 +1,7 @@
 #pragma once
 // Per-particle rules that do not depend on the kernel: the viscosity switches and the global
 // time step.
+#include <algorithm>
 #include <vector>
 
 #include "orbita/sph/gas_state.hpp"
@@ -20,9 +21,16 @@ void update_viscosity_switch(const SphOptions& o, GasState& s, double dt);
 // The same for the active particles only (s.active[i] == 1), each with its own step dt[i].
 void update_viscosity_switch(const SphOptions& o, GasState& s, const std::vector<double>& dt);
 
-// min over particles of C_cour h/v_sig and C_force sqrt(h/|a|) (Price et al. 2018, eqs. 73-74),
-// v_sig the largest pair signal speed max(c_i, c_j) - beta w_ij seen in the force loop (at
-// least c_i).
+// The speed in particle i's Courant step C_cour h_i / v: the largest pair signal speed
+// max(c_i, c_j) - beta w_ij seen in the force loop (s.vsig), at least c_i, times max(alpha_i, 1)
+// so that a viscosity parameter above 1 shortens the step in proportion, as Phantom does.
+inline double courant_signal_speed(const GasState& s, std::size_t i) {
+  const double a = s.alpha.size() > i ? s.alpha[i] : 0.0;
+  return std::max(s.vsig[i], s.cs[i]) * std::max(a, 1.0);
+}
+
+// min over particles of C_cour h/v and C_force sqrt(h/|a|) (Price et al. 2018, eqs. 73-74),
+// v = courant_signal_speed.
 double stable_timestep(const SphOptions& o, const GasState& s);
 // The same criterion per particle: dt[i] (resized to s.size()).
 void particle_stable_timesteps(const SphOptions& o, const GasState& s, std::vector<double>& dt);

@@ -60,6 +60,8 @@ class NeighbourTree {
   // with no selection: for the substeps of individual time steps, where particles move a small
   // fraction of a leaf. Queries stay exact; boxes grow as particles drift (a particle wrapped
   // across a periodic boundary stretches its leaf over the box), so rebuild every full step.
+  // Not yet called by the solver, which rebuilds at every density pass: a refit tree orders the
+  // candidates differently from a rebuilt one, and bit-identical restart needs a rule both runs share.
   void refit(const double* x, const double* y, const double* z, std::size_t n);
   // Declares that the caller permuted its arrays into tree order: indices become positions.
   void set_identity_order();
