@@ -65,7 +65,7 @@ namespace orbita::render::detail {
 class CheckedWindow : public vtkGenericOpenGLRenderWindow {
  public:
   static CheckedWindow* New();
-  vtkTypeMacro(CheckedWindow, vtkGenericOpenGLRenderWindow);
+  vtkTypeMacro(CheckedWindow, vtkGenericOpenGLRenderWindow)  // (the macro ends in a member definition: no ;)
   bool gl_ready() const { return this->GlewInitValid; }
 };
 vtkStandardNewMacro(CheckedWindow);
