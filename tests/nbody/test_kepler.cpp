@@ -8,6 +8,7 @@
 #include <random>
 
 #include "kepler_reference.hpp"
+#include "random_orbit.hpp"
 #include "orbita/nbody/elements.hpp"
 #include "orbita/nbody/kepler.hpp"
 
@@ -56,25 +57,9 @@ struct Case {
 
 Case random_case(std::mt19937_64& rng, bool hyperbolic) {
   std::uniform_real_distribution<double> U(0.0, 1.0);
-  Elements el;
-  const double scale = std::pow(10.0, -1.0 + 2.0 * U(rng));
-  if (hyperbolic) {
-    el.e = 1.0 + 9.0 * std::pow(U(rng), 2.0) + 1e-6;  // dense near e = 1, up to e = 10
-    el.a = -scale;
-    el.f = (2.0 * U(rng) - 1.0) * 0.9 * std::acos(-1.0 / el.e);
-  } else {
-    el.e = 0.9999 * U(rng);
-    if (U(rng) < 0.2) el.e = 0.9999 - 1e-3 * U(rng);  // extra weight on e -> 1
-    el.a = scale;
-    el.f = 2.0 * std::numbers::pi * U(rng);
-  }
-  el.inc = std::numbers::pi * U(rng);
-  el.Omega = 2.0 * std::numbers::pi * U(rng);
-  el.omega = 2.0 * std::numbers::pi * U(rng);
-  const StateVector s = elements_to_cartesian(1.0, el);
-  const double period = 2.0 * std::numbers::pi * std::pow(std::fabs(el.a), 1.5);
-  const double dt = period * std::pow(10.0, -6.0 + 9.0 * U(rng)) * (U(rng) < 0.5 ? -1.0 : 1.0);
-  return {s.r, s.v, dt};
+  const test::RandomOrbit o = test::random_orbit(rng, hyperbolic);
+  const double dt = o.period * std::pow(10.0, -6.0 + 9.0 * U(rng)) * (U(rng) < 0.5 ? -1.0 : 1.0);
+  return {o.s.r, o.s.v, dt};
 }
 
 // Intrinsic sensitivity of a drift: the spread of the reference when the double inputs (r0, v0

@@ -10,6 +10,7 @@
 
 #include "../../src/nbody/kepler/kepler_batch.hpp"
 #include "kepler_reference.hpp"
+#include "random_orbit.hpp"
 #include "orbita/nbody/elements.hpp"
 #include "orbita/nbody/kepler.hpp"
 
@@ -83,30 +84,6 @@ TEST(KeplerBatch, AgreesWithScalarSolverOnEveryPath) {
   EXPECT_GT(scalar, 0u);
 }
 
-// The scalar test's distribution (e to 0.9999 with extra weight near 1, hyperbolae to e = 10,
-// any phase), with drifts of 1e-6 to 1 period, where the vectorised path takes about half the
-// lanes.
-Vec3 random_orbit(std::mt19937_64& rng, bool hyperbolic, Vec3& v, double& period) {
-  std::uniform_real_distribution<double> U(0.0, 1.0);
-  Elements el;
-  const double scale = std::pow(10.0, -1.0 + 2.0 * U(rng));
-  if (hyperbolic) {
-    el.e = 1.0 + 9.0 * std::pow(U(rng), 2.0) + 1e-6;
-    el.a = -scale;
-    el.f = (2.0 * U(rng) - 1.0) * 0.9 * std::acos(-1.0 / el.e);
-  } else {
-    el.e = U(rng) < 0.2 ? 0.9999 - 1e-3 * U(rng) : 0.9999 * U(rng);
-    el.a = scale;
-    el.f = 2.0 * std::numbers::pi * U(rng);
-  }
-  el.inc = std::numbers::pi * U(rng);
-  el.Omega = 2.0 * std::numbers::pi * U(rng);
-  el.omega = 2.0 * std::numbers::pi * U(rng);
-  const StateVector s = elements_to_cartesian(1.0, el);
-  period = 2.0 * std::numbers::pi * std::pow(std::fabs(el.a), 1.5);
-  v = s.v;
-  return s.r;
-}
 
 // One-ulp input sensitivity of a drift (as in test_kepler.cpp).
 double one_ulp_floor(const Vec3& r0, const Vec3& v0, double dt0, const test::LState& ref) {
@@ -132,15 +109,22 @@ TEST(KeplerBatch, HardCasesMeetTheScalarSolversTolerance) {
   // one-ulp conditioning floor where that is larger. The vectorised lanes keep it: wherever they
   // differ from the scalar result by more than 4e-15 (ill-conditioned lanes near e = 1, where a
   // different first guess ends on a different last iterate), they are checked against the
-  // long-double reference with that tolerance. 20000 chunks of 8 (measured over 1.6e6 lanes,
-  // 53 % vectorised: worst batch-scalar difference 9.8e-14, no lane beyond the tolerance).
+  // long-double reference with that tolerance. 20000 chunks of 8 drawn from the scalar test's
+  // distribution (test::random_orbit; 54 % vectorised here). Measured over 1.6e6 lanes of the
+  // same distribution (an earlier draw order): 53 % vectorised, worst batch-scalar difference
+  // 9.8e-14, no lane beyond the tolerance.
   std::mt19937_64 rng(99);
   std::uniform_real_distribution<double> U(0.0, 1.0);
   std::size_t fast = 0, checked = 0;
   for (int chunk = 0; chunk < 20000; ++chunk) {
     std::vector<double> mu(8, 1.0), periods(8);
     std::vector<Vec3> r(8), v(8), r0(8), v0(8);
-    for (int l = 0; l < 8; ++l) r0[l] = r[l] = random_orbit(rng, l % 4 == 3, v0[l], periods[l]);
+    for (int l = 0; l < 8; ++l) {
+      const test::RandomOrbit o = test::random_orbit(rng, l % 4 == 3);
+      r0[l] = r[l] = o.s.r;
+      v0[l] = o.s.v;
+      periods[l] = o.period;
+    }
     v = v0;
     const double dt = periods[0] * std::pow(10.0, -6.0 + 6.0 * U(rng)) * (U(rng) < 0.5 ? -1 : 1);
     const detail::BatchCounts c = detail::kepler_drift_batch(8, mu.data(), r.data(), v.data(), dt);

@@ -2,34 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
+#include "disordered_box.hpp"
 #include "orbita/sph/simulation.hpp"
 
 namespace orbita::sph {
 namespace {
-
-// A periodic box with displaced particles, random velocities and a pressure gradient, so that
-// every force term (pressure, grad-h, viscosity, conductivity) is active and unbalanced.
-InitialConditions disordered_box(const SphOptions& o, unsigned seed) {
-  UniformParams p;
-  p.n = 2000;
-  InitialConditions ic = uniform_setup(p, o);
-  std::mt19937 rng(seed);
-  const double dx = std::cbrt(1.0 / ic.gas.size());
-  std::uniform_real_distribution<double> d(-0.25 * dx, 0.25 * dx), v(-0.3, 0.3);
-  GasState& g = ic.gas;
-  for (std::size_t i = 0; i < g.size(); ++i) {
-    g.x[i] += d(rng);
-    g.y[i] += d(rng);
-    g.z[i] += d(rng);
-    g.vx[i] = v(rng);
-    g.vy[i] = v(rng);
-    g.vz[i] = v(rng);
-    g.u[i] = 1.0 + 0.5 * std::sin(2 * M_PI * g.x[i]);
-  }
-  return ic;
-}
 
 struct MomentumCheck {
   double relative;  // |sum m a| / sum m |a|
@@ -38,16 +16,8 @@ struct MomentumCheck {
 MomentumCheck net_force(ForceForm form) {
   SphOptions o;
   o.force = form;
-  Simulation sim(o, disordered_box(o, 3));
-  const GasState& g = sim.gas();
-  Vec3 F = Vec3::Zero();
-  double scale = 0;
-  for (std::size_t i = 0; i < g.size(); ++i) {
-    const Vec3 f = g.m[i] * Vec3(g.ax[i], g.ay[i], g.az[i]);
-    F += f;
-    scale += f.norm();
-  }
-  return {F.norm() / scale};
+  Simulation sim(o, test::disordered_box(o, 2000, 3));
+  return {test::net_force_fraction(sim.gas())};
 }
 
 TEST(Conservation, SymmetricFormConservesMomentumToRoundOff) {
@@ -76,7 +46,7 @@ TEST(Conservation, LeapfrogConservesEnergyBetterThanEuler) {
     o.viscosity = false;
     o.conductivity = false;
     o.integrator = it;
-    Simulation sim(o, disordered_box(o, 5));
+    Simulation sim(o, test::disordered_box(o, 2000, 5));
     const double E0 = sim.conserved().total();
     double worst = 0;
     for (int k = 0; k < 40; ++k) {
@@ -95,7 +65,7 @@ TEST(Conservation, ViscosityAndConductivityConserveEnergy) {
   // Dissipative terms turn kinetic into thermal energy pair by pair; the total changes only by
   // the time-integration error (leapfrog, ~1e-5 relative over 40 steps here; bound 1e-4).
   SphOptions o;
-  Simulation sim(o, disordered_box(o, 9));
+  Simulation sim(o, test::disordered_box(o, 2000, 9));
   const double E0 = sim.conserved().total(), K0 = sim.conserved().kinetic;
   for (int k = 0; k < 40; ++k) sim.step(1e9);
   EXPECT_NEAR(sim.conserved().total() / E0, 1.0, 1e-4);

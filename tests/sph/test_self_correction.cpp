@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 #include <unordered_map>
 
+#include "disordered_box.hpp"
 #include "orbita/core/config.hpp"
 #include "orbita/sph/hydro.hpp"
 #include "orbita/sph/kernels.hpp"
@@ -92,28 +92,6 @@ TEST(SelfCorrection, EpsilonPerModeKernelAndDimension) {
   EXPECT_THROW(make_hydro(o, Box{}), InputError);  // the setup's dimension decides
 }
 
-// Displaced fcc particles in the periodic unit box with random velocities (every particle's
-// neighbourhood different, so rho, h and Omega vary from particle to particle).
-InitialConditions disordered(const SphOptions& o, double n, unsigned seed) {
-  UniformParams p;
-  p.n = n;
-  InitialConditions ic = uniform_setup(p, o);
-  std::mt19937 rng(seed);
-  const double dx = std::cbrt(1.0 / static_cast<double>(ic.gas.size()));
-  std::uniform_real_distribution<double> d(-0.25 * dx, 0.25 * dx), v(-0.3, 0.3);
-  GasState& g = ic.gas;
-  for (std::size_t i = 0; i < g.size(); ++i) {
-    g.x[i] = ic.box.wrap(0, g.x[i] + d(rng));
-    g.y[i] = ic.box.wrap(1, g.y[i] + d(rng));
-    g.z[i] = ic.box.wrap(2, g.z[i] + d(rng));
-    g.vx[i] = v(rng);
-    g.vy[i] = v(rng);
-    g.vz[i] = v(rng);
-    g.u[i] = 1.0 + 0.5 * std::sin(2 * M_PI * g.x[i]);
-  }
-  return ic;
-}
-
 SphOptions wendland_c2(SelfCorrection mode) {
   SphOptions o;
   o.kernel = KernelKind::wendland_c2;
@@ -143,7 +121,7 @@ TEST(SelfCorrection, SolverDensityAndOmegaAgainstBruteForce) {
   for (SelfCorrection mode : {SelfCorrection::dehnen_aly, SelfCorrection::none}) {
     SphOptions o = wendland_c2(mode);
     o.h_tolerance = 1e-12;
-    InitialConditions ic = disordered(o, 500, 11);
+    InitialConditions ic = test::disordered_box(o, 500, 11);
     std::unique_ptr<Hydro> hydro = make_hydro(o, ic.box);
     GasState g = ic.gas;
     hydro->density(g);
@@ -177,7 +155,7 @@ double continuity_mismatch(SelfCorrection mode) {
   o.h_tolerance = 1e-12;
   o.viscosity = false;
   o.conductivity = false;
-  InitialConditions ic = disordered(o, 500, 13);
+  InitialConditions ic = test::disordered_box(o, 500, 13);
   std::unique_ptr<Hydro> hydro = make_hydro(o, ic.box);
   GasState g = ic.gas;
   hydro->density(g);
@@ -223,22 +201,15 @@ Budget conservation(SelfCorrection mode, double courant, int steps) {
   o.viscosity = false;
   o.conductivity = false;
   o.courant = courant;
-  Simulation sim(o, disordered(o, 864, 5));
-  const GasState& g = sim.gas();
-  Vec3 F = Vec3::Zero();
-  double scale = 0;
-  for (std::size_t i = 0; i < g.size(); ++i) {
-    const Vec3 f = g.m[i] * Vec3(g.ax[i], g.ay[i], g.az[i]);
-    F += f;
-    scale += f.norm();
-  }
+  Simulation sim(o, test::disordered_box(o, 864, 5));
+  const double net = test::net_force_fraction(sim.gas());
   const double E0 = sim.conserved().total();
   double worst = 0;
   for (int k = 0; k < steps; ++k) {
     sim.step(1e9);
     worst = std::max(worst, std::abs(sim.conserved().total() / E0 - 1.0));
   }
-  return {F.norm() / scale, worst};
+  return {net, worst};
 }
 
 TEST(SelfCorrection, MomentumAndEnergyConserved) {
@@ -318,7 +289,7 @@ TEST(SelfCorrection, FixedHModesSubtractTheSelfTerm) {
                off = wendland_c2(SelfCorrection::none);
     on.h_mode = off.h_mode = hm;
     if (hm == HMode::global) on.h0 = off.h0 = 0.2;
-    InitialConditions ic = disordered(on, 500, 17);
+    InitialConditions ic = test::disordered_box(on, 500, 17);
     GasState a = ic.gas, b = ic.gas;
     make_hydro(on, ic.box)->density(a);
     make_hydro(off, ic.box)->density(b);

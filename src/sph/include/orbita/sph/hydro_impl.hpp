@@ -53,24 +53,12 @@ class HydroImpl final : public Hydro {
       mark_active_leaves(s);
     }
     auto t = timers_.scope("density");
-    if (opt_.h_mode == HMode::global) {
+    const bool global = opt_.h_mode == HMode::global;
+    const double mmean = global ? mean_mass(s) : 0.0;
+    if (global) {
       if (h_global_ <= 0) h_global_ = s.h.empty() ? 0.0 : s.h[0];
       std::fill(s.h.begin(), s.h.end(), h_global_);
-      // h = h0 / <rho>^(1/d) = eta_eff (<m>/<rho>)^(1/d): the correction's N_H follows h0.
-      if (opt_.h0 > 0 && self_eps_ > 0 && n > 0) {
-        double mmean = 0;
-        for (std::size_t i = 0; i < n; ++i) mmean += s.m[i];
-        mmean /= static_cast<double>(n);
-        const double eta_eff = opt_.h0 / std::pow(mmean, 1.0 / Dim);
-        try {
-          self_eps_ = self_correction_epsilon(opt_.self_correction, opt_.kernel, Dim, R, eta_eff);
-        } catch (const InputError&) {  // the same eps >= 1 failure, but the key to change is h0
-          throw InputError("[sph] h0 = " + std::to_string(opt_.h0) + " gives h = " +
-                           std::to_string(eta_eff) +
-                           " (m/rho)^(1/3): too few neighbours for the Dehnen & Aly correction "
-                           "(eps >= 1); raise h0 or set self_correction = \"none\"");
-        }
-      }
+      if (opt_.h0 > 0 && self_eps_ > 0 && n > 0) set_epsilon_from_h0(mmean);
     }
     tree_.update_hmax(s.h.data());
     std::uint64_t count = 0;
@@ -91,15 +79,11 @@ class HydroImpl final : public Hydro {
     if (failed) throw RunError("SPH smoothing-length iteration did not converge");
     density_interactions_ = count;
     tree_.update_hmax(s.h.data());
-    if (opt_.h_mode == HMode::global) {
+    if (global) {
       // Lecture: h = h0 / <rho>^(1/d), used from the next density evaluation on.
-      double mean = 0, mmean = 0;
-      for (std::size_t i = 0; i < n; ++i) {
-        mean += s.rho[i];
-        mmean += s.m[i];
-      }
+      double mean = 0;
+      for (std::size_t i = 0; i < n; ++i) mean += s.rho[i];
       mean /= static_cast<double>(n);
-      mmean /= static_cast<double>(n);
       const double h0 = opt_.h0 > 0 ? opt_.h0 : opt_.eta * std::pow(mmean, 1.0 / Dim);
       h_global_ = h0 / std::pow(mean, 1.0 / Dim);
     }
@@ -172,6 +156,25 @@ class HydroImpl final : public Hydro {
   void set_global_h(double h) override { h_global_ = h; }
 
  private:
+  static double mean_mass(const GasState& s) {
+    double m = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) m += s.m[i];
+    return s.size() > 0 ? m / static_cast<double>(s.size()) : 0.0;
+  }
+
+  // Global h = h0 / <rho>^(1/d) = eta_eff (<m>/<rho>)^(1/d): the correction's N_H follows h0.
+  void set_epsilon_from_h0(double mmean) {
+    const double eta_eff = opt_.h0 / std::pow(mmean, 1.0 / Dim);
+    try {
+      self_eps_ = self_correction_epsilon(opt_.self_correction, opt_.kernel, Dim, R, eta_eff);
+    } catch (const InputError&) {  // the same eps >= 1 failure, but the key to change is h0
+      throw InputError("[sph] h0 = " + std::to_string(opt_.h0) + " gives h = " +
+                       std::to_string(eta_eff) +
+                       " (m/rho)^(1/3): too few neighbours for the Dehnen & Aly correction "
+                       "(eps >= 1); raise h0 or set self_correction = \"none\"");
+    }
+  }
+
   struct Sum {
     double rho = 0, drhodh = 0;
     int n = 0;

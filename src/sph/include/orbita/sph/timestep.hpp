@@ -25,8 +25,7 @@ void update_viscosity_switch(const SphOptions& o, GasState& s, const std::vector
 // max(c_i, c_j) - beta w_ij seen in the force loop (s.vsig), at least c_i, times max(alpha_i, 1)
 // so that a viscosity parameter above 1 shortens the step in proportion, as Phantom does.
 inline double courant_signal_speed(const GasState& s, std::size_t i) {
-  const double a = s.alpha.size() > i ? s.alpha[i] : 0.0;
-  return std::max(s.vsig[i], s.cs[i]) * std::max(a, 1.0);
+  return std::max(s.vsig[i], s.cs[i]) * std::max(s.alpha[i], 1.0);
 }
 
 // min over particles of C_cour h/v and C_force sqrt(h/|a|) (Price et al. 2018, eqs. 73-74),
