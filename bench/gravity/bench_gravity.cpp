@@ -7,10 +7,10 @@
 #include <omp.h>
 
 #include <chrono>
-#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -31,7 +31,8 @@ struct TreeTime {
 };
 
 // Best of repeated runs (at least `reps`, and for at least 0.3 s): the machine is shared, the
-// minimum is the least disturbed figure. Accelerations only (no potential), as an SPH step calls it.
+// minimum is the least disturbed figure. Accelerations only (no potential), as an SPH step calls
+// it.
 TreeTime time_tree(const test::Gas& g, const TreeOptions& o, int reps) {
   TreeTime best{1e300, 1e300, 1e300};
   std::vector<double> ax(g.size()), ay(g.size()), az(g.size());
@@ -87,16 +88,19 @@ int main(int argc, char** argv) {
   bool large = false;
   TreeOptions o;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--large")) large = true;
-    else if (!std::strcmp(argv[i], "--theta") && i + 1 < argc) o.theta = std::atof(argv[++i]);
+    if (!std::strcmp(argv[i], "--large"))
+      large = true;
+    else if (!std::strcmp(argv[i], "--theta") && i + 1 < argc)
+      o.theta = std::atof(argv[++i]);
     else {
       std::fprintf(stderr, "usage: %s [--large] [--theta T]\n", argv[0]);
       return 2;
     }
   }
-  std::printf("gravity bench: %d OpenMP threads, theta %.2f, kernel softening (cubic), quadrupole;"
-              " 1-min load average %s (wall-clock figures scale with machine load)\n",
-              omp_get_max_threads(), o.theta, load_average().c_str());
+  std::printf(
+      "gravity bench: %d OpenMP threads, theta %.2f, kernel softening (cubic), quadrupole;"
+      " 1-min load average %s (wall-clock figures scale with machine load)\n",
+      omp_get_max_threads(), o.theta, load_average().c_str());
 
   std::printf("\ncrossover scan (us per particle, CPU time):\n%8s %10s %10s\n", "N", "tree",
               "direct");
@@ -107,17 +111,21 @@ int main(int argc, char** argv) {
     double td = 0;
     time_direct(g, o, td);
     std::printf("%8zu %10.3f %10.3f\n", n, 1e6 * tt, 1e6 * td);
-    if (tt >= td) crossover = 0;  // crossover = first N from which the tree wins at every larger N
-    else if (crossover == 0) crossover = n;
+    if (tt >= td)
+      crossover = 0;  // crossover = first N from which the tree wins at every larger N
+    else if (crossover == 0)
+      crossover = n;
   }
   if (crossover)
     std::printf("crossover: the tree is faster for every scanned N >= %zu\n", crossover);
   else
     std::printf("crossover: above the scanned range\n");
 
-  std::printf("\nwall-clock and CPU (all threads) microseconds per particle; speed-up from CPU time\n"
-              "%8s %10s %10s %12s %10s %12s %12s %10s\n", "N", "build_us", "tree_us", "tree_cpu_us",
-              "direct_us", "direct_cpu_us", "direct_all_s", "speedup");
+  std::printf(
+      "\nwall-clock and CPU (all threads) microseconds per particle; speed-up from CPU time\n"
+      "%8s %10s %10s %12s %10s %12s %12s %10s\n",
+      "N", "build_us", "tree_us", "tree_cpu_us", "direct_us", "direct_cpu_us", "direct_all_s",
+      "speedup");
   std::vector<std::size_t> sizes{10000, 100000};
   if (large) sizes.push_back(1000000);
   for (const std::size_t n : sizes) {
@@ -146,9 +154,10 @@ int main(int argc, char** argv) {
     }
     const TreeTime t = time_tree(g, o, 10);
     const WalkCounts c = Tree(g.view(), o).count_interactions();
-    std::printf("\nEvrard sphere N = %zu: tree gravity %.3f us per particle wall (%.3f us CPU, build "
-                "%.3f us), %.2f ms per step\n", n, 1e6 * t.total / n, 1e6 * t.cpu / n,
-                1e6 * t.build / n, 1e3 * t.total);
+    std::printf(
+        "\nEvrard sphere N = %zu: tree gravity %.3f us per particle wall (%.3f us CPU, build "
+        "%.3f us), %.2f ms per step\n",
+        n, 1e6 * t.total / n, 1e6 * t.cpu / n, 1e6 * t.build / n, 1e3 * t.total);
     std::printf("  per particle: %.0f multipoles, %.0f far + %.0f near particle pairs\n", c.nodes,
                 c.far, c.near);
   }

@@ -10,8 +10,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <cstdlib>
+#include <ctime>
 #include <random>
 #include <string>
 
@@ -71,7 +71,8 @@ Times seconds(F&& f, int repeats = 3) {
     const auto t0 = std::chrono::steady_clock::now();
     const std::clock_t c0 = std::clock();
     f();
-    best.wall = std::min(best.wall, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    best.wall = std::min(
+        best.wall, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     best.cpu = std::min(best.cpu, double(std::clock() - c0) / CLOCKS_PER_SEC);
   }
   return best;
@@ -104,11 +105,12 @@ int main(int argc, char** argv) {
   const std::size_t n_one = one ? std::size_t(std::atof(argv[1])) : 0;
   const int res_one = one ? std::atoi(argv[2]) : 0;
   const ProjectedKernel kernel(sph::KernelKind::cubic);
-  std::printf("# targets: 1e6 -> 1024^2 column <= 1 s on 2 threads, 128^3 grid <= 3 s, with exact\n"
-              "# sub-pixel mass; SPLASH 3.6.0 on this machine kind: 5.8 s (column, 1 thread) and\n"
-              "# 22.5 s (grid, 2 threads). Times: minimum of 3 runs (wall) and of their CPU time.\n");
-  std::printf("%-8s %-9s %-8s %7s %10s %10s %12s %12s\n", "what", "particles", "pixels",
-              "threads", "wall [s]", "cpu [s]", "check", "cpu ns/pair");
+  std::printf(
+      "# targets: 1e6 -> 1024^2 column <= 1 s on 2 threads, 128^3 grid <= 3 s, with exact\n"
+      "# sub-pixel mass; SPLASH 3.6.0 on this machine kind: 5.8 s (column, 1 thread) and\n"
+      "# 22.5 s (grid, 2 threads). Times: minimum of 3 runs (wall) and of their CPU time.\n");
+  std::printf("%-8s %-9s %-8s %7s %10s %10s %12s %12s\n", "what", "particles", "pixels", "threads",
+              "wall [s]", "cpu [s]", "check", "cpu ns/pair");
   for (std::size_t n : {std::size_t(100000), std::size_t(1000000)}) {
     if (quick && n > 100000) break;
     if (one) n = n_one;

@@ -24,9 +24,11 @@ int main(int argc, char** argv) {
   const double n = argc > 1 ? std::atof(argv[1]) : 10659;
   const double t_end = argc > 2 ? std::atof(argv[2]) : 3.0;
   // Another gravity scene (cloud, disc) may be timed with scene=PATH as the third argument.
-  std::filesystem::path scene = std::filesystem::path(__FILE__).parent_path() / "../../scenes/evrard_collapse.toml";
+  std::filesystem::path scene =
+      std::filesystem::path(__FILE__).parent_path() / "../../scenes/evrard_collapse.toml";
   int first = 3;
-  if (argc > 3 && std::string(argv[3]).rfind("scene=", 0) == 0) scene = std::string(argv[3]).substr(6), first = 4;
+  if (argc > 3 && std::string(argv[3]).rfind("scene=", 0) == 0)
+    scene = std::string(argv[3]).substr(6), first = 4;
   Config cfg = Config::load(scene);
   cfg.set("setup.n_particles=" + std::to_string(static_cast<long>(n)));
   for (int k = first; k < argc; ++k) cfg.set(argv[k]);
@@ -39,7 +41,8 @@ int main(int argc, char** argv) {
   cfg.finish();
   const double E0 = sys->energies().total();
   const auto start = std::chrono::steady_clock::now();
-  const std::clock_t cpu0 = std::clock();  // process CPU time, all threads: honest on a shared machine
+  const std::clock_t cpu0 =
+      std::clock();  // process CPU time, all threads: honest on a shared machine
   double max_err = 0, next_check = 0.1;
   while (sys->time() < t_end) {
     sys->step(std::min(t_end, next_check));
@@ -49,23 +52,29 @@ int main(int argc, char** argv) {
       next_check += 0.1;
     }
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   const double err = std::abs(sys->energies().total() - E0) / std::abs(E0);
   const auto& in = sys->integrator();
   const double updates = static_cast<double>(in.particle_updates());
   std::printf("%s, N = %zu, to t = %.2f\n", scene.stem().c_str(), sys->gas().size(), t_end);
-  std::printf("  wall time          %.1f s   (Phantom 172 s, target <= 115 s at N = 10659, t = 3)\n", wall);
+  std::printf(
+      "  wall time          %.1f s   (Phantom 172 s, target <= 115 s at N = 10659, t = 3)\n", wall);
   std::printf("  CPU time           %.1f s   (all threads)\n", cpu);
-  std::printf("  steps (blocks)     %llu      (Phantom 817)\n", static_cast<unsigned long long>(sys->steps()));
+  std::printf("  steps (blocks)     %llu      (Phantom 817)\n",
+              static_cast<unsigned long long>(sys->steps()));
   std::printf("  substeps           %llu\n", static_cast<unsigned long long>(in.substeps()));
-  std::printf("  particle updates   %.4g  (%.1f per particle)\n", updates, updates / sys->gas().size());
-  std::printf("  per particle-update %.2f us  (Phantom 19.7 us per particle-step)\n", 1e6 * wall / updates);
+  std::printf("  particle updates   %.4g  (%.1f per particle)\n", updates,
+              updates / sys->gas().size());
+  std::printf("  per particle-update %.2f us  (Phantom 19.7 us per particle-step)\n",
+              1e6 * wall / updates);
   std::printf("  |dE/E| at t_end    %.3e (Phantom 5.1e-3), max over t %.3e\n", err, max_err);
   const auto& led = sys->accretion_ledger();
   std::printf("  point masses       %zu (%llu gas particles accreted)\n", sys->points().size(),
               static_cast<unsigned long long>(led.accreted));
   for (const auto& m : sys->take_messages()) std::printf("    %s\n", m.c_str());
-  for (const auto& [name, t] : sys->timers().phases()) std::printf("  %-18s %.1f s\n", name.c_str(), t);
+  for (const auto& [name, t] : sys->timers().phases())
+    std::printf("  %-18s %.1f s\n", name.c_str(), t);
   return 0;
 }

@@ -7,10 +7,10 @@
 // For each lattice size n^3: runs the blast to t = 0.005 (so that the shock is resolved and h
 // varies; by default with individual time steps, which costs ~1-3 updates per particle instead
 // of ~N^(1/3) full steps), then for each thread count times `steps` global steps from that state
-// (default: 1e7 / N steps clamped to 3..20, i.e. 20 steps up to 64^3 and 5 at 128^3) and reports particle-steps/s, force-loop
-// pair interactions/s, both also per CPU-second, time per phase (orbita::PhaseTimers) and bytes
-// per particle (sedov_throughput.hpp). --big adds 128^3. Reference (this machine): Phantom,
-// 44,928 particles, cubic kernel, 2 threads: 1.56e5 particle-steps/s.
+// (default: 1e7 / N steps clamped to 3..20, i.e. 20 steps up to 64^3 and 5 at 128^3) and reports
+// particle-steps/s, force-loop pair interactions/s, both also per CPU-second, time per phase
+// (orbita::PhaseTimers) and bytes per particle (sedov_throughput.hpp). --big adds 128^3. Reference
+// (this machine): Phantom, 44,928 particles, cubic kernel, 2 threads: 1.56e5 particle-steps/s.
 // --timesteps instead runs the blast from t = 0 with global and with individual time steps and
 // reports particle updates per second and the work saved (timestep_comparison.hpp).
 #include <cstdio>
@@ -59,16 +59,26 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--sizes") sizes = parse_list(next());
-    else if (a == "--threads") tp.threads = parse_list(next());
-    else if (a == "--steps") tp.steps = std::atoi(next());
-    else if (a == "--big") sizes.push_back(128);
-    else if (a == "--kernel") tp.kernel = parse_kernel(next());
-    else if (a == "--warmup") tp.warmup = parse_warmup(next());
-    else if (a == "--t-warm") tp.t_warm = std::atof(next());
-    else if (a == "--timesteps") timesteps = true;
-    else if (a == "--t-end") t_end = std::atof(next());
-    else if (a == "--outputs") outputs = std::atoi(next());
+    if (a == "--sizes")
+      sizes = parse_list(next());
+    else if (a == "--threads")
+      tp.threads = parse_list(next());
+    else if (a == "--steps")
+      tp.steps = std::atoi(next());
+    else if (a == "--big")
+      sizes.push_back(128);
+    else if (a == "--kernel")
+      tp.kernel = parse_kernel(next());
+    else if (a == "--warmup")
+      tp.warmup = parse_warmup(next());
+    else if (a == "--t-warm")
+      tp.t_warm = std::atof(next());
+    else if (a == "--timesteps")
+      timesteps = true;
+    else if (a == "--t-end")
+      t_end = std::atof(next());
+    else if (a == "--outputs")
+      outputs = std::atoi(next());
     else {
       std::fprintf(stderr,
                    "usage: bench_sph [--sizes 32,64] [--threads 1,2] [--steps N] [--big] "

@@ -72,15 +72,14 @@ InitialConditions warm_state(const ThroughputParams& p, int threads) {
   const auto& dts = sim.gas().dt_stable;
   const double dt0 = *std::min_element(dts.begin(), dts.end());
   sim.run_to(p.t_warm);
-  std::printf("sedov %d^3: setup %.2f s, first density/forces %.2f s, warm-up to t = %g with %s "
-              "steps (smallest first step %.2e): %llu steps, %llu substeps, %.1f updates/particle, "
-              "%.1f s wall, %.1f s CPU (%d threads)\n",
-              p.n, setup, init, p.t_warm,
-              p.warmup == Warmup::individual ? "individual" : "global", dt0,
-              static_cast<unsigned long long>(sim.steps()),
-              static_cast<unsigned long long>(sim.substeps()),
-              static_cast<double>(sim.particle_updates()) / static_cast<double>(sim.gas().size()),
-              seconds_since(w0), cpu_seconds() - c0, threads);
+  std::printf(
+      "sedov %d^3: setup %.2f s, first density/forces %.2f s, warm-up to t = %g with %s "
+      "steps (smallest first step %.2e): %llu steps, %llu substeps, %.1f updates/particle, "
+      "%.1f s wall, %.1f s CPU (%d threads)\n",
+      p.n, setup, init, p.t_warm, p.warmup == Warmup::individual ? "individual" : "global", dt0,
+      static_cast<unsigned long long>(sim.steps()), static_cast<unsigned long long>(sim.substeps()),
+      static_cast<double>(sim.particle_updates()) / static_cast<double>(sim.gas().size()),
+      seconds_since(w0), cpu_seconds() - c0, threads);
   std::printf("    warm-up phases (including the first pass):");
   double phases = 0;
   for (const auto& [name, t] : sim.hydro().timers().phases()) {
@@ -114,20 +113,23 @@ void timed_run(const ThroughputParams& p, const InitialConditions& warm, int thr
   const double cpu = cpu_seconds() - c0;
   const double heap = (heap_bytes() - heap0) / N;
   const double ps = N * steps;
-  std::printf("sedov %d^3 (%zu particles, %s) threads %d, %d steps: %.3e particle-steps/s, "
-              "%.3e pairs/s, %.1f neighbours, t = %.4f\n",
-              p.n, sim.gas().size(), std::string(kernel_name(p.kernel)).c_str(), threads, steps,
-              ps / wall, pairs / wall, pairs / ps, sim.time());
+  std::printf(
+      "sedov %d^3 (%zu particles, %s) threads %d, %d steps: %.3e particle-steps/s, "
+      "%.3e pairs/s, %.1f neighbours, t = %.4f\n",
+      p.n, sim.gas().size(), std::string(kernel_name(p.kernel)).c_str(), threads, steps, ps / wall,
+      pairs / wall, pairs / ps, sim.time());
   // On a shared machine wall time includes waiting for a core; CPU time does not. The
   // per-CPU-second rate x threads is what an idle machine would give with perfect scaling.
-  std::printf("    CPU %.2f s for %.2f s wall (%.2f cores busy): %.3e particle-steps per "
-              "CPU-second, %.3e pairs per CPU-second\n",
-              cpu, wall, cpu / wall, ps / cpu, pairs / cpu);
+  std::printf(
+      "    CPU %.2f s for %.2f s wall (%.2f cores busy): %.3e particle-steps per "
+      "CPU-second, %.3e pairs per CPU-second\n",
+      cpu, wall, cpu / wall, ps / cpu, pairs / cpu);
   std::printf("    density kernel sums per particle-step: %.2f (Newton-Raphson iterations)\n",
               dpairs / (pairs / ps) / ps);
-  std::printf("    memory: %.0f bytes/particle in GasState, %.0f bytes/particle of heap held by "
-              "the simulation (state, tree, solver and integrator scratch)\n",
-              state_bytes(sim.gas()), heap);
+  std::printf(
+      "    memory: %.0f bytes/particle in GasState, %.0f bytes/particle of heap held by "
+      "the simulation (state, tree, solver and integrator scratch)\n",
+      state_bytes(sim.gas()), heap);
   const auto& after = sim.hydro().timers().phases();
   double phases = 0;
   for (std::size_t i = 0; i < after.size(); ++i) {

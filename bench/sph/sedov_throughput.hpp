@@ -14,10 +14,10 @@ namespace orbita::sph::bench {
 enum class Warmup { individual, global };
 
 struct ThroughputParams {
-  int n = 32;                   // n^3 particles on a cubic lattice
+  int n = 32;  // n^3 particles on a cubic lattice
   std::vector<int> threads{1, 2};
-  int steps = 0;                // timed steps; 0: 1e7 / N clamped to 3..20
-  double t_warm = 0.005;        // the timed steps start here (shock radius ~0.14)
+  int steps = 0;          // timed steps; 0: 1e7 / N clamped to 3..20
+  double t_warm = 0.005;  // the timed steps start here (shock radius ~0.14)
   KernelKind kernel = KernelKind::cubic;
   Warmup warmup = Warmup::individual;
 };

@@ -44,20 +44,20 @@ void run_one(int n, bool individual, double t_end, int outputs) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   const double cpu = cpu_seconds() - c0;
   const double updates = static_cast<double>(sim.particle_updates());
-  std::printf("  %-10s %8.2f s wall %8.2f s CPU  %5llu blocks %6llu substeps  deepest bin %2d  "
-              "%.3e particle updates (%.1f per particle)  %.3e updates/s wall  %.3e per "
-              "CPU-s  max |dE/E0| %.2e\n",
-              individual ? "individual" : "global", wall, cpu,
-              static_cast<unsigned long long>(sim.steps()),
-              static_cast<unsigned long long>(sim.substeps()), individual ? max_bin : 0, updates,
-              updates / static_cast<double>(sim.gas().size()), updates / wall, updates / cpu,
-              worst);
+  std::printf(
+      "  %-10s %8.2f s wall %8.2f s CPU  %5llu blocks %6llu substeps  deepest bin %2d  "
+      "%.3e particle updates (%.1f per particle)  %.3e updates/s wall  %.3e per "
+      "CPU-s  max |dE/E0| %.2e\n",
+      individual ? "individual" : "global", wall, cpu, static_cast<unsigned long long>(sim.steps()),
+      static_cast<unsigned long long>(sim.substeps()), individual ? max_bin : 0, updates,
+      updates / static_cast<double>(sim.gas().size()), updates / wall, updates / cpu, worst);
   double phases = 0;
   for (const auto& [name, t] : sim.hydro().timers().phases()) {
     std::printf("      %-10s %7.3f s\n", name.c_str(), t);
     phases += t;
   }
-  std::printf("      %-10s %7.3f s (integrator loops, limiter, EOS, setup)\n", "rest", wall - phases);
+  std::printf("      %-10s %7.3f s (integrator loops, limiter, EOS, setup)\n", "rest",
+              wall - phases);
   std::fflush(stdout);
 }
 
@@ -65,9 +65,10 @@ void run_one(int n, bool individual, double t_end, int outputs) {
 
 void compare_timesteps(int n, int threads, double t_end, int outputs) {
   omp_set_num_threads(threads);
-  std::printf("sedov %d^3, %d threads, t = 0 -> %g in %d output intervals (wall time includes "
-              "setup and waiting for a core on a shared machine):\n",
-              n, threads, t_end, outputs);
+  std::printf(
+      "sedov %d^3, %d threads, t = 0 -> %g in %d output intervals (wall time includes "
+      "setup and waiting for a core on a shared machine):\n",
+      n, threads, t_end, outputs);
   run_one(n, false, t_end, outputs);
   run_one(n, true, t_end, outputs);
 }

@@ -66,7 +66,8 @@ Rgb from_lab(const Lab& lab) {
                          0.0556434 * xyz[0] - 0.2040259 * xyz[1] + 1.0572252 * xyz[2]};
   Rgb c{};
   for (int i = 0; i < 3; ++i)
-    c[i] = std::uint8_t(std::lround(255 * std::clamp(linear_to_srgb(std::max(0.0, lin[i])), 0.0, 1.0)));
+    c[i] = std::uint8_t(
+        std::lround(255 * std::clamp(linear_to_srgb(std::max(0.0, lin[i])), 0.0, 1.0)));
   return c;
 }
 
@@ -120,10 +121,14 @@ const std::vector<Rgb>& table(Colormap map) {
       tabulate(kViridis, true), tabulate(kInferno, true), tabulate(kMagma, true),
       tabulate(kDiverging, false)};
   switch (map) {
-    case Colormap::viridis: return tables[0];
-    case Colormap::inferno: return tables[1];
-    case Colormap::magma: return tables[2];
-    case Colormap::diverging: return tables[3];
+    case Colormap::viridis:
+      return tables[0];
+    case Colormap::inferno:
+      return tables[1];
+    case Colormap::magma:
+      return tables[2];
+    case Colormap::diverging:
+      return tables[3];
   }
   return tables[0];
 }

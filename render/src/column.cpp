@@ -21,7 +21,8 @@ void check(const PlaneSpec& s) {
 //   Psi(i, j) = sign(X_i) G(|X_i|, Y_j) on the vertical one,
 // with (X_i, Y_j) the vertex relative to the particle in units of h. The counter-clockwise edge sum
 // of the signed triangle integrals of pixel (i, j) is
-//   Phi(i+1,j+1) - Phi(i,j+1) - Phi(i+1,j) + Phi(i,j) + Psi(i+1,j+1) - Psi(i+1,j) - Psi(i,j+1) + Psi(i,j).
+//   Phi(i+1,j+1) - Phi(i,j+1) - Phi(i+1,j) + Phi(i,j) + Psi(i+1,j+1) - Psi(i+1,j) - Psi(i,j+1) +
+//   Psi(i,j).
 struct Scratch {
   std::vector<double> X, Y, phi, psi, val;
   std::vector<ProjectedKernel::Line> hline, vline;
@@ -81,9 +82,9 @@ void deposit_exact(const ProjectedKernel& k, const PlaneSpec& s, double u, doubl
   const double R = k.radius();
   sc.span.assign(2 * std::size_t(nj), 0);
   for (int b = 0; b + 1 < nj; ++b) {
-    const double ymin = (sc.Y[b] <= 0 && sc.Y[b + 1] >= 0) ? 0.0
-                                                           : std::min(std::abs(sc.Y[b]),
-                                                                      std::abs(sc.Y[b + 1]));
+    const double ymin = (sc.Y[b] <= 0 && sc.Y[b + 1] >= 0)
+                            ? 0.0
+                            : std::min(std::abs(sc.Y[b]), std::abs(sc.Y[b + 1]));
     if (ymin >= R) continue;
     const double c = std::sqrt(R * R - ymin * ymin);
     int lo = 0, hi = ni - 1;
@@ -106,8 +107,10 @@ void deposit_exact(const ProjectedKernel& k, const PlaneSpec& s, double u, doubl
       // One atan per vertex: atan(|X|/|Y|) + atan(|Y|/|X|) = pi/2.
       double tx = 0, ty = 0;  // atan(|X| / |Y|), atan(|Y| / |X|)
       if (ax > 0 && ay > 0) {
-        if (ax <= ay) tx = std::atan(ax / ay), ty = kHalfPi - tx;
-        else ty = std::atan(ay / ax), tx = kHalfPi - ty;
+        if (ax <= ay)
+          tx = std::atan(ax / ay), ty = kHalfPi - tx;
+        else
+          ty = std::atan(ay / ax), tx = kHalfPi - ty;
       }
       sc.phi[q] = std::copysign(1.0, Y) * k.G_atan(sc.hline[b], X, tx);
       sc.psi[q] = std::copysign(1.0, X) * k.G_atan(sc.vline[a], Y, ty);
@@ -121,8 +124,8 @@ void deposit_exact(const ProjectedKernel& k, const PlaneSpec& s, double u, doubl
     const double* q0 = sc.psi.data() + std::size_t(b) * ni;
     const double* q1 = q0 + ni;
     for (int a = sc.span[2 * b]; a < sc.span[2 * b + 1]; ++a) {
-      const double frac = (p1[a + 1] - p1[a]) - (p0[a + 1] - p0[a]) + (q1[a + 1] - q0[a + 1]) -
-                          (q1[a] - q0[a]);
+      const double frac =
+          (p1[a + 1] - p1[a]) - (p0[a + 1] - p0[a]) + (q1[a + 1] - q0[a + 1]) - (q1[a] - q0[a]);
       row[a] += scale * frac;
     }
   }
@@ -142,11 +145,10 @@ void add_rescaled(const ProjectedKernel& k, const PlaneSpec& s, double u, double
   const double R = k.radius() / hinv;
   const bool whole = s.x0 + bx.i0 * dx <= u - R && s.x0 + bx.i1 * dx >= u + R &&
                      s.y0 + bx.j0 * dy <= v - R && s.y0 + bx.j1 * dy >= v + R;
-  const double frac = whole ? 1.0
-                            : rectangle_fraction(k, (s.x0 + bx.i0 * dx - u) * hinv,
-                                                 (s.x0 + bx.i1 * dx - u) * hinv,
-                                                 (s.y0 + bx.j0 * dy - v) * hinv,
-                                                 (s.y0 + bx.j1 * dy - v) * hinv);
+  const double frac =
+      whole ? 1.0
+            : rectangle_fraction(k, (s.x0 + bx.i0 * dx - u) * hinv, (s.x0 + bx.i1 * dx - u) * hinv,
+                                 (s.y0 + bx.j0 * dy - v) * hinv, (s.y0 + bx.j1 * dy - v) * hinv);
   const double scale = weight * frac / (sum * dx * dy);
   for (int b = 0; b < nj; ++b) {
     double* row = img + std::size_t(bx.j0 + b) * s.nx + bx.i0;
@@ -193,8 +195,8 @@ void deposit_sampled(const ProjectedKernel& k, const PlaneSpec& s, double u, dou
     // The pixel values first, their sum in a separate (vector) loop: a running sum here would
     // chain every pixel to the previous one's addition.
     for (int a = a0; a < a1; ++a)
-      val[a] = 0.25 * ((T.Y(xa2[a] + ya2) + T.Y(xb2[a] + ya2)) +
-                       (T.Y(xa2[a] + yb2) + T.Y(xb2[a] + yb2)));
+      val[a] = 0.25 *
+               ((T.Y(xa2[a] + ya2) + T.Y(xb2[a] + ya2)) + (T.Y(xa2[a] + yb2) + T.Y(xb2[a] + yb2)));
     double row_sum = 0;
 #pragma omp simd reduction(+ : row_sum)
     for (int a = a0; a < a1; ++a) row_sum += val[a];
@@ -248,10 +250,12 @@ void deposit(const ProjectedKernel& k, const PlaneSpec& s, double u, double v, d
   if (bx.empty()) return;
   const double pixel = std::min(dx, dy);
   const bool square = std::abs(dx - dy) <= 1e-12 * pixel;
-  if (h <= kExactMaxHOverPixel * pixel) deposit_exact(k, s, u, v, h, weight, bx, img, sc);
+  if (h <= kExactMaxHOverPixel * pixel)
+    deposit_exact(k, s, u, v, h, weight, bx, img, sc);
   else if (h <= kGaussMaxHOverPixel * pixel || !square)
     deposit_sampled(k, s, u, v, h, weight, bx, img, sc);
-  else deposit_midpoint(k, s, u, v, h, weight, bx, img, sc);
+  else
+    deposit_midpoint(k, s, u, v, h, weight, bx, img, sc);
 }
 
 // Multi-resolution deposit. Level l has pixels 2^l times larger than the image's (same extent,
@@ -264,9 +268,9 @@ constexpr double kPyramidHOverPixel = 8.0;
 constexpr int kMaxLevels = 12;
 
 struct Pyramid {
-  int levels = 1;                          // level 0 = the image
+  int levels = 1;  // level 0 = the image
   int nx[kMaxLevels], ny[kMaxLevels];
-  std::size_t offset[kMaxLevels + 1];      // level l occupies [offset[l], offset[l+1])
+  std::size_t offset[kMaxLevels + 1];  // level l occupies [offset[l], offset[l+1])
 };
 
 Pyramid make_pyramid(const PlaneSpec& s, const std::vector<double>& h, bool enabled) {
@@ -370,8 +374,8 @@ Map2D column_sum(const SphSample& p, const std::vector<double>& weight, const Pl
   const Pyramid py = make_pyramid(s, p.h, method == ColumnMethod::pyramid);
   const double pixel = std::min((s.x1 - s.x0) / s.nx, (s.y1 - s.y0) / s.ny);
   PlaneSpec level_spec[kMaxLevels];
-  for (int l = 0; l < py.levels; ++l) level_spec[l] = s, level_spec[l].nx = py.nx[l],
-                                      level_spec[l].ny = py.ny[l];
+  for (int l = 0; l < py.levels; ++l)
+    level_spec[l] = s, level_spec[l].nx = py.nx[l], level_spec[l].ny = py.ny[l];
   detail::ThreadImages images(py.offset[py.levels], 1);
   const std::vector<std::size_t> order = detail::tile_order(p, s);
   const auto n = std::ptrdiff_t(p.u.size());
@@ -419,7 +423,8 @@ Map2D column_map(const SphSample& p, const PlaneSpec& s, const ProjectedKernel& 
   // Denominator weights w_j (m_j or m_j rho_j) and numerator weights w_j A_j (A = rho for the
   // density-weighted Density map): <A> = sum w A Y / sum w Y.
   std::vector<double> w(p.m.size());
-  for (std::size_t j = 0; j < w.size(); ++j) w[j] = by_rho && !p.density ? p.m[j] * p.rho[j] : p.m[j];
+  for (std::size_t j = 0; j < w.size(); ++j)
+    w[j] = by_rho && !p.density ? p.m[j] * p.rho[j] : p.m[j];
   Map2D den = column_sum(p, w, s, k, method);
   if (p.density && !by_rho) return den;  // Sigma
   const std::vector<double>& a = p.density ? p.rho : p.a;

@@ -2,19 +2,18 @@
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
-#include <vtkColorTransferFunction.h>
-#include <vtkFixedPointVolumeRayCastMapper.h>
-#include <vtkDoubleArray.h>
-#include <vtkFloatArray.h>
-#include <vtkPiecewiseFunction.h>
-#include <vtkVolume.h>
-#include <vtkVolumeProperty.h>
 #include <vtkCellArray.h>
+#include <vtkColorTransferFunction.h>
+#include <vtkDoubleArray.h>
+#include <vtkFixedPointVolumeRayCastMapper.h>
+#include <vtkFloatArray.h>
 #include <vtkImageActor.h>
 #include <vtkImageData.h>
 #include <vtkImageMapper3D.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
+#include <vtkPiecewiseFunction.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -26,8 +25,9 @@
 #include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
-#include <vtkPointData.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
 
 #include <algorithm>
 #include <cmath>
@@ -40,7 +40,7 @@ namespace {
 
 // Distinct body colours (Okabe & Ito 2008 colour-blind-safe palette, brightened for dark
 // backgrounds); body 0 (usually the star) is white-yellow.
-constexpr double kBodyColours[][3] = {{1.0, 0.95, 0.6}, {0.34, 0.71, 0.91}, {0.9, 0.62, 0.0},
+constexpr double kBodyColours[][3] = {{1.0, 0.95, 0.6},  {0.34, 0.71, 0.91}, {0.9, 0.62, 0.0},
                                       {0.0, 0.62, 0.45}, {0.94, 0.89, 0.26}, {0.8, 0.47, 0.65},
                                       {0.84, 0.37, 0.0}, {0.6, 0.6, 1.0}};
 
@@ -99,7 +99,9 @@ vtkSmartPointer<vtkImageActor> background_actor(const FrameScene& s) {
 }
 
 // Font size in pixels for a picture `height` pixels tall (16 px at 512).
-int font(int height, double at512) { return std::max(9, int(std::lround(at512 * height / 512.0))); }
+int font(int height, double at512) {
+  return std::max(9, int(std::lround(at512 * height / 512.0)));
+}
 
 // Colour-bar ticks at round values: every decade (or every second, third ... when there are more
 // than eight) of a log range, 1/2/5 x 10^k when it spans less than two decades, 1/2/5 x 10^k
@@ -109,14 +111,16 @@ std::vector<double> round_ticks(const ColourScale& sc) {
   if (!(sc.hi > sc.lo)) return t;
   if (sc.log) {
     if (!(sc.lo > 0)) return t;
-    const int k0 = int(std::ceil(std::log10(sc.lo) - 1e-9)), k1 = int(std::floor(std::log10(sc.hi) + 1e-9));
+    const int k0 = int(std::ceil(std::log10(sc.lo) - 1e-9)),
+              k1 = int(std::floor(std::log10(sc.hi) + 1e-9));
     const int every = std::max(1, (k1 - k0 + 8) / 8);
     if (k1 - k0 >= 1) {
       for (int k = k0; k <= k1; k += every) t.push_back(std::pow(10.0, k));
     } else {  // less than two decades: 1, 2, 5 x 10^k
       for (int k = k0 - 1; k <= k1; ++k)
         for (double m : {1.0, 2.0, 5.0})
-          if (const double x = m * std::pow(10.0, k); x >= sc.lo * (1 - 1e-9) && x <= sc.hi * (1 + 1e-9))
+          if (const double x = m * std::pow(10.0, k);
+              x >= sc.lo * (1 - 1e-9) && x <= sc.hi * (1 + 1e-9))
             t.push_back(x);
     }
   } else {
@@ -124,7 +128,8 @@ std::vector<double> round_ticks(const ColourScale& sc) {
     double step = p;
     for (double m : {2.0, 5.0, 10.0})
       if (step < raw) step = m * p;
-    for (double v = std::ceil(sc.lo / step - 1e-9) * step; v <= sc.hi * (1 + 1e-12) + 1e-300; v += step)
+    for (double v = std::ceil(sc.lo / step - 1e-9) * step; v <= sc.hi * (1 + 1e-12) + 1e-300;
+         v += step)
       t.push_back(std::abs(v) < 1e-12 * step ? 0.0 : v);
   }
   if (t.size() < 2) t.clear();
@@ -209,7 +214,8 @@ vtkSmartPointer<vtkActor> cloud_actor(const FrameScene& s, int height) {
 // no GPU extensions needed, so it runs on OSMesa) with emission-absorption compositing. Colour
 // from the colour map; opacity per unit length rises from 0 below t = 0.1 through 0.02 (t = 0.4)
 // and 0.15 (t = 0.7) to 1 at t = 1, so the densest gas is opaque and the envelope a haze that
-// the core shows through. The opacity unit distance is 1/60 of the view width, whatever the grid resolution.
+// the core shows through. The opacity unit distance is 1/60 of the view width, whatever the grid
+// resolution.
 vtkSmartPointer<vtkVolume> volume_actor(const FrameScene& s) {
   const Grid3D& g = *s.volume;
   vtkNew<vtkImageData> data;
@@ -287,8 +293,8 @@ RgbImage draw_frame(OffscreenContext& ctx, const FrameScene& s) {
   if (!s.bodies.empty()) {
     for (std::size_t b = 0; b < s.bodies.size(); ++b) {
       const std::vector<double> bw{b < s.bodies_w.size() ? s.bodies_w[b] : 0.5};
-      auto a = polyline_actor({s.bodies[b]}, kBodyColours[b % 8], 0.5, 1.0f, 1.0,
-                              in3d ? &bw : nullptr);
+      auto a =
+          polyline_actor({s.bodies[b]}, kBodyColours[b % 8], 0.5, 1.0f, 1.0, in3d ? &bw : nullptr);
       a->GetProperty()->SetPointSize(b == 0 ? 9.0f : 6.0f);
       a->GetProperty()->SetRepresentationToPoints();
       a->GetProperty()->RenderPointsAsSpheresOn();

@@ -17,14 +17,14 @@ using Point2 = std::array<double, 2>;
 
 struct FrameScene {
   double x0 = -1, x1 = 1, y0 = -1, y1 = 1;
-  const RgbImage* background = nullptr;  // stretched over the extent; null = dark background
+  const RgbImage* background = nullptr;     // stretched over the extent; null = dark background
   std::vector<std::vector<Point2>> trails;  // one polyline per body
   std::vector<Point2> bodies;
   // Depth w of the trail points and bodies, used by 3D views (empty: drawn in the image plane).
   std::vector<std::vector<double>> trails_w;
   std::vector<double> bodies_w;
-  std::string time_label;                    // top-left
-  double scale_bar = 0;                      // world length; 0 = none
+  std::string time_label;  // top-left
+  double scale_bar = 0;    // world length; 0 = none
   std::string scale_label;
   bool colour_bar = false;
   ColourScale scale;

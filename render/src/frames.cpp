@@ -30,8 +30,7 @@ detail::FrameScene base_scene(const ParticleGroupView* points, const io::Timeser
   const detail::PlaneAxes ax = detail::plane_axes(info.axis);
   if (points) {
     const FieldView* c = points->find("Coordinates");
-    if (!c || c->components != 3)
-      throw InputError("render: point masses have no Coordinates");
+    if (!c || c->components != 3) throw InputError("render: point masses have no Coordinates");
     for (std::size_t i = 0; i < points->count; ++i) {
       s.bodies.push_back({c->at(i, ax.u), c->at(i, ax.v)});
       s.bodies_w.push_back(c->at(i, ax.w));
@@ -120,6 +119,8 @@ RgbImage FrameRenderer::volume(const Grid3D& grid, const ColourScale& scale, Col
   return detail::draw_frame(impl_->ctx, s);
 }
 
-RgbImage FrameRenderer::plot(const PlotSpec& spec) { return detail::draw_plot(impl_->ctx, spec); }
+RgbImage FrameRenderer::plot(const PlotSpec& spec) {
+  return detail::draw_plot(impl_->ctx, spec);
+}
 
 }  // namespace orbita::render

@@ -13,9 +13,8 @@
 
 namespace orbita::render::detail {
 std::string field_title(const io::Snapshot& s, const RenderOptions& o) {
-  const std::string base = o.field.substr(0, o.field.rfind('.') == std::string::npos
-                                                 ? o.field.size()
-                                                 : o.field.rfind('.'));
+  const std::string base = o.field.substr(
+      0, o.field.rfind('.') == std::string::npos ? o.field.size() : o.field.rfind('.'));
   const io::Dataset* d = s.gas.find(base);
   if (!d) d = s.gas.find(o.field);
   const std::string unit = d ? s.units.label(d->info.dim) : "?";
@@ -37,7 +36,7 @@ std::vector<double> particle_values(const io::Snapshot& s, const RenderOptions& 
 }
 
 Grid3D grid_shape(const RenderOptions& o, const RunScan& scan) {
-  const int n = o.grid_side > 0 ? o.grid_side
+  const int n = o.grid_side > 0          ? o.grid_side
                 : o.mode == Mode::volume ? kAutoVolumeSide
                                          : std::min(o.resolution, kAutoGridSide);
   // Centred on the slice depth w0 (its middle layer is the grid-mode picture), deep enough for
@@ -55,7 +54,8 @@ Grid3D grid_shape(const RenderOptions& o, const RunScan& scan) {
 std::size_t check_grid_memory(std::size_t cells, bool shepard, int threads, std::size_t limit) {
   if (limit == 0) {
     const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
-    limit = pages > 0 && page > 0 ? std::size_t(pages) * std::size_t(page) / 2 : std::size_t(1) << 32;
+    limit =
+        pages > 0 && page > 0 ? std::size_t(pages) * std::size_t(page) / 2 : std::size_t(1) << 32;
   }
   const double buffers = double(threads + 1) * (shepard ? 2 : 1);
   const double bytes = 8.0 * double(cells) * buffers;
@@ -119,8 +119,8 @@ GasMap gas_map(const io::Snapshot& s, const RenderOptions& o, const RunScan& sca
       out.map = Map2D{n, n, plane.x0, plane.x1, plane.y0, plane.y1, {}};
       out.map.v.assign(g.v.begin() + std::ptrdiff_t(g.index(0, 0, nz / 2)),
                        g.v.begin() + std::ptrdiff_t(g.index(0, 0, nz / 2) + std::size_t(n) * n));
-      out.title = field_title(s, o) + " (grid " + std::to_string(n) + "^2 x " +
-                  std::to_string(nz) + ")";
+      out.title =
+          field_title(s, o) + " (grid " + std::to_string(n) + "^2 x " + std::to_string(nz) + ")";
       out.grid = std::move(g);
       break;
     }

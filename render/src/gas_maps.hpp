@@ -1,8 +1,8 @@
 #pragma once
 // The gas picture of one snapshot for a render mode: a Map2D on the run's view (and, in grid mode,
 // the 3D grid it is a slice of), with the title of its colour bar.
-#include <optional>
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,8 +31,7 @@ Grid3D grid_shape(const RenderOptions& o, const RunScan& scan);
 // Bytes grid_map needs for `cells` cells: 8 per cell for the result and for each thread's
 // buffer, twice with Shepard normalisation. Throws InputError naming --grid-side when that is
 // more than `limit` bytes (default: half of the physical memory).
-std::size_t check_grid_memory(std::size_t cells, bool shepard, int threads,
-                              std::size_t limit = 0);
+std::size_t check_grid_memory(std::size_t cells, bool shepard, int threads, std::size_t limit = 0);
 
 // "Pressure [M L^-1 T^-2]": the field and its code-unit dimension.
 std::string field_title(const io::Snapshot& s, const RenderOptions& o);

@@ -31,10 +31,12 @@ std::optional<std::string> encode_movie(const std::filesystem::path& dir, const 
   if (!ffmpeg) return "ffmpeg not found on PATH: frames written, no movie";
   const std::string pattern = (dir / (prefix + "*.png")).string();
   // Even frame sizes for yuv420p; glob input keeps index order of the zero-padded names.
-  std::vector<std::string> args{ffmpeg->string(), "-y", "-loglevel", "error",
-                                "-framerate", std::to_string(fps), "-pattern_type", "glob",
-                                "-i", pattern, "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2",
-                                "-c:v", "libx264", "-pix_fmt", "yuv420p", out.string()};
+  std::vector<std::string> args{ffmpeg->string(), "-y",         "-loglevel",
+                                "error",          "-framerate", std::to_string(fps),
+                                "-pattern_type",  "glob",       "-i",
+                                pattern,          "-vf",        "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+                                "-c:v",           "libx264",    "-pix_fmt",
+                                "yuv420p",        out.string()};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

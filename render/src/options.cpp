@@ -29,10 +29,11 @@ constexpr std::array<std::pair<const char*, Mode>, 6> kModes{{{"slice", Mode::sl
                                                               {"profile", Mode::profile}}};
 constexpr std::array<std::pair<const char*, Axis>, 3> kAxes{
     {{"x", Axis::x}, {"y", Axis::y}, {"z", Axis::z}}};
-constexpr std::array<std::pair<const char*, Colormap>, 4> kMaps{{{"viridis", Colormap::viridis},
-                                                                 {"inferno", Colormap::inferno},
-                                                                 {"magma", Colormap::magma},
-                                                                 {"diverging", Colormap::diverging}}};
+constexpr std::array<std::pair<const char*, Colormap>, 4> kMaps{
+    {{"viridis", Colormap::viridis},
+     {"inferno", Colormap::inferno},
+     {"magma", Colormap::magma},
+     {"diverging", Colormap::diverging}}};
 
 constexpr std::array<std::pair<const char*, ProjectionWeight>, 2> kWeights{
     {{"mass", ProjectionWeight::mass}, {"density", ProjectionWeight::density}}};
@@ -55,13 +56,27 @@ double parse_number(const std::string& s, const std::string& whole) {
 
 }  // namespace
 
-Mode parse_mode(const std::string& s) { return choose("mode", s, kModes); }
-Axis parse_axis(const std::string& s) { return choose("axis", s, kAxes); }
-Colormap parse_colormap(const std::string& s) { return choose("colour map", s, kMaps); }
-ProjectionWeight parse_weight(const std::string& s) { return choose("weight", s, kWeights); }
-std::string to_string(Mode m) { return name_of(m, kModes); }
-std::string to_string(Axis a) { return name_of(a, kAxes); }
-std::string to_string(Colormap c) { return name_of(c, kMaps); }
+Mode parse_mode(const std::string& s) {
+  return choose("mode", s, kModes);
+}
+Axis parse_axis(const std::string& s) {
+  return choose("axis", s, kAxes);
+}
+Colormap parse_colormap(const std::string& s) {
+  return choose("colour map", s, kMaps);
+}
+ProjectionWeight parse_weight(const std::string& s) {
+  return choose("weight", s, kWeights);
+}
+std::string to_string(Mode m) {
+  return name_of(m, kModes);
+}
+std::string to_string(Axis a) {
+  return name_of(a, kAxes);
+}
+std::string to_string(Colormap c) {
+  return name_of(c, kMaps);
+}
 
 std::pair<double, double> parse_range(const std::string& s) {
   const auto colon = s.find(':');
@@ -88,8 +103,8 @@ void validate(const RenderOptions& o) {
   if (!(std::abs(o.camera_elevation_deg) <= 89))
     throw InputError("render: --elevation must be within -89..89 degrees");
   if (o.range && o.log && o.range->first <= 0)
-    throw InputError("render: --log needs a positive --range (got lo = " +
-                     std::to_string(o.range->first) + ")");
+    throw InputError(
+        "render: --log needs a positive --range (got lo = " + std::to_string(o.range->first) + ")");
 }
 
 }  // namespace orbita::render

@@ -35,9 +35,13 @@ struct DummyDisplay {
   int unused = 0;
 };
 const DummyDisplay dummy_display;  // only its address is handed out; never read or written
-void* dummy_display_address() { return const_cast<DummyDisplay*>(&dummy_display); }
+void* dummy_display_address() {
+  return const_cast<DummyDisplay*>(&dummy_display);
+}
 
-extern "C" void* orbita_glXGetCurrentDisplay() { return dummy_display_address(); }
+extern "C" void* orbita_glXGetCurrentDisplay() {
+  return dummy_display_address();
+}
 }  // namespace
 
 extern "C" {
@@ -48,14 +52,20 @@ GlxProc glXGetProcAddressARB(const unsigned char* name) {
     return reinterpret_cast<GlxProc>(&orbita_glXGetCurrentDisplay);
   return reinterpret_cast<GlxProc>(OSMesaGetProcAddress(n));
 }
-GlxProc glXGetProcAddress(const unsigned char* name) { return glXGetProcAddressARB(name); }
-void* glXGetCurrentDisplay() { return dummy_display_address(); }
+GlxProc glXGetProcAddress(const unsigned char* name) {
+  return glXGetProcAddressARB(name);
+}
+void* glXGetCurrentDisplay() {
+  return dummy_display_address();
+}
 int glXQueryVersion(void*, int* major, int* minor) {
   if (major) *major = 1;
   if (minor) *minor = 4;
   return 1;
 }
-const char* glXGetClientString(void*, int) { return ""; }
+const char* glXGetClientString(void*, int) {
+  return "";
+}
 }
 
 // ---- The context -------------------------------------------------------------------------------
@@ -65,8 +75,11 @@ namespace orbita::render::detail {
 class CheckedWindow : public vtkGenericOpenGLRenderWindow {
  public:
   static CheckedWindow* New();
-  vtkTypeMacro(CheckedWindow, vtkGenericOpenGLRenderWindow)  // (the macro ends in a member definition: no ;)
-  bool gl_ready() const { return this->GlewInitValid; }
+  vtkTypeMacro(CheckedWindow,
+               vtkGenericOpenGLRenderWindow)  // (the macro ends in a member definition: no ;)
+      bool gl_ready() const {
+    return this->GlewInitValid;
+  }
 };
 vtkStandardNewMacro(CheckedWindow);
 
@@ -84,13 +97,23 @@ struct OffscreenContext::Impl {
 
 OffscreenContext::OffscreenContext(int width, int height) : impl_(std::make_unique<Impl>()) {
   if (width < 1 || height < 1 || width > 16384 || height > 16384)
-    throw InputError("render: image size " + std::to_string(width) + "x" +
-                     std::to_string(height) + " out of range 1..16384");
+    throw InputError("render: image size " + std::to_string(width) + "x" + std::to_string(height) +
+                     " out of range 1..16384");
   impl_->width = width;
   impl_->height = height;
-  const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8,
-                         OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                         OSMESA_CONTEXT_MINOR_VERSION, 2, 0};
+  const int attribs[] = {OSMESA_FORMAT,
+                         OSMESA_RGBA,
+                         OSMESA_DEPTH_BITS,
+                         24,
+                         OSMESA_STENCIL_BITS,
+                         8,
+                         OSMESA_PROFILE,
+                         OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION,
+                         3,
+                         OSMESA_CONTEXT_MINOR_VERSION,
+                         2,
+                         0};
   impl_->ctx = OSMesaCreateContextAttribs(attribs, nullptr);
   if (!impl_->ctx) throw RunError("render: cannot create an OSMesa OpenGL 3.2 core context");
   impl_->buffer.assign(std::size_t(4) * width * height, 0);
@@ -123,9 +146,15 @@ OffscreenContext::~OffscreenContext() {
   if (impl_->ctx) OSMesaDestroyContext(impl_->ctx);
 }
 
-vtkRenderWindow* OffscreenContext::window() { return impl_->window; }
-int OffscreenContext::width() const { return impl_->width; }
-int OffscreenContext::height() const { return impl_->height; }
+vtkRenderWindow* OffscreenContext::window() {
+  return impl_->window;
+}
+int OffscreenContext::width() const {
+  return impl_->width;
+}
+int OffscreenContext::height() const {
+  return impl_->height;
+}
 
 RgbImage OffscreenContext::capture() {
   auto& w = impl_->window;

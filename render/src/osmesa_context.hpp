@@ -11,7 +11,6 @@ class vtkRenderWindow;
 
 namespace orbita::render::detail {
 
-
 class OffscreenContext {
  public:
   // Creates an OSMesa core-profile 3.2 context of width x height pixels and makes it current on

@@ -16,8 +16,8 @@
 
 #include <cmath>
 
-#include "orbita/render/frames.hpp"
 #include "frame.hpp"
+#include "orbita/render/frames.hpp"
 
 namespace orbita::render::detail {
 
@@ -36,8 +36,9 @@ RgbImage draw_plot(OffscreenContext& ctx, const PlotSpec& spec) {
   chart->GetAxis(vtkAxis::LEFT)->SetTitle(spec.log_y ? "log10 " + spec.y_label : spec.y_label);
   chart->SetShowLegend(spec.show_legend || spec.series.size() > 1);
   // Okabe-Ito palette, as in the frames.
-  const unsigned char colours[][3] = {{0, 114, 178}, {230, 159, 0}, {0, 158, 115}, {204, 121, 167},
-                                      {213, 94, 0},  {86, 180, 233}, {240, 228, 66}, {0, 0, 0}};
+  const unsigned char colours[][3] = {{0, 114, 178},   {230, 159, 0}, {0, 158, 115},
+                                      {204, 121, 167}, {213, 94, 0},  {86, 180, 233},
+                                      {240, 228, 66},  {0, 0, 0}};
   std::vector<vtkSmartPointer<vtkTable>> tables;
   for (std::size_t k = 0; k < spec.series.size(); ++k) {
     const Series& s = spec.series[k];

@@ -48,8 +48,8 @@ const io::Dataset& need(const io::Snapshot& s, const std::string& name) {
 
 struct Panel {
   std::string title, y_label;
-  std::vector<double> x, y;         // particles
-  std::vector<double> ex_x, ex_y;   // exact solution (may be empty)
+  std::vector<double> x, y;        // particles
+  std::vector<double> ex_x, ex_y;  // exact solution (may be empty)
 };
 
 vtkSmartPointer<vtkTable> make_table(const std::vector<double>& x, const std::vector<double>& y,
@@ -113,7 +113,9 @@ RgbImage draw_panel(OffscreenContext& ctx, const Panel& p, const std::string& ti
 
 }  // namespace
 
-bool is_shock_tube(const io::Snapshot& s) { return s.parameter("setup.type") == "\"sod\""; }
+bool is_shock_tube(const io::Snapshot& s) {
+  return s.parameter("setup.type") == "\"sod\"";
+}
 
 std::optional<sph::ExactRiemann> shock_tube_exact(const io::Snapshot& s) {
   if (!is_shock_tube(s)) return std::nullopt;

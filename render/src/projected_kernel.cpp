@@ -20,8 +20,7 @@ double integrate(const std::function<double(double)>& g, double a, double b, int
   const double w = (b - a) / panels;
   for (int p = 0; p < panels; ++p) {
     const double c = a + (p + 0.5) * w, hw = 0.5 * w;
-    for (int k = 0; k < 4; ++k)
-      s += kGlW[k] * hw * (g(c - hw * kGlX[k]) + g(c + hw * kGlX[k]));
+    for (int k = 0; k < 4; ++k) s += kGlW[k] * hw * (g(c - hw * kGlX[k]) + g(c + hw * kGlX[k]));
   }
   return s;
 }
@@ -65,8 +64,8 @@ ProjectedKernel::ProjectedKernel(sph::KernelKind kind) : kind_(kind) {
   for (int i = 0; i < ny_; ++i) y_[i] = Y_exact(i * ds);
   f_[0] = 0;
   for (int i = 1; i < ny_; ++i)
-    f_[i] = f_[i - 1] +
-            integrate([&](double s) { return Y_exact(s) * s; }, (i - 1) * ds, i * ds, 1);
+    f_[i] =
+        f_[i - 1] + integrate([&](double s) { return Y_exact(s) * s; }, (i - 1) * ds, i * ds, 1);
   // Normalise so the projected kernel integrates to exactly one: 2 pi F(R) = 1.
   const double norm = 1.0 / (2 * M_PI * f_.back());
   for (int i = 0; i < ny_; ++i) y_[i] *= norm, f_[i] *= norm;

@@ -6,13 +6,13 @@
 
 #include "gas_maps.hpp"
 #include "movie.hpp"
-#include "profile.hpp"
 #include "orbita/core/errors.hpp"
 #include "orbita/core/progress.hpp"
 #include "orbita/io/snapshot.hpp"
 #include "orbita/io/timeseries.hpp"
 #include "orbita/render/frames.hpp"
 #include "orbita/render/vtk_export.hpp"
+#include "profile.hpp"
 #include "run_plots.hpp"
 #include "run_scan.hpp"
 #include "snapshot_view.hpp"
@@ -86,8 +86,7 @@ RenderSummary render_run(const fs::path& run_dir, const RenderOptions& o) {
   validate(o);
   if (!fs::is_directory(run_dir)) throw InputError("render: no run directory " + run_dir.string());
   const auto snapshots = io::list_snapshots(run_dir);
-  if (snapshots.empty())
-    throw InputError("render: no snapshot_NNNN.h5 in " + run_dir.string());
+  if (snapshots.empty()) throw InputError("render: no snapshot_NNNN.h5 in " + run_dir.string());
   io::Timeseries ts;
   const fs::path ts_path = run_dir / "timeseries.h5";
   if (fs::exists(ts_path)) ts = io::read_timeseries(ts_path);

@@ -7,7 +7,8 @@
 namespace orbita::render::detail {
 
 void write_run_plots(FrameRenderer& frames, const io::Timeseries& ts, const UnitSystem& units,
-                     const std::filesystem::path& dir, std::vector<std::filesystem::path>& written) {
+                     const std::filesystem::path& dir,
+                     std::vector<std::filesystem::path>& written) {
   const std::string t_label = "time [" + units.display_time_label + "]";
   if (ts.time.size() >= 2 && ts.energy_total.size() == ts.time.size()) {
     const double e0 = ts.energy_total[0];
@@ -17,8 +18,8 @@ void write_run_plots(FrameRenderer& frames, const io::Timeseries& ts, const Unit
       s.y.push_back(e0 != 0 ? std::abs((ts.energy_total[i] - e0) / e0)
                             : std::abs(ts.energy_total[i] - e0));
     }
-    PlotSpec spec{"Relative energy error", t_label, e0 != 0 ? "|E - E0| / |E0|" : "|E - E0|", true,
-                  {s}};
+    PlotSpec spec{
+        "Relative energy error", t_label, e0 != 0 ? "|E - E0| / |E0|" : "|E - E0|", true, {s}};
     const auto p = dir / "energy_error.png";
     write_png(p, frames.plot(spec));
     written.push_back(p);
@@ -35,8 +36,8 @@ void write_run_plots(FrameRenderer& frames, const io::Timeseries& ts, const Unit
     }
     // Exactly conserved (every row equal to the first): nothing to show on a log axis.
     if (std::any_of(s.y.begin(), s.y.end(), [](double y) { return y > 0; })) {
-      PlotSpec spec{"Angular momentum error", t_label, n0 > 0 ? "|L - L0| / |L0|" : "|L - L0|",
-                    true, {s}};
+      PlotSpec spec{
+          "Angular momentum error", t_label, n0 > 0 ? "|L - L0| / |L0|" : "|L - L0|", true, {s}};
       const auto p = dir / "angular_momentum_error.png";
       write_png(p, frames.plot(spec));
       written.push_back(p);

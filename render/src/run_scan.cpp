@@ -47,7 +47,8 @@ RunScan scan_run(const std::vector<std::filesystem::path>& snapshots, const io::
     // Gas: 0.5 % - 99.5 % quantiles, so a few escaping particles do not shrink the picture.
     std::vector<double> u(s.gas.count), v(s.gas.count), w(s.gas.count);
     for (std::size_t i = 0; i < s.gas.count; ++i)
-      u[i] = c->values[3 * i + ax.u], v[i] = c->values[3 * i + ax.v], w[i] = c->values[3 * i + ax.w];
+      u[i] = c->values[3 * i + ax.u], v[i] = c->values[3 * i + ax.v],
+      w[i] = c->values[3 * i + ax.w];
     if (first_gas) {
       r.has_gas = true;
       r.kernel = snapshot_kernel(s);

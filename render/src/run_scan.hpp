@@ -19,10 +19,10 @@ struct RunScan {
   std::vector<std::filesystem::path> snapshots;
   std::vector<std::string> labels;  // "0003" from snapshot_0003.h5
   std::vector<double> times;
-  UnitSystem units;         // of the first snapshot (a run has one unit system)
+  UnitSystem units;  // of the first snapshot (a run has one unit system)
   bool has_gas = false;
-  Extent extent;            // image plane, square, padded
-  double w0 = 0;            // slice depth: gas centre of mass along the line of sight (first snapshot)
+  Extent extent;  // image plane, square, padded
+  double w0 = 0;  // slice depth: gas centre of mass along the line of sight (first snapshot)
   sph::KernelKind kernel = sph::KernelKind::cubic;
   std::array<double, 2> depth{0, 0};  // line-of-sight range of the gas (for 3D grids)
   // Periodic box (u, v, w) of the first gas snapshot, if any: maps add the particles' periodic

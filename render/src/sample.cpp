@@ -60,15 +60,19 @@ SphSample gather(const ParticleGroupView& gas, const std::string& field, Axis ax
   if (!f)
     throw InputError("render: gas has no field '" + base + "' (available: " + available(gas) + ")");
   if (f->components == 3 && comp < 0)
-    throw InputError("render: field '" + base + "' is a vector: use " + base + ".x, .y, .z or .norm");
+    throw InputError("render: field '" + base + "' is a vector: use " + base +
+                     ".x, .y, .z or .norm");
   if (f->components == 1 && comp >= 0)
     throw InputError("render: field '" + base + "' is a scalar: drop the component suffix");
   p.a.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    if (comp < 0) p.a[i] = f->at(i);
-    else if (comp < 3) p.a[i] = f->at(i, comp);
-    else p.a[i] = std::sqrt(f->at(i, 0) * f->at(i, 0) + f->at(i, 1) * f->at(i, 1) +
-                            f->at(i, 2) * f->at(i, 2));
+    if (comp < 0)
+      p.a[i] = f->at(i);
+    else if (comp < 3)
+      p.a[i] = f->at(i, comp);
+    else
+      p.a[i] = std::sqrt(f->at(i, 0) * f->at(i, 0) + f->at(i, 1) * f->at(i, 1) +
+                         f->at(i, 2) * f->at(i, 2));
   }
   return p;
 }

@@ -17,15 +17,20 @@ namespace orbita::render::detail {
 class ThreadImages {
  public:
   ThreadImages(std::size_t size, int layers)
-      : size_(size), layers_(layers), threads_(omp_get_max_threads()),
+      : size_(size),
+        layers_(layers),
+        threads_(omp_get_max_threads()),
         // calloc: large blocks come zeroed from the kernel (mmap), so no memset pass over
         // threads x layers x size doubles before the deposit.
-        buf_(static_cast<double*>(std::calloc(std::size_t(threads_) * layers * size, sizeof(double)))) {
+        buf_(static_cast<double*>(
+            std::calloc(std::size_t(threads_) * layers * size, sizeof(double)))) {
     if (!buf_ && size > 0) throw std::bad_alloc();
   }
   int threads() const { return threads_; }
   // Layer `l` of the calling thread's buffer.
-  double* mine(int l) { return buf_.get() + (std::size_t(omp_get_thread_num()) * layers_ + l) * size_; }
+  double* mine(int l) {
+    return buf_.get() + (std::size_t(omp_get_thread_num()) * layers_ + l) * size_;
+  }
   // Sum over threads of layer `l`, into out (size elements).
   void merge(int l, std::vector<double>& out) const {
     out.assign(size_, 0.0);

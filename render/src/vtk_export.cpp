@@ -1,6 +1,7 @@
 #include "orbita/render/vtk_export.hpp"
 
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
@@ -15,7 +16,6 @@
 #include <vtkXMLImageDataWriter.h>
 #include <vtkXMLPolyDataWriter.h>
 #include <vtkXMLUnstructuredGridWriter.h>
-#include <vtkCellData.h>
 
 #include <fstream>
 #include <iomanip>
@@ -90,8 +90,8 @@ void write_pvd(const std::filesystem::path& path, const std::vector<PvdEntry>& e
       << "  <Collection>\n";
   out << std::setprecision(17);
   for (const auto& e : entries)
-    out << "    <DataSet timestep=\"" << e.time << "\" group=\"\" part=\"" << e.part
-        << "\" file=\"" << e.file << "\"/>\n";
+    out << "    <DataSet timestep=\"" << e.time << "\" group=\"\" part=\"" << e.part << "\" file=\""
+        << e.file << "\"/>\n";
   out << "  </Collection>\n</VTKFile>\n";
   if (!out) throw FileError("error writing " + path.string());
 }

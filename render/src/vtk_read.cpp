@@ -50,10 +50,14 @@ VtkContents read_vtk_xml(const std::filesystem::path& path) {
   const std::string ext = path.extension().string();
   vtkSmartPointer<vtkDataSet> d;
   VtkContents c;
-  if (ext == ".vtu") d = read<vtkXMLUnstructuredGridReader>(path), c.type = "UnstructuredGrid";
-  else if (ext == ".vtp") d = read<vtkXMLPolyDataReader>(path), c.type = "PolyData";
-  else if (ext == ".vti") d = read<vtkXMLImageDataReader>(path), c.type = "ImageData";
-  else throw FileError("not a VTK XML data file (.vtu/.vtp/.vti): " + path.string());
+  if (ext == ".vtu")
+    d = read<vtkXMLUnstructuredGridReader>(path), c.type = "UnstructuredGrid";
+  else if (ext == ".vtp")
+    d = read<vtkXMLPolyDataReader>(path), c.type = "PolyData";
+  else if (ext == ".vti")
+    d = read<vtkXMLImageDataReader>(path), c.type = "ImageData";
+  else
+    throw FileError("not a VTK XML data file (.vtu/.vtp/.vti): " + path.string());
   c.points = std::size_t(d->GetNumberOfPoints());
   c.cells = std::size_t(d->GetNumberOfCells());
   if (c.type != "ImageData") {
@@ -71,7 +75,8 @@ VtkContents read_vtk_xml(const std::filesystem::path& path) {
   vtkFieldData* fd = d->GetFieldData();
   for (int a = 0; a < fd->GetNumberOfArrays(); ++a)
     if (auto* s = vtkStringArray::SafeDownCast(fd->GetAbstractArray(a)))
-      for (vtkIdType k = 0; k < s->GetNumberOfValues(); ++k) c.field_strings.push_back(s->GetValue(k));
+      for (vtkIdType k = 0; k < s->GetNumberOfValues(); ++k)
+        c.field_strings.push_back(s->GetValue(k));
   return c;
 }
 

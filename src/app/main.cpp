@@ -1,8 +1,8 @@
 // orbita: command-line entry point. The only place where exceptions become messages and exit
 // codes: 0 success, 2 bad input (scene, option or file), 1 failure during a run.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
 #include <exception>
@@ -22,7 +22,9 @@ constexpr int kExitInterrupted = 130;
 // The one piece of process-wide state: set by SIGINT/SIGTERM so a run stops cleanly after the
 // current step (a signal handler can only reach a global). Libraries get it as a pointer.
 std::atomic<bool> g_stop_requested{false};
-extern "C" void request_stop(int) { g_stop_requested.store(true); }
+extern "C" void request_stop(int) {
+  g_stop_requested.store(true);
+}
 
 }  // namespace
 

@@ -20,11 +20,13 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
   cmd.add_option("--resolution", a.resolution, "Pixels along the longer image side");
   cmd.add_option("--range", a.range, "Fixed colour range lo:hi (code units)");
   cmd.add_flag("--log", a.log, "Logarithmic colour scale (the default for density)");
-  cmd.add_flag("--linear", a.linear, "Linear colour scale (the default for fields other than density)")
+  cmd.add_flag("--linear", a.linear,
+               "Linear colour scale (the default for fields other than density)")
       ->excludes("--log");
   cmd.add_option("--cmap", a.cmap, "viridis | inferno | magma | diverging");
   cmd.add_flag("--movie", a.movie, "Also encode render/movie.mp4 with ffmpeg");
-  cmd.add_flag("--vtk,!--no-vtk", a.vtk, "Write .vtu/.pvd/.vtp/.vti files for ParaView (default on)");
+  cmd.add_flag("--vtk,!--no-vtk", a.vtk,
+               "Write .vtu/.pvd/.vtp/.vti files for ParaView (default on)");
   cmd.add_flag("--shepard", a.shepard, "Shepard-normalised interpolation for fields");
   cmd.add_option("--weight", a.weight,
                  "Column mode: mass (default: column density, mass-weighted fields) | density "
@@ -46,7 +48,8 @@ int render_command(const RenderArgs& a) {
   if (!a.axis.empty()) o.axis = render::parse_axis(a.axis);
   if (a.resolution > 0) o.resolution = a.resolution;
   if (!a.range.empty()) o.range = render::parse_range(a.range);
-  // Densities span decades (collapse cores, disc gaps): log scale unless asked otherwise, as in SPLASH.
+  // Densities span decades (collapse cores, disc gaps): log scale unless asked otherwise, as in
+  // SPLASH.
   o.log = a.log || (!a.linear && o.field == "Density");
   if (!a.cmap.empty()) o.cmap = render::parse_colormap(a.cmap);
   o.movie = a.movie;

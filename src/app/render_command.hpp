@@ -1,8 +1,7 @@
 #pragma once
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 namespace orbita::app {
 
@@ -10,8 +9,8 @@ struct RenderArgs {
   std::filesystem::path run_dir;
   std::string field, mode, axis, range, cmap, weight;
   int resolution = 0;
-  int grid_side = 0;                          // 0 = automatic
-  double orbit = 360, elevation = 25;         // 3D camera (degrees), RenderOptions' defaults
+  int grid_side = 0;                   // 0 = automatic
+  double orbit = 360, elevation = 25;  // 3D camera (degrees), RenderOptions' defaults
   bool log = false, linear = false, movie = false, vtk = true, shepard = false;
 };
 

@@ -1,7 +1,6 @@
 // `orbita run` and `orbita check`.
-#include <omp.h>
-
 #include <fmt/format.h>
+#include <omp.h>
 
 #include "commands.hpp"
 #include "orbita/sim/run.hpp"

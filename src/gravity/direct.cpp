@@ -9,8 +9,8 @@
 
 namespace orbita::gravity {
 
-void direct_accelerations(const GasView& sources, const GasView& targets,
-                          const TreeOptions& opts, const GasOutput& out) {
+void direct_accelerations(const GasView& sources, const GasView& targets, const TreeOptions& opts,
+                          const GasOutput& out) {
   opts.validate();
   sources.validate("direct gravity sources");
   targets.validate("direct gravity targets");
@@ -22,27 +22,28 @@ void direct_accelerations(const GasView& sources, const GasView& targets,
   detail::with_softening(opts, [&](const auto& soft) {
     const auto n = static_cast<std::ptrdiff_t>(targets.n);
     std::size_t work = targets.n;
-    if (out.active) work = static_cast<std::size_t>(std::count_if(
-        out.active, out.active + targets.n, [](std::uint8_t a) { return a != 0; }));
+    if (out.active)
+      work = static_cast<std::size_t>(
+          std::count_if(out.active, out.active + targets.n, [](std::uint8_t a) { return a != 0; }));
 #pragma omp parallel if (work > 64)
     {
-    detail::Scratch scratch;
+      detail::Scratch scratch;
 #pragma omp for schedule(dynamic, 16)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-      if (!out.wants(static_cast<std::size_t>(i))) continue;
-      const detail::Target t{targets.x[i], targets.y[i], targets.z[i], targets.h[i],
-                             grad_h ? targets.zeta[i] : 0.0};
-      detail::Accum acc;
-      if (soft.support > 0) {
-        scratch.fit(all.n);
-        detail::newton_pairs(all, t, soft.support, acc, scratch.flag.data());
-        detail::kernel_pairs(soft, all, t, want, scratch, acc);
-      } else {
-        detail::newton_pairs(all, t, soft.support, acc);
+      for (std::ptrdiff_t i = 0; i < n; ++i) {
+        if (!out.wants(static_cast<std::size_t>(i))) continue;
+        const detail::Target t{targets.x[i], targets.y[i], targets.z[i], targets.h[i],
+                               grad_h ? targets.zeta[i] : 0.0};
+        detail::Accum acc;
+        if (soft.support > 0) {
+          scratch.fit(all.n);
+          detail::newton_pairs(all, t, soft.support, acc, scratch.flag.data());
+          detail::kernel_pairs(soft, all, t, want, scratch, acc);
+        } else {
+          detail::newton_pairs(all, t, soft.support, acc);
+        }
+        out.ax[i] = opts.G * acc.ax, out.ay[i] = opts.G * acc.ay, out.az[i] = opts.G * acc.az;
+        if (out.phi) out.phi[i] = opts.G * acc.phi;
       }
-      out.ax[i] = opts.G * acc.ax, out.ay[i] = opts.G * acc.ay, out.az[i] = opts.G * acc.az;
-      if (out.phi) out.phi[i] = opts.G * acc.phi;
-    }
     }
   });
 }

@@ -76,8 +76,8 @@ double point_mass_gas_forces(const GasView& gas, const PointView& points, const 
     energy += part[4 * np];
   }
   for (std::size_t k = 0; k < np; ++k) {
-    if (point_out.acc) point_out.acc[k] += G * Vec3(point_sum[4 * k], point_sum[4 * k + 1],
-                                                    point_sum[4 * k + 2]);
+    if (point_out.acc)
+      point_out.acc[k] += G * Vec3(point_sum[4 * k], point_sum[4 * k + 1], point_sum[4 * k + 2]);
     if (point_out.phi) point_out.phi[k] += G * point_sum[4 * k + 3];
   }
   return G * energy;

@@ -50,9 +50,7 @@ Tree::Tree(const GasView& src, const TreeOptions& opts) : opts_(opts), source_(s
 
   std::vector<std::uint64_t> key(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const auto q = [&](double v, int a) {
-      return static_cast<std::uint64_t>((v - lo[a]) * scale);
-    };
+    const auto q = [&](double v, int a) { return static_cast<std::uint64_t>((v - lo[a]) * scale); };
     key[i] = spread3(q(src.x[i], 0)) << 2 | spread3(q(src.y[i], 1)) << 1 | spread3(q(src.z[i], 2));
   }
   order_.resize(n);
@@ -80,8 +78,8 @@ std::int32_t Tree::build(std::uint32_t begin, std::uint32_t end, int level,
   nodes_.emplace_back();
   nodes_[idx].begin = begin;
   nodes_[idx].end = end;
-  const bool leaf = end - begin <= static_cast<std::uint32_t>(opts_.leaf_size) ||
-                    level == kMortonLevels;
+  const bool leaf =
+      end - begin <= static_cast<std::uint32_t>(opts_.leaf_size) || level == kMortonLevels;
   nodes_[idx].leaf = leaf;
 
   double lo[3], hi[3];
@@ -160,9 +158,9 @@ std::int32_t Tree::build(std::uint32_t begin, std::uint32_t end, int level,
   return idx;
 }
 
-// Opening radius r_crit = l / theta + delta, where l is the longest side of the node's tight box and
-// delta the offset of the centre of mass from the box centre (Barnes 1994's correction, which keeps
-// nodes whose mass sits at one edge from being accepted too early).
+// Opening radius r_crit = l / theta + delta, where l is the longest side of the node's tight box
+// and delta the offset of the centre of mass from the box centre (Barnes 1994's correction, which
+// keeps nodes whose mass sits at one edge from being accepted too early).
 void Tree::finish_node(Node& node) const {
   double l = 0, delta2 = 0;
   for (int a = 0; a < 3; ++a) {

@@ -47,7 +47,7 @@ double box_box_dist2(const Node& a, const Node& b) {
 struct Lists {
   detail::SourceList far, near;
   detail::NodeList nodes;
-  detail::Scratch scratch;           // of kernel_pairs
+  detail::Scratch scratch;  // of kernel_pairs
 };
 
 // Builds the interaction lists of target group `g` against the source tree.

@@ -1,8 +1,9 @@
 // Validation and std::vector helpers of the gravity views.
+#include "orbita/gravity/view.hpp"
+
 #include <string>
 
 #include "orbita/core/errors.hpp"
-#include "orbita/gravity/view.hpp"
 
 namespace orbita::gravity {
 namespace {
@@ -13,15 +14,16 @@ void need(const void* p, const char* what, const char* field) {
 
 void same_size(std::size_t n, std::size_t got, const char* field) {
   if (got != n)
-    throw InputError("gravity view: array '" + std::string(field) + "' has " +
-                     std::to_string(got) + " entries, expected " + std::to_string(n));
+    throw InputError("gravity view: array '" + std::string(field) + "' has " + std::to_string(got) +
+                     " entries, expected " + std::to_string(n));
 }
 
 }  // namespace
 
 void GasView::validate(const char* what) const {
   if (n == 0) return;
-  need(x, what, "x"), need(y, what, "y"), need(z, what, "z"), need(m, what, "m"), need(h, what, "h");
+  need(x, what, "x"), need(y, what, "y"), need(z, what, "z"), need(m, what, "m"),
+      need(h, what, "h");
 }
 
 GasView GasView::of(const std::vector<double>& x, const std::vector<double>& y,

@@ -1,11 +1,11 @@
 // The run loop: step, record a time-series row, write snapshots on schedule, report progress.
 #include "orbita/sim/run.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-
-#include <fmt/format.h>
 
 #include "orbita/core/errors.hpp"
 #include "orbita/core/progress.hpp"
@@ -24,9 +24,9 @@ class Output {
       : scene_(s), dir_(std::move(dir)), initial_ids_(s.model->bodies().id) {
     std::filesystem::create_directories(dir_);
     const auto bodies = s.model->bodies();
-    series_ = std::make_unique<io::TimeseriesWriter>(dir_ / "timeseries.h5", s.units, bodies.name,
-                                                     s.config.resolved_toml(), resume,
-                                                     s.model->time());
+    series_ =
+        std::make_unique<io::TimeseriesWriter>(dir_ / "timeseries.h5", s.units, bodies.name,
+                                               s.config.resolved_toml(), resume, s.model->time());
   }
 
   void snapshot(std::uint64_t step) {
@@ -56,8 +56,9 @@ class Output {
     const Diagnostics d = scene_.model->diagnostics();
     if (!std::isfinite(d.energy_total()))
       throw RunError(fmt::format("non-finite energy at t = {} (the run has diverged)", d.time));
-    io::DiagnosticsRow r{d.time, d.dt, d.energy_kinetic, d.energy_potential, d.energy_thermal,
-                         d.energy_total(), d.momentum, d.angular_momentum};
+    io::DiagnosticsRow r{
+        d.time,           d.dt,       d.energy_kinetic,  d.energy_potential, d.energy_thermal,
+        d.energy_total(), d.momentum, d.angular_momentum};
     series_->append(r);
     if (!initial_ids_.empty())
       series_->append(orbits_row(d.time, scene_.model->bodies(), initial_ids_));
@@ -147,9 +148,10 @@ RunSummary run(Scene& scene, const RunControl& control) {
       if (model.time() != t_last_snapshot) snapshot();
       out.flush();
       progress.finish(step, model.time());
-      throw Interrupted(fmt::format("interrupted at step {}, t = {:.6g}; state saved in {} "
-                                    "(continue with --resume)",
-                                    step, model.time(), dir.string()));
+      throw Interrupted(
+          fmt::format("interrupted at step {}, t = {:.6g}; state saved in {} "
+                      "(continue with --resume)",
+                      step, model.time(), dir.string()));
     }
   }
   if (model.time() != t_last_snapshot || out.written() == 0) snapshot();
@@ -161,7 +163,8 @@ RunSummary run(Scene& scene, const RunControl& control) {
   sum.time = model.time();
   sum.snapshots = out.written();
   sum.out_dir = dir;
-  sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  sum.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   sum.energy_error = out.max_energy_error();
   return sum;
 }

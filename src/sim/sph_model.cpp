@@ -3,9 +3,9 @@
 #include <memory>
 
 #include "orbita/core/errors.hpp"
+#include "orbita/sim/coupling/coupled_model.hpp"
 #include "orbita/sim/model.hpp"
 #include "orbita/sph/simulation.hpp"
-#include "orbita/sim/coupling/coupled_model.hpp"
 
 namespace orbita::sim {
 
@@ -72,7 +72,8 @@ class SphModel final : public Model {
       // Checkpoints from before individual time steps lack dt_stable: rebuilt below.
       if (std::string(name) == "dt_stable" && !st.count("sph_dt_stable")) continue;
       const std::vector<double>& v = get(std::string("sph_") + name);
-      if (v.size() != ids.size()) throw InputError(std::string("SPH checkpoint array '") + name + "' has the wrong length");
+      if (v.size() != ids.size())
+        throw InputError(std::string("SPH checkpoint array '") + name + "' has the wrong length");
       *a = v;
     }
     if (!st.count("sph_dt_stable")) sim_.hydro().particle_timesteps(s, s.dt_stable);

@@ -42,9 +42,9 @@ TEST(Cli, HelpAndVersion) {
 }
 
 TEST(Cli, BadOptionsExitTwo) {
-  EXPECT_EQ(run_orbita("").code, 2);                       // no subcommand
-  EXPECT_EQ(run_orbita("frobnicate").code, 2);             // unknown subcommand
-  EXPECT_EQ(run_orbita("run").code, 2);                    // missing scene
+  EXPECT_EQ(run_orbita("").code, 2);                        // no subcommand
+  EXPECT_EQ(run_orbita("frobnicate").code, 2);              // unknown subcommand
+  EXPECT_EQ(run_orbita("run").code, 2);                     // missing scene
   EXPECT_EQ(run_orbita("run x.toml --threads 0").code, 2);  // out of range
   EXPECT_EQ(run_orbita("run x.toml --bogus").code, 2);
 }
@@ -129,7 +129,8 @@ TEST(Cli, InfoOnBadFileExitsTwo) {
 }
 
 TEST(Cli, EveryShippedSceneChecks) {
-  for (const auto& e : std::filesystem::directory_iterator(std::string(ORBITA_SOURCE_DIR) + "/scenes")) {
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::string(ORBITA_SOURCE_DIR) + "/scenes")) {
     if (e.path().extension() != ".toml") continue;
     auto r = run_orbita("check " + e.path().string());
     EXPECT_EQ(r.code, 0) << e.path() << "\n" << r.output;

@@ -15,8 +15,8 @@ using orbita_test::scratch;
 
 TEST(RenderEndToEnd, TwoBodyPicturesAndParaViewFiles) {
   const fs::path dir = scratch("render") / "run";
-  auto r = run_orbita("run " + scene("two_body.toml") + " --set run.t_end=6.280187886225074 --out " +
-                      dir.string());
+  auto r = run_orbita("run " + scene("two_body.toml") +
+                      " --set run.t_end=6.280187886225074 --out " + dir.string());
   ASSERT_EQ(r.code, 0) << r.output;
   r = run_orbita("render " + dir.string());  // run_orbita unsets DISPLAY
   ASSERT_EQ(r.code, 0) << r.output;

@@ -1,13 +1,13 @@
 #pragma once
 // Runs the orbita executable as a user would, capturing its exit code and output.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 namespace orbita_test {
 
@@ -18,8 +18,8 @@ struct Result {
 
 // `args` is appended to the orbita path; DISPLAY is unset so nothing can reach an X server.
 inline Result run_orbita(const std::string& args) {
-  const std::string cmd = "env -u DISPLAY OMP_NUM_THREADS=2 " + std::string(ORBITA_EXE) + " " +
-                          args + " 2>&1";
+  const std::string cmd =
+      "env -u DISPLAY OMP_NUM_THREADS=2 " + std::string(ORBITA_EXE) + " " + args + " 2>&1";
   Result r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;

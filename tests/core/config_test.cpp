@@ -1,7 +1,7 @@
 // Scene configuration: typed reads, defaults, overrides, and every error path.
-#include <gtest/gtest.h>
-
 #include "orbita/core/config.hpp"
+
+#include <gtest/gtest.h>
 
 using orbita::Bounds;
 using orbita::Config;
@@ -146,8 +146,8 @@ TEST(Config, BadOverridesAreErrors) {
   EXPECT_THROW(c.set("no_equals_sign"), ConfigError);
   EXPECT_THROW(c.set("=3"), ConfigError);
   EXPECT_THROW(c.set("run..t_end=3"), ConfigError);
-  EXPECT_THROW(c.set("bodies.7.mass=1"), ConfigError);   // index out of range
-  EXPECT_THROW(c.set("run.t_end.x=1"), ConfigError);     // t_end is a value, not a table
+  EXPECT_THROW(c.set("bodies.7.mass=1"), ConfigError);  // index out of range
+  EXPECT_THROW(c.set("run.t_end.x=1"), ConfigError);    // t_end is a value, not a table
   // A wrong-typed override is reported against --set when read.
   c.set("run.t_end=abc");
   const std::string msg = config_error([&] { c.root().section("run").number("t_end"); });

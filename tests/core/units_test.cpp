@@ -1,10 +1,11 @@
 // Code units with G = 1.
+#include "orbita/core/units.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "orbita/core/config.hpp"
-#include "orbita/core/units.hpp"
 
 TEST(Units, SolarTimeUnitIsYearOver2Pi) {
   const auto u = orbita::UnitSystem::solar();
@@ -19,7 +20,8 @@ TEST(Units, SolarTimeUnitIsYearOver2Pi) {
 }
 
 TEST(Units, FromConfig) {
-  auto c = orbita::Config::parse("[units]\nsystem = \"custom\"\nlength_cgs = 1e10\nmass_cgs = 1e30\n", "u");
+  auto c = orbita::Config::parse(
+      "[units]\nsystem = \"custom\"\nlength_cgs = 1e10\nmass_cgs = 1e30\n", "u");
   const auto u = orbita::UnitSystem::from_config(c.root().section("units"));
   EXPECT_DOUBLE_EQ(u.time_cgs, std::sqrt(1e30 / (orbita::kGravityCgs * 1e30)));
   auto bad = orbita::Config::parse("[units]\nsystem = \"solr\"\n", "u");

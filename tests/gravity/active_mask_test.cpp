@@ -34,7 +34,8 @@ struct Out {
 
 // Masked and unmasked walks visit the same source lists for an active target, so the results
 // are identical to the last bit (same operations in the same order): tolerance 0.
-void expect_masked_equals_full(const Out& full, const Out& masked, const std::vector<std::uint8_t>& a) {
+void expect_masked_equals_full(const Out& full, const Out& masked,
+                               const std::vector<std::uint8_t>& a) {
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (a[i]) {
       ASSERT_EQ(masked.ax[i], full.ax[i]) << i;
@@ -79,8 +80,8 @@ TEST(ActiveMask, PointForcesMaskTheGasSideOnly) {
   std::vector<Vec3> pf(2, Vec3::Zero()), pm(2, Vec3::Zero());
   const double Ef = point_mass_gas_forces(g.view(), PointView::of(pos, m, &eps), o, full.view(),
                                           {pf.data(), nullptr});
-  const double Em = point_mass_gas_forces(g.view(), PointView::of(pos, m, &eps), o,
-                                          masked.view(&a), {pm.data(), nullptr});
+  const double Em = point_mass_gas_forces(g.view(), PointView::of(pos, m, &eps), o, masked.view(&a),
+                                          {pm.data(), nullptr});
   for (std::size_t i = 0; i < a.size(); ++i) {
     ASSERT_NE(full.ax[i], 0.0) << i;
     ASSERT_EQ(masked.ax[i], a[i] ? full.ax[i] : 0.0) << i;

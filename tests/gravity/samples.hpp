@@ -42,7 +42,8 @@ inline Gas plummer(std::size_t n, double M, double a, unsigned seed) {
     const double r = a / std::sqrt(std::pow(X, -2.0 / 3.0) - 1.0);
     double ux, uy, uz;
     random_direction(rng, ux, uy, uz);
-    const double rho = 3 * M / (4 * std::numbers::pi * a * a * a) * std::pow(1 + r * r / (a * a), -2.5);
+    const double rho =
+        3 * M / (4 * std::numbers::pi * a * a * a) * std::pow(1 + r * r / (a * a), -2.5);
     g.push(r * ux, r * uy, r * uz, m, kEta * std::cbrt(m / rho));
   }
   return g;
@@ -78,13 +79,14 @@ inline Gas lattice_sphere(double dx, double M, double R) {
 }
 
 // Relative error |a - b| / |b| per particle.
-inline std::vector<double> relative_errors(const std::vector<double>& ax, const std::vector<double>& ay,
-                                           const std::vector<double>& az, const std::vector<double>& bx,
-                                           const std::vector<double>& by, const std::vector<double>& bz) {
+inline std::vector<double> relative_errors(
+    const std::vector<double>& ax, const std::vector<double>& ay, const std::vector<double>& az,
+    const std::vector<double>& bx, const std::vector<double>& by, const std::vector<double>& bz) {
   std::vector<double> e(ax.size());
   for (std::size_t i = 0; i < e.size(); ++i) {
     const double dx = ax[i] - bx[i], dy = ay[i] - by[i], dz = az[i] - bz[i];
-    e[i] = std::sqrt((dx * dx + dy * dy + dz * dz) / (bx[i] * bx[i] + by[i] * by[i] + bz[i] * bz[i]));
+    e[i] =
+        std::sqrt((dx * dx + dy * dy + dz * dz) / (bx[i] * bx[i] + by[i] * by[i] + bz[i] * bz[i]));
   }
   return e;
 }

@@ -19,7 +19,8 @@ double cubic_phi(double r, double h) {
   if (q < 1) return (2.0 / 3 * q * q - 0.3 * std::pow(q, 4) + 0.1 * std::pow(q, 5) - 1.4) / h;
   if (q < 2)
     return (4.0 / 3 * q * q - q * q * q + 0.3 * std::pow(q, 4) - std::pow(q, 5) / 30 - 1.6 +
-            1.0 / (15 * q)) / h;
+            1.0 / (15 * q)) /
+           h;
   return -1.0 / r;
 }
 double cubic_dphidr(double r, double h) {
@@ -152,8 +153,8 @@ TEST(KernelSoftening, ZeroSmoothingLengthPairIsHalfNewtonian) {
 }
 
 TEST(KernelSoftening, NewtonianOptionIsPlainInverseSquare) {
-  const Probe p = probe({0.0, 0.01, 1.0}, 1.0, 0.5, Softening::newtonian, sph::KernelKind::cubic,
-                        true);
+  const Probe p =
+      probe({0.0, 0.01, 1.0}, 1.0, 0.5, Softening::newtonian, sph::KernelKind::cubic, true);
   EXPECT_EQ(p.phi[0], 0.0);  // r = 0 skipped
   EXPECT_NEAR(p.ax[1], -2.0 / 1e-4, 1e-10);
   EXPECT_NEAR(p.phi[2], -2.0, 1e-15);

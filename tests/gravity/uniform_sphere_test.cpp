@@ -11,7 +11,9 @@
 namespace orbita::gravity {
 namespace {
 
-double analytic(double r, double M, double R) { return -M * (3 * R * R - r * r) / (2 * R * R * R); }
+double analytic(double r, double M, double R) {
+  return -M * (3 * R * R - r * r) / (2 * R * R * R);
+}
 
 TEST(UniformSphere, LatticePotentialWithinOnePercent) {
   // ~10^4 particles on a cubic lattice (no Poisson noise). The lattice sphere's radius is fixed
@@ -31,8 +33,8 @@ TEST(UniformSphere, LatticePotentialWithinOnePercent) {
     worst = std::max(worst, e);
     if (r < 0.8 * R) worst_inner = std::max(worst_inner, e);
   }
-  std::printf("N = %zu, R_eff = %.4f: worst |dphi/phi| %.2e (r < 0.8R: %.2e)\n", g.size(), R,
-              worst, worst_inner);
+  std::printf("N = %zu, R_eff = %.4f: worst |dphi/phi| %.2e (r < 0.8R: %.2e)\n", g.size(), R, worst,
+              worst_inner);
   EXPECT_LT(worst, 1e-2);
   EXPECT_LT(worst_inner, 5e-3);
 }

@@ -1,7 +1,8 @@
 // Snapshot files: every dataset and attribute survives a write/read round trip, and writes are
 // atomic (temporary name, then rename).
-#include <gtest/gtest.h>
+#include "orbita/io/snapshot.hpp"
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -11,7 +12,6 @@
 #include "orbita/core/errors.hpp"
 #include "orbita/io/atomic_file.hpp"
 #include "orbita/io/h5.hpp"
-#include "orbita/io/snapshot.hpp"
 
 namespace fs = std::filesystem;
 using namespace orbita;
@@ -30,11 +30,20 @@ GasParticles make_gas(std::size_t n) {
   g.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     g.id[i] = 100 + i;
-    g.x[i] = 0.1 * i; g.y[i] = -0.2 * i; g.z[i] = 0.3 * i + 1e-17;
-    g.vx[i] = 1.0 + i; g.vy[i] = 2.0; g.vz[i] = -3.0 * i;
-    g.ax[i] = 1e-3 * i; g.ay[i] = 0; g.az[i] = -1e-3;
-    g.m[i] = 1.0 / n; g.h[i] = 0.05 + 1e-4 * i; g.rho[i] = 1.0 + 0.01 * i;
-    g.P[i] = 0.6 * g.rho[i]; g.u[i] = 1.5;
+    g.x[i] = 0.1 * i;
+    g.y[i] = -0.2 * i;
+    g.z[i] = 0.3 * i + 1e-17;
+    g.vx[i] = 1.0 + i;
+    g.vy[i] = 2.0;
+    g.vz[i] = -3.0 * i;
+    g.ax[i] = 1e-3 * i;
+    g.ay[i] = 0;
+    g.az[i] = -1e-3;
+    g.m[i] = 1.0 / n;
+    g.h[i] = 0.05 + 1e-4 * i;
+    g.rho[i] = 1.0 + 0.01 * i;
+    g.P[i] = 0.6 * g.rho[i];
+    g.u[i] = 1.5;
   }
   return g;
 }
@@ -117,10 +126,10 @@ TEST(Snapshot, RoundTripsEveryDatasetAndAttribute) {
   // The GADGET header attributes the readers need.
   io::h5::File f = io::h5::File::open_read(p);
   io::h5::Group header = io::h5::Group(f).open_group("Header");
-  for (const char* a : {"Time", "NumPart_ThisFile", "NumPart_Total", "NumPart_Total_HighWord",
-                        "MassTable", "BoxSize", "NumFilesPerSnapshot", "Redshift", "Omega0",
-                        "OmegaLambda", "HubbleParam", "Flag_Sfr", "Flag_Cooling", "Flag_Feedback",
-                        "Flag_DoublePrecision"})
+  for (const char* a :
+       {"Time", "NumPart_ThisFile", "NumPart_Total", "NumPart_Total_HighWord", "MassTable",
+        "BoxSize", "NumFilesPerSnapshot", "Redshift", "Omega0", "OmegaLambda", "HubbleParam",
+        "Flag_Sfr", "Flag_Cooling", "Flag_Feedback", "Flag_DoublePrecision"})
     EXPECT_TRUE(header.has_attr(a)) << a;
   const auto npart = header.attr_doubles("NumPart_Total");
   EXPECT_EQ(npart[0], 5000.0);

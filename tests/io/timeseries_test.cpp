@@ -1,13 +1,13 @@
 // timeseries.h5: rows round-trip, are on disk after flush(), and resume truncates later rows.
-#include <gtest/gtest.h>
+#include "orbita/io/timeseries.hpp"
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 
 #include "orbita/core/errors.hpp"
-#include "orbita/io/timeseries.hpp"
 
 namespace fs = std::filesystem;
 using namespace orbita;
@@ -79,7 +79,8 @@ TEST(Timeseries, RowsRoundTripAndResumeTruncates) {
 }
 
 TEST(Timeseries, OrbitRowOfWrongWidthIsRejected) {
-  const fs::path p = fs::temp_directory_path() / ("orbita_ts_w_" + std::to_string(::getpid()) + ".h5");
+  const fs::path p =
+      fs::temp_directory_path() / ("orbita_ts_w_" + std::to_string(::getpid()) + ".h5");
   io::TimeseriesWriter w(p, UnitSystem::code(), {"A", "B", "C"}, "");
   EXPECT_THROW(w.append(orbit(0)), RunError);
   fs::remove(p);

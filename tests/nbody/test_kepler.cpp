@@ -8,9 +8,9 @@
 #include <random>
 
 #include "kepler_reference.hpp"
-#include "random_orbit.hpp"
 #include "orbita/nbody/elements.hpp"
 #include "orbita/nbody/kepler.hpp"
+#include "random_orbit.hpp"
 
 namespace orbita::nbody {
 namespace {

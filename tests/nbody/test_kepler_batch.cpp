@@ -10,9 +10,9 @@
 
 #include "../../src/nbody/kepler/kepler_batch.hpp"
 #include "kepler_reference.hpp"
-#include "random_orbit.hpp"
 #include "orbita/nbody/elements.hpp"
 #include "orbita/nbody/kepler.hpp"
+#include "random_orbit.hpp"
 
 namespace orbita::nbody {
 namespace {
@@ -83,7 +83,6 @@ TEST(KeplerBatch, AgreesWithScalarSolverOnEveryPath) {
   EXPECT_GT(fast, 0u);  // both paths did run
   EXPECT_GT(scalar, 0u);
 }
-
 
 // One-ulp input sensitivity of a drift (as in test_kepler.cpp).
 double one_ulp_floor(const Vec3& r0, const Vec3& v0, double dt0, const test::LState& ref) {

@@ -27,7 +27,7 @@ TEST(Options, DefaultsAndChoices) {
   const Options h =
       opts_of("[nbody]\nintegrator = \"hybrid\"\ndt = 0.1\nencounter_hill_radii = 5\n");
   EXPECT_EQ(h.encounter_hill_radii, 5.0);
-  EXPECT_EQ(h.coordinates, Coordinates::democratic_heliocentric);  // TRACE's split
+  EXPECT_EQ(h.coordinates, Coordinates::democratic_heliocentric);   // TRACE's split
   EXPECT_EQ(opts_of("[nbody]\nintegrator = \"ias15\"\n").dt, 0.0);  // adaptive: dt optional
 }
 

@@ -49,7 +49,9 @@ void check_uniform_field(Coordinates c) {
   EXPECT_LT((dcom - 0.5 * t * t * g).norm(), 1e-10 * (0.5 * t * t * g.norm()));
 }
 
-TEST(WhExternal, UniformFieldJacobi) { check_uniform_field(Coordinates::jacobi); }
+TEST(WhExternal, UniformFieldJacobi) {
+  check_uniform_field(Coordinates::jacobi);
+}
 TEST(WhExternal, UniformFieldDemocraticHeliocentric) {
   check_uniform_field(Coordinates::democratic_heliocentric);
 }

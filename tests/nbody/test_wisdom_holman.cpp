@@ -76,10 +76,11 @@ TEST(WisdomHolman, OuterSolarSystemEnergyWithAndWithoutCorrector) {
   // the scene uses.
   // The plain figure is the WH map's own truncation error, not a defect. An independent
   // implementation of WHFast's Jacobi DKD map (Rein & Tamayo 2015; written from the paper
-  // without this code; a one-off check on 2026-12-12, not kept in the repository) agrees with Orbita's to 3e-13 in the energy error after 1e5 steps, and the
-  // series matches the first-order splitting error (dt^2/24) d{{B,A},A} - (dt^2/12) d{{A,B},B}
-  // to 3.5 %. The error scales as dt^2 (checked below: P_J/40 gives 4.07x less), KDK gives 1.98x
-  // DKD's (theory: 2), and no kernel changes it (they remove only the second-order-in-mass
+  // without this code; a one-off check on 2026-12-12, not kept in the repository) agrees with
+  // Orbita's to 3e-13 in the energy error after 1e5 steps, and the series matches the first-order
+  // splitting error (dt^2/24) d{{B,A},A} - (dt^2/12) d{{A,B},B} to 3.5 %. The error scales as dt^2
+  // (checked below: P_J/40 gives 4.07x less), KDK gives 1.98x DKD's (theory: 2), and no kernel
+  // changes it (they remove only the second-order-in-mass
   // {{A,B},B} term; the modified kick gives 3.31e-6, Wisdom & Holman's 1991 Kepler masses
   // 3.30e-6). Meeting 3e-6 plain needs dt <= P_J / 20.9, so the bound here is 3.5e-6 and the
   // 10 % shortfall of the figure is reported, not hidden.

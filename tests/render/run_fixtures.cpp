@@ -85,7 +85,8 @@ std::filesystem::path make_run(const std::string& name, const RunSpec& spec) {
     const double t = period * k / std::max(1, spec.snapshots - 1);
     PointMasses pm;
     pm.add("star", 1.0, 0.0, Vec3::Zero(), Vec3::Zero());
-    pm.add("planet", 1e-3, 0.0, Vec3(std::cos(t), std::sin(t), 0), Vec3(-std::sin(t), std::cos(t), 0));
+    pm.add("planet", 1e-3, 0.0, Vec3(std::cos(t), std::sin(t), 0),
+           Vec3(-std::sin(t), std::cos(t), 0));
     io::SnapshotContent s;
     s.time = t;
     s.step = std::uint64_t(100 * k);

@@ -72,11 +72,11 @@ TEST(Colormap, ViridisMatchesThePublishedPalette) {
     double t;
     int r, g, b;
   };
-  for (const Entry e : {Entry{1 / 18.0, 72, 22, 104}, Entry{2 / 18.0, 72, 40, 120},
-                        Entry{3 / 18.0, 68, 57, 131}, Entry{4 / 18.0, 62, 74, 137},
-                        Entry{5 / 18.0, 55, 90, 140}, Entry{6 / 18.0, 49, 104, 142},
-                        Entry{7 / 18.0, 43, 117, 142}, Entry{8 / 18.0, 38, 130, 142},
-                        Entry{7 / 12.0, 32, 164, 134}, Entry{8 / 12.0, 53, 183, 121}}) {
+  for (const Entry e :
+       {Entry{1 / 18.0, 72, 22, 104}, Entry{2 / 18.0, 72, 40, 120}, Entry{3 / 18.0, 68, 57, 131},
+        Entry{4 / 18.0, 62, 74, 137}, Entry{5 / 18.0, 55, 90, 140}, Entry{6 / 18.0, 49, 104, 142},
+        Entry{7 / 18.0, 43, 117, 142}, Entry{8 / 18.0, 38, 130, 142}, Entry{7 / 12.0, 32, 164, 134},
+        Entry{8 / 12.0, 53, 183, 121}}) {
     const Rgb c = sample(Colormap::viridis, e.t);
     EXPECT_NEAR(c[0], e.r, 3) << "t = " << e.t;
     EXPECT_NEAR(c[1], e.g, 3) << "t = " << e.t;

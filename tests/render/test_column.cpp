@@ -236,9 +236,9 @@ TEST(Column, WeightedProjectionsOfTwoStackedParticles) {
   p.a = {2.0, -1.0};
   const Map2D by_mass = column_map(p, s, k, ColumnMethod::direct, ProjectionWeight::mass);
   const Map2D by_rho = column_map(p, s, k, ColumnMethod::direct, ProjectionWeight::density);
-  const double am = (1.0 * 2.0 + 3.0 * -1.0) / 4.0;                          // -0.25
-  const double ar = (1.0 * 0.5 * 2.0 + 3.0 * 8.0 * -1.0) / (0.5 + 24.0);     // -0.9388
-  const double rm = (1.0 * 0.5 + 3.0 * 8.0) / 4.0;                           // 6.125
+  const double am = (1.0 * 2.0 + 3.0 * -1.0) / 4.0;                       // -0.25
+  const double ar = (1.0 * 0.5 * 2.0 + 3.0 * 8.0 * -1.0) / (0.5 + 24.0);  // -0.9388
+  const double rm = (1.0 * 0.5 + 3.0 * 8.0) / 4.0;                        // 6.125
   int covered = 0;
   for (std::size_t q = 0; q < sigma.v.size(); ++q) {
     if (!(sigma.v[q] > 1e-9 * 4.0)) continue;

@@ -43,8 +43,8 @@ fs::path make_sod_run(const std::string& name, double rho_factor) {
   io::SnapshotContent s;
   s.time = kTime;
   s.index = 0;
-  s.parameters = {{"setup.type", "\"sod\""},  {"eos.gamma", "1.6666666666666667"},
-                  {"setup.rho_left", "1.0"},  {"setup.P_left", "1.0"},
+  s.parameters = {{"setup.type", "\"sod\""},    {"eos.gamma", "1.6666666666666667"},
+                  {"setup.rho_left", "1.0"},    {"setup.P_left", "1.0"},
                   {"setup.rho_right", "0.125"}, {"setup.P_right", "0.1"},
                   {"sph.kernel", "\"cubic\""}};
   s.gas = gas.view();
@@ -52,13 +52,17 @@ fs::path make_sod_run(const std::string& name, double rho_factor) {
   return dir;
 }
 
-bool is_dot(const std::uint8_t* p) { return p[2] > p[0] + 60 && p[2] > p[1] + 30; }     // blue
-bool is_line(const std::uint8_t* p) { return p[0] > p[1] + 70 && p[0] > p[2] + 120; }  // vermillion
+bool is_dot(const std::uint8_t* p) {
+  return p[2] > p[0] + 60 && p[2] > p[1] + 30;
+}  // blue
+bool is_line(const std::uint8_t* p) {
+  return p[0] > p[1] + 70 && p[0] > p[2] + 120;
+}  // vermillion
 
 struct Coverage {
-  double ink = 0;           // fraction of non-white pixels
-  std::size_t dots = 0;     // particle-coloured pixels in the density panel
-  double near_line = 0;     // of those, the fraction within 4 px of an exact-line pixel
+  double ink = 0;        // fraction of non-white pixels
+  std::size_t dots = 0;  // particle-coloured pixels in the density panel
+  double near_line = 0;  // of those, the fraction within 4 px of an exact-line pixel
 };
 
 // Density panel = top-left quarter of the picture.
@@ -104,7 +108,9 @@ RgbImage render_profile(const fs::path& dir, Mode mode) {
   return read_png(p);
 }
 
-TEST(Profile, ParsesTheMode) { EXPECT_EQ(parse_mode("profile"), Mode::profile); }
+TEST(Profile, ParsesTheMode) {
+  EXPECT_EQ(parse_mode("profile"), Mode::profile);
+}
 
 TEST(Profile, SodRunDrawsParticlesOnTheExactSolution) {
   unsetenv("DISPLAY");

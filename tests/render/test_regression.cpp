@@ -117,7 +117,7 @@ TEST(Regression, NegativeControlDiffersFromTheBaseline) {
 TEST(Colormap, AnchorsAndOrdering) {
   EXPECT_EQ(sample(Colormap::viridis, 0.0), (Rgb{0x44, 0x01, 0x54}));
   EXPECT_EQ(sample(Colormap::viridis, 1.0), (Rgb{0xfd, 0xe7, 0x25}));
-  EXPECT_EQ(sample(Colormap::inferno, -3.0), (Rgb{0x00, 0x00, 0x04}));  // clamped
+  EXPECT_EQ(sample(Colormap::inferno, -3.0), (Rgb{0x00, 0x00, 0x04}));   // clamped
   EXPECT_EQ(sample(Colormap::diverging, 0.5), (Rgb{0xf7, 0xf7, 0xf7}));  // white centre
   // Perceptually ordered maps: luminance (Rec. 709 weights) increases monotonically.
   for (Colormap c : {Colormap::viridis, Colormap::inferno, Colormap::magma}) {

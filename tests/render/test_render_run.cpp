@@ -84,7 +84,8 @@ TEST_F(RenderRun, NBodyRunWritesFramesVtkAndPlots) {
   // Point masses with every field, the collection with the snapshot times, the orbits.
   for (int k = 0; k < 3; ++k) {
     const io::Snapshot s = io::read_snapshot(io::snapshot_path(run, k));
-    expect_group_in_vtu(s.points, run / "render" / "vtk" / ("points_000" + std::to_string(k) + ".vtu"));
+    expect_group_in_vtu(s.points,
+                        run / "render" / "vtk" / ("points_000" + std::to_string(k) + ".vtu"));
   }
   std::ifstream pvd(run / "render" / "snapshots.pvd");
   std::stringstream text;

@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "orbita/sim/coupling/coupled_model.hpp"
 #include "orbita/core/config.hpp"
+#include "orbita/sim/coupling/coupled_model.hpp"
 
 namespace {
 
@@ -70,7 +70,11 @@ void expect_restart_identical(const char* scene) {
   EXPECT_EQ(a->diagnostics().energy_total(), b->diagnostics().energy_total());
 }
 
-TEST(CoupledCheckpoint, SelfGravitatingGasRestartsBitIdentically) { expect_restart_identical(kEvrard); }
-TEST(CoupledCheckpoint, DiscWithBodiesRestartsBitIdentically) { expect_restart_identical(kDisc); }
+TEST(CoupledCheckpoint, SelfGravitatingGasRestartsBitIdentically) {
+  expect_restart_identical(kEvrard);
+}
+TEST(CoupledCheckpoint, DiscWithBodiesRestartsBitIdentically) {
+  expect_restart_identical(kDisc);
+}
 
 }  // namespace

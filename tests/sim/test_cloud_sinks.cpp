@@ -54,7 +54,8 @@ TEST(CloudSinks, CollapseFormsSinksAndAccretionConservesMassAndAngularMomentum) 
   double M0 = 0, Lscale = 0;
   for (std::size_t i = 0; i < g0.size(); ++i) {
     M0 += g0.m[i];
-    Lscale += g0.m[i] * std::hypot(g0.x[i], g0.y[i], g0.z[i]) * std::hypot(g0.vx[i], g0.vy[i], g0.vz[i]);
+    Lscale +=
+        g0.m[i] * std::hypot(g0.x[i], g0.y[i], g0.z[i]) * std::hypot(g0.vx[i], g0.vy[i], g0.vz[i]);
   }
   // Until the first sink has accreted a few times (or t = 2, ~1.8 free-fall times).
   while (sys->time() < 2.0 && sys->accretion_ledger().events < 4) sys->step(2.0);
@@ -63,12 +64,12 @@ TEST(CloudSinks, CollapseFormsSinksAndAccretionConservesMassAndAngularMomentum) 
   double M = 0;
   for (double m : sys->gas().m) M += m;
   for (double m : s.mass) M += m;
-  std::printf("cloud N=%zu: t = %.3f, %zu sinks, %llu passes removed %llu particles, max |dM| = "
-              "%.2e, max |dL| = %.2e (L scale %.3f), steps %llu\n",
-              g0.size() + led.accreted, sys->time(), s.size(),
-              static_cast<unsigned long long>(led.events), static_cast<unsigned long long>(led.accreted),
-              led.max_mass_change, led.max_L_change, Lscale,
-              static_cast<unsigned long long>(sys->steps()));
+  std::printf(
+      "cloud N=%zu: t = %.3f, %zu sinks, %llu passes removed %llu particles, max |dM| = "
+      "%.2e, max |dL| = %.2e (L scale %.3f), steps %llu\n",
+      g0.size() + led.accreted, sys->time(), s.size(), static_cast<unsigned long long>(led.events),
+      static_cast<unsigned long long>(led.accreted), led.max_mass_change, led.max_L_change, Lscale,
+      static_cast<unsigned long long>(sys->steps()));
   for (const auto& m : sys->take_messages()) std::printf("  %s\n", m.c_str());
   ASSERT_GE(s.size(), 1u);
   EXPECT_GE(led.events, 2u);  // creation plus at least one accretion pass

@@ -19,7 +19,8 @@ std::string evrard(int n) {
   return R"(
 [setup]
 type = "evrard"
-n_particles = )" + std::to_string(n) + R"(
+n_particles = )" +
+         std::to_string(n) + R"(
 [sph]
 switch = "cullen_dehnen"
 alpha_min = 0.0
@@ -71,12 +72,14 @@ TEST(CoupledBlocks, EvrardEnergyConservedWithFewerUpdates) {
   }
   const auto& in = sys->integrator();
   const double n = static_cast<double>(sys->gas().size());
-  const double fraction = static_cast<double>(in.particle_updates()) / (n * static_cast<double>(in.substeps()));
-  std::printf("Evrard blocks N=%zu: max |dE/E| = %.3e, %llu blocks, %llu substeps, %.3g updates "
-              "(active fraction %.2f)\n", sys->gas().size(), max_err,
-              static_cast<unsigned long long>(sys->steps()),
-              static_cast<unsigned long long>(in.substeps()),
-              static_cast<double>(in.particle_updates()), fraction);
+  const double fraction =
+      static_cast<double>(in.particle_updates()) / (n * static_cast<double>(in.substeps()));
+  std::printf(
+      "Evrard blocks N=%zu: max |dE/E| = %.3e, %llu blocks, %llu substeps, %.3g updates "
+      "(active fraction %.2f)\n",
+      sys->gas().size(), max_err, static_cast<unsigned long long>(sys->steps()),
+      static_cast<unsigned long long>(in.substeps()), static_cast<double>(in.particle_updates()),
+      fraction);
   EXPECT_LT(max_err, 0.01);
   EXPECT_LT(fraction, 0.75);
 }

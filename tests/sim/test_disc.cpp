@@ -7,10 +7,10 @@
 #include <cmath>
 #include <string>
 
-#include "orbita/sim/coupling/coupled_model.hpp"
 #include "orbita/core/config.hpp"
 #include "orbita/nbody/integrator.hpp"
 #include "orbita/nbody/options.hpp"
+#include "orbita/sim/coupling/coupled_model.hpp"
 
 namespace {
 
@@ -21,7 +21,8 @@ std::string disc_scene(double disc_mass, bool gas_on_points) {
 [setup]
 type = "disc"
 n_particles = 1000
-disc_mass = )") + std::to_string(disc_mass) + R"(
+disc_mass = )") +
+         std::to_string(disc_mass) + R"(
 r_in = 0.5
 r_out = 2.0
 p = 1.0
@@ -37,7 +38,8 @@ enabled = true
 theta = 0.5
 point_softening = 0.02
 star_accretion_radius = 0.2
-gas_on_points = )" + (gas_on_points ? "true" : "false") + R"(
+gas_on_points = )" +
+         (gas_on_points ? "true" : "false") + R"(
 [nbody]
 integrator = "wh"
 splitting = "dkd"

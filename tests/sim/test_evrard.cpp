@@ -51,8 +51,8 @@ TEST(Evrard, SetupHasTheAnalyticProfile) {
 }
 
 // N ~ 1000, to t = 3 with energies sampled every 0.1. Tolerances: at this resolution the energy
-// error of the adaptive-h, no-grad-h-gravity scheme is dominated by the bounce (t ~ 1.1); 1 % is the
-// issue's bound and Phantom reaches 5e-3 at N = 10^4. The thermal peak / potential minimum lie
+// error of the adaptive-h, no-grad-h-gravity scheme is dominated by the bounce (t ~ 1.1); 1 % is
+// the bound and Phantom reaches 5e-3 at N = 10^4. The thermal peak / potential minimum lie
 // at t ~ 1.0-1.2 (Evrard 1988, fig. 2; Springel 2005): checked in [0.85, 1.35] given the
 // sampling interval of 0.1 and low-resolution softening of the central density peak.
 TEST(Evrard, EnergyConservedAndBounceNearUnitTime) {
@@ -67,9 +67,10 @@ TEST(Evrard, EnergyConservedAndBounceNearUnitTime) {
     if (e.potential < wmin) wmin = e.potential, t_wmin = sys.time();
     max_err = std::max(max_err, std::abs(e.total() - E0) / std::abs(E0));
   }
-  std::printf("Evrard N=%zu: max |dE/E| = %.3e, thermal peak t = %.2f, potential minimum t = %.2f, "
-              "steps = %llu\n", sys.gas().size(), max_err, t_umax, t_wmin,
-              static_cast<unsigned long long>(sys.steps()));
+  std::printf(
+      "Evrard N=%zu: max |dE/E| = %.3e, thermal peak t = %.2f, potential minimum t = %.2f, "
+      "steps = %llu\n",
+      sys.gas().size(), max_err, t_umax, t_wmin, static_cast<unsigned long long>(sys.steps()));
   EXPECT_LT(max_err, 0.01);
   EXPECT_GT(t_umax, 0.85);
   EXPECT_LT(t_umax, 1.35);

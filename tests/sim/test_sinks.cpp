@@ -21,7 +21,8 @@ GasState random_gas(std::size_t n, double R, double vscale, std::uint64_t seed) 
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 x;
-    do x = Vec3(u(rng), u(rng), u(rng)); while (x.norm() > 1.0);
+    do x = Vec3(u(rng), u(rng), u(rng));
+    while (x.norm() > 1.0);
     x *= R;
     g.id[i] = i;
     g.x[i] = x.x(), g.y[i] = x.y(), g.z[i] = x.z();
@@ -61,7 +62,7 @@ TEST(Sinks, AccretionConservesMassMomentumAngularMomentum) {
   s.add(2, 0.3, {-0.4, 0.3, 0.1}, {-0.02, 0.0, 0.01}, Vec3::Zero(), 0.25);
   const Totals before = totals(g, s);
   const std::size_t eaten = orbita::gravity::accrete(g, s);
-  ASSERT_GT(eaten, 50u);   // bound particles inside the radii are plentiful at these speeds
+  ASSERT_GT(eaten, 50u);  // bound particles inside the radii are plentiful at these speeds
   const Totals after = totals(g, s);
   EXPECT_EQ(g.size(), 2000u - eaten);
   EXPECT_NEAR(after.M, before.M, kRoundOff * before.M);

@@ -71,7 +71,8 @@ TEST(Eos, LocallyIsothermalProfile) {
   // c_s(R) = c_s0 (R/r0)^(-q) with the cylindrical radius R = sqrt(x^2 + y^2).
   EXPECT_DOUBLE_EQ(e.evaluate(1.0, 0, 1.0, 0.0).c, 0.05);
   EXPECT_NEAR(e.evaluate(1.0, 0, 0.0, 16.0).c, 0.05 / 2.0, 1e-15);
-  EXPECT_NEAR(e.evaluate(2.0, 0, 3.0, 4.0).P, 2.0 * std::pow(0.05 * std::pow(5.0, -0.25), 2), 1e-15);
+  EXPECT_NEAR(e.evaluate(2.0, 0, 3.0, 4.0).P, 2.0 * std::pow(0.05 * std::pow(5.0, -0.25), 2),
+              1e-15);
 }
 
 }  // namespace

@@ -73,7 +73,8 @@ TEST(StretchedSphere, GlassSphereSphDensityMatchesProfile) {
       ++count;
     }
     ASSERT_GT(count, 40);
-    std::printf("shell %.1f-%.1f: rho/analytic %.4f (%d particles)\n", lo, lo + 0.1, sum / want, count);
+    std::printf("shell %.1f-%.1f: rho/analytic %.4f (%d particles)\n", lo, lo + 0.1, sum / want,
+                count);
     EXPECT_NEAR(sum / want, 1.0, 0.05) << "shell at r = " << lo;
   }
 }
@@ -90,7 +91,7 @@ TEST(StretchedSphere, GlassEdgeIsIsotropicLatticeEdgeIsNot) {
     p.lattice = t;
     const LatticePoints s = power_law_sphere(p, 0.0);  // uniform: no dilution by the stretch
     const std::vector<double> r = radii(s);
-    const double r_cut = std::cbrt(0.9);               // outer 10 % of the mass
+    const double r_cut = std::cbrt(0.9);  // outer 10 % of the mass
     double axis = 0, diag = 0;
     for (int a = -1; a <= 1; ++a)
       for (int b = -1; b <= 1; ++b)
@@ -100,7 +101,8 @@ TEST(StretchedSphere, GlassEdgeIsIsotropicLatticeEdgeIsNot) {
           const double nn = std::sqrt(static_cast<double>(nz));
           int cnt = 0;
           for (std::size_t i = 0; i < s.size(); ++i)
-            if (r[i] >= r_cut && (a * s.x[i] + b * s.y[i] + c * s.z[i]) / (nn * r[i]) > std::cos(0.3))
+            if (r[i] >= r_cut &&
+                (a * s.x[i] + b * s.y[i] + c * s.z[i]) / (nn * r[i]) > std::cos(0.3))
               ++cnt;
           (nz == 1 ? axis : diag) += cnt;
         }

@@ -11,7 +11,9 @@
 namespace orbita::sph {
 namespace {
 
-double vphi_exact(double r) { return r < 0.2 ? 5 * r : (r < 0.4 ? 2 - 5 * r : 0.0); }
+double vphi_exact(double r) {
+  return r < 0.2 ? 5 * r : (r < 0.4 ? 2 - 5 * r : 0.0);
+}
 
 // L1 norms of v_phi - v_phi,exact over the particles with r < 0.5 (vortex and rim), per particle
 // (equal areas: the area-weighted norm). `binned`: of the azimuthal average in 25 radial bins

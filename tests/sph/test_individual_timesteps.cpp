@@ -66,11 +66,12 @@ SedovRun sedov(bool individual, double courant) {
   r.kinetic_fraction = sim.conserved().kinetic / E0;
   r.substeps = sim.substeps();
   r.updates = sim.particle_updates();
-  std::printf("sedov %s courant %.2f: shock %.4f (exact %.4f), max |dE/E0| %.2e, E_kin/E %.4f, "
-              "%llu substeps, %.3g particle updates, %d bins occupied\n",
-              individual ? "individual" : "global", courant, r.r_shock, kExact, r.worst_dE,
-              r.kinetic_fraction, static_cast<unsigned long long>(r.substeps),
-              static_cast<double>(r.updates), r.bins);
+  std::printf(
+      "sedov %s courant %.2f: shock %.4f (exact %.4f), max |dE/E0| %.2e, E_kin/E %.4f, "
+      "%llu substeps, %.3g particle updates, %d bins occupied\n",
+      individual ? "individual" : "global", courant, r.r_shock, kExact, r.worst_dE,
+      r.kinetic_fraction, static_cast<unsigned long long>(r.substeps),
+      static_cast<double>(r.updates), r.bins);
   return r;
 }
 

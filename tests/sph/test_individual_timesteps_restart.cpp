@@ -58,7 +58,8 @@ SphOptions options_from(const std::string& integrator_table, const std::string& 
 }
 
 TEST(IndividualTimesteps, SceneKeys) {
-  const SphOptions on = options_from("individual_timesteps = true\nmax_bins = 12\nbin_difference = 1");
+  const SphOptions on =
+      options_from("individual_timesteps = true\nmax_bins = 12\nbin_difference = 1");
   EXPECT_TRUE(on.individual_timesteps);
   EXPECT_EQ(on.max_bins, 12);
   EXPECT_EQ(on.bin_difference, 1);

@@ -40,27 +40,31 @@ using AllKernels = ::testing::Types<CubicKernel, GaussianKernel, QuarticKernel, 
                                     WendlandC2Kernel, WendlandC4Kernel, WendlandC6Kernel>;
 TYPED_TEST_SUITE(KernelTest, AllKernels);
 
-int panels(double R) { return static_cast<int>(std::lround(R * 100)); }
+int panels(double R) {
+  return static_cast<int>(std::lround(R * 100));
+}
 
 TYPED_TEST(KernelTest, NormalisedInOneTwoThreeDimensions) {
   using K = TypeParam;
   constexpr double R = K::radius;
   // The brief asks 1e-6; with exact sigma the error is round-off, so 1e-6 catches any wrong
   // constant (they differ by factors of order unity).
-  const double i1 = 2.0 * integrate([](double q) { return Kernel<K, 1>::W(q, 1.0); }, 0, R, panels(R));
-  const double i2 = 2.0 * std::numbers::pi *
-                    integrate([](double q) { return q * Kernel<K, 2>::W(q, 1.0); }, 0, R, panels(R));
-  const double i3 = 4.0 * std::numbers::pi *
-                    integrate([](double q) { return q * q * Kernel<K, 3>::W(q, 1.0); }, 0, R,
-                              panels(R));
+  const double i1 =
+      2.0 * integrate([](double q) { return Kernel<K, 1>::W(q, 1.0); }, 0, R, panels(R));
+  const double i2 =
+      2.0 * std::numbers::pi *
+      integrate([](double q) { return q * Kernel<K, 2>::W(q, 1.0); }, 0, R, panels(R));
+  const double i3 =
+      4.0 * std::numbers::pi *
+      integrate([](double q) { return q * q * Kernel<K, 3>::W(q, 1.0); }, 0, R, panels(R));
   EXPECT_NEAR(i1, 1.0, 1e-6);
   EXPECT_NEAR(i2, 1.0, 1e-6);
   EXPECT_NEAR(i3, 1.0, 1e-6);
   // Also with h != 1 (the h^-d scaling).
   const double h = 0.37;
-  const double i3h = 4.0 * std::numbers::pi *
-                     integrate([h](double r) { return r * r * Kernel<K, 3>::W(r, h); }, 0, R * h,
-                               panels(R));
+  const double i3h =
+      4.0 * std::numbers::pi *
+      integrate([h](double r) { return r * r * Kernel<K, 3>::W(r, h); }, 0, R * h, panels(R));
   EXPECT_NEAR(i3h, 1.0, 1e-6);
 }
 

@@ -48,9 +48,9 @@ TEST(SelfCorrection, EpsilonIsDehnenAlysFit) {
     KernelKind k;
     double e0, p;
   };
-  for (const Fit& f : {Fit{KernelKind::wendland_c2, 0.0294, 0.977},
-                       Fit{KernelKind::wendland_c4, 0.01216, 1.579},
-                       Fit{KernelKind::wendland_c6, 0.0116, 2.236}}) {
+  for (const Fit& f :
+       {Fit{KernelKind::wendland_c2, 0.0294, 0.977}, Fit{KernelKind::wendland_c4, 0.01216, 1.579},
+        Fit{KernelKind::wendland_c6, 0.0116, 2.236}}) {
     EXPECT_NEAR(dehnen_aly_epsilon(f.k, 100.0), f.e0, 1e-15) << kernel_name(f.k);
     EXPECT_NEAR(dehnen_aly_epsilon(f.k, 200.0), f.e0 * std::pow(2.0, -f.p), 1e-15);
   }

@@ -66,8 +66,9 @@ TEST(Sod, MatchesExactSolutionAtTimePointTwo) {
   const SodResult r = run_sod(o, 900);
   const ExactRiemann ex({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4);
   const double xs = ex.right_shock_speed() * 0.2, xc = ex.u_star() * 0.2;
-  std::printf("Sod: L1(rho) = %.4f, shock %.4f (exact %.4f, h %.4f), contact %.4f (exact %.4f, h %.4f)\n",
-              r.l1_rho, r.shock_x, xs, r.h_shock, r.contact_x, xc, r.h_contact);
+  std::printf(
+      "Sod: L1(rho) = %.4f, shock %.4f (exact %.4f, h %.4f), contact %.4f (exact %.4f, h %.4f)\n",
+      r.l1_rho, r.shock_x, xs, r.h_shock, r.contact_x, xc, r.h_contact);
   EXPECT_LE(r.l1_rho, 0.01);
   EXPECT_NEAR(r.shock_x, xs, 2 * r.h_shock);
   EXPECT_NEAR(r.contact_x, xc, 2 * r.h_contact);

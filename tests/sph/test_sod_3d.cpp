@@ -44,7 +44,8 @@ Binned bin_profile(const GasState& g, double dx) {
 double exact_bin(const ExactRiemann& ex, double xc, double dx) {
   constexpr int kSub = 32;
   double s = 0;
-  for (int j = 0; j < kSub; ++j) s += ex.sample((xc - 0.5 * dx + (j + 0.5) * dx / kSub) / kTime).rho;
+  for (int j = 0; j < kSub; ++j)
+    s += ex.sample((xc - 0.5 * dx + (j + 0.5) * dx / kSub) / kTime).rho;
   return s / kSub;
 }
 
@@ -104,11 +105,13 @@ TEST(Sod3D, MatchesExactSolutionAtTimePointTwo) {
   double xs = -1, xc = -1, hs = 0, hc = 0;
   for (std::size_t k = 0; k < b.x.size(); ++k) {
     if (b.rho[k] > 0.5 * (rs + 0.125)) xs = b.x[k], hs = b.h[k];
-    if (b.rho[k] > 0.5 * (rl + rs) && b.x[k] < 0.5 * (xc_exact + xs_exact)) xc = b.x[k], hc = b.h[k];
+    if (b.rho[k] > 0.5 * (rl + rs) && b.x[k] < 0.5 * (xc_exact + xs_exact))
+      xc = b.x[k], hc = b.h[k];
   }
-  std::printf("Sod 3D: N = %zu, binned L1(rho) = %.4f (%d bins of 0.02), shock %.4f (exact %.4f, h %.4f), "
-              "contact %.4f (exact %.4f, h %.4f)\n",
-              sim.gas().size(), l1, used, xs, xs_exact, hs, xc, xc_exact, hc);
+  std::printf(
+      "Sod 3D: N = %zu, binned L1(rho) = %.4f (%d bins of 0.02), shock %.4f (exact %.4f, h %.4f), "
+      "contact %.4f (exact %.4f, h %.4f)\n",
+      sim.gas().size(), l1, used, xs, xs_exact, hs, xc, xc_exact, hc);
   EXPECT_EQ(used, 50);
   EXPECT_LE(l1, 0.01);
   EXPECT_NEAR(xs, xs_exact, 2 * hs);

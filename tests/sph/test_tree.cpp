@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 #include <numeric>
+#include <random>
 #include <set>
 
 #include "orbita/core/errors.hpp"
@@ -255,7 +255,8 @@ TEST(NeighbourTree, PointQueryFindsEveryKernelReachingThePoint) {
     for (std::size_t j = 0; j < c.x.size(); ++j) {
       const double dx = box.separation(0, p[0] - c.x[j]), dy = box.separation(1, p[1] - c.y[j]),
                    dz = box.separation(2, p[2] - c.z[j]);
-      if (std::sqrt(dx * dx + dy * dy + dz * dz) < 2.0 * c.h[j]) want.insert(static_cast<std::uint32_t>(j));
+      if (std::sqrt(dx * dx + dy * dy + dz * dz) < 2.0 * c.h[j])
+        want.insert(static_cast<std::uint32_t>(j));
     }
     ASSERT_EQ(found, want);
   }

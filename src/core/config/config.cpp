@@ -70,8 +70,7 @@ void collect_unknown(const ConfigState& s, const toml::value& tbl, const std::st
   }
 }
 
-std::string unknown_message(const ConfigState& s, const std::string& full,
-                            const toml::value& val) {
+std::string unknown_message(const ConfigState& s, const std::string& full, const toml::value& val) {
   const std::string norm = detail::normalise_path(full);
   std::vector<std::string> candidates(s.known.begin(), s.known.end());
   std::string msg = "unknown key";
@@ -101,9 +100,13 @@ Config Config::parse(const std::string& text, const std::string& name) {
   return Config(parse_stream(in, name));
 }
 
-const std::string& Config::file_name() const { return state_->file; }
+const std::string& Config::file_name() const {
+  return state_->file;
+}
 
-Section Config::root() { return Section(state_, ""); }
+Section Config::root() {
+  return Section(state_, "");
+}
 
 void Config::set(std::string_view assignment) {
   const std::string origin = "--set " + std::string(assignment);
@@ -117,7 +120,12 @@ void Config::set(std::string_view assignment) {
   {
     std::string cur;
     for (char c : key) {
-      if (c == '.') { parts.push_back(cur); cur.clear(); } else { cur += c; }
+      if (c == '.') {
+        parts.push_back(cur);
+        cur.clear();
+      } else {
+        cur += c;
+      }
     }
     parts.push_back(cur);
   }
@@ -130,8 +138,9 @@ void Config::set(std::string_view assignment) {
     if (cur->is_array()) {
       const bool digits = p.find_first_not_of("0123456789") == std::string::npos;
       if (!digits || std::stoul(p) >= cur->as_array().size())
-        throw ConfigError(origin, key, "'" + p + "' is not an index of the array (size " +
-                                           std::to_string(cur->as_array().size()) + ")");
+        throw ConfigError(origin, key,
+                          "'" + p + "' is not an index of the array (size " +
+                              std::to_string(cur->as_array().size()) + ")");
       cur = &cur->as_array()[std::stoul(p)];
     } else if (cur->is_table()) {
       auto& tbl = cur->as_table();

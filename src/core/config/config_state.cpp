@@ -9,8 +9,16 @@ std::string normalise_path(const std::string& path) {
   out.reserve(path.size());
   bool in_index = false;
   for (char c : path) {
-    if (c == '[') { in_index = true; out += '['; continue; }
-    if (c == ']') { in_index = false; out += ']'; continue; }
+    if (c == '[') {
+      in_index = true;
+      out += '[';
+      continue;
+    }
+    if (c == ']') {
+      in_index = false;
+      out += ']';
+      continue;
+    }
     if (!in_index) out += c;
   }
   return out;

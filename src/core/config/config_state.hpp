@@ -3,17 +3,16 @@
 #include <map>
 #include <set>
 #include <string>
-#include <vector>
-
 #include <toml.hpp>
+#include <vector>
 
 namespace orbita::detail {
 
 struct ConfigState {
   toml::value doc;
   std::string file;
-  std::set<std::string> known;                 // normalised paths ("bodies[].mass") that were read
-  std::vector<std::string> order;              // resolved paths in first-read order
+  std::set<std::string> known;                  // normalised paths ("bodies[].mass") that were read
+  std::vector<std::string> order;               // resolved paths in first-read order
   std::map<std::string, toml::value> resolved;  // path -> value as used
 
   const toml::value* find(const std::string& path) const;

@@ -33,10 +33,14 @@ bool Bounds::contains(double v) const {
 std::string Bounds::describe() const {
   std::ostringstream s;
   s.precision(12);
-  if (lo && hi) s << "in " << (lo_open ? "(" : "[") << *lo << ", " << *hi << (hi_open ? ")" : "]");
-  else if (lo) s << (lo_open ? "> " : ">= ") << *lo;
-  else if (hi) s << (hi_open ? "< " : "<= ") << *hi;
-  else s << "finite";
+  if (lo && hi)
+    s << "in " << (lo_open ? "(" : "[") << *lo << ", " << *hi << (hi_open ? ")" : "]");
+  else if (lo)
+    s << (lo_open ? "> " : ">= ") << *lo;
+  else if (hi)
+    s << (hi_open ? "< " : "<= ") << *hi;
+  else
+    s << "finite";
   return s.str();
 }
 
@@ -93,9 +97,12 @@ std::optional<double> Section::optional_number(std::string_view key, Bounds b) {
   const toml::value* v = state_->find(full);
   if (!v) return std::nullopt;
   double x;
-  if (v->is_floating()) x = v->as_floating();
-  else if (v->is_integer()) x = static_cast<double>(v->as_integer());
-  else fail(key, "expected a number, got " + type_name(*v) + " " + shorten(*v));
+  if (v->is_floating())
+    x = v->as_floating();
+  else if (v->is_integer())
+    x = static_cast<double>(v->as_integer());
+  else
+    fail(key, "expected a number, got " + type_name(*v) + " " + shorten(*v));
   if (!b.contains(x)) fail(key, "must be " + b.describe() + " (got " + shorten(*v) + ")");
   state_->record(full, toml::value(x));
   return x;
@@ -129,7 +136,8 @@ bool Section::boolean(std::string_view key, bool fallback) {
     state_->record(full, toml::value(fallback));
     return fallback;
   }
-  if (!v->is_boolean()) fail(key, "expected true or false, got " + type_name(*v) + " " + shorten(*v));
+  if (!v->is_boolean())
+    fail(key, "expected true or false, got " + type_name(*v) + " " + shorten(*v));
   state_->record(full, *v);
   return v->as_boolean();
 }
@@ -165,9 +173,12 @@ std::vector<double> Section::numbers(std::string_view key, const std::vector<dou
   std::vector<double> out;
   toml::array resolved;
   for (const auto& e : v->as_array()) {
-    if (e.is_floating()) out.push_back(e.as_floating());
-    else if (e.is_integer()) out.push_back(static_cast<double>(e.as_integer()));
-    else fail(key, "expected an array of numbers, found element " + shorten(e));
+    if (e.is_floating())
+      out.push_back(e.as_floating());
+    else if (e.is_integer())
+      out.push_back(static_cast<double>(e.as_integer()));
+    else
+      fail(key, "expected an array of numbers, found element " + shorten(e));
     if (!std::isfinite(out.back())) fail(key, "elements must be finite");
     resolved.emplace_back(out.back());
   }
@@ -218,7 +229,8 @@ std::vector<Section> Section::array_of_tables(std::string_view key) {
   std::vector<Section> out;
   const toml::value* v = state_->find(full);
   if (!v) return out;
-  if (!v->is_array()) fail(key, "expected an array of tables [[" + full + "]], got " + type_name(*v));
+  if (!v->is_array())
+    fail(key, "expected an array of tables [[" + full + "]], got " + type_name(*v));
   const auto& arr = v->as_array();
   for (std::size_t i = 0; i < arr.size(); ++i) {
     if (!arr[i].is_table()) fail(key, "element " + std::to_string(i) + " is not a table");

@@ -41,14 +41,16 @@ ParticleGroupView PointMasses::view() const {
   g.fields.push_back(vec({"Coordinates", dim::length, "Position (barycentric frame)"}, pos));
   g.fields.push_back(vec({"Velocities", dim::velocity, "Velocity (barycentric frame)"}, vel));
   g.fields.push_back(scalar_field({"Masses", dim::mass, "Mass (0 for test particles)"}, mass));
-  g.fields.push_back(scalar_field({"Radius", dim::length, "Physical radius (0 for points)"}, radius));
+  g.fields.push_back(
+      scalar_field({"Radius", dim::length, "Physical radius (0 for points)"}, radius));
   g.fields.push_back(vec({"Acceleration", dim::acceleration, "Gravitational acceleration"}, acc));
   return g;
 }
 
 void GasParticles::resize(std::size_t n) {
   id.resize(n);
-  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &ax, &ay, &az, &m, &h, &rho, &P, &u}) v->resize(n, 0.0);
+  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &ax, &ay, &az, &m, &h, &rho, &P, &u})
+    v->resize(n, 0.0);
 }
 
 ParticleGroupView GasParticles::view() const {
@@ -59,14 +61,17 @@ ParticleGroupView GasParticles::view() const {
   g.fields.push_back(vector_field({"Coordinates", dim::length, "Position"}, x, y, z));
   g.fields.push_back(vector_field({"Velocities", dim::velocity, "Velocity"}, vx, vy, vz));
   g.fields.push_back(scalar_field({"Masses", dim::mass, "Particle mass"}, m));
-  g.fields.push_back(scalar_field({"SmoothingLength", dim::length,
-                                   "Smoothing length h (kernel support is a multiple of h)"}, h));
-  g.fields.push_back(scalar_field({"Density", dim::density, "SPH density sum_j m_j W(r_ij, h_i)"}, rho));
-  g.fields.push_back(scalar_field({"Pressure", dim::pressure, "Pressure from the equation of state"}, P));
-  g.fields.push_back(scalar_field({"InternalEnergy", dim::specific_energy,
-                                   "Specific internal energy u"}, u));
-  g.fields.push_back(vector_field({"Acceleration", dim::acceleration,
-                                   "Total acceleration (hydro + gravity)"}, ax, ay, az));
+  g.fields.push_back(scalar_field(
+      {"SmoothingLength", dim::length, "Smoothing length h (kernel support is a multiple of h)"},
+      h));
+  g.fields.push_back(
+      scalar_field({"Density", dim::density, "SPH density sum_j m_j W(r_ij, h_i)"}, rho));
+  g.fields.push_back(
+      scalar_field({"Pressure", dim::pressure, "Pressure from the equation of state"}, P));
+  g.fields.push_back(
+      scalar_field({"InternalEnergy", dim::specific_energy, "Specific internal energy u"}, u));
+  g.fields.push_back(vector_field(
+      {"Acceleration", dim::acceleration, "Total acceleration (hydro + gravity)"}, ax, ay, az));
   return g;
 }
 

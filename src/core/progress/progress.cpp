@@ -1,10 +1,9 @@
 #include "orbita/core/progress.hpp"
 
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <cmath>
-
-#include <fmt/format.h>
 
 namespace orbita {
 
@@ -25,8 +24,8 @@ Progress::Progress(std::string label, double t_end, std::FILE* out, double inter
   if (tty_) interval_ = 0.25;
 }
 
-Progress Progress::counting(std::string label, std::string unit, std::size_t total,
-                           std::FILE* out, double interval_s) {
+Progress Progress::counting(std::string label, std::string unit, std::size_t total, std::FILE* out,
+                            double interval_s) {
   Progress p(std::move(label), static_cast<double>(total), out, interval_s);
   p.unit_ = std::move(unit);
   return p;
@@ -59,12 +58,11 @@ void Progress::print(std::uint64_t step, double t, const std::string& extra, boo
   const double rate = elapsed > 0 ? static_cast<double>(step) / elapsed : 0.0;
   const double done = t_end_ > t_start_ ? (t - t_start_) / (t_end_ - t_start_) : 1.0;
   const double eta = done > 0 ? elapsed * (1.0 - done) / done : NAN;
-  std::string line =
-      unit_.empty()
-          ? fmt::format("{}: step {}  t = {:.6g} / {:.6g} ({:.1f}%)  {:.4g} steps/s", label_, step, t,
-                        t_end_, 100.0 * std::min(done, 1.0), rate)
-          : fmt::format("{}: {} {} / {:.0f} ({:.1f}%)  {:.4g} {}s/s", label_, unit_, step, t_end_,
-                        100.0 * std::min(done, 1.0), rate, unit_);
+  std::string line = unit_.empty()
+                         ? fmt::format("{}: step {}  t = {:.6g} / {:.6g} ({:.1f}%)  {:.4g} steps/s",
+                                       label_, step, t, t_end_, 100.0 * std::min(done, 1.0), rate)
+                         : fmt::format("{}: {} {} / {:.0f} ({:.1f}%)  {:.4g} {}s/s", label_, unit_,
+                                       step, t_end_, 100.0 * std::min(done, 1.0), rate, unit_);
   line += final ? fmt::format("  done in {}", format_duration(elapsed))
                 : fmt::format("  ETA {}", format_duration(eta));
   if (!extra.empty()) line += "  " + extra;

@@ -7,7 +7,9 @@
 namespace orbita {
 
 namespace {
-double time_from(double l, double m) { return std::sqrt(l * l * l / (kGravityCgs * m)); }
+double time_from(double l, double m) {
+  return std::sqrt(l * l * l / (kGravityCgs * m));
+}
 
 void append(std::string& out, const std::string& label, int power) {
   if (power == 0) return;
@@ -26,7 +28,9 @@ void append(std::string& out, const std::string& label, int power) {
 }
 }  // namespace
 
-UnitSystem UnitSystem::code() { return UnitSystem{}; }
+UnitSystem UnitSystem::code() {
+  return UnitSystem{};
+}
 
 namespace {
 // An astronomical system: G = 1 fixes time; times are shown in `display` units.
@@ -76,12 +80,15 @@ UnitSystem UnitSystem::from_config(Section s) {
                                  {"parsec", Kind::parsec},
                                  {"custom", Kind::custom}});
   switch (k) {
-    case Kind::solar: return solar();
-    case Kind::parsec: return parsec();
+    case Kind::solar:
+      return solar();
+    case Kind::parsec:
+      return parsec();
     case Kind::custom:
       return custom(s.number("length_cgs", Bounds::positive()),
                     s.number("mass_cgs", Bounds::positive()));
-    case Kind::code: break;
+    case Kind::code:
+      break;
   }
   return code();
 }

@@ -54,14 +54,16 @@ std::string create_sink(sph::GasState& g, Sinks& sinks, const SinkParams& p, std
   std::vector<std::size_t> cand;
   for (std::size_t i = 0; i < n; ++i)
     if (g.rho[i] > p.rho_threshold && g.divv[i] < 0) cand.push_back(i);  // (1), (3)
-  std::sort(cand.begin(), cand.end(), [&](std::size_t a, std::size_t b) { return g.rho[a] > g.rho[b]; });
+  std::sort(cand.begin(), cand.end(),
+            [&](std::size_t a, std::size_t b) { return g.rho[a] > g.rho[b]; });
   if (cand.size() > 8) cand.resize(8);  // the densest few: one sink per call is enough
   const double r2acc = p.radius * p.radius;
   for (std::size_t i : cand) {
     const Vec3 xi(g.x[i], g.y[i], g.z[i]);
     bool near_sink = false;  // (2)
     for (std::size_t k = 0; k < sinks.size(); ++k)
-      if ((sinks.points.pos[k] - xi).norm() < 2.0 * std::max(p.radius, sinks.radius[k])) near_sink = true;
+      if ((sinks.points.pos[k] - xi).norm() < 2.0 * std::max(p.radius, sinks.radius[k]))
+        near_sink = true;
     if (near_sink) continue;
     std::vector<std::size_t> grp;
     for (std::size_t j = 0; j < n; ++j) {

@@ -3,8 +3,7 @@
 
 namespace orbita::gravity {
 
-void Sinks::add(std::uint64_t id, double m, const Vec3& x, const Vec3& v, const Vec3& s,
-                double r) {
+void Sinks::add(std::uint64_t id, double m, const Vec3& x, const Vec3& v, const Vec3& s, double r) {
   points.add("sink" + std::to_string(id), m, 0.0, x, v);
   points.id.back() = id;
   spin.push_back(s);

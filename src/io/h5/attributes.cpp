@@ -13,7 +13,9 @@ void write_attr(const Group& g, hid_t obj, const std::string& name, hid_t type, 
   if (!a || H5Awrite(a.id(), type, data) < 0) g.fail("cannot write attribute " + name);
 }
 
-Handle scalar_space() { return Handle(H5Screate(H5S_SCALAR), H5Sclose); }
+Handle scalar_space() {
+  return Handle(H5Screate(H5S_SCALAR), H5Sclose);
+}
 
 Handle string_type(std::size_t n) {
   Handle t(H5Tcopy(H5T_C_S1), H5Tclose);
@@ -128,7 +130,9 @@ std::vector<double> Group::attr_doubles(const std::string& name) const {
   return read_double_attr(*this, id(), name);
 }
 
-bool Group::has_attr(const std::string& name) const { return H5Aexists(id(), name.c_str()) > 0; }
+bool Group::has_attr(const std::string& name) const {
+  return H5Aexists(id(), name.c_str()) > 0;
+}
 
 std::vector<std::string> Group::attr_names() const {
   std::vector<std::string> out;

@@ -23,7 +23,8 @@ hid_t write_numeric(const Group& g, const std::string& name, const std::vector<h
     H5Pset_shuffle(dcpl.id());
     H5Pset_deflate(dcpl.id(), 4);
   }
-  if (H5Lexists(g.id(), name.c_str(), H5P_DEFAULT) > 0) H5Ldelete(g.id(), name.c_str(), H5P_DEFAULT);
+  if (H5Lexists(g.id(), name.c_str(), H5P_DEFAULT) > 0)
+    H5Ldelete(g.id(), name.c_str(), H5P_DEFAULT);
   Handle d(H5Dcreate2(g.id(), name.c_str(), type, space.id(), H5P_DEFAULT, dcpl.id(), H5P_DEFAULT),
            H5Dclose);
   if (!d) g.fail("cannot create dataset " + name);
@@ -65,8 +66,9 @@ void Group::write_strings(const std::string& name, const std::vector<std::string
   H5Tset_cset(t.id(), H5T_CSET_UTF8);
   const hsize_t n = v.size();
   Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
-  Handle d(H5Dcreate2(id(), name.c_str(), t.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-           H5Dclose);
+  Handle d(
+      H5Dcreate2(id(), name.c_str(), t.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+      H5Dclose);
   if (!d) fail("cannot create dataset " + name);
   std::vector<const char*> ptrs;
   for (const auto& s : v) ptrs.push_back(s.c_str());

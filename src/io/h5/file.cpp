@@ -4,11 +4,14 @@
 
 namespace orbita::io::h5 {
 
-void silence_errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+void silence_errors() {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+}
 
 namespace {
 Handle fapl() {
-  // Latest-format-compatible, default (sec2) driver. A parallel build swaps in H5Pset_fapl_mpio here.
+  // Latest-format-compatible, default (sec2) driver. A parallel build swaps in H5Pset_fapl_mpio
+  // here.
   Handle p(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   H5Pset_libver_bounds(p.id(), H5F_LIBVER_V18, H5F_LIBVER_LATEST);
   return p;
@@ -16,23 +19,26 @@ Handle fapl() {
 }  // namespace
 
 File File::create(const std::filesystem::path& path) {
-  return File::open_with(path, [](const char* name, hid_t fapl) {
-    return H5Fcreate(name, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-  }, "cannot create HDF5 file ");
+  return File::open_with(
+      path,
+      [](const char* name, hid_t fapl) {
+        return H5Fcreate(name, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+      },
+      "cannot create HDF5 file ");
 }
 
 File File::open_read(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) throw FileError("no such file: " + path.string());
   if (H5Fis_hdf5(path.string().c_str()) <= 0) throw FileError("not an HDF5 file: " + path.string());
-  return File::open_with(path, [](const char* name, hid_t fapl) {
-    return H5Fopen(name, H5F_ACC_RDONLY, fapl);
-  }, "cannot open HDF5 file ");
+  return File::open_with(
+      path, [](const char* name, hid_t fapl) { return H5Fopen(name, H5F_ACC_RDONLY, fapl); },
+      "cannot open HDF5 file ");
 }
 
 File File::open_write(const std::filesystem::path& path) {
-  return File::open_with(path, [](const char* name, hid_t fapl) {
-    return H5Fopen(name, H5F_ACC_RDWR, fapl);
-  }, "cannot open HDF5 file for writing: ");
+  return File::open_with(
+      path, [](const char* name, hid_t fapl) { return H5Fopen(name, H5F_ACC_RDWR, fapl); },
+      "cannot open HDF5 file for writing: ");
 }
 
 File File::open_with(const std::filesystem::path& path, hid_t (*opener)(const char*, hid_t),

@@ -11,7 +11,9 @@ AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)
   temp_ += ".tmp." + std::to_string(::getpid());
   std::error_code ec;
   if (target_.has_parent_path()) std::filesystem::create_directories(target_.parent_path(), ec);
-  if (ec) throw FileError("cannot create directory " + target_.parent_path().string() + ": " + ec.message());
+  if (ec)
+    throw FileError("cannot create directory " + target_.parent_path().string() + ": " +
+                    ec.message());
 }
 
 AtomicFile::~AtomicFile() {
@@ -24,7 +26,9 @@ AtomicFile::~AtomicFile() {
 void AtomicFile::commit() {
   std::error_code ec;
   std::filesystem::rename(temp_, target_, ec);
-  if (ec) throw FileError("cannot rename " + temp_.string() + " to " + target_.string() + ": " + ec.message());
+  if (ec)
+    throw FileError("cannot rename " + temp_.string() + " to " + target_.string() + ": " +
+                    ec.message());
   committed_ = true;
 }
 

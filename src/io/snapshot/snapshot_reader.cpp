@@ -1,8 +1,8 @@
 // Reads snapshots written by write_snapshot.
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <regex>
-
-#include <fmt/format.h>
 
 #include "orbita/core/errors.hpp"
 #include "orbita/io/h5.hpp"
@@ -30,8 +30,8 @@ ParticleGroup read_group(const h5::Group& root, const char* name) {
     d.values = g.read_doubles(child, &dims);
     d.components = dims.size() > 1 ? static_cast<int>(dims[1]) : 1;
     if (dims.empty() || dims[0] != out.count)
-      g.fail(fmt::format("dataset {} has {} rows, expected {}", child,
-                         dims.empty() ? 0 : dims[0], out.count));
+      g.fail(fmt::format("dataset {} has {} rows, expected {}", child, dims.empty() ? 0 : dims[0],
+                         out.count));
     d.info.name = child;
     d.units = g.dataset_attr_string(child, "units");
     d.info.description = g.dataset_attr_string(child, "description");
@@ -93,8 +93,10 @@ Snapshot read_snapshot(const std::filesystem::path& path) {
   s.units = read_units_group(root);
   h5::Group params = root.open_group("Parameters");
   for (const auto& name : params.attr_names()) {
-    if (name == "resolved_scene_toml") s.scene_toml = params.attr_string(name);
-    else s.parameters[name] = params.attr_string(name);
+    if (name == "resolved_scene_toml")
+      s.scene_toml = params.attr_string(name);
+    else
+      s.parameters[name] = params.attr_string(name);
   }
   s.gas = read_group(root, kGasGroup);
   s.points = read_group(root, kPointMassGroup);

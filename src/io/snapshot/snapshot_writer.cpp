@@ -101,7 +101,8 @@ void write_snapshot(const std::filesystem::path& path, const SnapshotContent& s)
 
     if (!s.checkpoint.empty()) {
       h5::Group ck = root.create_group("Checkpoint");
-      ck.attr("description", std::string("Integrator state for bit-identical restart (orbita run --resume)"));
+      ck.attr("description",
+              std::string("Integrator state for bit-identical restart (orbita run --resume)"));
       for (const auto& [k, v] : s.checkpoint) ck.write(k, {v.size()}, v.data());
     }
     f.flush();

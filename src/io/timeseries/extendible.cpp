@@ -9,7 +9,8 @@ ExtendibleDataset::ExtendibleDataset(const h5::Group& g, const std::string& name
                                      const std::string& description)
     : inner_(std::move(inner)), name_(name), file_(g.file()) {
   for (hsize_t d : inner_) row_ *= d;
-  std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED}, chunk{std::max<hsize_t>(1, 8192 / std::max<std::size_t>(row_, 1))};
+  std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED},
+      chunk{std::max<hsize_t>(1, 8192 / std::max<std::size_t>(row_, 1))};
   for (hsize_t d : inner_) {
     dims.push_back(d);
     maxdims.push_back(d);

@@ -33,7 +33,8 @@ Timeseries read_timeseries(const std::filesystem::path& path) {
   const auto pos = o.read_doubles("position"), vel = o.read_doubles("velocity");
   const auto a = o.read_doubles("semi_major_axis"), e = o.read_doubles("eccentricity"),
              inc = o.read_doubles("inclination");
-  if (pos.size() != rows * nb * 3) throw FileError(path.string() + ": /orbits/position has the wrong shape");
+  if (pos.size() != rows * nb * 3)
+    throw FileError(path.string() + ": /orbits/position has the wrong shape");
   for (std::size_t r = 0; r < rows; ++r) {
     std::vector<Vec3> p(nb), v(nb);
     for (std::size_t b = 0; b < nb; ++b) {

@@ -81,7 +81,8 @@ TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& path, const Unit
       root.create_group("Parameters").attr("resolved_scene_toml", scene_toml);
       h5::Group d = root.create_group("diagnostics");
       const std::string tl = u.label(dim::time), el = u.label(dim::energy);
-      auto add = [&](const char* n, std::vector<hsize_t> inner, std::string units, const char* desc) {
+      auto add = [&](const char* n, std::vector<hsize_t> inner, std::string units,
+                     const char* desc) {
         m.diag.emplace(n, Column{ExtendibleDataset(d, n, std::move(inner), units, desc), {}});
       };
       add("time", {}, tl, "Simulated time of the row");
@@ -91,19 +92,23 @@ TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& path, const Unit
       add("energy_thermal", {}, el, "Total thermal energy of the gas");
       add("energy_total", {}, el, "Kinetic + potential + thermal energy");
       add("momentum", {3}, u.label(dim::momentum), "Total linear momentum");
-      add("angular_momentum", {3}, u.label(dim::angular_momentum), "Total angular momentum about the origin");
+      add("angular_momentum", {3}, u.label(dim::angular_momentum),
+          "Total angular momentum about the origin");
       if (nb > 0) {
         h5::Group o = root.create_group("orbits");
         o.write_strings("names", body_names);
         o.dataset_attr("names", "units", "1");
         o.dataset_attr("names", "description", "Name of each point mass (the column order)");
-        auto addo = [&](const char* n, std::vector<hsize_t> inner, std::string units, const char* desc) {
+        auto addo = [&](const char* n, std::vector<hsize_t> inner, std::string units,
+                        const char* desc) {
           m.orbits.emplace(n, Column{ExtendibleDataset(o, n, std::move(inner), units, desc), {}});
         };
         addo("time", {}, tl, "Simulated time of the row");
         addo("position", {nb, 3}, u.label(dim::length), "Barycentric position of each point mass");
-        addo("velocity", {nb, 3}, u.label(dim::velocity), "Barycentric velocity of each point mass");
-        addo("semi_major_axis", {nb}, u.label(dim::length), "Osculating semi-major axis about body 0 (negative: hyperbolic)");
+        addo("velocity", {nb, 3}, u.label(dim::velocity),
+             "Barycentric velocity of each point mass");
+        addo("semi_major_axis", {nb}, u.label(dim::length),
+             "Osculating semi-major axis about body 0 (negative: hyperbolic)");
         addo("eccentricity", {nb}, "1", "Osculating eccentricity about body 0");
         addo("inclination", {nb}, "rad", "Osculating inclination to the reference plane");
         addo("longitude_of_node", {nb}, "rad", "Longitude of the ascending node");
@@ -181,7 +186,11 @@ void TimeseriesWriter::append(const OrbitsRow& r) {
   m.maybe_flush();
 }
 
-void TimeseriesWriter::flush() { impl_->flush(); }
-std::size_t TimeseriesWriter::rows() const { return impl_->diag_rows; }
+void TimeseriesWriter::flush() {
+  impl_->flush();
+}
+std::size_t TimeseriesWriter::rows() const {
+  return impl_->diag_rows;
+}
 
 }  // namespace orbita::io

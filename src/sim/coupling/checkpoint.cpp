@@ -3,7 +3,6 @@
 #include <string>
 
 #include "gravity_coupling.hpp"
-
 #include "orbita/core/errors.hpp"
 #include "orbita/sim/coupling/coupled_system.hpp"
 
@@ -18,11 +17,22 @@ std::map<std::string, std::vector<double>> CoupledSystem::save() const {
   st["coupled_zeta"] = coupling_->save_zeta(gas_);
   std::vector<double>& pts = st["coupled_points"];
   for (std::size_t k = 0; k < points_.size(); ++k) {
-    const double row[] = {static_cast<double>(points_.id[k]), points_.mass[k], points_.radius[k],
-                          points_.pos[k].x(), points_.pos[k].y(), points_.pos[k].z(),
-                          points_.vel[k].x(), points_.vel[k].y(), points_.vel[k].z(),
-                          points_.acc[k].x(), points_.acc[k].y(), points_.acc[k].z(),
-                          spin_[k].x(), spin_[k].y(), spin_[k].z(), racc_[k]};
+    const double row[] = {static_cast<double>(points_.id[k]),
+                          points_.mass[k],
+                          points_.radius[k],
+                          points_.pos[k].x(),
+                          points_.pos[k].y(),
+                          points_.pos[k].z(),
+                          points_.vel[k].x(),
+                          points_.vel[k].y(),
+                          points_.vel[k].z(),
+                          points_.acc[k].x(),
+                          points_.acc[k].y(),
+                          points_.acc[k].z(),
+                          spin_[k].x(),
+                          spin_[k].y(),
+                          spin_[k].z(),
+                          racc_[k]};
     pts.insert(pts.end(), std::begin(row), std::end(row));
   }
   if (wh_)
@@ -41,7 +51,8 @@ void CoupledSystem::restore(const std::map<std::string, std::vector<double>>& st
   for (std::size_t i = 0; i < ids.size(); ++i) gas_.id[i] = static_cast<std::uint64_t>(ids[i]);
   for (auto& [name, a] : gas_.named_arrays()) {
     *a = get(std::string("sph_") + name);
-    if (a->size() != ids.size()) throw InputError(std::string("checkpoint array '") + name + "' has the wrong length");
+    if (a->size() != ids.size())
+      throw InputError(std::string("checkpoint array '") + name + "' has the wrong length");
   }
   const std::vector<double>& clock = get("coupled_clock");
   if (clock.size() != 3) throw InputError("checkpoint clock is malformed");

@@ -22,7 +22,8 @@ sph::InitialConditions cloud_setup(const CloudParams& p, const sph::SphOptions& 
   const sph::LatticePoints pts = ball_lattice(R, p.n);
   sph::InitialConditions ic;
   ic.dim = 3;
-  ic.box = sph::Box{{-100 * R, -100 * R, -100 * R}, {100 * R, 100 * R, 100 * R}, {false, false, false}};
+  ic.box =
+      sph::Box{{-100 * R, -100 * R, -100 * R}, {100 * R, 100 * R, 100 * R}, {false, false, false}};
   std::vector<std::size_t> in;
   for (std::size_t i = 0; i < pts.size(); ++i)
     if (pts.x[i] * pts.x[i] + pts.y[i] * pts.y[i] + pts.z[i] * pts.z[i] < R * R) in.push_back(i);

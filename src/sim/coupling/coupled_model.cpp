@@ -3,8 +3,8 @@
 
 #include <algorithm>
 
-#include "orbita/sim/coupling/coupled_system.hpp"
 #include "orbita/nbody/options.hpp"
+#include "orbita/sim/coupling/coupled_system.hpp"
 #include "orbita/sim/coupling/setups.hpp"
 
 namespace orbita::sim::coupling {
@@ -30,7 +30,8 @@ class CoupledModel final : public Model {
     d.lo = d.hi = {g.x[0], g.y[0], g.z[0]};
     for (std::size_t i = 0; i < g.size(); ++i) {
       const double p[3] = {g.x[i], g.y[i], g.z[i]};
-      for (int a = 0; a < 3; ++a) d.lo[a] = std::min(d.lo[a], p[a]), d.hi[a] = std::max(d.hi[a], p[a]);
+      for (int a = 0; a < 3; ++a)
+        d.lo[a] = std::min(d.lo[a], p[a]), d.hi[a] = std::max(d.hi[a], p[a]);
     }
     return d;
   }
@@ -76,9 +77,9 @@ std::unique_ptr<CoupledSystem> make_coupled_system(Section root) {
   Section gs = root.section("gravity");
   c.gas_on_points = gs.boolean("gas_on_points", true);
   // How point masses move: [[bodies]] default to Wisdom-Holman; sinks always move by leapfrog.
-  c.mode = gs.choice<PointMode>("bodies", root.has("bodies") ? "wisdom_holman" : "leapfrog",
-                                {{"wisdom_holman", PointMode::wisdom_holman},
-                                 {"leapfrog", PointMode::leapfrog}});
+  c.mode = gs.choice<PointMode>(
+      "bodies", root.has("bodies") ? "wisdom_holman" : "leapfrog",
+      {{"wisdom_holman", PointMode::wisdom_holman}, {"leapfrog", PointMode::leapfrog}});
   PointMasses bodies;
   if (root.has("bodies")) {
     c.nbody = nbody::parse_options(root.section("nbody"));

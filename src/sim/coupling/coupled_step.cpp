@@ -1,15 +1,14 @@
 // CoupledSystem time stepping (scheme in coupled_system.hpp). The gas, and in leapfrog mode the
 // points, are advanced by sph::Integrator with GravityCoupling attached.
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include <Eigen/Geometry>
-
+#include "gravity_coupling.hpp"
 #include "orbita/core/errors.hpp"
 #include "orbita/gravity/gravity.hpp"
 #include "orbita/sim/coupling/coupled_system.hpp"
-#include "gravity_coupling.hpp"
 
 namespace orbita::sim::coupling {
 
@@ -80,7 +79,8 @@ void CoupledSystem::after_step() {
   const Totals t0 = totals(gas_, points_, spin_);
   double before = 0;
   for (double m : points_.mass) before += m;
-  const std::size_t eaten = gravity::accrete_onto(gas_, points_, racc_, &spin_, cfg_.gravity.tree.G);
+  const std::size_t eaten =
+      gravity::accrete_onto(gas_, points_, racc_, &spin_, cfg_.gravity.tree.G);
   double after = 0;
   for (double m : points_.mass) after += m;
   bool changed = eaten > 0;
@@ -122,8 +122,10 @@ double CoupledSystem::step(double t_max) {
     check_dt(dt, time_);
     const double left = t_max - time_;
     if (left <= 0) return 0.0;
-    if (dt >= left) dt = left;
-    else if (dt > 0.5 * left) dt = 0.5 * left;
+    if (dt >= left)
+      dt = left;
+    else if (dt > 0.5 * left)
+      dt = 0.5 * left;
     integrator_.step(gas_, dt);
     time_ = (dt == left) ? t_max : time_ + dt;
   }

@@ -5,10 +5,10 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "gravity_coupling.hpp"
 #include "orbita/core/errors.hpp"
 #include "orbita/gravity/gravity.hpp"
 #include "orbita/sph/external.hpp"
-#include "gravity_coupling.hpp"
 
 namespace orbita::sim::coupling {
 
@@ -19,8 +19,8 @@ sph::SphOptions with_dim(sph::SphOptions o, int dim) {
 }
 }  // namespace
 
-CoupledSystem::CoupledSystem(const sph::SphOptions& o, sph::InitialConditions ic,
-                             CouplingConfig c, PointMasses points)
+CoupledSystem::CoupledSystem(const sph::SphOptions& o, sph::InitialConditions ic, CouplingConfig c,
+                             PointMasses points)
     : hydro_(sph::make_hydro(with_dim(o, ic.dim), ic.box)),
       cfg_(std::move(c)),
       gas_(std::move(ic.gas)),
@@ -36,14 +36,15 @@ CoupledSystem::CoupledSystem(const sph::SphOptions& o, sph::InitialConditions ic
   racc_ = cfg_.accretion_radius;
   racc_.resize(points_.size(), 0.0);
   if (cfg_.mode == PointMode::wisdom_holman) {
-    if (cfg_.nbody.integrator != nbody::IntegratorKind::wh || cfg_.nbody.splitting != nbody::Splitting::dkd)
+    if (cfg_.nbody.integrator != nbody::IntegratorKind::wh ||
+        cfg_.nbody.splitting != nbody::Splitting::dkd)
       throw InputError("gas + bodies: [nbody] integrator must be \"wh\" with splitting \"dkd\"");
     if (!(cfg_.nbody.dt > 0)) throw InputError("gas + bodies: [nbody] dt must be positive");
     if (points_.size() == 0) throw InputError("gas + bodies: the scene has no [[bodies]]");
     restart_wh();
   }
-  coupling_ = std::make_unique<GravityCoupling>(cfg_, hydro_->options(), points_, racc_,
-                                                hydro_->timers());
+  coupling_ =
+      std::make_unique<GravityCoupling>(cfg_, hydro_->options(), points_, racc_, hydro_->timers());
   integrator_.set_coupling(coupling_.get());
   integrator_.initialise(gas_);  // density, forces, gravity, viscosity parameters, stable steps
 }
@@ -63,7 +64,8 @@ void CoupledSystem::restart_wh() {
     const auto gv = gravity::GasView::of(gas_.x, gas_.y, gas_.z, gas_.m, gas_.h);
     const gravity::GasOutput go{pgx_.data(), pgy_.data(), pgz_.data(), nullptr};
     gravity::point_mass_gas_forces(gv, gravity::PointView::of(b.pos, b.mass, &eps),
-                                   cfg_.gravity.tree, go, gravity::PointOutput{acc.data(), nullptr});
+                                   cfg_.gravity.tree, go,
+                                   gravity::PointOutput{acc.data(), nullptr});
     if (!cfg_.gas_on_points) acc.assign(b.size(), Vec3::Zero());  // passive disc: exact zeros
   });
 }
@@ -78,7 +80,8 @@ Energies CoupledSystem::energies() const {
     E.momentum += g.m[i] * v;
     E.angular_momentum += g.m[i] * x.cross(v);
   }
-  E.potential = sph::external_potential_energy(hydro_->options(), g) + coupling_->potential_energy(g);
+  E.potential =
+      sph::external_potential_energy(hydro_->options(), g) + coupling_->potential_energy(g);
   for (std::size_t i = 0; i < points_.size(); ++i) {
     E.kinetic += 0.5 * points_.mass[i] * points_.vel[i].squaredNorm();
     E.momentum += points_.mass[i] * points_.vel[i];

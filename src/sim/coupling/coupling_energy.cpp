@@ -27,7 +27,8 @@ double GravityCoupling::potential_energy(const sph::GasState& g) const {
   const std::size_t np = points_.size();
   if (np == 0) return W;
   const bool wh = cfg_.mode == PointMode::wisdom_holman;
-  const std::vector<double> eps = wh ? std::vector<double>(np, cfg_.gravity.point_softening) : point_eps();
+  const std::vector<double> eps =
+      wh ? std::vector<double>(np, cfg_.gravity.point_softening) : point_eps();
   std::vector<double> sx(g.size()), sy(g.size()), sz(g.size());
   std::vector<Vec3> pacc(np, Vec3::Zero());
   W += gravity::point_mass_gas_forces(gv, gravity::PointView::of(points_.pos, points_.mass, &eps),

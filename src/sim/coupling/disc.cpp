@@ -40,8 +40,11 @@ sph::InitialConditions disc_setup(const DiscParams& p, double Ms, sph::SphOption
     // Radius by inverse transform of M(<R) ∝ R^(2-p) (log for p = 2); stratified in i for a
     // smooth radial profile, random azimuth and height.
     const double f = (i + uni(rng)) / static_cast<double>(n);
-    const double R = std::abs(e) < 1e-12 ? p.r_in * std::pow(p.r_out / p.r_in, f)
-        : std::pow(std::pow(p.r_in, e) + f * (std::pow(p.r_out, e) - std::pow(p.r_in, e)), 1.0 / e);
+    const double R =
+        std::abs(e) < 1e-12
+            ? p.r_in * std::pow(p.r_out / p.r_in, f)
+            : std::pow(std::pow(p.r_in, e) + f * (std::pow(p.r_out, e) - std::pow(p.r_in, e)),
+                       1.0 / e);
     const double ph = 2.0 * kPi * uni(rng), H = H_at(R), z = H * gauss(rng);
     const double c = cs_at(R);
     const double vphi = std::sqrt(std::max(Ms / R - c * c * (p.p + q + 1.5), 0.0));

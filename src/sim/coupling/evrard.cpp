@@ -24,7 +24,8 @@ sph::InitialConditions evrard_setup(const EvrardParams& p, const sph::SphOptions
   const sph::LatticePoints pts = sph::power_law_sphere(sp, 1.0);
   sph::InitialConditions ic;
   ic.dim = 3;
-  ic.box = sph::Box{{-100 * R, -100 * R, -100 * R}, {100 * R, 100 * R, 100 * R}, {false, false, false}};
+  ic.box =
+      sph::Box{{-100 * R, -100 * R, -100 * R}, {100 * R, 100 * R, 100 * R}, {false, false, false}};
   sph::GasState& g = ic.gas;
   g.resize(pts.size());
   std::vector<double> rho(pts.size());
@@ -34,8 +35,8 @@ sph::InitialConditions evrard_setup(const EvrardParams& p, const sph::SphOptions
     g.z[k] = pts.z[k];
     g.m[k] = p.mass / static_cast<double>(pts.size());
     g.u[k] = p.u0 * p.mass / R;  // G = 1
-    const double r = std::max(std::sqrt(pts.x[k] * pts.x[k] + pts.y[k] * pts.y[k] + pts.z[k] * pts.z[k]),
-                              1e-3 * R);
+    const double r = std::max(
+        std::sqrt(pts.x[k] * pts.x[k] + pts.y[k] * pts.y[k] + pts.z[k] * pts.z[k]), 1e-3 * R);
     rho[k] = p.mass / (2.0 * std::numbers::pi * R * R * r);  // first guess of h only
   }
   sph::finish_particles(g, 3, o.eta, rho);

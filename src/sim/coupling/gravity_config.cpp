@@ -6,8 +6,8 @@ GravityConfig read_gravity_config(Section root, const sph::SphOptions& o) {
   GravityConfig c;
   Section s = root.section("gravity");
   c.enabled = s.boolean("enabled", root.has("gravity"));
-  c.method = s.choice<GravityMethod>("method", "tree",
-                                     {{"tree", GravityMethod::tree}, {"direct", GravityMethod::direct}});
+  c.method = s.choice<GravityMethod>(
+      "method", "tree", {{"tree", GravityMethod::tree}, {"direct", GravityMethod::direct}});
   c.tree = gravity::read_tree_options(s);
   c.tree.G = 1.0;
   c.tree.kernel = o.kernel;

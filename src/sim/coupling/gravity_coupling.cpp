@@ -28,7 +28,9 @@ GravityCoupling::GravityCoupling(const CouplingConfig& cfg, const sph::SphOption
                                  PhaseTimers& timers)
     : cfg_(cfg), so_(so), points_(points), racc_(racc), timers_(timers) {}
 
-bool GravityCoupling::leapfrog_points() const { return cfg_.mode == PointMode::leapfrog; }
+bool GravityCoupling::leapfrog_points() const {
+  return cfg_.mode == PointMode::leapfrog;
+}
 
 // grad-h term only where h is tied to rho by h = eta (m/rho)^(1/3).
 bool GravityCoupling::grad_h() const {
@@ -88,7 +90,8 @@ void GravityCoupling::point_forces(sph::GasState& gas, const std::uint8_t* activ
   const auto gv = gravity::GasView::of(gas.x, gas.y, gas.z, gas.m, gas.h);
   const gravity::GasOutput go{gas.ax.data(), gas.ay.data(), gas.az.data(), nullptr, active};
   gravity::point_mass_gas_forces(gv, gravity::PointView::of(points_.pos, points_.mass, &eps),
-                                 cfg_.gravity.tree, go, gravity::PointOutput{points_.acc.data(), nullptr});
+                                 cfg_.gravity.tree, go,
+                                 gravity::PointOutput{points_.acc.data(), nullptr});
   // Point-point: Plummer softening by the larger of the two softening lengths.
   const double G = cfg_.gravity.tree.G;
   for (std::size_t i = 0; i < np; ++i)

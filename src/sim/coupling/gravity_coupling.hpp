@@ -18,12 +18,11 @@
 #include <cstdint>
 #include <vector>
 
+#include "by_id.hpp"
 #include "orbita/core/particles.hpp"
 #include "orbita/core/timer.hpp"
 #include "orbita/sph/coupling.hpp"
 #include "orbita/sph/options.hpp"
-
-#include "by_id.hpp"
 
 namespace orbita::sim::coupling {
 

@@ -22,9 +22,12 @@ double count(Section& s, double fallback, double at_least = 1) {
 }
 }  // namespace
 
-bool is_gravity_setup(Section s) { return setup_type(s) != GravitySetup::other; }
+bool is_gravity_setup(Section s) {
+  return setup_type(s) != GravitySetup::other;
+}
 
-sph::InitialConditions make_gravity_setup(Section s, const PointMasses& bodies, sph::SphOptions& o) {
+sph::InitialConditions make_gravity_setup(Section s, const PointMasses& bodies,
+                                          sph::SphOptions& o) {
   switch (setup_type(s)) {
     case GravitySetup::evrard: {
       EvrardParams p;
@@ -62,11 +65,15 @@ sph::InitialConditions make_gravity_setup(Section s, const PointMasses& bodies, 
       p.alpha_ss = s.number("alpha_ss", p.alpha_ss, Bounds::non_negative());
       p.seed = static_cast<std::uint64_t>(s.integer("seed", 1, Bounds::non_negative()));
       if (o.eos.type != sph::EosType::locally_isothermal)
-        s.fail("type", "the disc setup needs [eos] type = \"locally_isothermal\" (cs is set from aspect_ratio)");
-      if (bodies.size() == 0) s.fail("type", "the disc setup needs the star as the first [[bodies]] entry");
+        s.fail("type",
+               "the disc setup needs [eos] type = \"locally_isothermal\" (cs is set from "
+               "aspect_ratio)");
+      if (bodies.size() == 0)
+        s.fail("type", "the disc setup needs the star as the first [[bodies]] entry");
       return disc_setup(p, bodies.mass[0], o);
     }
-    case GravitySetup::other: break;
+    case GravitySetup::other:
+      break;
   }
   throw InputError("make_gravity_setup: not a gravity setup");
 }

@@ -20,7 +20,9 @@ cplx decay(double k, double U, double c, cplx w) {
   return kappa.real() < 0 ? -kappa : kappa;
 }
 
-double sound(const ShearLayer& s, double rho) { return std::sqrt(s.gamma * s.pressure / rho); }
+double sound(const ShearLayer& s, double rho) {
+  return std::sqrt(s.gamma * s.pressure / rho);
+}
 
 // Landau & Lifshitz (Fluid Mechanics, sec. 84, problem 1); Miles (1958, JFM 4, 538): continuity
 // of displacement and pressure across the sheet gives

@@ -78,14 +78,15 @@ double lattice_density_error(KernelKind kernel, LatticeType type, int dim, doubl
                              bool dehnen_aly_correction) {
   if (dim < 1 || dim > 3) throw InputError("lattice_density_error: dim must be 1, 2 or 3");
   if (!(eta > 0)) throw InputError("lattice_density_error: eta must be positive");
-  if (type == LatticeType::glass) throw InputError("lattice_density_error: a glass is not a lattice");
+  if (type == LatticeType::glass)
+    throw InputError("lattice_density_error: a glass is not a lattice");
   return with_kernel(kernel, [&](auto k) {
     using K = decltype(k);
     if (dehnen_aly_correction && dim != 3)
       throw InputError("lattice_density_error: the Dehnen & Aly correction is fitted in 3D only");
-    const double eps =
-        dehnen_aly_correction ? dehnen_aly_epsilon(kernel, neighbours_in_support(K::radius, eta))
-                              : 0.0;
+    const double eps = dehnen_aly_correction
+                           ? dehnen_aly_epsilon(kernel, neighbours_in_support(K::radius, eta))
+                           : 0.0;
     // Support radius with margin for h moving by the (percent-level) density error.
     const std::vector<double> r2 = lattice_r2(type, dim, 1.1 * K::radius * eta);
     if (dim == 1) return self_consistent_error<K, 1>(r2, eta, eps);

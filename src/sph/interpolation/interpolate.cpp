@@ -9,8 +9,8 @@ namespace orbita::sph {
 
 namespace {
 template <class K, int Dim>
-Interpolated sum_at(const double* A, const double* m, const double* rho, const double* h,
-                    double px, double py, double pz, const Candidates& c) {
+Interpolated sum_at(const double* A, const double* m, const double* rho, const double* h, double px,
+                    double py, double pz, const Candidates& c) {
   using W = Kernel<K, Dim>;
   Interpolated out;
   double g0[3] = {0, 0, 0};
@@ -59,9 +59,12 @@ Interpolated Interpolator::at(const double* A, double px, double py, double pz,
   return with_kernel(kernel_, [&](auto k) {
     using K = decltype(k);
     switch (dim_) {
-      case 1: return sum_at<K, 1>(A, m_, rho_, h_, px, py, pz, scratch);
-      case 2: return sum_at<K, 2>(A, m_, rho_, h_, px, py, pz, scratch);
-      default: return sum_at<K, 3>(A, m_, rho_, h_, px, py, pz, scratch);
+      case 1:
+        return sum_at<K, 1>(A, m_, rho_, h_, px, py, pz, scratch);
+      case 2:
+        return sum_at<K, 2>(A, m_, rho_, h_, px, py, pz, scratch);
+      default:
+        return sum_at<K, 3>(A, m_, rho_, h_, px, py, pz, scratch);
     }
   });
 }

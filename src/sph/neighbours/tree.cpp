@@ -141,7 +141,9 @@ void NeighbourTree::refit(const double* x, const double* y, const double* z, std
   }
 }
 
-void NeighbourTree::set_identity_order() { std::iota(order_.begin(), order_.end(), 0u); }
+void NeighbourTree::set_identity_order() {
+  std::iota(order_.begin(), order_.end(), 0u);
+}
 
 void NeighbourTree::update_hmax(const double* h) {
   // Nodes are in depth-first pre-order: children follow their parent, so a reverse sweep sees
@@ -150,7 +152,8 @@ void NeighbourTree::update_hmax(const double* h) {
     Node& nd = nodes_[i];
     if (nd.right < 0) {
       double hm = 0;
-      for (std::uint32_t k = nd.start; k < nd.start + nd.count; ++k) hm = std::max(hm, h[order_[k]]);
+      for (std::uint32_t k = nd.start; k < nd.start + nd.count; ++k)
+        hm = std::max(hm, h[order_[k]]);
       nd.hmax = hm;
     } else {
       nd.hmax = std::max(nodes_[i + 1].hmax, nodes_[nd.right].hmax);
@@ -209,14 +212,16 @@ void NeighbourTree::gather(std::size_t leaf, double radius, double kernel_radius
   const Node& g = nodes_[leaves_[leaf]];
   const double r2 = radius * radius;
   if (kernel_radius > 0) {
-    walk(g.lo, g.hi,
-         [&](double d2, const Node& n) {
-           const double reach = std::max(radius, kernel_radius * n.hmax);
-           return d2 < reach * reach;
-         },
-         out);
+    walk(
+        g.lo, g.hi,
+        [&](double d2, const Node& n) {
+          const double reach = std::max(radius, kernel_radius * n.hmax);
+          return d2 < reach * reach;
+        },
+        out);
   } else {
-    walk(g.lo, g.hi, [&](double d2, const Node&) { return d2 < r2; }, out);
+    walk(
+        g.lo, g.hi, [&](double d2, const Node&) { return d2 < r2; }, out);
   }
 }
 
@@ -224,12 +229,13 @@ void NeighbourTree::gather_point(double px, double py, double pz, double radius,
                                  double kernel_radius, Candidates& out) const {
   out.clear();
   const double p[3] = {px, py, pz};
-  walk(p, p,
-       [&](double d2, const Node& n) {
-         const double reach = std::max(radius, kernel_radius * n.hmax);
-         return d2 < reach * reach;
-       },
-       out);
+  walk(
+      p, p,
+      [&](double d2, const Node& n) {
+        const double reach = std::max(radius, kernel_radius * n.hmax);
+        return d2 < reach * reach;
+      },
+      out);
 }
 
 }  // namespace orbita::sph

@@ -68,7 +68,8 @@ InitialConditions make_initial_conditions(Section s, const SphOptions& o) {
       p.lattice = read_lattice(s, "close_packed");
       return gresho_setup(p, o);
     }
-    case SetupType::uniform: break;
+    case SetupType::uniform:
+      break;
   }
   UniformParams p;
   p.dim = static_cast<int>(s.integer("dim", 3, Bounds::between(1, 3)));

@@ -84,7 +84,8 @@ LatticePoints make_glass(int dim, const std::array<double, 3>& lo, const std::ar
   // The kernel support must fit in the periodic region (minimum image is not used here, but a
   // support wider than half the box would count the same neighbour twice).
   for (int a = 0; a < dim; ++a)
-    if (with_kernel(gp.kernel, [](auto k) { return decltype(k)::radius; }) * h > 0.5 * box.length(a))
+    if (with_kernel(gp.kernel, [](auto k) { return decltype(k)::radius; }) * h >
+        0.5 * box.length(a))
       throw InputError("glass: too few points for the kernel support in this region");
 
   LatticePoints p;
@@ -104,9 +105,12 @@ LatticePoints make_glass(int dim, const std::array<double, 3>& lo, const std::ar
     using K = decltype(k);
     for (int it = 0; it < gp.iterations; ++it) {
       const double beta = it < gp.iterations / 4 ? 0.0 : gp.momentum;
-      if (dim == 1) relax_once<K, 1>(p, box, h, n0, gp.step, cap, beta, dx, dy, dz);
-      else if (dim == 2) relax_once<K, 2>(p, box, h, n0, gp.step, cap, beta, dx, dy, dz);
-      else relax_once<K, 3>(p, box, h, n0, gp.step, cap, beta, dx, dy, dz);
+      if (dim == 1)
+        relax_once<K, 1>(p, box, h, n0, gp.step, cap, beta, dx, dy, dz);
+      else if (dim == 2)
+        relax_once<K, 2>(p, box, h, n0, gp.step, cap, beta, dx, dy, dz);
+      else
+        relax_once<K, 3>(p, box, h, n0, gp.step, cap, beta, dx, dy, dz);
     }
   });
   return p;

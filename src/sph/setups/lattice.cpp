@@ -37,7 +37,8 @@ LatticePoints make_lattice(LatticeType type, int dim, const std::array<double, 3
     // rows keeps it periodic. Area per point sqrt(3)/2 dx^2.
     const double dx0 = std::sqrt(2.0 * V / (std::sqrt(3.0) * n_target));
     const int nx = std::max(1, static_cast<int>(std::lround((hi[0] - lo[0]) / dx0)));
-    int ny = std::max(2, static_cast<int>(std::lround((hi[1] - lo[1]) / (dx0 * std::sqrt(3.0) / 2))));
+    int ny =
+        std::max(2, static_cast<int>(std::lround((hi[1] - lo[1]) / (dx0 * std::sqrt(3.0) / 2))));
     ny += ny % 2;
     const double dx = (hi[0] - lo[0]) / nx, dy = (hi[1] - lo[1]) / ny;
     for (int j = 0; j < ny; ++j)
@@ -53,8 +54,8 @@ LatticePoints make_lattice(LatticeType type, int dim, const std::array<double, 3
   for (int a = 0; a < 3; ++a) n[a] = cells(a, 4.0);
   std::array<double, 3> d{};
   for (int a = 0; a < 3; ++a) d[a] = (hi[a] - lo[a]) / n[a];
-  static constexpr double basis[4][3] = {{0.25, 0.25, 0.25}, {0.75, 0.75, 0.25},
-                                         {0.75, 0.25, 0.75}, {0.25, 0.75, 0.75}};
+  static constexpr double basis[4][3] = {
+      {0.25, 0.25, 0.25}, {0.75, 0.75, 0.25}, {0.75, 0.25, 0.75}, {0.25, 0.75, 0.75}};
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
       for (int i = 0; i < n[0]; ++i)

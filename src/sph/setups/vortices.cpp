@@ -31,7 +31,8 @@ double kh_ramp(double y, double out, double in, double L) {
 
 namespace {
 // McNally et al. (2012): one hexagonal lattice over the box, masses following the ramp.
-void smooth_kelvin_helmholtz(const KelvinHelmholtzParams& p, GasState& g, std::vector<double>& rho) {
+void smooth_kelvin_helmholtz(const KelvinHelmholtzParams& p, GasState& g,
+                             std::vector<double>& rho) {
   const LatticePoints pts = make_lattice(LatticeType::close_packed, 2, {0, 0, 0}, {1, 1, 0}, p.n);
   const double dA = 1.0 / static_cast<double>(pts.size());
   append(g, pts, 0.0);

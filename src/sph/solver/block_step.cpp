@@ -4,9 +4,9 @@
 #include <cmath>
 #include <string>
 
+#include "closing_kick.hpp"
 #include "orbita/core/errors.hpp"
 #include "orbita/sph/integrator.hpp"
-#include "closing_kick.hpp"
 
 namespace orbita::sph {
 

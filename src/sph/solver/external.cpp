@@ -33,8 +33,7 @@ double external_potential_energy(const SphOptions& o, const GasState& s) {
   for (std::size_t i = 0; i < n; ++i) {
     const double r2 = s.x[i] * s.x[i] + s.y[i] * s.y[i] + s.z[i] * s.z[i];
     if (o.external == ExternalType::point_mass)
-      E -= o.external_mass * s.m[i] /
-           std::sqrt(r2 + o.external_softening * o.external_softening);
+      E -= o.external_mass * s.m[i] / std::sqrt(r2 + o.external_softening * o.external_softening);
     else if (o.external == ExternalType::harmonic)
       E += 0.5 * o.external_nu * o.external_nu * r2 * s.m[i];
   }

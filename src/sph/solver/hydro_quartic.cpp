@@ -1,4 +1,5 @@
-// Instantiation of the SPH operator for the quartic kernel (one file per kernel keeps builds parallel).
+// Instantiation of the SPH operator for the quartic kernel (one file per kernel keeps builds
+// parallel).
 #include "orbita/sph/hydro_impl.hpp"
 
 namespace orbita::sph {

@@ -1,11 +1,12 @@
-// Integrator: shared evaluation, global leapfrog and Euler steps (individual steps: block_step.cpp).
+// Integrator: shared evaluation, global leapfrog and Euler steps (individual steps:
+// block_step.cpp).
 #include "orbita/sph/integrator.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "orbita/sph/external.hpp"
 #include "closing_kick.hpp"
+#include "orbita/sph/external.hpp"
 
 namespace orbita::sph {
 

@@ -33,8 +33,10 @@ double Simulation::step(double t_max) {
   // Land exactly on t_max; avoid a sliver step by splitting the remainder when close.
   const double left = t_max - time_;
   if (left <= 0) return 0.0;
-  if (dt >= left) dt = left;
-  else if (dt > 0.5 * left) dt = 0.5 * left;
+  if (dt >= left)
+    dt = left;
+  else if (dt > 0.5 * left)
+    dt = 0.5 * left;
   integrator_.step(gas_, dt);
   time_ = (dt == left) ? t_max : time_ + dt;
   ++steps_;

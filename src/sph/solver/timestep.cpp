@@ -12,15 +12,15 @@ void update_alpha(const SphOptions& o, GasState& s, std::size_t i, double dt) {
   const double tau = s.h[i] / (o.av_decay * std::max(s.cs[i], 1e-30));
   if (o.av_switch == ViscositySwitch::morris_monaghan) {
     const double S = std::max(-s.divv[i], 0.0);
-    s.alpha[i] = (s.alpha[i] + dt * (S * o.alpha_max + o.alpha_min / tau)) /
-                 (1.0 + dt * (1.0 / tau + S));
+    s.alpha[i] =
+        (s.alpha[i] + dt * (S * o.alpha_max + o.alpha_min / tau)) / (1.0 + dt * (1.0 / tau + S));
   } else {
     const double A = std::max(-(s.divv[i] - s.divv_prev[i]) / dt, 0.0);
     const double h2A = s.h[i] * s.h[i] * A;
     const double loc = o.alpha_max * h2A / (h2A + s.cs[i] * s.cs[i] + 1e-300);
     const double target = std::max(loc, o.alpha_min);
-    s.alpha[i] = s.alpha[i] < target ? target
-                                     : target + (s.alpha[i] - target) * std::exp(-dt / tau);
+    s.alpha[i] =
+        s.alpha[i] < target ? target : target + (s.alpha[i] - target) * std::exp(-dt / tau);
   }
   s.divv_prev[i] = s.divv[i];
 }

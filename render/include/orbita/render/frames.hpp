@@ -3,8 +3,8 @@
 // OpenGL context and is reused for every frame of a run; use it from one thread.
 #include <array>
 #include <memory>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "orbita/core/field.hpp"
 #include "orbita/core/units.hpp"
@@ -19,7 +19,7 @@ namespace orbita::render {
 
 // What every frame shows besides its content: the view and the labels.
 struct FrameInfo {
-  double time = 0;    // code units; shown as units.display_time(time) display_time_label
+  double time = 0;  // code units; shown as units.display_time(time) display_time_label
   UnitSystem units;
   Axis axis = Axis::z;
   double x0 = -1, x1 = 1, y0 = -1, y1 = 1;  // image-plane extent (code units)

@@ -6,7 +6,8 @@
 //   Shepard-normalised: A(r) / sum_j (m_j / rho_j) W(|r - r_j|, h_j)
 // Column projections integrate along the line of sight w:
 //   Sigma(x, y) = \int rho dw = sum_j m_j / h_j^2 Y(s_j / h_j)         (field "Density")
-//   <A>(x, y) = sum_j m_j A_j Y_j / sum_j m_j Y_j                       (other fields: mass-weighted)
+//   <A>(x, y) = sum_j m_j A_j Y_j / sum_j m_j Y_j                       (other fields:
+//   mass-weighted)
 // Column pixels hold the exact pixel average (ProjectedKernel), so the image integral of Sigma is
 // the gas mass inside the image to rounding error at any resolution. Slices and grids sample the
 // interpolant at pixel/cell centres. All maps are OpenMP threaded over particles, each thread

@@ -37,11 +37,11 @@ struct RenderOptions {
   std::optional<std::pair<double, double>> range;  // fixed colour range (code units); else auto
   bool log = false;                                // logarithmic colour scale
   Colormap cmap = Colormap::viridis;
-  bool movie = false;      // also encode RUN_DIR/render/movie.mp4 (needs the ffmpeg tool)
-  bool vtk = true;         // also write .vtu per snapshot, .pvd, orbits .vtp (--no-vtk: off)
-  bool shepard = false;    // Shepard-normalised interpolation (divides by sum of m/rho W)
+  bool movie = false;    // also encode RUN_DIR/render/movie.mp4 (needs the ffmpeg tool)
+  bool vtk = true;       // also write .vtu per snapshot, .pvd, orbits .vtp (--no-vtk: off)
+  bool shepard = false;  // Shepard-normalised interpolation (divides by sum of m/rho W)
   ProjectionWeight weight = ProjectionWeight::mass;  // column mode: line-of-sight weighting
-  bool quiet = false;      // no progress line
+  bool quiet = false;                                // no progress line
   // Side of the 3D grid (grid and volume modes) along the image plane; its depth follows the gas
   // extent. 0 = automatic: min(resolution, 256) for grid, 128 for volume. No fixed cap: a grid
   // that needs more than half of the machine's memory is refused naming --grid-side.

@@ -123,7 +123,9 @@ class ProjectedKernel {
     double g;
     if (l.d == 0) return 0.0;
     switch (l.region) {
-      case Line::misses: g = F_max * std::atan(a / l.d); break;
+      case Line::misses:
+        g = F_max * std::atan(a / l.d);
+        break;
       case Line::near:
         g = a < l.tc ? table(near_, l.row, a / l.tc * u_last_)
                      : l.outside_constant + F_max * std::atan(a / l.d);
@@ -141,11 +143,14 @@ class ProjectedKernel {
     double g;
     if (l.d == 0) return 0.0;
     switch (l.region) {
-      case Line::misses: g = F_max * at; break;
+      case Line::misses:
+        g = F_max * at;
+        break;
       case Line::near:
         g = a < l.tc ? table(near_, l.row, a / l.tc * u_last_) : l.outside_constant + F_max * at;
         break;
-      default: g = F_max * at - table(far_, l.row, std::min(a / l.tc, 1.0) * u_last_);
+      default:
+        g = F_max * at - table(far_, l.row, std::min(a / l.tc, 1.0) * u_last_);
     }
     return t < 0 ? -g : g;
   }
@@ -167,15 +172,15 @@ class ProjectedKernel {
 
   sph::KernelKind kind_;
   double R_ = 2;
-  int ny_ = 0;                    // Y/F nodes on [0, R]
-  std::vector<double> y_, f_;     // Y and F at the nodes (normalised: 2 pi F(R) = 1)
+  int ny_ = 0;                 // Y/F nodes on [0, R]
+  std::vector<double> y_, f_;  // Y and F at the nodes (normalised: 2 pi F(R) = 1)
   double R2_ = 4, q2_scale_ = 0;
-  std::vector<double> yq2_;       // (Y, Laplacian Y) interleaved at q^2 = k R^2 / (nodes - 1)
-  int nd_ = 0, nu_ = 0;           // rows (d) and columns (t/t_c) of each table
+  std::vector<double> yq2_;  // (Y, Laplacian Y) interleaved at q^2 = k R^2 / (nodes - 1)
+  int nd_ = 0, nu_ = 0;      // rows (d) and columns (t/t_c) of each table
   double row_scale_ = 0, u_last_ = 0;
-  std::vector<double> near_;      // G(d, u t_c) for d in [0, R/2]
-  std::vector<double> far_;       // D(d, u t_c) for d in [R/2, R]
-  std::vector<double> yq2d_;      // per node k: Y_k, Y_{k+1} - Y_k, L_k, L_{k+1} - L_k (L = Lap Y)
+  std::vector<double> near_;  // G(d, u t_c) for d in [0, R/2]
+  std::vector<double> far_;   // D(d, u t_c) for d in [R/2, R]
+  std::vector<double> yq2d_;  // per node k: Y_k, Y_{k+1} - Y_k, L_k, L_{k+1} - L_k (L = Lap Y)
 };
 
 }  // namespace orbita::render

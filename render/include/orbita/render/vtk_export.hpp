@@ -20,8 +20,8 @@ void write_vtu(const std::filesystem::path& path, const ParticleGroupView& group
 
 struct PvdEntry {
   double time = 0;
-  int part = 0;              // 0 gas, 1 point masses
-  std::string file;          // relative to the .pvd
+  int part = 0;      // 0 gas, 1 point masses
+  std::string file;  // relative to the .pvd
 };
 void write_pvd(const std::filesystem::path& path, const std::vector<PvdEntry>& entries);
 
@@ -39,9 +39,9 @@ struct VtkArray {
   std::vector<double> values;  // tuples x components
 };
 struct VtkContents {
-  std::string type;                    // "UnstructuredGrid", "PolyData" or "ImageData"
+  std::string type;  // "UnstructuredGrid", "PolyData" or "ImageData"
   std::size_t points = 0, cells = 0;
-  std::vector<double> coordinates;     // points x 3
+  std::vector<double> coordinates;  // points x 3
   std::vector<VtkArray> point_arrays, cell_arrays;
   std::vector<std::string> field_strings;  // string arrays of the field data, concatenated
   std::array<int, 3> dimensions{0, 0, 0};  // ImageData only

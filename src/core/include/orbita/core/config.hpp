@@ -92,7 +92,7 @@ class Section {
   E choice(std::string_view key, std::string_view fallback,
            std::initializer_list<std::pair<std::string_view, E>> options);
 
-  Section section(std::string_view key);                  // absent -> empty table
+  Section section(std::string_view key);                       // absent -> empty table
   std::vector<Section> array_of_tables(std::string_view key);  // [[key]] tables
 
   // "file:line" of a key (or of this table when key is empty) for messages of later checks.

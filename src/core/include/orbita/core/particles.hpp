@@ -18,7 +18,7 @@ struct PointMasses {
   std::vector<double> radius;  // physical radius for collisions; 0 = point
   std::vector<Vec3> pos;
   std::vector<Vec3> vel;
-  std::vector<Vec3> acc;       // last computed acceleration (output only)
+  std::vector<Vec3> acc;  // last computed acceleration (output only)
 
   std::size_t size() const { return mass.size(); }
   void add(std::string n, double m, double r, const Vec3& x, const Vec3& v);
@@ -27,7 +27,8 @@ struct PointMasses {
   ParticleGroupView view() const;
 };
 
-// SPH gas particles. The fields below are the output contract; solvers add work arrays of their own.
+// SPH gas particles. The fields below are the output contract; solvers add work arrays of their
+// own.
 struct GasParticles {
   std::vector<std::uint64_t> id;
   std::vector<double> x, y, z;

@@ -32,7 +32,7 @@ inline constexpr double kGravityCgs = 6.67430e-8;     // cm^3 g^-1 s^-2 (CODATA 
 inline constexpr double kAuCm = 1.495978707e13;       // IAU 2012
 inline constexpr double kSolarMassG = 1.98840987e33;  // from IAU nominal GM_sun / G
 inline constexpr double kParsecCm = 3.0856775814913673e18;
-inline constexpr double kYearS = 3.15576e7;           // Julian year
+inline constexpr double kYearS = 3.15576e7;  // Julian year
 
 struct UnitSystem {
   std::string name = "code";  // "code", "solar", "parsec", "custom"

@@ -21,8 +21,8 @@ void tree_accelerations(const GasView& gas, const TreeOptions& opts, std::vector
 
 // Direct O(N^2) summation with the same softening (theta is ignored): the reference solution.
 // `targets` may be a subset of, or the same view as, `sources`.
-void direct_accelerations(const GasView& sources, const GasView& targets,
-                          const TreeOptions& opts, const GasOutput& out);
+void direct_accelerations(const GasView& sources, const GasView& targets, const TreeOptions& opts,
+                          const GasOutput& out);
 void direct_accelerations(const GasView& gas, const TreeOptions& opts, std::vector<double>& ax,
                           std::vector<double>& ay, std::vector<double>& az,
                           std::vector<double>* phi = nullptr);

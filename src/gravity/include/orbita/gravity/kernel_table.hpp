@@ -18,9 +18,9 @@ namespace orbita::gravity {
 struct KernelTable {
   static constexpr double kPerUnit = 512.0;
   double radius = 0;
-  double last = 0;           // index of the last cell, as a double
-  std::vector<double> pot;   // phi_K: 4 coefficients per cell, y = c0 + t (c1 + t (c2 + t c3))
-  std::vector<double> force; // g_K, same layout
+  double last = 0;            // index of the last cell, as a double
+  std::vector<double> pot;    // phi_K: 4 coefficients per cell, y = c0 + t (c1 + t (c2 + t c3))
+  std::vector<double> force;  // g_K, same layout
 
   template <class K>
   static KernelTable make() {

@@ -21,12 +21,12 @@ struct TreeOptions {
   // distance d from the target group is accepted when d > l / theta + delta (see tree_walk.cpp).
   // Smaller is more accurate; 0 opens every node (direct summation through the tree).
   double theta = 0.6;
-  double G = 1.0;                          // gravitational constant in code units
+  double G = 1.0;  // gravitational constant in code units
   Softening softening = Softening::kernel;
   sph::KernelKind kernel = sph::KernelKind::cubic;  // must be the SPH density kernel
-  bool grad_h = true;     // add the grad-h (zeta) term when GasView::zeta is given
-  int leaf_size = 12;     // max particles in a leaf
-  int group_size = 32;    // max particles in a target group sharing one interaction list
+  bool grad_h = true;   // add the grad-h (zeta) term when GasView::zeta is given
+  int leaf_size = 12;   // max particles in a leaf
+  int group_size = 32;  // max particles in a target group sharing one interaction list
 
   // Throws InputError on out-of-range values.
   void validate() const;

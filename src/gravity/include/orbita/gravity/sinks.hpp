@@ -20,13 +20,12 @@
 //   S' = S + M (x - x') x (v - v') + m (x_j - x') x (v_j - v'),
 // which conserves mass, linear momentum and total angular momentum sum m x x v + S exactly (in
 // exact arithmetic; to round-off in floating point).
+#include <Eigen/Geometry>
 #include <cstddef>
 #include <string>
 #include <vector>
 
 #include "orbita/core/particles.hpp"
-#include <Eigen/Geometry>
-
 #include "orbita/core/vec3.hpp"
 #include "orbita/sph/gas_state.hpp"
 

@@ -13,13 +13,13 @@ namespace orbita::gravity {
 // One octree node, stored depth first: the first child of an internal node is the next node and
 // `next` skips the whole subtree, so a walk needs no stack.
 struct Node {
-  double com[3];       // centre of mass
+  double com[3];  // centre of mass
   double mass;
-  double quad[6];      // traceless quadrupole about com: sum m (3 x_a x_b - r^2 delta_ab),
-                       // order xx, xy, xz, yy, yz, zz
-  double lo[3], hi[3]; // tight bounding box of the node's particles
-  double hmax;         // largest smoothing length in the node
-  double rcrit;        // opening radius l/theta + delta (tree_walk.cpp)
+  double quad[6];            // traceless quadrupole about com: sum m (3 x_a x_b - r^2 delta_ab),
+                             // order xx, xy, xz, yy, yz, zz
+  double lo[3], hi[3];       // tight bounding box of the node's particles
+  double hmax;               // largest smoothing length in the node
+  double rcrit;              // opening radius l/theta + delta (tree_walk.cpp)
   std::uint32_t begin, end;  // particle range in tree order
   std::int32_t next;         // node after this subtree (-1 = none)
   bool leaf;
@@ -27,10 +27,10 @@ struct Node {
 
 // Mean interaction-list lengths per target particle of a walk (for benchmarks and docs).
 struct WalkCounts {
-  double nodes = 0;      // accepted multipoles
-  double far = 0;        // particle-particle, Newtonian
-  double near = 0;       // particle-particle, candidates for kernel softening
-  double groups = 0;     // number of target groups
+  double nodes = 0;   // accepted multipoles
+  double far = 0;     // particle-particle, Newtonian
+  double near = 0;    // particle-particle, candidates for kernel softening
+  double groups = 0;  // number of target groups
 };
 
 class Tree {

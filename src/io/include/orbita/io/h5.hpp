@@ -44,7 +44,7 @@ class Handle {
 
 class File {
  public:
-  static File create(const std::filesystem::path& path);     // truncates
+  static File create(const std::filesystem::path& path);  // truncates
   static File open_read(const std::filesystem::path& path);
   static File open_write(const std::filesystem::path& path);  // existing file, read-write
   hid_t id() const { return h_.id(); }
@@ -95,12 +95,14 @@ class Group {
   hid_t write(const std::string& name, const std::vector<hsize_t>& dims,
               const std::uint64_t* data) const;
   void write_strings(const std::string& name, const std::vector<std::string>& v) const;
-  std::vector<double> read_doubles(const std::string& name, std::vector<hsize_t>* dims = nullptr) const;
+  std::vector<double> read_doubles(const std::string& name,
+                                   std::vector<hsize_t>* dims = nullptr) const;
   std::vector<std::uint64_t> read_u64(const std::string& name) const;
   std::vector<std::string> read_strings(const std::string& name) const;
 
   // String/double attributes on a dataset of this group.
-  void dataset_attr(const std::string& dataset, const std::string& name, const std::string& v) const;
+  void dataset_attr(const std::string& dataset, const std::string& name,
+                    const std::string& v) const;
   void dataset_attr(const std::string& dataset, const std::string& name, double v) const;
   std::string dataset_attr_string(const std::string& dataset, const std::string& name) const;
   double dataset_attr_double(const std::string& dataset, const std::string& name) const;

@@ -23,12 +23,12 @@ struct SnapshotContent {
   std::size_t index = 0;  // NNNN in snapshot_NNNN.h5
   UnitSystem units;
   std::vector<std::pair<std::string, std::string>> parameters;  // resolved scene, flat
-  std::string scene_toml;                                        // resolved scene, as TOML
-  ParticleGroupView gas;                                         // kind "gas" (may be empty)
-  ParticleGroupView points;                                      // kind "point_masses"
-  std::vector<std::string> point_names;                          // names of the point masses
-  double box_size = 0;                                           // 0 = open boundaries
-  Domain domain;                                                 // bounds, periodicity, dim
+  std::string scene_toml;                                       // resolved scene, as TOML
+  ParticleGroupView gas;                                        // kind "gas" (may be empty)
+  ParticleGroupView points;                                     // kind "point_masses"
+  std::vector<std::string> point_names;                         // names of the point masses
+  double box_size = 0;                                          // 0 = open boundaries
+  Domain domain;                                                // bounds, periodicity, dim
   std::map<std::string, std::vector<double>> checkpoint;        // integrator state, /Checkpoint
 };
 

@@ -18,12 +18,12 @@ namespace orbita::sim {
 
 // [run] and [output] keys.
 struct RunOptions {
-  double t_end = 0;                 // run.t_end (required)
-  std::int64_t max_steps = 0;       // run.max_steps (0 = no limit)
-  std::filesystem::path out_dir;    // output.dir (default runs/<scene name>)
-  double snapshot_every = 0;        // output.snapshot_every (default t_end / 50)
+  double t_end = 0;                   // run.t_end (required)
+  std::int64_t max_steps = 0;         // run.max_steps (0 = no limit)
+  std::filesystem::path out_dir;      // output.dir (default runs/<scene name>)
+  double snapshot_every = 0;          // output.snapshot_every (default t_end / 50)
   std::int64_t timeseries_every = 1;  // output.timeseries_every (steps between rows)
-  bool checkpoint = true;           // output.checkpoint: integrator state in every snapshot
+  bool checkpoint = true;             // output.checkpoint: integrator state in every snapshot
 };
 
 // A scene loaded and validated: nothing runs until run() is called.

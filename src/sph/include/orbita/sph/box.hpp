@@ -22,8 +22,10 @@ struct Box {
   double separation(int a, double dx) const {
     if (!periodic[a]) return dx;
     const double L = length(a);
-    if (dx > 0.5 * L) dx -= L;
-    else if (dx < -0.5 * L) dx += L;
+    if (dx > 0.5 * L)
+      dx -= L;
+    else if (dx < -0.5 * L)
+      dx += L;
     return dx;
   }
 };

@@ -50,7 +50,8 @@ struct Eos {
         const double c = cs * std::pow(std::max(R, 1e-12 * r0) / r0, -q);
         return {c * c * rho, c, u};
       }
-      case EosType::isothermal: break;
+      case EosType::isothermal:
+        break;
     }
     return {cs * cs * rho, cs, u};
   }

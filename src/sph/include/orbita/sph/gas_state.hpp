@@ -17,10 +17,11 @@ struct GasState {
   std::vector<double> ax, ay, az;  // acceleration (hydro + external)
   std::vector<double> m, h, u;     // mass, smoothing length, specific internal energy
   std::vector<double> rho, P, cs;  // density, pressure, sound speed (derived)
-  std::vector<double> omega;       // grad-h term Omega (Price 2012, eq. 30); 1 when h is not tied to rho
+  std::vector<double> omega;  // grad-h term Omega (Price 2012, eq. 30); 1 when h is not tied to rho
   std::vector<double> dudt, dhdt;  // energy equation and evolved-h rate
-  std::vector<double> divv, divv_prev, vsig;  // velocity divergence, its previous value, max signal speed
-  std::vector<double> alpha;       // per-particle artificial-viscosity parameter
+  std::vector<double> divv, divv_prev,
+      vsig;                   // velocity divergence, its previous value, max signal speed
+  std::vector<double> alpha;  // per-particle artificial-viscosity parameter
   // Leapfrog work arrays: half-step velocity and energy.
   std::vector<double> vhx, vhy, vhz, uh;
   // Individual time steps (integrator.hpp). dt_stable: the particle's largest allowed step at

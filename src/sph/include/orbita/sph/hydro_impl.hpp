@@ -9,8 +9,8 @@
 // rho and Omega, momentum still exact) and Omega stays the derivative of the rho actually used.
 // Adaptive h solves rho_i = m_i (eta/h_i)^d by Newton-Raphson on f(h) = m (eta/h)^d - rho(h).
 // Symmetric momentum and energy equations (Price 2012, eqs. 35 and 37):
-//   dv_i/dt = -sum_j m_j [P_i/(Omega_i rho_i^2) grad_i W(h_i) + P_j/(Omega_j rho_j^2) grad_i W(h_j)]
-//   du_i/dt = P_i/(Omega_i rho_i^2) sum_j m_j v_ij . grad_i W(h_i)
+//   dv_i/dt = -sum_j m_j [P_i/(Omega_i rho_i^2) grad_i W(h_i) + P_j/(Omega_j rho_j^2) grad_i
+//   W(h_j)] du_i/dt = P_i/(Omega_i rho_i^2) sum_j m_j v_ij . grad_i W(h_i)
 // plus artificial viscosity and conductivity (hydro_pair.hpp) using the mean kernel gradient.
 // Lecture form: dv_i/dt = -(1/rho_i) sum_j m_j (P_j/rho_j) grad_i W(h_i).
 #include <omp.h>
@@ -102,8 +102,10 @@ class HydroImpl final : public Hydro {
     pterm_.resize(n);
     // Limiter caps gathered in the force loop (individual time steps only).
     const bool limit = opt_.individual_timesteps && s.dt_stable.size() == n;
-    if (limit) caps_.assign(n, INFINITY);
-    else caps_.clear();
+    if (limit)
+      caps_.assign(n, INFINITY);
+    else
+      caps_.clear();
     const bool lecture = opt_.force == ForceForm::lecture;
     for (std::size_t i = 0; i < n; ++i)
       pterm_[i] = lecture ? s.P[i] / s.rho[i] : s.P[i] / (s.omega[i] * s.rho[i] * s.rho[i]);
@@ -134,26 +136,48 @@ class HydroImpl final : public Hydro {
     }
   }
 
-  const std::vector<double>& limiter_caps() const override { return caps_; }
+  const std::vector<double>& limiter_caps() const override {
+    return caps_;
+  }
 
-  void update_viscosity(GasState& s, double dt) override { update_viscosity_switch(opt_, s, dt); }
+  void update_viscosity(GasState& s, double dt) override {
+    update_viscosity_switch(opt_, s, dt);
+  }
   void update_viscosity(GasState& s, const std::vector<double>& dt) override {
     update_viscosity_switch(opt_, s, dt);
   }
 
-  double timestep(const GasState& s) const override { return stable_timestep(opt_, s); }
+  double timestep(const GasState& s) const override {
+    return stable_timestep(opt_, s);
+  }
   void particle_timesteps(const GasState& s, std::vector<double>& dt) const override {
     particle_stable_timesteps(opt_, s, dt);
   }
 
-  std::uint64_t force_interactions() const override { return force_interactions_; }
-  std::uint64_t density_interactions() const override { return density_interactions_; }
-  PhaseTimers& timers() override { return timers_; }
-  const PhaseTimers& timers() const override { return timers_; }
-  const SphOptions& options() const override { return opt_; }
-  const Box& box() const override { return box_; }
-  double global_h() const override { return h_global_; }
-  void set_global_h(double h) override { h_global_ = h; }
+  std::uint64_t force_interactions() const override {
+    return force_interactions_;
+  }
+  std::uint64_t density_interactions() const override {
+    return density_interactions_;
+  }
+  PhaseTimers& timers() override {
+    return timers_;
+  }
+  const PhaseTimers& timers() const override {
+    return timers_;
+  }
+  const SphOptions& options() const override {
+    return opt_;
+  }
+  const Box& box() const override {
+    return box_;
+  }
+  double global_h() const override {
+    return h_global_;
+  }
+  void set_global_h(double h) override {
+    h_global_ = h;
+  }
 
  private:
   static double mean_mass(const GasState& s) {
@@ -168,8 +192,8 @@ class HydroImpl final : public Hydro {
     try {
       self_eps_ = self_correction_epsilon(opt_.self_correction, opt_.kernel, Dim, R, eta_eff);
     } catch (const InputError&) {  // the same eps >= 1 failure, but the key to change is h0
-      throw InputError("[sph] h0 = " + std::to_string(opt_.h0) + " gives h = " +
-                       std::to_string(eta_eff) +
+      throw InputError("[sph] h0 = " + std::to_string(opt_.h0) +
+                       " gives h = " + std::to_string(eta_eff) +
                        " (m/rho)^(1/3): too few neighbours for the Dehnen & Aly correction "
                        "(eps >= 1); raise h0 or set self_correction = \"none\"");
     }
@@ -308,8 +332,10 @@ class HydroImpl final : public Hydro {
           const double rho_h = s.m[i] * std::pow(opt_.eta / h, Dim);
           const double f = rho_h - sm.rho;
           const double df = -Dim * rho_h / h - sm.drhodh;
-          if (f > 0) lo = std::max(lo, h);
-          else hi = std::min(hi, h);
+          if (f > 0)
+            lo = std::max(lo, h);
+          else
+            hi = std::min(hi, h);
           double hnew = h - f / df;
           if (!(df < 0) || !std::isfinite(hnew)) hnew = f > 0 ? 1.2 * h : 0.8 * h;
           hnew = std::clamp(hnew, 0.7 * h, 1.4 * h);
@@ -384,8 +410,7 @@ class HydroImpl final : public Hydro {
         vsig = std::max(vsig, signal_speed(w, ci, s.cs[j], beta));
         if (visc) {
           const double rhobar = 0.5 * (rhoi + s.rho[j]);
-          const double Pij =
-              viscous_pi(w, ci, s.cs[j], 0.5 * (alphai + s.alpha[j]), beta, rhobar);
+          const double Pij = viscous_pi(w, ci, s.cs[j], 0.5 * (alphai + s.alpha[j]), beta, rhobar);
           fpair += Pij * Fbar;
           dv += 0.5 * mj * Pij * vdx * Fbar;
           if (cond)
@@ -427,10 +452,14 @@ class HydroImpl final : public Hydro {
 template <class K>
 std::unique_ptr<Hydro> make_hydro_for(const SphOptions& o, const Box& b) {
   switch (o.dim) {
-    case 1: return std::make_unique<HydroImpl<K, 1>>(o, b);
-    case 2: return std::make_unique<HydroImpl<K, 2>>(o, b);
-    case 3: return std::make_unique<HydroImpl<K, 3>>(o, b);
-    default: break;
+    case 1:
+      return std::make_unique<HydroImpl<K, 1>>(o, b);
+    case 2:
+      return std::make_unique<HydroImpl<K, 2>>(o, b);
+    case 3:
+      return std::make_unique<HydroImpl<K, 3>>(o, b);
+    default:
+      break;
   }
   throw InputError("SPH dimension must be 1, 2 or 3, not " + std::to_string(o.dim));
 }

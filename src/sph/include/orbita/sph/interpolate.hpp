@@ -1,6 +1,6 @@
 #pragma once
-// SPH interpolation at arbitrary points (the lecture's A(r) = sum_j m_j A_j/rho_j W(|r - r_j|, h_j))
-// and its gradient, for analysis and rendering. Each particle contributes with its own h_j
+// SPH interpolation at arbitrary points (the lecture's A(r) = sum_j m_j A_j/rho_j W(|r - r_j|,
+// h_j)) and its gradient, for analysis and rendering. Each particle contributes with its own h_j
 // (scatter form, as SPLASH does). The gradient is the difference form
 // grad A = sum_j V_j (A_j - A_bar) grad W, V_j = m_j/rho_j, A_bar = A(r)/S(r), which is exact for
 // a constant field; the plain sum_j V_j A_j grad W carries an error A grad S of order 10 %.

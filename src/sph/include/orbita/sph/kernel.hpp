@@ -11,9 +11,12 @@ namespace orbita::sph {
 
 template <int Dim>
 constexpr double inverse_power(double hinv) {
-  if constexpr (Dim == 1) return hinv;
-  else if constexpr (Dim == 2) return hinv * hinv;
-  else return hinv * hinv * hinv;
+  if constexpr (Dim == 1)
+    return hinv;
+  else if constexpr (Dim == 2)
+    return hinv * hinv;
+  else
+    return hinv * hinv * hinv;
 }
 
 template <class K, int Dim>

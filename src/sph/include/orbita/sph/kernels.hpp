@@ -7,7 +7,8 @@
 // (see kernels/piecewise.hpp for their definitions). Kernel<K, Dim> gives W, dW/dr, gradW, dW/dh;
 // SoftenedGravity<K> gives the softened potential and force.
 //
-//   with_kernel(KernelKind::cubic, [&](auto k) { using K = decltype(k); ... Kernel<K, 3>::W(r, h); });
+//   with_kernel(KernelKind::cubic, [&](auto k) { using K = decltype(k); ... Kernel<K, 3>::W(r, h);
+//   });
 #include <utility>
 
 #include "orbita/sph/kernel.hpp"
@@ -22,13 +23,20 @@ namespace orbita::sph {
 template <class F>
 decltype(auto) with_kernel(KernelKind kind, F&& f) {
   switch (kind) {
-    case KernelKind::cubic: return std::forward<F>(f)(CubicKernel{});
-    case KernelKind::gaussian: return std::forward<F>(f)(GaussianKernel{});
-    case KernelKind::quartic: return std::forward<F>(f)(QuarticKernel{});
-    case KernelKind::quintic: return std::forward<F>(f)(QuinticKernel{});
-    case KernelKind::wendland_c2: return std::forward<F>(f)(WendlandC2Kernel{});
-    case KernelKind::wendland_c4: return std::forward<F>(f)(WendlandC4Kernel{});
-    case KernelKind::wendland_c6: break;
+    case KernelKind::cubic:
+      return std::forward<F>(f)(CubicKernel{});
+    case KernelKind::gaussian:
+      return std::forward<F>(f)(GaussianKernel{});
+    case KernelKind::quartic:
+      return std::forward<F>(f)(QuarticKernel{});
+    case KernelKind::quintic:
+      return std::forward<F>(f)(QuinticKernel{});
+    case KernelKind::wendland_c2:
+      return std::forward<F>(f)(WendlandC2Kernel{});
+    case KernelKind::wendland_c4:
+      return std::forward<F>(f)(WendlandC4Kernel{});
+    case KernelKind::wendland_c6:
+      break;
   }
   return std::forward<F>(f)(WendlandC6Kernel{});
 }

@@ -18,7 +18,8 @@ class ExactRiemann {
 
   double p_star() const { return pstar_; }
   double u_star() const { return ustar_; }
-  // Density behind the shock or rarefaction on the left (true) or right side (Toro eqs. 4.50, 4.53).
+  // Density behind the shock or rarefaction on the left (true) or right side (Toro
+  // eqs. 4.50, 4.53).
   double rho_star(bool left) const;
   // Speed of the right-moving shock (Toro eq. 4.59); meaningful when p* > P_R.
   double right_shock_speed() const;

@@ -35,9 +35,9 @@ InitialConditions uniform_setup(const UniformParams& p, const SphOptions& o);
 struct SodParams {
   double n = 900;
   double rho_l = 1.0, P_l = 1.0, rho_r = 0.125, P_r = 0.1;
-  int dim = 1;                                        // 1 (line) or 3 (tube)
-  double width = 0.125;                               // tube cross-section side (dim = 3)
-  LatticeType lattice = LatticeType::close_packed;    // dim = 3
+  int dim = 1;                                      // 1 (line) or 3 (tube)
+  double width = 0.125;                             // tube cross-section side (dim = 3)
+  LatticeType lattice = LatticeType::close_packed;  // dim = 3
 };
 InitialConditions sod_setup(const SodParams& p, const SphOptions& o);
 InitialConditions sod_tube_setup(const SodParams& p, const SphOptions& o);
@@ -72,9 +72,10 @@ struct KelvinHelmholtzParams {
 double kh_ramp(double y, double out, double in, double L);
 InitialConditions kelvin_helmholtz_setup(const KelvinHelmholtzParams& p, const SphOptions& o);
 
-// Linear theory of the shear layer, for checking the KH setup (src/sph/analysis/kelvin_helmholtz.cpp).
-// Medium 1 (density rho1, x-velocity v1) below, medium 2 above, uniform pressure P, ideal gas
-// gamma; smoothing = 0: a vortex sheet, L > 0: the kh_ramp profile of width L between them.
+// Linear theory of the shear layer, for checking the KH setup
+// (src/sph/analysis/kelvin_helmholtz.cpp). Medium 1 (density rho1, x-velocity v1) below, medium 2
+// above, uniform pressure P, ideal gas gamma; smoothing = 0: a vortex sheet, L > 0: the kh_ramp
+// profile of width L between them.
 struct ShearLayer {
   double rho1 = 1.0, v1 = -0.5, rho2 = 2.0, v2 = 0.5, pressure = 2.5, gamma = 5.0 / 3.0;
   double smoothing = 0.0;

@@ -44,7 +44,7 @@ class NeighbourTree {
   struct Node {
     double lo[3], hi[3];
     double centre[3], half[3];  // box centre and half-widths, cached for the walk
-    double hmax = 0;  // maximum smoothing length below this node
+    double hmax = 0;            // maximum smoothing length below this node
     std::uint32_t start = 0, count = 0;
     std::int32_t right = -1;  // index of the right child; left child is this + 1; -1 = leaf
   };
@@ -61,7 +61,8 @@ class NeighbourTree {
   // fraction of a leaf. Queries stay exact; boxes grow as particles drift (a particle wrapped
   // across a periodic boundary stretches its leaf over the box), so rebuild every full step.
   // Not yet called by the solver, which rebuilds at every density pass: a refit tree orders the
-  // candidates differently from a rebuilt one, and bit-identical restart needs a rule both runs share.
+  // candidates differently from a rebuilt one, and bit-identical restart needs a rule both runs
+  // share.
   void refit(const double* x, const double* y, const double* z, std::size_t n);
   // Declares that the caller permuted its arrays into tree order: indices become positions.
   void set_identity_order();

@@ -20,7 +20,8 @@
 //                   positions, for both the gas and the bodies (the bodies receive theirs
 //                   through nbody::Integrator::set_external_force). Each pair force acts at the
 //                   same instant on both sides, so momentum exchange is exact and the planets stay
-//                   on the symplectic WH map; with massless gas the bodies follow the pure WH orbit.
+//                   on the symplectic WH map; with massless gas the bodies follow the pure WH
+//                   orbit.
 #include <map>
 #include <memory>
 #include <string>
@@ -31,11 +32,10 @@
 #include "orbita/core/vec3.hpp"
 #include "orbita/gravity/sinks.hpp"
 #include "orbita/nbody/integrator.hpp"
+#include "orbita/sim/coupling/gravity_config.hpp"
 #include "orbita/sph/hydro.hpp"
 #include "orbita/sph/integrator.hpp"
 #include "orbita/sph/setups.hpp"
-
-#include "orbita/sim/coupling/gravity_config.hpp"
 
 namespace orbita::sim::coupling {
 
@@ -46,11 +46,11 @@ enum class PointMode { leapfrog, wisdom_holman };
 struct CouplingConfig {
   GravityConfig gravity;
   PointMode mode = PointMode::leapfrog;
-  nbody::Options nbody;               // wisdom_holman mode (integrator wh, splitting dkd)
+  nbody::Options nbody;                  // wisdom_holman mode (integrator wh, splitting dkd)
   std::vector<double> accretion_radius;  // per initial point mass (0 = does not accrete)
-  bool sinks = false;                 // create sinks (leapfrog mode)
-  bool gas_on_points = true;          // the gas's gravity acts on the points (false: passive
-                                      // disc, the bodies follow the pure N-body orbit)
+  bool sinks = false;                    // create sinks (leapfrog mode)
+  bool gas_on_points = true;             // the gas's gravity acts on the points (false: passive
+                                         // disc, the bodies follow the pure N-body orbit)
   gravity::SinkParams sink;
 };
 
@@ -64,10 +64,10 @@ struct Energies {
 // total angular momentum (gas orbital + points orbital + spins, about the origin) across any one
 // accretion/creation pass, which conserve both exactly up to round-off.
 struct AccretionLedger {
-  std::uint64_t events = 0;        // passes that removed gas (accretion or sink creation)
-  std::uint64_t accreted = 0;      // gas particles removed
-  double max_mass_change = 0;      // |M_after - M_before|
-  double max_L_change = 0;         // |L_after - L_before|
+  std::uint64_t events = 0;    // passes that removed gas (accretion or sink creation)
+  std::uint64_t accreted = 0;  // gas particles removed
+  double max_mass_change = 0;  // |M_after - M_before|
+  double max_L_change = 0;     // |L_after - L_before|
 };
 
 class CoupledSystem {
@@ -111,9 +111,9 @@ class CoupledSystem {
   void restore(const std::map<std::string, std::vector<double>>& st);
 
  private:
-  void gas_interval(double T);              // gas integrator over T (WH mode)
+  void gas_interval(double T);  // gas integrator over T (WH mode)
   void wh_step();
-  void after_step();                        // sinks and accretion
+  void after_step();  // sinks and accretion
   void restart_wh();
 
   std::unique_ptr<sph::Hydro> hydro_;
@@ -125,7 +125,7 @@ class CoupledSystem {
   std::unique_ptr<GravityCoupling> coupling_;
   sph::Integrator integrator_;
   std::unique_ptr<nbody::Integrator> wh_;
-  std::vector<double> pgx_, pgy_, pgz_;     // WH mode: gas acceleration from the points
+  std::vector<double> pgx_, pgy_, pgz_;  // WH mode: gas acceleration from the points
   double time_ = 0;
   std::uint64_t steps_ = 0, next_sink_id_ = 1000000;
   std::vector<std::string> messages_;

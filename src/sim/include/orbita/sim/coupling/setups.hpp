@@ -11,7 +11,8 @@ namespace orbita::sim::coupling {
 // r = R (r_u / R)^(3/2), which maps the uniform M(r_u) ∝ r_u^3 onto M(r) = M (r/R)^2.
 struct EvrardParams {
   double n = 10000, mass = 1.0, radius = 1.0, u0 = 0.05;
-  sph::LatticeType lattice = sph::LatticeType::glass;  // [setup] lattice: the uniform arrangement stretched
+  sph::LatticeType lattice =
+      sph::LatticeType::glass;  // [setup] lattice: the uniform arrangement stretched
 };
 sph::InitialConditions evrard_setup(const EvrardParams& p, const sph::SphOptions& o);
 
@@ -28,8 +29,8 @@ double cloud_sound_speed(const CloudParams& p);
 sph::InitialConditions cloud_setup(const CloudParams& p, const sph::SphOptions& o);
 
 // Gas disc around the star (body 0, at the origin): Sigma ∝ R^-p on [r_in, r_out] with total mass
-// disc_mass, locally isothermal c_s = c0 (R/r0)^-q, c0 = (H/R)_0 sqrt(G M_* / r0), so H = c_s/Omega_K.
-// Vertical Gaussian with scale height H(R); azimuthal velocity in radial force balance
+// disc_mass, locally isothermal c_s = c0 (R/r0)^-q, c0 = (H/R)_0 sqrt(G M_* / r0), so H =
+// c_s/Omega_K. Vertical Gaussian with scale height H(R); azimuthal velocity in radial force balance
 // v_phi^2 = G M_*/R - c_s^2 (p + q + 3/2) (pressure support of rho_mid ∝ R^-(p + 3/2 - q)).
 // alpha_ss sets the artificial viscosity through alpha_ss ≈ alpha_AV <h>/(10 H) (Lodato & Price
 // 2010, as documented by Phantom), with <h>/H measured at r0 on the initial particles.
@@ -44,6 +45,7 @@ sph::InitialConditions disc_setup(const DiscParams& p, double star_mass, sph::Sp
 // Reads [setup] for type = "evrard" | "cloud" | "disc"; returns false (nothing read but "type")
 // for other types, which sph::make_initial_conditions handles.
 bool is_gravity_setup(Section setup);
-sph::InitialConditions make_gravity_setup(Section setup, const PointMasses& bodies, sph::SphOptions& o);
+sph::InitialConditions make_gravity_setup(Section setup, const PointMasses& bodies,
+                                          sph::SphOptions& o);
 
 }  // namespace orbita::sim::coupling

@@ -25,8 +25,7 @@ struct GaussianKernel {
   static constexpr double pi = std::numbers::pi;
   static constexpr double sqrt_pi = 1.7724538509055160273;
   static constexpr std::array<double, 3> sigma{
-      1.0 / (sqrt_pi * erf_r),
-      1.0 / (pi * (1.0 - exp_r2)),
+      1.0 / (sqrt_pi * erf_r), 1.0 / (pi * (1.0 - exp_r2)),
       1.0 / (pi * sqrt_pi * erf_r - 2.0 * pi * radius * exp_r2)};
 
   static double f(double q) { return q < radius ? std::exp(-q * q) : 0.0; }

@@ -57,12 +57,13 @@ constexpr double horner(const std::array<double, N>& c, double q) {
 
 template <std::size_t Deg, std::size_t Pieces>
 struct PiecewiseShape {
-  std::array<double, Pieces> upper{};     // upper break of each piece; upper.back() = R
-  std::array<Poly<Deg>, Pieces> coef{};   // f on piece p
+  std::array<double, Pieces> upper{};    // upper break of each piece; upper.back() = R
+  std::array<Poly<Deg>, Pieces> coef{};  // f on piece p
   // Derived by finalize(): polynomials with the gravity integrals folded in, all already
   // multiplied by 4 pi sigma_3.
-  std::array<double, Pieces> mass_const{};   // M(q) = mass_const[p] + K sum c_k q^{k+3}/(k+3)
-  std::array<double, Pieces> outer_const{};  // K \int_q^R x f = outer_const[p] - K sum c_k q^{k+2}/(k+2)
+  std::array<double, Pieces> mass_const{};  // M(q) = mass_const[p] + K sum c_k q^{k+3}/(k+3)
+  std::array<double, Pieces>
+      outer_const{};  // K \int_q^R x f = outer_const[p] - K sum c_k q^{k+2}/(k+2)
   double k4pi_sigma3 = 0.0;
 
   constexpr double radius() const { return upper[Pieces - 1]; }

@@ -16,8 +16,8 @@ template <std::size_t N, std::size_t M>
 constexpr PiecewiseShape<N + M, 1> wendland_shape(const Poly<M>& factor) {
   PiecewiseShape<N + M, 1> s{};
   s.upper[0] = 2.0;
-  s.coef[0] = multiply<N, M>(power_of_difference<N>(1.0 / static_cast<double>(1u << N), 2.0, N),
-                             factor);
+  s.coef[0] =
+      multiply<N, M>(power_of_difference<N>(1.0 / static_cast<double>(1u << N), 2.0, N), factor);
   return s;
 }
 }  // namespace detail
