@@ -104,7 +104,7 @@ int main(int argc, char** argv) {
   const bool one = argc > 2 && !grid_only;
   const std::size_t n_one = one ? std::size_t(std::atof(argv[1])) : 0;
   const int res_one = one ? std::atoi(argv[2]) : 0;
-  const ProjectedKernel kernel(sph::KernelKind::cubic);
+  const ProjectedKernel kernel(kernels::KernelKind::cubic);
   std::printf(
       "# targets: 1e6 -> 1024^2 column <= 1 s on 2 threads, 128^3 grid <= 3 s, with exact\n"
       "# sub-pixel mass; SPLASH 3.6.0 on this machine kind: 5.8 s (column, 1 thread) and\n"
@@ -133,7 +133,7 @@ int main(int argc, char** argv) {
         // (the work of the direct method, so the pyramid's gain shows).
         std::printf("%-8s %-9zu %4d^2   %7d %10.3f %10.3f %12.2e %12.3f\n", "column", n, res,
                     threads, tc.wall, tc.cpu, m.integral() / mass - 1, 1e9 * tc.cpu / pairs);
-        const Times ts = seconds([&] { m = slice_map(p, s, sph::KernelKind::cubic, false); });
+        const Times ts = seconds([&] { m = slice_map(p, s, kernels::KernelKind::cubic, false); });
         std::printf("%-8s %-9zu %4d^2   %7d %10.3f %10.3f %12.6f\n", "slice", n, res, threads,
                     ts.wall, ts.cpu, m.at(res / 2, res / 2));  // ~ rho(0) = 3/(4 pi) = 0.2387
       }
@@ -145,7 +145,7 @@ int main(int argc, char** argv) {
       g.n = {128, 128, 128};
       g.lo = {-3, -3, -3};
       g.hi = {3, 3, 3};
-      const Times tg = seconds([&] { grid_map(p, g, sph::KernelKind::cubic, false); });
+      const Times tg = seconds([&] { grid_map(p, g, kernels::KernelKind::cubic, false); });
       std::printf("%-8s %-9zu %5s    %7d %10.3f %10.3f %12.6f\n", "grid", n, "128^3", threads,
                   tg.wall, tg.cpu, g.v[g.index(64, 64, 64)]);
     }

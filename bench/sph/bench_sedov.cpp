@@ -19,11 +19,12 @@
 #include <string>
 #include <vector>
 
-#include "orbita/sph/kernels.hpp"
+#include "orbita/kernels/kernels.hpp"
 #include "sedov_throughput.hpp"
 #include "timestep_comparison.hpp"
 
 using namespace orbita::sph;
+namespace kernels = orbita::kernels;
 
 namespace {
 
@@ -68,7 +69,7 @@ int main(int argc, char** argv) {
     else if (a == "--big")
       sizes.push_back(128);
     else if (a == "--kernel")
-      tp.kernel = parse_kernel(next());
+      tp.kernel = kernels::parse_kernel(next());
     else if (a == "--warmup")
       tp.warmup = parse_warmup(next());
     else if (a == "--t-warm")

@@ -10,7 +10,7 @@
 #include <ctime>
 #include <string>
 
-#include "orbita/sph/kernels.hpp"
+#include "orbita/kernels/kernels.hpp"
 #include "orbita/sph/simulation.hpp"
 
 namespace orbita::sph::bench {
@@ -116,8 +116,8 @@ void timed_run(const ThroughputParams& p, const InitialConditions& warm, int thr
   std::printf(
       "sedov %d^3 (%zu particles, %s) threads %d, %d steps: %.3e particle-steps/s, "
       "%.3e pairs/s, %.1f neighbours, t = %.4f\n",
-      p.n, sim.gas().size(), std::string(kernel_name(p.kernel)).c_str(), threads, steps, ps / wall,
-      pairs / wall, pairs / ps, sim.time());
+      p.n, sim.gas().size(), std::string(kernels::kernel_name(p.kernel)).c_str(), threads, steps,
+      ps / wall, pairs / wall, pairs / ps, sim.time());
   // On a shared machine wall time includes waiting for a core; CPU time does not. The
   // per-CPU-second rate x threads is what an idle machine would give with perfect scaling.
   std::printf(

@@ -2,7 +2,7 @@
 // Sedov-blast throughput of the SPH solver with global time steps (sedov_throughput.cpp).
 #include <vector>
 
-#include "orbita/sph/kernels/kind.hpp"
+#include "orbita/kernels/kind.hpp"
 
 namespace orbita::sph::bench {
 
@@ -18,7 +18,7 @@ struct ThroughputParams {
   std::vector<int> threads{1, 2};
   int steps = 0;          // timed steps; 0: 1e7 / N clamped to 3..20
   double t_warm = 0.005;  // the timed steps start here (shock radius ~0.14)
-  KernelKind kernel = KernelKind::cubic;
+  kernels::KernelKind kernel = kernels::KernelKind::cubic;
   Warmup warmup = Warmup::individual;
 };
 

@@ -9,8 +9,8 @@
 #include <cmath>
 
 #include "orbita/core/errors.hpp"
+#include "orbita/kernels/kernels.hpp"
 #include "orbita/render/interpolate.hpp"
-#include "orbita/sph/kernels.hpp"
 #include "thread_images.hpp"
 
 namespace orbita::render {
@@ -100,14 +100,14 @@ void grid_deposit(const SphSample& p, const Grid3D& g, bool shepard, detail::Thr
 
 }  // namespace
 
-void grid_map(const SphSample& p, Grid3D& g, sph::KernelKind kernel, bool shepard) {
+void grid_map(const SphSample& p, Grid3D& g, kernels::KernelKind kernel, bool shepard) {
   for (int d = 0; d < 3; ++d)
     if (g.n[d] < 1 || !(g.hi[d] > g.lo[d])) throw InputError("render: empty 3D grid");
   if (shepard && p.rho.empty())
     throw InputError("render: Shepard normalisation needs the Density field");
   const std::size_t cells = std::size_t(g.n[0]) * g.n[1] * g.n[2];
   detail::ThreadImages images(cells, shepard ? 2 : 1);
-  sph::with_kernel(kernel, [&](auto k) { grid_deposit<decltype(k)>(p, g, shepard, images); });
+  kernels::with_kernel(kernel, [&](auto k) { grid_deposit<decltype(k)>(p, g, shepard, images); });
   images.merge(0, g.v);
   if (shepard) {
     std::vector<double> den;

@@ -3,7 +3,7 @@
 #include <array>
 #include <functional>
 
-#include "orbita/sph/kernels.hpp"
+#include "orbita/kernels/kernels.hpp"
 
 namespace orbita::render {
 namespace {
@@ -40,11 +40,11 @@ constexpr int kGCols = 1025;    // t/t_c nodes (bilinear error ~5e-8 F_max)
 
 }  // namespace
 
-ProjectedKernel::ProjectedKernel(sph::KernelKind kind) : kind_(kind) {
+ProjectedKernel::ProjectedKernel(kernels::KernelKind kind) : kind_(kind) {
   // Shape f, 3D normalisation and support of the kernel named by `kind`.
   std::function<double(double)> f;
   double sigma3 = 0;
-  sph::with_kernel(kind, [&](auto k) {
+  kernels::with_kernel(kind, [&](auto k) {
     using K = decltype(k);
     f = [](double q) { return K::f(q); };
     sigma3 = K::sigma[2];

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "orbita/sph/kernels.hpp"
+#include "orbita/kernels/kernels.hpp"
 #include "snapshot_box.hpp"
 
 namespace orbita::render::detail {
@@ -18,11 +18,11 @@ double quantile(std::vector<double>& v, double q) {
 
 }  // namespace
 
-sph::KernelKind snapshot_kernel(const io::Snapshot& s) {
+kernels::KernelKind snapshot_kernel(const io::Snapshot& s) {
   std::string name = s.parameter("sph.kernel", "\"cubic\"");
   if (name.size() >= 2 && name.front() == '"' && name.back() == '"')
     name = name.substr(1, name.size() - 2);
-  return sph::parse_kernel(name);
+  return kernels::parse_kernel(name);
 }
 
 RunScan scan_run(const std::vector<std::filesystem::path>& snapshots, const io::Timeseries& ts,

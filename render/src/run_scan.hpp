@@ -8,9 +8,9 @@
 
 #include "orbita/io/snapshot.hpp"
 #include "orbita/io/timeseries.hpp"
+#include "orbita/kernels/kind.hpp"
 #include "orbita/render/options.hpp"
 #include "orbita/render/periodic.hpp"
-#include "orbita/sph/kernels/kind.hpp"
 #include "snapshot_view.hpp"
 
 namespace orbita::render::detail {
@@ -23,7 +23,7 @@ struct RunScan {
   bool has_gas = false;
   Extent extent;  // image plane, square, padded
   double w0 = 0;  // slice depth: gas centre of mass along the line of sight (first snapshot)
-  sph::KernelKind kernel = sph::KernelKind::cubic;
+  kernels::KernelKind kernel = kernels::KernelKind::cubic;
   std::array<double, 2> depth{0, 0};  // line-of-sight range of the gas (for 3D grids)
   // Periodic box (u, v, w) of the first gas snapshot, if any: maps add the particles' periodic
   // images, and a box periodic and square in the image plane is the view itself.
@@ -38,6 +38,6 @@ RunScan scan_run(const std::vector<std::filesystem::path>& snapshots, const io::
 
 // The kernel named by a snapshot's "sph.kernel" parameter (a TOML string literal); cubic when the
 // run has none (pure N-body).
-sph::KernelKind snapshot_kernel(const io::Snapshot& s);
+kernels::KernelKind snapshot_kernel(const io::Snapshot& s);
 
 }  // namespace orbita::render::detail

@@ -3,8 +3,8 @@
 #include <cmath>
 
 #include "orbita/core/errors.hpp"
+#include "orbita/kernels/kernels.hpp"
 #include "orbita/render/interpolate.hpp"
-#include "orbita/sph/kernels.hpp"
 #include "thread_images.hpp"
 
 namespace orbita::render {
@@ -15,7 +15,7 @@ namespace {
 template <class K>
 void slice_deposit(const SphSample& p, const PlaneSpec& s, bool shepard,
                    detail::ThreadImages& images) {
-  using W3 = sph::Kernel<K, 3>;
+  using W3 = kernels::Kernel<K, 3>;
   const double dx = (s.x1 - s.x0) / s.nx, dy = (s.y1 - s.y0) / s.ny;
   const auto n = std::ptrdiff_t(p.u.size());
   const std::vector<std::size_t> order = detail::tile_order(p, s);
@@ -52,13 +52,13 @@ void slice_deposit(const SphSample& p, const PlaneSpec& s, bool shepard,
 
 }  // namespace
 
-Map2D slice_map(const SphSample& p, const PlaneSpec& s, sph::KernelKind kernel, bool shepard) {
+Map2D slice_map(const SphSample& p, const PlaneSpec& s, kernels::KernelKind kernel, bool shepard) {
   if (s.nx < 1 || s.ny < 1 || !(s.x1 > s.x0) || !(s.y1 > s.y0))
     throw InputError("render: empty image plane");
   if (shepard && p.rho.empty())
     throw InputError("render: Shepard normalisation needs the Density field");
   detail::ThreadImages images(std::size_t(s.nx) * s.ny, shepard ? 2 : 1);
-  sph::with_kernel(kernel, [&](auto k) { slice_deposit<decltype(k)>(p, s, shepard, images); });
+  kernels::with_kernel(kernel, [&](auto k) { slice_deposit<decltype(k)>(p, s, shepard, images); });
   Map2D out{s.nx, s.ny, s.x0, s.x1, s.y0, s.y1, {}};
   images.merge(0, out.v);
   if (shepard) {

@@ -9,7 +9,7 @@ namespace orbita::gravity::detail {
 template <class F>
 decltype(auto) with_softening(const TreeOptions& o, F&& f) {
   if (o.softening == Softening::newtonian) return f(NewtonianSoftening{});
-  return sph::with_kernel(o.kernel, [&](auto k) { return f(KernelSoftening<decltype(k)>{}); });
+  return kernels::with_kernel(o.kernel, [&](auto k) { return f(KernelSoftening<decltype(k)>{}); });
 }
 
 }  // namespace orbita::gravity::detail

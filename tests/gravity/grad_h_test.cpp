@@ -9,15 +9,15 @@
 #include <vector>
 
 #include "orbita/gravity/gravity.hpp"
-#include "orbita/sph/kernels.hpp"
+#include "orbita/kernels/kernels.hpp"
 #include "samples.hpp"
 
 namespace orbita::gravity {
 namespace {
 
-using K = sph::CubicKernel;
-using W = sph::Kernel<K, 3>;
-using Grav = sph::SoftenedGravity<K>;
+using K = kernels::CubicKernel;
+using W = kernels::Kernel<K, 3>;
+using Grav = kernels::SoftenedGravity<K>;
 
 double dist(const test::Gas& g, std::size_t i, std::size_t j) {
   const double dx = g.x[i] - g.x[j], dy = g.y[i] - g.y[j], dz = g.z[i] - g.z[j];

@@ -7,7 +7,7 @@
 
 #include "orbita/gravity/gravity.hpp"
 #include "orbita/gravity/kernel_table.hpp"
-#include "orbita/sph/kernels.hpp"
+#include "orbita/kernels/kernels.hpp"
 
 namespace orbita::gravity {
 namespace {
@@ -40,7 +40,7 @@ struct Probe {
 };
 
 Probe probe(const std::vector<double>& radii, double mass, double h, Softening soft,
-            sph::KernelKind kernel, bool use_tree) {
+            kernels::KernelKind kernel, bool use_tree) {
   Probe p;
   const std::vector<double> sx{0.0}, sy{0.0}, sz{0.0}, sm{mass}, sh{h};
   p.x = radii;
@@ -62,7 +62,7 @@ TEST(KernelSoftening, CubicMatchesAnalyticFormAndIsNewtonianOutside) {
   std::vector<double> r;
   for (double q = 0.05; q < 3.0; q += 0.05) r.push_back(q * h);
   for (const bool tree : {false, true}) {
-    const Probe p = probe(r, m, h, Softening::kernel, sph::KernelKind::cubic, tree);
+    const Probe p = probe(r, m, h, Softening::kernel, kernels::KernelKind::cubic, tree);
     for (std::size_t i = 0; i < r.size(); ++i) {
       // Close pairs are evaluated from the Hermite table (error < 5e-12 in units of the shape
       // functions, KernelTable test below), so the scale is G m / h and G m / h^2.
@@ -81,7 +81,7 @@ TEST(KernelSoftening, CubicMatchesAnalyticFormAndIsNewtonianOutside) {
 
 TEST(KernelSoftening, SelfPotentialIsKernelCentralValue) {
   // A target on top of the source: no force, potential G m phi(0,h) = -1.4 G m / h (cubic).
-  const Probe p = probe({0.0}, 1.0, 0.5, Softening::kernel, sph::KernelKind::cubic, false);
+  const Probe p = probe({0.0}, 1.0, 0.5, Softening::kernel, kernels::KernelKind::cubic, false);
   EXPECT_EQ(p.ax[0], 0.0);
   EXPECT_NEAR(p.phi[0], 2.0 * -1.4 / 0.5, 1e-14);
 }
@@ -90,9 +90,9 @@ TEST(KernelSoftening, EveryKernelForceIsMinusPotentialGradient) {
   // For all kernels: -dphi/dr by central differences matches the force (step 1e-5 h: truncation
   // ~1e-10, rounding ~1e-11 relative; 1e-7 leaves margin at the piece boundaries where the third
   // derivative jumps), and the potential is continuous and Newtonian at and beyond the support.
-  for (const auto& [name, kind] : sph::kernel_names) {
+  for (const auto& [name, kind] : kernels::kernel_names) {
     const double h = 0.7, d = 1e-5 * h;
-    const double R = sph::with_kernel(kind, [](auto k) { return decltype(k)::radius; });
+    const double R = kernels::with_kernel(kind, [](auto k) { return decltype(k)::radius; });
     std::vector<double> r;
     for (double q = 0.037; q < R + 1; q += 0.1) r.push_back(q * h);
     std::vector<double> rp = r, rm = r;
@@ -117,8 +117,8 @@ TEST(KernelTable, MatchesExactShapes) {
   // Hermite interpolation with exact node slopes, dq = 1/512: error <= dq^4/384 max|y^(4)|, at
   // most 5e-12 (Wendland C6); bound 1e-11 in shape units (values ~1). Exact to rounding at the
   // grid nodes; Newtonian beyond the support.
-  for (const auto& [name, kind] : sph::kernel_names) {
-    sph::with_kernel(kind, [&, name = name](auto k) {
+  for (const auto& [name, kind] : kernels::kernel_names) {
+    kernels::with_kernel(kind, [&, name = name](auto k) {
       using K = decltype(k);
       const KernelTable t = KernelTable::make<K>();
       for (double q = 1e-4; q < K::radius + 0.5; q += 1.37e-3) {
@@ -154,7 +154,7 @@ TEST(KernelSoftening, ZeroSmoothingLengthPairIsHalfNewtonian) {
 
 TEST(KernelSoftening, NewtonianOptionIsPlainInverseSquare) {
   const Probe p =
-      probe({0.0, 0.01, 1.0}, 1.0, 0.5, Softening::newtonian, sph::KernelKind::cubic, true);
+      probe({0.0, 0.01, 1.0}, 1.0, 0.5, Softening::newtonian, kernels::KernelKind::cubic, true);
   EXPECT_EQ(p.phi[0], 0.0);  // r = 0 skipped
   EXPECT_NEAR(p.ax[1], -2.0 / 1e-4, 1e-10);
   EXPECT_NEAR(p.phi[2], -2.0, 1e-15);

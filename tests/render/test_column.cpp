@@ -6,18 +6,18 @@
 #include <random>
 
 #include "orbita/core/errors.hpp"
+#include "orbita/kernels/kernels.hpp"
 #include "orbita/render/interpolate.hpp"
-#include "orbita/sph/kernels.hpp"
 
 namespace orbita::render {
 namespace {
 
-using sph::KernelKind;
+using kernels::KernelKind;
 
 // Column density of the cubic spline with h = 1 at projected distance s, by composite Simpson
 // integration of the 3D kernel along the line of sight: independent of ProjectedKernel's tables.
 double sigma_cubic(double s) {
-  using W = sph::Kernel<sph::CubicKernel, 3>;
+  using W = kernels::Kernel<kernels::CubicKernel, 3>;
   const double zmax = std::sqrt(std::max(0.0, 4.0 - s * s));
   if (zmax == 0) return 0.0;
   const int n = 1000;
@@ -39,7 +39,7 @@ SphSample particles(const std::vector<std::array<double, 4>>& uvmh) {
 }
 
 TEST(ProjectedKernel, NormalisedAndMatchesDirectIntegral) {
-  const ProjectedKernel k(KernelKind::cubic);
+  const ProjectedKernel k(kernels::KernelKind::cubic);
   EXPECT_DOUBLE_EQ(k.F(2.0), ProjectedKernel::F_max);
   // Y against Simpson integration of W: the table is linear on 2049 nodes over [0, 2], whose
   // interpolation error (dq^2/8 |Y''| ~ 1e-7 Y(0)) sets the tolerance.
@@ -62,7 +62,7 @@ double single_particle_error(double h, int n, ColumnMethod method = ColumnMethod
   const SphSample p = particles({{cu, cv, m, h}});
   PlaneSpec s;
   s.nx = s.ny = n;
-  const Map2D map = column_sum(p, p.m, s, ProjectedKernel(KernelKind::cubic), method);
+  const Map2D map = column_sum(p, p.m, s, ProjectedKernel(kernels::KernelKind::cubic), method);
   const double gx[4] = {-0.8611363115940526, -0.33998104358485626, 0.33998104358485626,
                         0.8611363115940526};
   const double gw[4] = {0.34785484513745385, 0.6521451548625461, 0.6521451548625461,
@@ -130,7 +130,7 @@ TEST(Column, PyramidAgreesWithDirectOnACluster) {
   }
   PlaneSpec s;
   s.nx = s.ny = 256;
-  const ProjectedKernel k(KernelKind::cubic);
+  const ProjectedKernel k(kernels::KernelKind::cubic);
   const Map2D d = column_sum(p, p.m, s, k, ColumnMethod::direct);
   const Map2D y = column_sum(p, p.m, s, k, ColumnMethod::pyramid);
   double peak = 0, worst = 0, worst_rel = 0;
@@ -163,7 +163,7 @@ TEST(Column, MassConservedAtEveryResolution) {
   double mass = 0;
   for (double m : p.m) mass += m;
   PlaneSpec s;  // [-1, 1]^2 contains every support (|u| + 2h <= 0.9)
-  for (KernelKind kind : {KernelKind::cubic, KernelKind::wendland_c4}) {
+  for (kernels::KernelKind kind : {kernels::KernelKind::cubic, kernels::KernelKind::wendland_c4}) {
     const ProjectedKernel k(kind);
     for (int n : {16, 64, 256, 1024, 2048}) {
       s.nx = s.ny = n;
@@ -180,7 +180,7 @@ TEST(Column, SubPixelParticleLandsOnOnePixelWithItsMass) {
   const SphSample p = particles({{0.37, -0.62, 3.5, 0.002}});
   PlaneSpec s;
   s.nx = s.ny = 64;
-  const Map2D map = column_sum(p, p.m, s, ProjectedKernel(KernelKind::cubic));
+  const Map2D map = column_sum(p, p.m, s, ProjectedKernel(kernels::KernelKind::cubic));
   const int i = int((0.37 + 1) / map.dx()), j = int((-0.62 + 1) / map.dy());
   EXPECT_NEAR(map.at(i, j) * map.dx() * map.dy(), 3.5, 1e-12 * 3.5);
   double others = 0;
@@ -194,7 +194,7 @@ TEST(Column, ParticleOnTheEdgeOrCornerKeepsHalfOrQuarter) {
   // By symmetry exactly 1/2 (on an edge) or 1/4 (on a corner) of the kernel lies in the image.
   PlaneSpec s;
   s.nx = 100, s.ny = 80;
-  const ProjectedKernel k(KernelKind::quintic);
+  const ProjectedKernel k(kernels::KernelKind::quintic);
   const Map2D edge = column_sum(particles({{1.0, 0.1, 1.0, 0.1}}), {1.0}, s, k);
   EXPECT_NEAR(edge.integral(), 0.5, 1e-12);
   const Map2D corner = column_sum(particles({{-1.0, -1.0, 1.0, 0.3}}), {1.0}, s, k);
@@ -208,8 +208,8 @@ TEST(Column, MassWeightedFieldOfUniformValueIsThatValue) {
   p.rho.assign(p.u.size(), 1.0);
   PlaneSpec s;
   s.nx = s.ny = 96;
-  const Map2D map = column_map(p, s, ProjectedKernel(KernelKind::cubic));
-  const Map2D sigma = column_sum(p, p.m, s, ProjectedKernel(KernelKind::cubic));
+  const Map2D map = column_map(p, s, ProjectedKernel(kernels::KernelKind::cubic));
+  const Map2D sigma = column_sum(p, p.m, s, ProjectedKernel(kernels::KernelKind::cubic));
   for (std::size_t q = 0; q < map.v.size(); ++q)
     if (sigma.v[q] > 1e-6) {
       ASSERT_NEAR(map.v[q], 4.25, 1e-9);
@@ -229,7 +229,7 @@ TEST(Column, WeightedProjectionsOfTwoStackedParticles) {
   p.rho = {0.5, 8.0};
   PlaneSpec s;
   s.nx = s.ny = 64;
-  const ProjectedKernel k(KernelKind::cubic);
+  const ProjectedKernel k(kernels::KernelKind::cubic);
   const Map2D sigma = column_sum(p, p.m, s, k, ColumnMethod::direct);
   const Map2D mean_rho = column_map(p, s, k, ColumnMethod::direct, ProjectionWeight::density);
   p.density = false;
@@ -263,7 +263,7 @@ TEST(Column, DensityWeightedFieldOfUniformValueIsThatValue) {
   for (double& r : p.rho) r = U(rng);
   PlaneSpec s;
   s.nx = s.ny = 96;
-  const ProjectedKernel k(KernelKind::cubic);
+  const ProjectedKernel k(kernels::KernelKind::cubic);
   const Map2D map = column_map(p, s, k, ColumnMethod::pyramid, ProjectionWeight::density);
   const Map2D sigma = column_sum(p, p.m, s, k);
   for (std::size_t q = 0; q < map.v.size(); ++q)
@@ -283,7 +283,7 @@ TEST(Column, WeightedMeansStayWithinTheFieldRange) {
   for (std::size_t j = 0; j < p.a.size(); ++j) p.a[j] = U(rng), p.rho[j] = U(rng);
   PlaneSpec s;
   s.nx = s.ny = 128;
-  const ProjectedKernel k(KernelKind::cubic);
+  const ProjectedKernel k(kernels::KernelKind::cubic);
   for (ProjectionWeight w : {ProjectionWeight::mass, ProjectionWeight::density}) {
     const Map2D map = column_map(p, s, k, ColumnMethod::pyramid, w);
     for (double v : map.v) ASSERT_TRUE(v == 0.0 || (v >= 0.5 && v <= 2.0)) << v;

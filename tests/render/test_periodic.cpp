@@ -13,7 +13,7 @@
 namespace orbita::render {
 namespace {
 
-using sph::KernelKind;
+using kernels::KernelKind;
 
 // n^3 particles on a cubic lattice filling the periodic box [-0.5, 0.5)^3, rho0 = 1, h = 1.5 / n.
 SphSample lattice(int n) {
@@ -59,13 +59,13 @@ double max_deviation(const Map2D& m, double value) {
 TEST(Periodic, SliceOfAPeriodicLatticeIsUniformUpToTheFaces) {
   for (double w0 : {0.013, 0.49}) {
     SphSample p = lattice(16);
-    const Map2D open = slice_map(p, box_plane(64, w0), KernelKind::cubic, false);
+    const Map2D open = slice_map(p, box_plane(64, w0), kernels::KernelKind::cubic, false);
     EXPECT_GT(max_deviation(open, 1.0), 0.3) << "negative control, w0 = " << w0;
     const std::size_t n0 = p.u.size();
     const std::size_t added = add_periodic_images(p, unit_box(), 2.0, true);
     EXPECT_EQ(p.u.size(), n0 + added);
     EXPECT_EQ(p.rho.size(), p.u.size());
-    const Map2D map = slice_map(p, box_plane(64, w0), KernelKind::cubic, false);
+    const Map2D map = slice_map(p, box_plane(64, w0), kernels::KernelKind::cubic, false);
     EXPECT_LT(max_deviation(map, 1.0), 2e-3) << "w0 = " << w0;
   }
 }
@@ -74,7 +74,7 @@ TEST(Periodic, SliceOfAPeriodicLatticeIsUniformUpToTheFaces) {
 // (a column integrates the whole kernel along w already; images along w would count it twice,
 // the second check). Tolerance 2e-3 as for the slice (the projected lattice sum is smoother).
 TEST(Periodic, ColumnOfAPeriodicLatticeIsUniformUpToTheEdges) {
-  const ProjectedKernel k(KernelKind::cubic);
+  const ProjectedKernel k(kernels::KernelKind::cubic);
   SphSample p = lattice(16);
   EXPECT_GT(max_deviation(column_map(p, box_plane(64, 0), k), 1.0), 0.3);  // negative control
   SphSample w_too = p;

@@ -9,7 +9,7 @@
 namespace orbita::render {
 namespace {
 
-using sph::KernelKind;
+using kernels::KernelKind;
 
 // n^3 particles on a cubic lattice of spacing 1/n filling [-0.5, 0.5)^3 with density rho0 = 1,
 // h = eta / n; field a = 3.7 everywhere.
@@ -57,16 +57,18 @@ PlaneSpec plane(int n) {
 TEST(Slice, UniformLatticeHasTheAnalyticDensity) {
   const SphSample p = lattice(20, 1.5);
   const double margin = 2 * 1.5 / 20 * 2.5 + 0.02;  // beyond the supports of the edge particles
-  EXPECT_LT(interior_error(slice_map(p, plane(96), KernelKind::cubic, false), 1.0, margin), 2e-3);
-  EXPECT_LT(interior_error(slice_map(p, plane(96), KernelKind::wendland_c4, false), 1.0, margin),
+  EXPECT_LT(interior_error(slice_map(p, plane(96), kernels::KernelKind::cubic, false), 1.0, margin),
             2e-3);
+  EXPECT_LT(
+      interior_error(slice_map(p, plane(96), kernels::KernelKind::wendland_c4, false), 1.0, margin),
+      2e-3);
 }
 
 TEST(Slice, ShepardMakesAConstantFieldExact) {
   SphSample p = lattice(12, 1.2);
   p.density = false;
-  const Map2D plain = slice_map(p, plane(64), KernelKind::cubic, false);
-  const Map2D shep = slice_map(p, plane(64), KernelKind::cubic, true);
+  const Map2D plain = slice_map(p, plane(64), kernels::KernelKind::cubic, false);
+  const Map2D shep = slice_map(p, plane(64), kernels::KernelKind::cubic, true);
   // Shepard: sum (m/rho) a W / sum (m/rho) W = a to rounding wherever a particle reaches.
   int reached = 0;
   for (std::size_t q = 0; q < shep.v.size(); ++q)
@@ -85,7 +87,7 @@ TEST(Column, UniformLatticeProjectsToRhoTimesDepth) {
   const SphSample p = lattice(20, 1.5);
   PlaneSpec s = plane(112);
   s.x0 = s.y0 = -0.7, s.x1 = s.y1 = 0.7;  // supports reach 0.475 + 2 x 0.075 = 0.625
-  const Map2D m = column_map(p, s, ProjectedKernel(KernelKind::cubic));
+  const Map2D m = column_map(p, s, ProjectedKernel(kernels::KernelKind::cubic));
   // Sigma = rho0 x depth = 1 x 1; the 2D lattice sum of the projected kernel is smoother than the
   // 3D one, so the slice tolerance holds.
   EXPECT_LT(interior_error(m, 1.0, 2 * 1.5 / 20 * 2.5 + 0.02), 2e-3);
@@ -99,9 +101,9 @@ TEST(Grid, MiddleLayerEqualsTheSliceThroughIt) {
   g.n = {24, 24, 5};
   g.lo = {-0.6, -0.6, 0.013 - 2.5 * 0.05};
   g.hi = {0.6, 0.6, 0.013 + 2.5 * 0.05};  // middle layer centre at w = 0.013
-  grid_map(p, g, KernelKind::quintic, false);
+  grid_map(p, g, kernels::KernelKind::quintic, false);
   PlaneSpec s = plane(24);
-  const Map2D sl = slice_map(p, s, KernelKind::quintic, false);
+  const Map2D sl = slice_map(p, s, kernels::KernelKind::quintic, false);
   for (int j = 0; j < 24; ++j)
     for (int i = 0; i < 24; ++i)
       ASSERT_NEAR(g.v[g.index(i, j, 2)], sl.at(i, j), 1e-12 * (1 + std::abs(sl.at(i, j))));

@@ -1,6 +1,6 @@
 // The rotating cloud of scenes/cloud_collapse.toml, reduced for the CI budget (N ~ 1,000, a lower
 // sink threshold so the first sink forms in a modest number of steps): the collapse forms at
-// least one sink by the Bate, Bonnell & Price (1995) criteria (gravity::create_sink: density
+// least one sink by the Bate, Bonnell & Price (1995) criteria (sim::create_sink: density
 // threshold, converging flow, bound group with alpha <= 1/2 and alpha + beta <= 1), and the sink
 // creation and accretion passes conserve mass and angular momentum (gas orbital + sink orbital +
 // spin) to round-off.

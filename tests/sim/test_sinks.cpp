@@ -5,12 +5,12 @@
 #include <cmath>
 #include <random>
 
-#include "orbita/gravity/sinks.hpp"
+#include "orbita/sim/sinks.hpp"
 
 namespace {
 
 using orbita::Vec3;
-using orbita::gravity::Sinks;
+using orbita::sim::Sinks;
 using orbita::sph::GasState;
 
 // Random particles in a ball with random velocities (thermal energy through P/rho).
@@ -61,7 +61,7 @@ TEST(Sinks, AccretionConservesMassMomentumAngularMomentum) {
   s.add(1, 0.5, {0.1, -0.05, 0.02}, {0.01, 0.02, -0.03}, Vec3::Zero(), 0.3);
   s.add(2, 0.3, {-0.4, 0.3, 0.1}, {-0.02, 0.0, 0.01}, Vec3::Zero(), 0.25);
   const Totals before = totals(g, s);
-  const std::size_t eaten = orbita::gravity::accrete(g, s);
+  const std::size_t eaten = orbita::sim::accrete(g, s);
   ASSERT_GT(eaten, 50u);  // bound particles inside the radii are plentiful at these speeds
   const Totals after = totals(g, s);
   EXPECT_EQ(g.size(), 2000u - eaten);
@@ -77,27 +77,27 @@ TEST(Sinks, UnboundParticlesAreNotAccreted) {
   GasState g = random_gas(500, 0.2, 50.0, 3);  // v ~ 50 >> escape speed sqrt(2 M / r) ~ 3
   Sinks s;
   s.add(1, 0.1, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 0.3);
-  EXPECT_EQ(orbita::gravity::accrete(g, s), 0u);
+  EXPECT_EQ(orbita::sim::accrete(g, s), 0u);
 }
 
 TEST(Sinks, CreationNeedsDensityConvergenceAndBoundGroup) {
-  orbita::gravity::SinkParams p;
+  orbita::sim::SinkParams p;
   p.radius = 0.2;
   // A cold, dense, converging clump of 500 particles of total mass ~0.5 inside r = 0.2: bound.
   GasState g = random_gas(500, 0.2, 0.01, 11);
   for (std::size_t i = 0; i < g.size(); ++i) g.rho[i] = 100.0;
   p.rho_threshold = 1000.0;
   Sinks s;
-  EXPECT_EQ(orbita::gravity::create_sink(g, s, p, 1), "");  // below the threshold
+  EXPECT_EQ(orbita::sim::create_sink(g, s, p, 1), "");  // below the threshold
   p.rho_threshold = 10.0;
   for (std::size_t i = 0; i < g.size(); ++i) g.divv[i] = 1.0;
-  EXPECT_EQ(orbita::gravity::create_sink(g, s, p, 1), "");  // diverging flow
+  EXPECT_EQ(orbita::sim::create_sink(g, s, p, 1), "");  // diverging flow
   for (std::size_t i = 0; i < g.size(); ++i) g.P[i] = 100.0 * g.rho[i];
   for (std::size_t i = 0; i < g.size(); ++i) g.divv[i] = -1.0;
-  EXPECT_EQ(orbita::gravity::create_sink(g, s, p, 1), "");  // too hot: alpha > 1/2
+  EXPECT_EQ(orbita::sim::create_sink(g, s, p, 1), "");  // too hot: alpha > 1/2
   for (std::size_t i = 0; i < g.size(); ++i) g.P[i] = 1e-6;
   const Totals before = totals(g, s);
-  const std::string msg = orbita::gravity::create_sink(g, s, p, 1);
+  const std::string msg = orbita::sim::create_sink(g, s, p, 1);
   ASSERT_FALSE(msg.empty());
   ASSERT_EQ(s.size(), 1u);
   const Totals after = totals(g, s);
@@ -107,7 +107,7 @@ TEST(Sinks, CreationNeedsDensityConvergenceAndBoundGroup) {
   // No second sink within 2 r_acc of the first.
   GasState g2 = random_gas(500, 0.2, 0.01, 12);
   for (std::size_t i = 0; i < g2.size(); ++i) g2.rho[i] = 100.0;
-  EXPECT_EQ(orbita::gravity::create_sink(g2, s, p, 2), "");
+  EXPECT_EQ(orbita::sim::create_sink(g2, s, p, 2), "");
 }
 
 }  // namespace

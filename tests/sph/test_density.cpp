@@ -4,13 +4,13 @@
 #include <cmath>
 #include <random>
 
-#include "orbita/sph/kernels.hpp"
+#include "orbita/kernels/kernels.hpp"
 #include "orbita/sph/simulation.hpp"
 
 namespace orbita::sph {
 namespace {
 
-SphOptions base(KernelKind k, HMode mode) {
+SphOptions base(kernels::KernelKind k, HMode mode) {
   SphOptions o;
   o.kernel = k;
   o.h_mode = mode;
@@ -30,7 +30,7 @@ TEST(AdaptiveH, ConvergesOnAPerturbedLattice) {
   // Random displacements of 20 % of the spacing give density contrasts of tens of per cent;
   // after the Newton-Raphson solve every particle must satisfy rho = m (eta/h)^3 to 1e-4
   // (the brief; the iteration tolerance is 1e-6 in h, i.e. ~3e-6 in rho).
-  SphOptions o = base(KernelKind::cubic, HMode::adaptive);
+  SphOptions o = base(kernels::KernelKind::cubic, HMode::adaptive);
   UniformParams p;
   p.n = 3000;
   InitialConditions ic = uniform_setup(p, o);
@@ -61,7 +61,7 @@ TEST(GlobalH, LectureHFollowsMeanDensity) {
   // result equals eta (m/<rho>)^(1/3) once the fixed-point iteration has converged; on a uniform
   // fcc lattice <rho> is 2.0e-3 below rho0 (M4 at eta = 1.2, test_lattice_density.cpp), so h
   // is within 1e-3 of eta (m/rho0)^(1/3).
-  SphOptions o = base(KernelKind::cubic, HMode::global);
+  SphOptions o = base(kernels::KernelKind::cubic, HMode::global);
   UniformParams p;
   p.n = 2000;
   p.rho = 3.0;

@@ -13,7 +13,8 @@ namespace {
 
 // Scatter (standard deviation about the mean) of rho/rho0 with the solver's adaptive-h density;
 // the mean offset is the kernel's bias (Wendland: Dehnen & Aly 2012), not disorder.
-double density_rms(int dim, LatticeType type, double n, int iterations, KernelKind k, double eta) {
+double density_rms(int dim, LatticeType type, double n, int iterations, kernels::KernelKind k,
+                   double eta) {
   SphOptions o;
   o.kernel = k;
   o.eta = eta;
@@ -56,8 +57,10 @@ TEST(Glass, DensityScatterBelowOnePercentAndFarBelowRandom) {
   // < 1 % (the brief) and at least 20x better than the random start (measured 134x and 63x).
   for (int dim : {2, 3}) {
     const double n = dim == 2 ? 1600 : 3000;
-    const double random = density_rms(dim, LatticeType::glass, n, 0, KernelKind::cubic, 1.2);
-    const double glass = density_rms(dim, LatticeType::glass, n, -1, KernelKind::cubic, 1.2);
+    const double random =
+        density_rms(dim, LatticeType::glass, n, 0, kernels::KernelKind::cubic, 1.2);
+    const double glass =
+        density_rms(dim, LatticeType::glass, n, -1, kernels::KernelKind::cubic, 1.2);
     std::printf("dim %d: density rms random %.4f, glass %.5f\n", dim, random, glass);
     EXPECT_LT(glass, 1e-2) << "dim " << dim;
     EXPECT_GT(random / glass, 20.0) << "dim " << dim;
@@ -68,8 +71,9 @@ TEST(Glass, QuinticGlassAtItsOwnEta) {
   // The setup relaxes with the run's kernel: the M6 quintic at eta = 1.0 (KH and Gresho scenes),
   // measured 0.23 %; bound 1 % as above. And the Wendland C2 (Phantom eta 1.3): scatter 1 %
   // bound too (its ~1 % mean bias is excluded by construction).
-  EXPECT_LT(density_rms(2, LatticeType::glass, 1600, -1, KernelKind::quintic, 1.0), 1e-2);
-  EXPECT_LT(density_rms(2, LatticeType::glass, 1600, -1, KernelKind::wendland_c2, 1.3), 1e-2);
+  EXPECT_LT(density_rms(2, LatticeType::glass, 1600, -1, kernels::KernelKind::quintic, 1.0), 1e-2);
+  EXPECT_LT(density_rms(2, LatticeType::glass, 1600, -1, kernels::KernelKind::wendland_c2, 1.3),
+            1e-2);
 }
 
 TEST(Glass, DeterministicInsideTheBoxAndIsotropic) {

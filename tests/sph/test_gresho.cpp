@@ -50,7 +50,7 @@ TEST(Gresho, VortexStaysCloseToTheSteadyStateAtTimeOne) {
   // the bounds, 0.12 and 0.08, are regression guards 25 % above the (deterministic) measurement,
   // and the initial state's error (exact velocities at the lattice sites) must be round-off.
   SphOptions o;
-  o.kernel = KernelKind::quintic;
+  o.kernel = kernels::KernelKind::quintic;
   o.eta = 1.0;
   o.av_switch = ViscositySwitch::cullen_dehnen;
   o.conductivity = false;

@@ -64,7 +64,7 @@ TEST(KelvinHelmholtz, LinearGrowthRateOfTheSmoothLayer) {
   // the run. Measured: +3.5 % here (16422 particles: +4.6 %; window 0.6-1.1: -3.8 %, -1.2 %),
   // 35 s of CPU (17 s on 2 threads).
   SphOptions o;
-  o.kernel = KernelKind::quintic;
+  o.kernel = kernels::KernelKind::quintic;
   o.eta = 1.0;
   o.av_switch = ViscositySwitch::cullen_dehnen;
   o.conductivity = true;

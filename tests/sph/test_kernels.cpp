@@ -8,7 +8,7 @@
 
 #include "orbita/core/errors.hpp"
 #include "orbita/core/vec3.hpp"
-#include "orbita/sph/kernels.hpp"
+#include "orbita/kernels/kernels.hpp"
 
 namespace orbita::sph {
 namespace {
@@ -36,8 +36,10 @@ double integrate(F&& f, double a, double b, int n) {
 template <class K>
 class KernelTest : public ::testing::Test {};
 
-using AllKernels = ::testing::Types<CubicKernel, GaussianKernel, QuarticKernel, QuinticKernel,
-                                    WendlandC2Kernel, WendlandC4Kernel, WendlandC6Kernel>;
+using AllKernels =
+    ::testing::Types<kernels::CubicKernel, kernels::GaussianKernel, kernels::QuarticKernel,
+                     kernels::QuinticKernel, kernels::WendlandC2Kernel, kernels::WendlandC4Kernel,
+                     kernels::WendlandC6Kernel>;
 TYPED_TEST_SUITE(KernelTest, AllKernels);
 
 int panels(double R) {
@@ -50,21 +52,21 @@ TYPED_TEST(KernelTest, NormalisedInOneTwoThreeDimensions) {
   // The brief asks 1e-6; with exact sigma the error is round-off, so 1e-6 catches any wrong
   // constant (they differ by factors of order unity).
   const double i1 =
-      2.0 * integrate([](double q) { return Kernel<K, 1>::W(q, 1.0); }, 0, R, panels(R));
+      2.0 * integrate([](double q) { return kernels::Kernel<K, 1>::W(q, 1.0); }, 0, R, panels(R));
   const double i2 =
       2.0 * std::numbers::pi *
-      integrate([](double q) { return q * Kernel<K, 2>::W(q, 1.0); }, 0, R, panels(R));
+      integrate([](double q) { return q * kernels::Kernel<K, 2>::W(q, 1.0); }, 0, R, panels(R));
   const double i3 =
       4.0 * std::numbers::pi *
-      integrate([](double q) { return q * q * Kernel<K, 3>::W(q, 1.0); }, 0, R, panels(R));
+      integrate([](double q) { return q * q * kernels::Kernel<K, 3>::W(q, 1.0); }, 0, R, panels(R));
   EXPECT_NEAR(i1, 1.0, 1e-6);
   EXPECT_NEAR(i2, 1.0, 1e-6);
   EXPECT_NEAR(i3, 1.0, 1e-6);
   // Also with h != 1 (the h^-d scaling).
   const double h = 0.37;
-  const double i3h =
-      4.0 * std::numbers::pi *
-      integrate([h](double r) { return r * r * Kernel<K, 3>::W(r, h); }, 0, R * h, panels(R));
+  const double i3h = 4.0 * std::numbers::pi *
+                     integrate([h](double r) { return r * r * kernels::Kernel<K, 3>::W(r, h); }, 0,
+                               R * h, panels(R));
   EXPECT_NEAR(i3h, 1.0, 1e-6);
 }
 
@@ -74,7 +76,7 @@ TYPED_TEST(KernelTest, CompactSupportAndPositiveInside) {
   EXPECT_EQ(K::f(R), 0.0);
   EXPECT_EQ(K::f(R * 1.01), 0.0);
   EXPECT_EQ(K::df(R * 1.5), 0.0);
-  EXPECT_EQ((Kernel<K, 3>::W(R * 0.2 + 1e-12, 0.2)), 0.0);
+  EXPECT_EQ((kernels::Kernel<K, 3>::W(R * 0.2 + 1e-12, 0.2)), 0.0);
   for (double q = 0.0; q < R - 1e-3; q += 0.01) {
     EXPECT_GT(K::f(q), 0.0) << "q = " << q;
     EXPECT_LE(K::df(q), 1e-14) << "shape must be monotonically decreasing, q = " << q;
@@ -94,18 +96,18 @@ TYPED_TEST(KernelTest, CombinedValueAndDerivativeAgree) {
 
 TYPED_TEST(KernelTest, LectureCubicIsExact) {
   using K = TypeParam;
-  if constexpr (K::kind == KernelKind::cubic) {
+  if constexpr (K::kind == kernels::KernelKind::cubic) {
     for (double q : {0.0, 0.3, 0.99, 1.0, 1.4, 1.99}) {
       const double want = q < 1 ? (1 - 1.5 * q * q + 0.75 * q * q * q) / std::numbers::pi
                                 : 0.25 * std::pow(2 - q, 3) / std::numbers::pi;
-      EXPECT_NEAR((Kernel<K, 3>::W(q, 1.0)), want, 1e-15);
+      EXPECT_NEAR((kernels::Kernel<K, 3>::W(q, 1.0)), want, 1e-15);
     }
   }
 }
 
 TYPED_TEST(KernelTest, GradientMatchesFiniteDifferences) {
   using K = TypeParam;
-  using W3 = Kernel<K, 3>;
+  using W3 = kernels::Kernel<K, 3>;
   const double h = 0.8;
   // Central differences with step e have error ~ e^2 W''' ~ 1e-10 and round-off ~ 1e-16/e;
   // 1e-7 relative to the kernel's peak gradient scale is comfortably above both.
@@ -138,15 +140,15 @@ TYPED_TEST(KernelTest, DerivativeWithRespectToHMatchesFiniteDifferences) {
       const double fd = (W::W(r, h + e) - W::W(r, h - e)) / (2 * e);
       EXPECT_NEAR(W::dWdh(r, h), fd, 1e-7) << "dim " << W::dim << " r = " << r;
     };
-    check(Kernel<K, 1>{});
-    check(Kernel<K, 2>{});
-    check(Kernel<K, 3>{});
+    check(kernels::Kernel<K, 1>{});
+    check(kernels::Kernel<K, 2>{});
+    check(kernels::Kernel<K, 3>{});
   }
 }
 
 TYPED_TEST(KernelTest, SoftenedForceIsMinusPotentialGradient) {
   using K = TypeParam;
-  using G = SoftenedGravity<K>;
+  using G = kernels::SoftenedGravity<K>;
   const double h = 0.6;
   const double e = 1e-6;
   for (double r = 0.02; r < 1.5 * K::radius * h; r += 0.029) {
@@ -174,7 +176,7 @@ TYPED_TEST(KernelTest, SoftenedForceMatchesEnclosedMassQuadrature) {
 
 TYPED_TEST(KernelTest, NewtonianOutsideSupportAndContinuousAtIt) {
   using K = TypeParam;
-  using G = SoftenedGravity<K>;
+  using G = kernels::SoftenedGravity<K>;
   const double h = 0.25;
   for (double r : {K::radius * h, K::radius * h * 1.0001, 1.0, 10.0}) {
     EXPECT_DOUBLE_EQ(G::potential(r, h), -1.0 / r);
@@ -191,7 +193,7 @@ TYPED_TEST(KernelTest, NewtonianOutsideSupportAndContinuousAtIt) {
 
 TYPED_TEST(KernelTest, GravityDphiDhMatchesFiniteDifferences) {
   using K = TypeParam;
-  using G = SoftenedGravity<K>;
+  using G = kernels::SoftenedGravity<K>;
   const double e = 1e-6;
   const double h = 0.9;
   for (double r = 0.0; r < K::radius * h * 1.2; r += 0.07) {
@@ -202,15 +204,17 @@ TYPED_TEST(KernelTest, GravityDphiDhMatchesFiniteDifferences) {
 }
 
 TEST(KernelDispatch, NamesRoundTripAndDispatchPicksTheKernel) {
-  for (const auto& [name, kind] : kernel_names) {
-    EXPECT_EQ(parse_kernel(name), kind);
-    EXPECT_EQ(kernel_name(kind), name);
-    const std::string_view dispatched = with_kernel(kind, [](auto k) { return decltype(k)::name; });
+  for (const auto& [name, kind] : kernels::kernel_names) {
+    EXPECT_EQ(kernels::parse_kernel(name), kind);
+    EXPECT_EQ(kernels::kernel_name(kind), name);
+    const std::string_view dispatched =
+        kernels::with_kernel(kind, [](auto k) { return decltype(k)::name; });
     EXPECT_EQ(dispatched, name);
-    const KernelKind k2 = with_kernel(kind, [](auto k) { return decltype(k)::kind; });
+    const kernels::KernelKind k2 =
+        kernels::with_kernel(kind, [](auto k) { return decltype(k)::kind; });
     EXPECT_EQ(k2, kind);
   }
-  EXPECT_THROW(parse_kernel("cubik"), InputError);
+  EXPECT_THROW(kernels::parse_kernel("cubik"), InputError);
 }
 
 }  // namespace

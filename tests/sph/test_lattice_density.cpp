@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "orbita/sph/kernels.hpp"
+#include "orbita/kernels/kernels.hpp"
 #include "orbita/sph/lattice.hpp"
 #include "orbita/sph/simulation.hpp"
 
@@ -32,8 +32,8 @@ UniformParams periodic_lattice(int dim, LatticeType type) {
 }
 
 // Mean of rho/rho0 - 1 from the solver's adaptive-h density; *spread = its max - min.
-double solver_error(KernelKind k, double eta, int dim, LatticeType type, double* spread,
-                    SelfCorrection mode = SelfCorrection::automatic) {
+double solver_error(kernels::KernelKind k, double eta, int dim, LatticeType type, double* spread,
+                    kernels::SelfCorrection mode = kernels::SelfCorrection::automatic) {
   SphOptions o;
   o.kernel = k;
   o.eta = eta;
@@ -54,13 +54,14 @@ double solver_error(KernelKind k, double eta, int dim, LatticeType type, double*
 }
 
 struct Case {
-  KernelKind kernel;
+  kernels::KernelKind kernel;
   double eta;
 };
-const Case phantom_defaults[] = {{KernelKind::cubic, 1.2},       {KernelKind::gaussian, 1.2},
-                                 {KernelKind::quartic, 1.1},     {KernelKind::quintic, 1.0},
-                                 {KernelKind::wendland_c2, 1.3}, {KernelKind::wendland_c4, 1.5},
-                                 {KernelKind::wendland_c6, 1.6}};
+const Case phantom_defaults[] = {
+    {kernels::KernelKind::cubic, 1.2},       {kernels::KernelKind::gaussian, 1.2},
+    {kernels::KernelKind::quartic, 1.1},     {kernels::KernelKind::quintic, 1.0},
+    {kernels::KernelKind::wendland_c2, 1.3}, {kernels::KernelKind::wendland_c4, 1.5},
+    {kernels::KernelKind::wendland_c6, 1.6}};
 
 TEST(LatticeDensity, SolverMatchesInfiniteLatticeSum) {
   // The periodic-box solver density (tree, minimum images, Newton-Raphson h) must equal the
@@ -75,17 +76,18 @@ TEST(LatticeDensity, SolverMatchesInfiniteLatticeSum) {
       for (LatticeType t : {LatticeType::cubic, LatticeType::close_packed})
         for (bool corrected : {false, true}) {
           if (dim == 1 && t == LatticeType::close_packed) continue;
-          if (corrected && (dim != 3 || !is_wendland(c.kernel))) continue;
+          if (corrected && (dim != 3 || !kernels::is_wendland(c.kernel))) continue;
           double spread = 0;
-          const double got =
-              solver_error(c.kernel, c.eta, dim, t, &spread,
-                           corrected ? SelfCorrection::dehnen_aly : SelfCorrection::none);
+          const double got = solver_error(
+              c.kernel, c.eta, dim, t, &spread,
+              corrected ? kernels::SelfCorrection::dehnen_aly : kernels::SelfCorrection::none);
           const double want = lattice_density_error(c.kernel, t, dim, c.eta, corrected);
           const bool strained = dim == 2 && t == LatticeType::close_packed;
           EXPECT_NEAR(got, want, strained ? 5e-5 : 2e-7)
-              << kernel_name(c.kernel) << " dim " << dim << " lattice " << static_cast<int>(t)
-              << " corrected " << corrected;
-          EXPECT_LT(spread, strained ? 5e-5 : 2e-7) << kernel_name(c.kernel) << " dim " << dim;
+              << kernels::kernel_name(c.kernel) << " dim " << dim << " lattice "
+              << static_cast<int>(t) << " corrected " << corrected;
+          EXPECT_LT(spread, strained ? 5e-5 : 2e-7)
+              << kernels::kernel_name(c.kernel) << " dim " << dim;
         }
 }
 
@@ -99,29 +101,34 @@ TEST(LatticeDensity, TenthOfAPercentAtPhantomDefaults) {
   //   default, self_correction = "auto", in 3D): fcc C2 -7.5e-4, C4 +5.3e-5, C6 +2.2e-5, simple
   //   cubic C6 +8.2e-4; simple cubic C2 +2.0e-3 and C4 +1.08e-3 exceed it (MeasuredExceedances).
   struct Where {
-    KernelKind kernel;
+    kernels::KernelKind kernel;
     double eta;
     int dim;
     LatticeType type;
   };
   std::vector<Where> cases;
-  for (KernelKind k : {KernelKind::gaussian, KernelKind::quartic, KernelKind::quintic})
+  for (kernels::KernelKind k :
+       {kernels::KernelKind::gaussian, kernels::KernelKind::quartic, kernels::KernelKind::quintic})
     for (int dim : {1, 2, 3})
       for (LatticeType t : {LatticeType::cubic, LatticeType::close_packed})
         if (dim > 1 || t == LatticeType::cubic)
           cases.push_back({k,
-                           k == KernelKind::gaussian ? 1.2 : (k == KernelKind::quartic ? 1.1 : 1.0),
+                           k == kernels::KernelKind::gaussian
+                               ? 1.2
+                               : (k == kernels::KernelKind::quartic ? 1.1 : 1.0),
                            dim, t});
-  for (int dim : {2, 3}) cases.push_back({KernelKind::cubic, 1.2, dim, LatticeType::cubic});
-  cases.push_back({KernelKind::cubic, 1.2, 2, LatticeType::close_packed});
-  cases.push_back({KernelKind::wendland_c2, 1.3, 3, LatticeType::close_packed});
-  cases.push_back({KernelKind::wendland_c4, 1.5, 3, LatticeType::close_packed});
-  cases.push_back({KernelKind::wendland_c6, 1.6, 3, LatticeType::close_packed});
-  cases.push_back({KernelKind::wendland_c6, 1.6, 3, LatticeType::cubic});
+  for (int dim : {2, 3})
+    cases.push_back({kernels::KernelKind::cubic, 1.2, dim, LatticeType::cubic});
+  cases.push_back({kernels::KernelKind::cubic, 1.2, 2, LatticeType::close_packed});
+  cases.push_back({kernels::KernelKind::wendland_c2, 1.3, 3, LatticeType::close_packed});
+  cases.push_back({kernels::KernelKind::wendland_c4, 1.5, 3, LatticeType::close_packed});
+  cases.push_back({kernels::KernelKind::wendland_c6, 1.6, 3, LatticeType::close_packed});
+  cases.push_back({kernels::KernelKind::wendland_c6, 1.6, 3, LatticeType::cubic});
   for (const Where& w : cases) {
     double spread = 0;
     EXPECT_LT(std::abs(solver_error(w.kernel, w.eta, w.dim, w.type, &spread)), 1e-3)
-        << kernel_name(w.kernel) << " dim " << w.dim << " lattice " << static_cast<int>(w.type);
+        << kernels::kernel_name(w.kernel) << " dim " << w.dim << " lattice "
+        << static_cast<int>(w.type);
   }
 }
 
@@ -130,29 +137,35 @@ TEST(LatticeDensity, MeasuredExceedances) {
   // the solver reproduces the lattice sum (above) and the sum's value is pinned here to 5 % of
   // itself (the Poisson-sum aliasing of M4 at h = 1.2 spacing; it changes sign at eta = 1.24
   // on fcc, 1.0 and 2.0 on the line). A regression in the kernel or the lattice moves these.
-  EXPECT_NEAR(lattice_density_error(KernelKind::cubic, LatticeType::close_packed, 3, 1.2), -2.0e-3,
+  EXPECT_NEAR(lattice_density_error(kernels::KernelKind::cubic, LatticeType::close_packed, 3, 1.2),
+              -2.0e-3, 1e-4);
+  EXPECT_NEAR(lattice_density_error(kernels::KernelKind::cubic, LatticeType::cubic, 1, 1.2), 1.8e-3,
               1e-4);
-  EXPECT_NEAR(lattice_density_error(KernelKind::cubic, LatticeType::cubic, 1, 1.2), 1.8e-3, 1e-4);
   // Dehnen & Aly's eps is fitted on glasses: it removes the fcc bias (within 0.1 %) but leaves
   // part of the larger simple-cubic one (uncorrected +9.8e-3 and +2.9e-3).
-  EXPECT_NEAR(lattice_density_error(KernelKind::wendland_c2, LatticeType::cubic, 3, 1.3, true),
-              2.0e-3, 1e-4);
-  EXPECT_NEAR(lattice_density_error(KernelKind::wendland_c4, LatticeType::cubic, 3, 1.5, true),
-              1.08e-3, 5e-5);
+  EXPECT_NEAR(
+      lattice_density_error(kernels::KernelKind::wendland_c2, LatticeType::cubic, 3, 1.3, true),
+      2.0e-3, 1e-4);
+  EXPECT_NEAR(
+      lattice_density_error(kernels::KernelKind::wendland_c4, LatticeType::cubic, 3, 1.5, true),
+      1.08e-3, 5e-5);
   // Partition of unity of the B-splines on a line at h = spacing: exact to round-off.
-  EXPECT_NEAR(lattice_density_error(KernelKind::cubic, LatticeType::cubic, 1, 1.0), 0.0, 1e-13);
-  EXPECT_NEAR(lattice_density_error(KernelKind::quintic, LatticeType::cubic, 1, 2.0), 0.0, 1e-13);
+  EXPECT_NEAR(lattice_density_error(kernels::KernelKind::cubic, LatticeType::cubic, 1, 1.0), 0.0,
+              1e-13);
+  EXPECT_NEAR(lattice_density_error(kernels::KernelKind::quintic, LatticeType::cubic, 1, 2.0), 0.0,
+              1e-13);
 }
 
 TEST(LatticeDensity, WendlandBiasIsPositiveAndShrinksWithNeighbours) {
   // Dehnen & Aly (2012): non-negative Fourier transform -> every aliasing term is positive.
-  for (KernelKind k : {KernelKind::wendland_c2, KernelKind::wendland_c4, KernelKind::wendland_c6})
+  for (kernels::KernelKind k : {kernels::KernelKind::wendland_c2, kernels::KernelKind::wendland_c4,
+                                kernels::KernelKind::wendland_c6})
     for (LatticeType t : {LatticeType::cubic, LatticeType::close_packed}) {
       double prev = 1.0;
       for (double eta : {1.2, 1.4, 1.6, 1.8, 2.0, 2.2}) {
         const double e = lattice_density_error(k, t, 3, eta);
-        EXPECT_GT(e, 0.0) << kernel_name(k) << " eta " << eta;
-        EXPECT_LT(e, prev) << kernel_name(k) << " eta " << eta;
+        EXPECT_GT(e, 0.0) << kernels::kernel_name(k) << " eta " << eta;
+        EXPECT_LT(e, prev) << kernels::kernel_name(k) << " eta " << eta;
         prev = e;
       }
     }
@@ -164,16 +177,16 @@ TEST(LatticeDensity, SelfContributionCorrectionIsTheDefaultForWendlandIn3D) {
   // explicit "dehnen_aly" in 3D, and "none" on the same lattice keeps the uncorrected bias.
   double spread = 0;
   const double automatic =
-      solver_error(KernelKind::wendland_c4, 1.5, 3, LatticeType::close_packed, &spread);
+      solver_error(kernels::KernelKind::wendland_c4, 1.5, 3, LatticeType::close_packed, &spread);
   const double explicit_on =
-      solver_error(KernelKind::wendland_c4, 1.5, 3, LatticeType::close_packed, &spread,
-                   SelfCorrection::dehnen_aly);
+      solver_error(kernels::KernelKind::wendland_c4, 1.5, 3, LatticeType::close_packed, &spread,
+                   kernels::SelfCorrection::dehnen_aly);
   EXPECT_EQ(automatic, explicit_on);
   EXPECT_LT(std::abs(automatic), 1e-4);
   for (const Case& c : phantom_defaults) {
-    if (!is_wendland(c.kernel)) continue;
+    if (!kernels::is_wendland(c.kernel)) continue;
     const double raw = lattice_density_error(c.kernel, LatticeType::close_packed, 3, c.eta);
-    EXPECT_GT(raw, 1e-3) << kernel_name(c.kernel);
+    EXPECT_GT(raw, 1e-3) << kernels::kernel_name(c.kernel);
   }
 }
 

@@ -81,7 +81,7 @@ TEST(Modes, CullenDehnenSwitchStaysOffInSmoothFlow) {
   // keeps alpha = 1 everywhere. After t = 0.1 the mean alpha is required below 0.1
   // (measured 3e-4; Cullen & Dehnen 2010 report alpha ~ 1e-2 in shear flows).
   SphOptions o;
-  o.kernel = KernelKind::quintic;
+  o.kernel = kernels::KernelKind::quintic;
   o.eta = 1.0;
   o.av_switch = ViscositySwitch::cullen_dehnen;
   o.conductivity = false;
@@ -135,7 +135,7 @@ namespace {
 
 double gresho_vphi_l1(ViscositySwitch sw, double t_end) {
   SphOptions o;
-  o.kernel = KernelKind::quintic;
+  o.kernel = kernels::KernelKind::quintic;
   o.eta = 1.0;
   o.av_switch = sw;
   o.conductivity = false;

@@ -10,24 +10,24 @@
 
 #include "disordered_box.hpp"
 #include "orbita/core/config.hpp"
+#include "orbita/kernels/kernels.hpp"
 #include "orbita/sph/hydro.hpp"
-#include "orbita/sph/kernels.hpp"
 #include "orbita/sph/simulation.hpp"
 
 namespace orbita::sph {
 namespace {
 
-SelfCorrection parse(const std::string& toml) {
+kernels::SelfCorrection parse(const std::string& toml) {
   Config c = Config::parse(toml, "scene.toml");
   return read_options(c.root(), 3).self_correction;
 }
 
 TEST(SelfCorrection, SceneKey) {
-  EXPECT_EQ(parse("[sph]\nkernel = \"wendland_c2\"\n"), SelfCorrection::automatic);
+  EXPECT_EQ(parse("[sph]\nkernel = \"wendland_c2\"\n"), kernels::SelfCorrection::automatic);
   EXPECT_EQ(parse("[sph]\nkernel = \"wendland_c4\"\nself_correction = \"dehnen_aly\"\n"),
-            SelfCorrection::dehnen_aly);
-  EXPECT_EQ(parse("[sph]\nself_correction = \"none\"\n"), SelfCorrection::none);
-  EXPECT_EQ(parse("[sph]\nself_correction = \"auto\"\n"), SelfCorrection::automatic);
+            kernels::SelfCorrection::dehnen_aly);
+  EXPECT_EQ(parse("[sph]\nself_correction = \"none\"\n"), kernels::SelfCorrection::none);
+  EXPECT_EQ(parse("[sph]\nself_correction = \"auto\"\n"), kernels::SelfCorrection::automatic);
   for (const char* bad : {"[sph]\nself_correction = \"dehnen\"\n",
                           "[sph]\nkernel = \"cubic\"\nself_correction = \"dehnen_aly\"\n",
                           "[sph]\nself_correction = true\n"}) {
@@ -45,56 +45,59 @@ TEST(SelfCorrection, EpsilonIsDehnenAlysFit) {
   // e0 itself, at 200 e0 2^-p. Pinned to round-off so that a mistyped constant fails here, not
   // only through the 0.1 % density bounds (which a 10 % error in eps would still pass).
   struct Fit {
-    KernelKind k;
+    kernels::KernelKind k;
     double e0, p;
   };
-  for (const Fit& f :
-       {Fit{KernelKind::wendland_c2, 0.0294, 0.977}, Fit{KernelKind::wendland_c4, 0.01216, 1.579},
-        Fit{KernelKind::wendland_c6, 0.0116, 2.236}}) {
-    EXPECT_NEAR(dehnen_aly_epsilon(f.k, 100.0), f.e0, 1e-15) << kernel_name(f.k);
-    EXPECT_NEAR(dehnen_aly_epsilon(f.k, 200.0), f.e0 * std::pow(2.0, -f.p), 1e-15);
+  for (const Fit& f : {Fit{kernels::KernelKind::wendland_c2, 0.0294, 0.977},
+                       Fit{kernels::KernelKind::wendland_c4, 0.01216, 1.579},
+                       Fit{kernels::KernelKind::wendland_c6, 0.0116, 2.236}}) {
+    EXPECT_NEAR(kernels::dehnen_aly_epsilon(f.k, 100.0), f.e0, 1e-15) << kernels::kernel_name(f.k);
+    EXPECT_NEAR(kernels::dehnen_aly_epsilon(f.k, 200.0), f.e0 * std::pow(2.0, -f.p), 1e-15);
   }
-  EXPECT_EQ(dehnen_aly_epsilon(KernelKind::cubic, 100.0), 0.0);
+  EXPECT_EQ(kernels::dehnen_aly_epsilon(kernels::KernelKind::cubic, 100.0), 0.0);
   // N_H = (4 pi / 3) (R eta)^3: C2 (R = 2) at eta = 1.3 has 73.6 neighbours.
-  EXPECT_NEAR(neighbours_in_support(2.0, 1.3), 4.0 * M_PI / 3.0 * 2.6 * 2.6 * 2.6, 1e-12);
+  EXPECT_NEAR(kernels::neighbours_in_support(2.0, 1.3), 4.0 * M_PI / 3.0 * 2.6 * 2.6 * 2.6, 1e-12);
 }
 
 TEST(SelfCorrection, EpsilonPerModeKernelAndDimension) {
   // auto: on for the Wendland kernels in 3D only; explicit dehnen_aly elsewhere is an error.
-  const double eps = dehnen_aly_epsilon(KernelKind::wendland_c2, neighbours_in_support(2.0, 1.3));
-  EXPECT_EQ(
-      self_correction_epsilon(SelfCorrection::automatic, KernelKind::wendland_c2, 3, 2.0, 1.3),
-      eps);
-  EXPECT_EQ(
-      self_correction_epsilon(SelfCorrection::dehnen_aly, KernelKind::wendland_c2, 3, 2.0, 1.3),
-      eps);
-  EXPECT_EQ(
-      self_correction_epsilon(SelfCorrection::automatic, KernelKind::wendland_c2, 2, 2.0, 1.3),
-      0.0);
-  EXPECT_EQ(self_correction_epsilon(SelfCorrection::automatic, KernelKind::cubic, 3, 2.0, 1.2),
+  const double eps = kernels::dehnen_aly_epsilon(kernels::KernelKind::wendland_c2,
+                                                 kernels::neighbours_in_support(2.0, 1.3));
+  EXPECT_EQ(kernels::self_correction_epsilon(kernels::SelfCorrection::automatic,
+                                             kernels::KernelKind::wendland_c2, 3, 2.0, 1.3),
+            eps);
+  EXPECT_EQ(kernels::self_correction_epsilon(kernels::SelfCorrection::dehnen_aly,
+                                             kernels::KernelKind::wendland_c2, 3, 2.0, 1.3),
+            eps);
+  EXPECT_EQ(kernels::self_correction_epsilon(kernels::SelfCorrection::automatic,
+                                             kernels::KernelKind::wendland_c2, 2, 2.0, 1.3),
             0.0);
-  EXPECT_EQ(self_correction_epsilon(SelfCorrection::none, KernelKind::wendland_c6, 3, 2.0, 1.6),
+  EXPECT_EQ(kernels::self_correction_epsilon(kernels::SelfCorrection::automatic,
+                                             kernels::KernelKind::cubic, 3, 2.0, 1.2),
             0.0);
-  EXPECT_THROW(
-      self_correction_epsilon(SelfCorrection::dehnen_aly, KernelKind::wendland_c2, 2, 2.0, 1.3),
-      InputError);
-  EXPECT_THROW(
-      self_correction_epsilon(SelfCorrection::dehnen_aly, KernelKind::quintic, 3, 3.0, 1.0),
-      InputError);
+  EXPECT_EQ(kernels::self_correction_epsilon(kernels::SelfCorrection::none,
+                                             kernels::KernelKind::wendland_c6, 3, 2.0, 1.6),
+            0.0);
+  EXPECT_THROW(kernels::self_correction_epsilon(kernels::SelfCorrection::dehnen_aly,
+                                                kernels::KernelKind::wendland_c2, 2, 2.0, 1.3),
+               InputError);
+  EXPECT_THROW(kernels::self_correction_epsilon(kernels::SelfCorrection::dehnen_aly,
+                                                kernels::KernelKind::quintic, 3, 3.0, 1.0),
+               InputError);
   // C6 at eta 0.6 has N_H = 7: eps = 3.8 would make the self term negative.
-  EXPECT_THROW(
-      self_correction_epsilon(SelfCorrection::automatic, KernelKind::wendland_c6, 3, 2.0, 0.6),
-      InputError);
+  EXPECT_THROW(kernels::self_correction_epsilon(kernels::SelfCorrection::automatic,
+                                                kernels::KernelKind::wendland_c6, 3, 2.0, 0.6),
+               InputError);
   SphOptions o;
   o.dim = 2;
-  o.kernel = KernelKind::wendland_c4;
-  o.self_correction = SelfCorrection::dehnen_aly;
+  o.kernel = kernels::KernelKind::wendland_c4;
+  o.self_correction = kernels::SelfCorrection::dehnen_aly;
   EXPECT_THROW(make_hydro(o, Box{}), InputError);  // the setup's dimension decides
 }
 
-SphOptions wendland_c2(SelfCorrection mode) {
+SphOptions wendland_c2(kernels::SelfCorrection mode) {
   SphOptions o;
-  o.kernel = KernelKind::wendland_c2;
+  o.kernel = kernels::KernelKind::wendland_c2;
   o.eta = 1.3;  // Phantom's default for C2
   o.self_correction = mode;
   return o;
@@ -102,7 +105,7 @@ SphOptions wendland_c2(SelfCorrection mode) {
 
 // Direct O(N^2) minimum-image sum at h, with the self term weighted by 1 - eps.
 double brute_rho(const GasState& g, const Box& b, std::size_t i, double h, double eps) {
-  using W = Kernel<WendlandC2Kernel, 3>;
+  using W = kernels::Kernel<kernels::WendlandC2Kernel, 3>;
   double rho = 0;
   for (std::size_t j = 0; j < g.size(); ++j) {
     const double dx = b.separation(0, g.x[i] - g.x[j]), dy = b.separation(1, g.y[i] - g.y[j]),
@@ -118,16 +121,18 @@ TEST(SelfCorrection, SolverDensityAndOmegaAgainstBruteForce) {
   // ~1e-11); Omega_i = 1 + h/(3 rho) d rho/dh by a central difference of the brute-force sum
   // (step 1e-5 h: truncation ~(1e-5)^2, round-off ~1e-16 / 1e-5 = 1e-11 of d rho/dh; bound 1e-8
   // on Omega ~ 1). The correction moves Omega by eps m W(0, h)/rho = 0.0076 here.
-  for (SelfCorrection mode : {SelfCorrection::dehnen_aly, SelfCorrection::none}) {
+  for (kernels::SelfCorrection mode :
+       {kernels::SelfCorrection::dehnen_aly, kernels::SelfCorrection::none}) {
     SphOptions o = wendland_c2(mode);
     o.h_tolerance = 1e-12;
     InitialConditions ic = test::disordered_box(o, 500, 11);
     std::unique_ptr<Hydro> hydro = make_hydro(o, ic.box);
     GasState g = ic.gas;
     hydro->density(g);
-    const double eps = mode == SelfCorrection::none
-                           ? 0.0
-                           : dehnen_aly_epsilon(o.kernel, neighbours_in_support(2.0, o.eta));
+    const double eps =
+        mode == kernels::SelfCorrection::none
+            ? 0.0
+            : kernels::dehnen_aly_epsilon(o.kernel, kernels::neighbours_in_support(2.0, o.eta));
     double shift = 0;
     for (std::size_t i = 0; i < g.size(); ++i) {
       const double h = g.h[i];
@@ -137,10 +142,10 @@ TEST(SelfCorrection, SolverDensityAndOmegaAgainstBruteForce) {
       const double drho =
           (brute_rho(g, ic.box, i, h + dh, eps) - brute_rho(g, ic.box, i, h - dh, eps)) / (2 * dh);
       EXPECT_NEAR(g.omega[i], 1.0 + h / (3.0 * g.rho[i]) * drho, 1e-8) << i;
-      using W = Kernel<WendlandC2Kernel, 3>;
+      using W = kernels::Kernel<kernels::WendlandC2Kernel, 3>;
       shift = std::max(shift, eps * g.m[i] * W::W(0.0, h) / g.rho[i]);
     }
-    if (mode == SelfCorrection::dehnen_aly) {
+    if (mode == kernels::SelfCorrection::dehnen_aly) {
       EXPECT_GT(shift, 5e-3);
     }
   }
@@ -150,7 +155,7 @@ TEST(SelfCorrection, SolverDensityAndOmegaAgainstBruteForce) {
 // own density, against the solver's -rho_i div v_i (Price 2012, eq. 40, with Omega). The energy
 // equation du/dt = -(P/rho) div v is the first law only if this holds, i.e. if Omega is the
 // derivative of the rho the solver uses. Returns max |difference| / max |d rho/dt|.
-double continuity_mismatch(SelfCorrection mode) {
+double continuity_mismatch(kernels::SelfCorrection mode) {
   SphOptions o = wendland_c2(mode);
   o.h_tolerance = 1e-12;
   o.viscosity = false;
@@ -187,8 +192,8 @@ TEST(SelfCorrection, OmegaMakesContinuityExact) {
   // Central difference with dt = 1e-5 (|v| dt = 3e-5 of the spacing): truncation ~(|div v| dt)^2
   // ~ 1e-9, round-off 1e-11 rho / 1e-5 ~ 1e-6 of d rho/dt at most; bound 1e-5. An Omega without
   // the correction's d rho/dh term would be off by ~0.8 % (previous test) and fail by 100x.
-  EXPECT_LT(continuity_mismatch(SelfCorrection::dehnen_aly), 1e-5);
-  EXPECT_LT(continuity_mismatch(SelfCorrection::none), 1e-5);
+  EXPECT_LT(continuity_mismatch(kernels::SelfCorrection::dehnen_aly), 1e-5);
+  EXPECT_LT(continuity_mismatch(kernels::SelfCorrection::none), 1e-5);
 }
 
 // Net force / sum |m a| at the start and the worst relative energy error over `steps` inviscid
@@ -196,7 +201,7 @@ TEST(SelfCorrection, OmegaMakesContinuityExact) {
 struct Budget {
   double net_force, energy;
 };
-Budget conservation(SelfCorrection mode, double courant, int steps) {
+Budget conservation(kernels::SelfCorrection mode, double courant, int steps) {
   SphOptions o = wendland_c2(mode);
   o.viscosity = false;
   o.conductivity = false;
@@ -220,9 +225,9 @@ TEST(SelfCorrection, MomentumAndEnergyConserved) {
   // a second-order integrator on halving the step. (This is not the sharp test of Omega: an
   // Omega without the correction's d rho/dh term moves the energy error by only 2 % over these
   // 40 steps, while OmegaMakesContinuityExact fails by 860x; both Omega tests catch it.)
-  const Budget on = conservation(SelfCorrection::dehnen_aly, 0.3, 40);
-  const Budget off = conservation(SelfCorrection::none, 0.3, 40);
-  const Budget half = conservation(SelfCorrection::dehnen_aly, 0.15, 80);
+  const Budget on = conservation(kernels::SelfCorrection::dehnen_aly, 0.3, 40);
+  const Budget off = conservation(kernels::SelfCorrection::none, 0.3, 40);
+  const Budget half = conservation(kernels::SelfCorrection::dehnen_aly, 0.15, 80);
   std::printf("wendland_c2 energy error: corrected %.3e (courant 0.3), %.3e (0.15); none %.3e\n",
               on.energy, half.energy, off.energy);
   EXPECT_LE(on.net_force, 1e-13);
@@ -235,7 +240,7 @@ TEST(SelfCorrection, RemovesTheWendlandBiasOnAGlass) {
   // seed 1) the mean density error falls from +7.7e-3 to +3.8e-5 (2744 points: +7.7e-3 ->
   // +3.9e-6; C4 +2.5e-3 -> +6.3e-4, C6 +1.7e-3 -> +5.0e-4). Bounds: the 0.1 % corrected,
   // and the uncorrected bias above 0.5 % (so the test fails if the correction is not applied).
-  const SphOptions on = wendland_c2(SelfCorrection::automatic);
+  const SphOptions on = wendland_c2(kernels::SelfCorrection::automatic);
   UniformParams p;
   p.n = 1000;
   p.lattice = LatticeType::glass;
@@ -246,7 +251,8 @@ TEST(SelfCorrection, RemovesTheWendlandBiasOnAGlass) {
     for (std::size_t i = 0; i < sim.gas().size(); ++i) sum += sim.gas().rho[i] / p.rho - 1.0;
     return sum / static_cast<double>(sim.gas().size());
   };
-  const double corrected = mean_error(on), raw = mean_error(wendland_c2(SelfCorrection::none));
+  const double corrected = mean_error(on),
+               raw = mean_error(wendland_c2(kernels::SelfCorrection::none));
   std::printf("C2 glass mean density error: %.3e corrected, %.3e uncorrected\n", corrected, raw);
   EXPECT_LT(std::abs(corrected), 1e-3);
   EXPECT_GT(raw, 5e-3);
@@ -257,8 +263,9 @@ TEST(SelfCorrection, NoneAndAutoWithoutFitAreBitForBit) {
   // C2 in 2D give exactly the densities of "none", in every h mode.
   for (HMode hm : {HMode::adaptive, HMode::global, HMode::evolved})
     for (int dim : {2, 3}) {
-      SphOptions a = wendland_c2(SelfCorrection::automatic), b = wendland_c2(SelfCorrection::none);
-      if (dim == 3) a.kernel = b.kernel = KernelKind::cubic;
+      SphOptions a = wendland_c2(kernels::SelfCorrection::automatic),
+                 b = wendland_c2(kernels::SelfCorrection::none);
+      if (dim == 3) a.kernel = b.kernel = kernels::KernelKind::cubic;
       a.h_mode = b.h_mode = hm;
       UniformParams p;
       p.dim = dim;
@@ -285,8 +292,8 @@ TEST(SelfCorrection, FixedHModesSubtractTheSelfTerm) {
   // corrected and uncorrected densities of one configuration differ by exactly that (round-off
   // of the subtraction: 1e-14 relative). Global h with h0 set: eps follows h0 / <m>^(1/3).
   for (HMode hm : {HMode::global, HMode::evolved}) {
-    SphOptions on = wendland_c2(SelfCorrection::dehnen_aly),
-               off = wendland_c2(SelfCorrection::none);
+    SphOptions on = wendland_c2(kernels::SelfCorrection::dehnen_aly),
+               off = wendland_c2(kernels::SelfCorrection::none);
     on.h_mode = off.h_mode = hm;
     if (hm == HMode::global) on.h0 = off.h0 = 0.2;
     InitialConditions ic = test::disordered_box(on, 500, 17);
@@ -295,8 +302,9 @@ TEST(SelfCorrection, FixedHModesSubtractTheSelfTerm) {
     make_hydro(off, ic.box)->density(b);
     const double mean_m = ic.gas.m[0];  // equal masses
     const double eta = hm == HMode::global ? 0.2 / std::cbrt(mean_m) : on.eta;
-    const double eps = dehnen_aly_epsilon(on.kernel, neighbours_in_support(2.0, eta));
-    using W = Kernel<WendlandC2Kernel, 3>;
+    const double eps =
+        kernels::dehnen_aly_epsilon(on.kernel, kernels::neighbours_in_support(2.0, eta));
+    using W = kernels::Kernel<kernels::WendlandC2Kernel, 3>;
     for (std::size_t i = 0; i < a.size(); ++i) {
       ASSERT_EQ(a.id[i], b.id[i]);
       ASSERT_EQ(a.h[i], b.h[i]);

@@ -79,16 +79,15 @@ void CoupledSystem::after_step() {
   const Totals t0 = totals(gas_, points_, spin_);
   double before = 0;
   for (double m : points_.mass) before += m;
-  const std::size_t eaten =
-      gravity::accrete_onto(gas_, points_, racc_, &spin_, cfg_.gravity.tree.G);
+  const std::size_t eaten = sim::accrete_onto(gas_, points_, racc_, &spin_, cfg_.gravity.tree.G);
   double after = 0;
   for (double m : points_.mass) after += m;
   bool changed = eaten > 0;
   if (cfg_.sinks) {
     const std::string made = [&] {
-      gravity::Sinks sk;
+      sim::Sinks sk;
       sk.points = points_, sk.spin = spin_, sk.radius = racc_;
-      std::string msg = gravity::create_sink(gas_, sk, cfg_.sink, next_sink_id_);
+      std::string msg = sim::create_sink(gas_, sk, cfg_.sink, next_sink_id_);
       if (!msg.empty()) {
         points_ = std::move(sk.points), spin_ = std::move(sk.spin), racc_ = std::move(sk.radius);
         ++next_sink_id_;

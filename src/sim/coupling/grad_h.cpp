@@ -3,12 +3,12 @@
 
 #include <algorithm>
 
-#include "orbita/sph/kernels.hpp"
+#include "orbita/kernels/kernels.hpp"
 #include "orbita/sph/tree.hpp"
 
 namespace orbita::sim::coupling {
 
-void grad_h_zeta(const sph::GasState& g, sph::KernelKind kernel, std::vector<double>& zo,
+void grad_h_zeta(const sph::GasState& g, kernels::KernelKind kernel, std::vector<double>& zo,
                  const std::uint8_t* active) {
   const std::size_t n = g.size();
   if (!active || zo.size() != n) zo.assign(n, 0.0);
@@ -17,9 +17,9 @@ void grad_h_zeta(const sph::GasState& g, sph::KernelKind kernel, std::vector<dou
   const double big = 1e300;
   const sph::Box open{{-big, -big, -big}, {big, big, big}, {false, false, false}};
   tree.build(g.x.data(), g.y.data(), g.z.data(), n, open);
-  sph::with_kernel(kernel, [&](auto k) {
+  kernels::with_kernel(kernel, [&](auto k) {
     using K = decltype(k);
-    using SG = sph::SoftenedGravity<K>;
+    using SG = kernels::SoftenedGravity<K>;
     const auto& leaves = tree.leaves();
     const auto& order = tree.order();
     // A substep with few active particles is not worth a parallel region.

@@ -10,15 +10,15 @@
 #include <cstdint>
 #include <vector>
 
+#include "orbita/kernels/kind.hpp"
 #include "orbita/sph/gas_state.hpp"
-#include "orbita/sph/kernels/kind.hpp"
 
 namespace orbita::sim::coupling {
 
 // Fills zeta_over_omega by a neighbour search over |r_ij| < R h_i (neighbours: every particle).
 // active == nullptr: every particle; otherwise only those with active[i] != 0 are computed and
 // the other entries are kept (a vector of the wrong size is first reset to zeros).
-void grad_h_zeta(const sph::GasState& g, sph::KernelKind kernel,
+void grad_h_zeta(const sph::GasState& g, kernels::KernelKind kernel,
                  std::vector<double>& zeta_over_omega, const std::uint8_t* active = nullptr);
 
 }  // namespace orbita::sim::coupling

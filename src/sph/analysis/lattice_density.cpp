@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "orbita/core/errors.hpp"
-#include "orbita/sph/kernels.hpp"
-#include "orbita/sph/kernels/self_correction.hpp"
+#include "orbita/kernels/kernels.hpp"
+#include "orbita/kernels/self_correction.hpp"
 #include "orbita/sph/lattice.hpp"
 
 namespace orbita::sph {
@@ -63,8 +63,8 @@ double self_consistent_error(const std::vector<double>& r2, double eta, double e
   for (int it = 0; it < 100; ++it) {
     const double h = eta * std::pow(rho, -1.0 / D);
     double s = 0;
-    for (double d2 : r2) s += Kernel<K, D>::W(std::sqrt(d2), h);
-    s -= epsilon * Kernel<K, D>::W(0.0, h);
+    for (double d2 : r2) s += kernels::Kernel<K, D>::W(std::sqrt(d2), h);
+    s -= epsilon * kernels::Kernel<K, D>::W(0.0, h);
     const bool done = std::abs(s - rho) < 1e-15;
     rho = s;
     if (done) break;
@@ -74,19 +74,20 @@ double self_consistent_error(const std::vector<double>& r2, double eta, double e
 
 }  // namespace
 
-double lattice_density_error(KernelKind kernel, LatticeType type, int dim, double eta,
+double lattice_density_error(kernels::KernelKind kernel, LatticeType type, int dim, double eta,
                              bool dehnen_aly_correction) {
   if (dim < 1 || dim > 3) throw InputError("lattice_density_error: dim must be 1, 2 or 3");
   if (!(eta > 0)) throw InputError("lattice_density_error: eta must be positive");
   if (type == LatticeType::glass)
     throw InputError("lattice_density_error: a glass is not a lattice");
-  return with_kernel(kernel, [&](auto k) {
+  return kernels::with_kernel(kernel, [&](auto k) {
     using K = decltype(k);
     if (dehnen_aly_correction && dim != 3)
       throw InputError("lattice_density_error: the Dehnen & Aly correction is fitted in 3D only");
-    const double eps = dehnen_aly_correction
-                           ? dehnen_aly_epsilon(kernel, neighbours_in_support(K::radius, eta))
-                           : 0.0;
+    const double eps =
+        dehnen_aly_correction
+            ? kernels::dehnen_aly_epsilon(kernel, kernels::neighbours_in_support(K::radius, eta))
+            : 0.0;
     // Support radius with margin for h moving by the (percent-level) density error.
     const std::vector<double> r2 = lattice_r2(type, dim, 1.1 * K::radius * eta);
     if (dim == 1) return self_consistent_error<K, 1>(r2, eta, eps);

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "orbita/core/errors.hpp"
-#include "orbita/sph/kernels.hpp"
+#include "orbita/kernels/kernels.hpp"
 
 namespace orbita::sph {
 
@@ -11,7 +11,7 @@ namespace {
 template <class K, int Dim>
 Interpolated sum_at(const double* A, const double* m, const double* rho, const double* h, double px,
                     double py, double pz, const Candidates& c) {
-  using W = Kernel<K, Dim>;
+  using W = kernels::Kernel<K, Dim>;
   Interpolated out;
   double g0[3] = {0, 0, 0};
   for (std::size_t k = 0; k < c.size(); ++k) {
@@ -43,12 +43,12 @@ Interpolated sum_at(const double* A, const double* m, const double* rho, const d
 }
 }  // namespace
 
-Interpolator::Interpolator(KernelKind kernel, int dim, const double* x, const double* y,
+Interpolator::Interpolator(kernels::KernelKind kernel, int dim, const double* x, const double* y,
                            const double* z, const double* m, const double* rho, const double* h,
                            std::size_t n, const Box& box)
     : kernel_(kernel), dim_(dim), m_(m), rho_(rho), h_(h) {
   if (dim < 1 || dim > 3) throw InputError("interpolation dimension must be 1, 2 or 3");
-  radius_ = with_kernel(kernel, [](auto k) { return decltype(k)::radius; });
+  radius_ = kernels::with_kernel(kernel, [](auto k) { return decltype(k)::radius; });
   tree_.build(x, y, z, n, box);
   tree_.update_hmax(h);
 }
@@ -56,7 +56,7 @@ Interpolator::Interpolator(KernelKind kernel, int dim, const double* x, const do
 Interpolated Interpolator::at(const double* A, double px, double py, double pz,
                               Candidates& scratch) const {
   tree_.gather_point(px, py, pz, 0.0, radius_, scratch);
-  return with_kernel(kernel_, [&](auto k) {
+  return kernels::with_kernel(kernel_, [&](auto k) {
     using K = decltype(k);
     switch (dim_) {
       case 1:

@@ -5,7 +5,7 @@
 #include <random>
 
 #include "orbita/core/errors.hpp"
-#include "orbita/sph/kernels.hpp"
+#include "orbita/kernels/kernels.hpp"
 #include "orbita/sph/lattice.hpp"
 #include "orbita/sph/tree.hpp"
 
@@ -38,7 +38,7 @@ void relax_once(LatticePoints& p, const Box& box, double h, double n0, double st
           const double rx = p.x[i] - c.x[m], ry = p.y[i] - c.y[m], rz = p.z[i] - c.z[m];
           const double r2 = rx * rx + ry * ry + rz * rz;
           if (r2 >= reach * reach || r2 == 0.0) continue;
-          const double f = Kernel<K, D>::grad_factor(std::sqrt(r2), h);  // (1/r) dW/dr < 0
+          const double f = kernels::Kernel<K, D>::grad_factor(std::sqrt(r2), h);  // (1/r) dW/dr < 0
           gx += f * rx;
           gy += f * ry;
           gz += f * rz;
@@ -84,7 +84,7 @@ LatticePoints make_glass(int dim, const std::array<double, 3>& lo, const std::ar
   // The kernel support must fit in the periodic region (minimum image is not used here, but a
   // support wider than half the box would count the same neighbour twice).
   for (int a = 0; a < dim; ++a)
-    if (with_kernel(gp.kernel, [](auto k) { return decltype(k)::radius; }) * h >
+    if (kernels::with_kernel(gp.kernel, [](auto k) { return decltype(k)::radius; }) * h >
         0.5 * box.length(a))
       throw InputError("glass: too few points for the kernel support in this region");
 
@@ -101,7 +101,7 @@ LatticePoints make_glass(int dim, const std::array<double, 3>& lo, const std::ar
   }
   const double cap = 0.25 * spacing;
   std::vector<double> dx(n, 0.0), dy(n, 0.0), dz(n, 0.0);
-  with_kernel(gp.kernel, [&](auto k) {
+  kernels::with_kernel(gp.kernel, [&](auto k) {
     using K = decltype(k);
     for (int it = 0; it < gp.iterations; ++it) {
       const double beta = it < gp.iterations / 4 ? 0.0 : gp.momentum;

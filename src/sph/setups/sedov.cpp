@@ -1,7 +1,7 @@
 #include <cmath>
 
 #include "orbita/core/errors.hpp"
-#include "orbita/sph/kernels.hpp"
+#include "orbita/kernels/kernels.hpp"
 #include "orbita/sph/setups.hpp"
 
 namespace orbita::sph {
@@ -21,11 +21,11 @@ InitialConditions sedov_setup(const SedovParams& p, const SphOptions& o) {
   const double h0 = g.h[0];
   std::vector<double> w(g.size(), 0.0);
   double wsum = 0;
-  with_kernel(o.kernel, [&](auto k) {
+  kernels::with_kernel(o.kernel, [&](auto k) {
     using K = decltype(k);
     for (std::size_t i = 0; i < g.size(); ++i) {
       const double r = std::sqrt(g.x[i] * g.x[i] + g.y[i] * g.y[i] + g.z[i] * g.z[i]);
-      w[i] = g.m[i] * Kernel<K, 3>::W(r, h0);
+      w[i] = g.m[i] * kernels::Kernel<K, 3>::W(r, h0);
       wsum += w[i];
     }
   });

@@ -4,6 +4,6 @@
 
 namespace orbita::sph {
 std::unique_ptr<Hydro> make_hydro_cubic(const SphOptions& o, const Box& b) {
-  return make_hydro_for<CubicKernel>(o, b);
+  return make_hydro_for<kernels::CubicKernel>(o, b);
 }
 }  // namespace orbita::sph

@@ -4,6 +4,6 @@
 
 namespace orbita::sph {
 std::unique_ptr<Hydro> make_hydro_gaussian(const SphOptions& o, const Box& b) {
-  return make_hydro_for<GaussianKernel>(o, b);
+  return make_hydro_for<kernels::GaussianKernel>(o, b);
 }
 }  // namespace orbita::sph

@@ -4,6 +4,6 @@
 
 namespace orbita::sph {
 std::unique_ptr<Hydro> make_hydro_quartic(const SphOptions& o, const Box& b) {
-  return make_hydro_for<QuarticKernel>(o, b);
+  return make_hydro_for<kernels::QuarticKernel>(o, b);
 }
 }  // namespace orbita::sph

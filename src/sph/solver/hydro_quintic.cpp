@@ -4,6 +4,6 @@
 
 namespace orbita::sph {
 std::unique_ptr<Hydro> make_hydro_quintic(const SphOptions& o, const Box& b) {
-  return make_hydro_for<QuinticKernel>(o, b);
+  return make_hydro_for<kernels::QuinticKernel>(o, b);
 }
 }  // namespace orbita::sph

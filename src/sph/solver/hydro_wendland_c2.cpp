@@ -4,6 +4,6 @@
 
 namespace orbita::sph {
 std::unique_ptr<Hydro> make_hydro_wendland_c2(const SphOptions& o, const Box& b) {
-  return make_hydro_for<WendlandC2Kernel>(o, b);
+  return make_hydro_for<kernels::WendlandC2Kernel>(o, b);
 }
 }  // namespace orbita::sph

@@ -4,6 +4,6 @@
 
 namespace orbita::sph {
 std::unique_ptr<Hydro> make_hydro_wendland_c4(const SphOptions& o, const Box& b) {
-  return make_hydro_for<WendlandC4Kernel>(o, b);
+  return make_hydro_for<kernels::WendlandC4Kernel>(o, b);
 }
 }  // namespace orbita::sph

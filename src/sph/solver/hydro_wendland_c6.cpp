@@ -4,6 +4,6 @@
 
 namespace orbita::sph {
 std::unique_ptr<Hydro> make_hydro_wendland_c6(const SphOptions& o, const Box& b) {
-  return make_hydro_for<WendlandC6Kernel>(o, b);
+  return make_hydro_for<kernels::WendlandC6Kernel>(o, b);
 }
 }  // namespace orbita::sph

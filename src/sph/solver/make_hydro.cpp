@@ -12,19 +12,19 @@ std::unique_ptr<Hydro> make_hydro_wendland_c6(const SphOptions&, const Box&);
 
 std::unique_ptr<Hydro> make_hydro(const SphOptions& o, const Box& b) {
   switch (o.kernel) {
-    case KernelKind::cubic:
+    case kernels::KernelKind::cubic:
       return make_hydro_cubic(o, b);
-    case KernelKind::gaussian:
+    case kernels::KernelKind::gaussian:
       return make_hydro_gaussian(o, b);
-    case KernelKind::quartic:
+    case kernels::KernelKind::quartic:
       return make_hydro_quartic(o, b);
-    case KernelKind::quintic:
+    case kernels::KernelKind::quintic:
       return make_hydro_quintic(o, b);
-    case KernelKind::wendland_c2:
+    case kernels::KernelKind::wendland_c2:
       return make_hydro_wendland_c2(o, b);
-    case KernelKind::wendland_c4:
+    case kernels::KernelKind::wendland_c4:
       return make_hydro_wendland_c4(o, b);
-    case KernelKind::wendland_c6:
+    case kernels::KernelKind::wendland_c6:
       break;
   }
   return make_hydro_wendland_c6(o, b);

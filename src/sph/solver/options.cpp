@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "orbita/sph/kernels.hpp"
+#include "orbita/kernels/kernels.hpp"
 
 namespace orbita::sph {
 
@@ -10,29 +10,30 @@ SphOptions read_options(Section root, int dim) {
   SphOptions o;
   o.dim = dim;
   Section s = root.section("sph");
-  o.kernel = s.choice<KernelKind>("kernel", "cubic",
-                                  {{"cubic", KernelKind::cubic},
-                                   {"gaussian", KernelKind::gaussian},
-                                   {"quartic", KernelKind::quartic},
-                                   {"quintic", KernelKind::quintic},
-                                   {"wendland_c2", KernelKind::wendland_c2},
-                                   {"wendland_c4", KernelKind::wendland_c4},
-                                   {"wendland_c6", KernelKind::wendland_c6}});
+  o.kernel = s.choice<kernels::KernelKind>("kernel", "cubic",
+                                           {{"cubic", kernels::KernelKind::cubic},
+                                            {"gaussian", kernels::KernelKind::gaussian},
+                                            {"quartic", kernels::KernelKind::quartic},
+                                            {"quintic", kernels::KernelKind::quintic},
+                                            {"wendland_c2", kernels::KernelKind::wendland_c2},
+                                            {"wendland_c4", kernels::KernelKind::wendland_c4},
+                                            {"wendland_c6", kernels::KernelKind::wendland_c6}});
   o.h_mode = s.choice<HMode>(
       "h_mode", "adaptive",
       {{"adaptive", HMode::adaptive}, {"global", HMode::global}, {"evolved", HMode::evolved}});
   o.eta = s.number("eta", 1.2, Bounds::between(0.5, 3.0));
   o.h0 = s.number("h0", 0.0, Bounds::non_negative());
   o.h_tolerance = s.number("h_tolerance", 1e-6, Bounds{0.0, 1e-2, true, false});
-  o.self_correction = s.choice<SelfCorrection>("self_correction", "auto",
-                                               {{"auto", SelfCorrection::automatic},
-                                                {"dehnen_aly", SelfCorrection::dehnen_aly},
-                                                {"none", SelfCorrection::none}});
+  o.self_correction =
+      s.choice<kernels::SelfCorrection>("self_correction", "auto",
+                                        {{"auto", kernels::SelfCorrection::automatic},
+                                         {"dehnen_aly", kernels::SelfCorrection::dehnen_aly},
+                                         {"none", kernels::SelfCorrection::none}});
   // The dimension is the setup's (checked again when the solver is built); the kernel is known.
-  if (o.self_correction == SelfCorrection::dehnen_aly && !is_wendland(o.kernel))
+  if (o.self_correction == kernels::SelfCorrection::dehnen_aly && !kernels::is_wendland(o.kernel))
     s.fail("self_correction",
            "\"dehnen_aly\" is fitted for the Wendland kernels only (kernel = \"" +
-               std::string(kernel_name(o.kernel)) + "\"); use \"auto\" or \"none\"");
+               std::string(kernels::kernel_name(o.kernel)) + "\"); use \"auto\" or \"none\"");
   o.force = s.choice<ForceForm>(
       "force", "symmetric", {{"symmetric", ForceForm::symmetric}, {"lecture", ForceForm::lecture}});
   o.viscosity = s.boolean("viscosity", true);

@@ -16,11 +16,11 @@
 #include <vector>
 
 #include "orbita/core/field.hpp"
+#include "orbita/kernels/kind.hpp"
 #include "orbita/render/grid.hpp"
 #include "orbita/render/image.hpp"
 #include "orbita/render/options.hpp"
 #include "orbita/render/projected_kernel.hpp"
-#include "orbita/sph/kernels/kind.hpp"
 
 namespace orbita::render {
 
@@ -65,10 +65,10 @@ Map2D column_sum(const SphSample& p, const std::vector<double>& weight, const Pl
                  const ProjectedKernel& k, ColumnMethod method = ColumnMethod::pyramid);
 
 // Cross-section at depth w0.
-Map2D slice_map(const SphSample& p, const PlaneSpec& s, sph::KernelKind kernel, bool shepard);
+Map2D slice_map(const SphSample& p, const PlaneSpec& s, kernels::KernelKind kernel, bool shepard);
 
 // 3D grid of cell centres over `g.n`, `g.lo`, `g.hi` (the values are overwritten), in (u, v, w)
 // coordinates of the sample.
-void grid_map(const SphSample& p, Grid3D& g, sph::KernelKind kernel, bool shepard);
+void grid_map(const SphSample& p, Grid3D& g, kernels::KernelKind kernel, bool shepard);
 
 }  // namespace orbita::render

@@ -21,16 +21,16 @@
 #include <cmath>
 #include <vector>
 
-#include "orbita/sph/kernels/kind.hpp"
+#include "orbita/kernels/kind.hpp"
 
 namespace orbita::render {
 
 class ProjectedKernel {
  public:
   // Tabulates Y, F and G for `kind` (a few tens of ms).
-  explicit ProjectedKernel(sph::KernelKind kind);
+  explicit ProjectedKernel(kernels::KernelKind kind);
 
-  sph::KernelKind kind() const { return kind_; }
+  kernels::KernelKind kind() const { return kind_; }
   double radius() const { return R_; }
   static constexpr double F_max = 0.15915494309189533577;  // 1/(2 pi)
 
@@ -170,7 +170,7 @@ class ProjectedKernel {
     return (1 - fr) * ((1 - fc) * g0[0] + fc * g0[1]) + fr * ((1 - fc) * g1[0] + fc * g1[1]);
   }
 
-  sph::KernelKind kind_;
+  kernels::KernelKind kind_;
   double R_ = 2;
   int ny_ = 0;                 // Y/F nodes on [0, R]
   std::vector<double> y_, f_;  // Y and F at the nodes (normalised: 2 pi F(R) = 1)

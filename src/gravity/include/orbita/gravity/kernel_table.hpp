@@ -11,7 +11,7 @@
 #include <cmath>
 #include <vector>
 
-#include "orbita/sph/kernels.hpp"
+#include "orbita/kernels/kernels.hpp"
 
 namespace orbita::gravity {
 

@@ -2,7 +2,7 @@
 // Options of the self-gravity solvers.
 #include <string>
 
-#include "orbita/sph/kernels/kind.hpp"
+#include "orbita/kernels/kind.hpp"
 
 namespace orbita {
 class Section;
@@ -23,7 +23,7 @@ struct TreeOptions {
   double theta = 0.6;
   double G = 1.0;  // gravitational constant in code units
   Softening softening = Softening::kernel;
-  sph::KernelKind kernel = sph::KernelKind::cubic;  // must be the SPH density kernel
+  kernels::KernelKind kernel = kernels::KernelKind::cubic;  // must be the SPH density kernel
   bool grad_h = true;   // add the grad-h (zeta) term when GasView::zeta is given
   int leaf_size = 12;   // max particles in a leaf
   int group_size = 32;  // max particles in a target group sharing one interaction list

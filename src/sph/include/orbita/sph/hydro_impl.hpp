@@ -21,9 +21,9 @@
 #include <string>
 
 #include "orbita/core/errors.hpp"
+#include "orbita/kernels/kernels.hpp"
 #include "orbita/sph/hydro.hpp"
 #include "orbita/sph/hydro_pair.hpp"
-#include "orbita/sph/kernels.hpp"
 #include "orbita/sph/timestep.hpp"
 #include "orbita/sph/tree.hpp"
 
@@ -31,7 +31,7 @@ namespace orbita::sph {
 
 template <class K, int Dim>
 class HydroImpl final : public Hydro {
-  using Kern = Kernel<K, Dim>;
+  using Kern = kernels::Kernel<K, Dim>;
   static constexpr double R = K::radius;
   // Below this many particles the OpenMP fork/join costs more than the loops.
   static constexpr std::size_t kParallelMin = 4000;
@@ -40,7 +40,7 @@ class HydroImpl final : public Hydro {
   HydroImpl(const SphOptions& o, const Box& b)
       : opt_(o),
         box_(b),
-        self_eps_(self_correction_epsilon(o.self_correction, o.kernel, Dim, R, o.eta)) {}
+        self_eps_(kernels::self_correction_epsilon(o.self_correction, o.kernel, Dim, R, o.eta)) {}
 
   void density(GasState& s) override {
     const std::size_t n = s.size();
@@ -190,7 +190,8 @@ class HydroImpl final : public Hydro {
   void set_epsilon_from_h0(double mmean) {
     const double eta_eff = opt_.h0 / std::pow(mmean, 1.0 / Dim);
     try {
-      self_eps_ = self_correction_epsilon(opt_.self_correction, opt_.kernel, Dim, R, eta_eff);
+      self_eps_ =
+          kernels::self_correction_epsilon(opt_.self_correction, opt_.kernel, Dim, R, eta_eff);
     } catch (const InputError&) {  // the same eps >= 1 failure, but the key to change is h0
       throw InputError("[sph] h0 = " + std::to_string(opt_.h0) +
                        " gives h = " + std::to_string(eta_eff) +
@@ -232,7 +233,7 @@ class HydroImpl final : public Hydro {
       rho -= self_m * f0;
       dr -= Dim * self_m * f0;  // q f'(q) = 0 at q = 0
     }
-    const double norm = Kern::sigma * inverse_power<Dim>(hi);
+    const double norm = Kern::sigma * kernels::inverse_power<Dim>(hi);
     return {rho * norm, -dr * norm * hi, nn};
   }
 

@@ -8,8 +8,8 @@
 #include <array>
 #include <vector>
 
+#include "orbita/kernels/kind.hpp"
 #include "orbita/sph/box.hpp"
-#include "orbita/sph/kernels/kind.hpp"
 #include "orbita/sph/tree.hpp"
 
 namespace orbita::sph {
@@ -24,8 +24,8 @@ struct Interpolated {
 class Interpolator {
  public:
   // The arrays must outlive the interpolator (they are not copied, except positions).
-  Interpolator(KernelKind kernel, int dim, const double* x, const double* y, const double* z,
-               const double* m, const double* rho, const double* h, std::size_t n,
+  Interpolator(kernels::KernelKind kernel, int dim, const double* x, const double* y,
+               const double* z, const double* m, const double* rho, const double* h, std::size_t n,
                const Box& box = Box{{0, 0, 0}, {0, 0, 0}, {false, false, false}});
 
   // A and grad A at (px, py, pz) for per-particle values A[j]; `scratch` is reused storage.
@@ -37,7 +37,7 @@ class Interpolator {
   double kernel_radius() const { return radius_; }
 
  private:
-  KernelKind kernel_;
+  kernels::KernelKind kernel_;
   int dim_;
   const double *m_, *rho_, *h_;
   double radius_;

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "orbita/sph/kernels/kind.hpp"
+#include "orbita/kernels/kind.hpp"
 
 namespace orbita::sph {
 
@@ -39,7 +39,7 @@ LatticePoints make_lattice(LatticeType type, int dim, const std::array<double, 3
 // Measured density scatter (std of rho/rho0 about its mean, adaptive h): M4 eta 1.2 0.5 % in
 // 2D (1600 points) and 3D (2744); M6 eta 1.0 0.23 % in 2D; random starts 144 % and 48 %.
 struct GlassParams {
-  KernelKind kernel = KernelKind::cubic;
+  kernels::KernelKind kernel = kernels::KernelKind::cubic;
   double eta = 1.2;
   int iterations = 150;
   double step = 0.1;
@@ -54,7 +54,7 @@ LatticePoints make_glass(int dim, const std::array<double, 3>& lo, const std::ar
 // self-consistent adaptive h = eta (m/rho)^(1/d) as the solver computes it; optionally with the
 // Dehnen & Aly (2012) self-contribution correction (Wendland kernels, 3D only). An independent
 // reference for the solver on periodic lattices and the table of kernel discreteness errors.
-double lattice_density_error(KernelKind kernel, LatticeType type, int dim, double eta,
+double lattice_density_error(kernels::KernelKind kernel, LatticeType type, int dim, double eta,
                              bool dehnen_aly_correction = false);
 
 }  // namespace orbita::sph

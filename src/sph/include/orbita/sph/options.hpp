@@ -1,9 +1,9 @@
 #pragma once
 // Solver options: the [sph], [eos] and [integrator] tables of a scene.
 #include "orbita/core/config.hpp"
+#include "orbita/kernels/kind.hpp"
+#include "orbita/kernels/self_correction.hpp"
 #include "orbita/sph/eos.hpp"
-#include "orbita/sph/kernels/kind.hpp"
-#include "orbita/sph/kernels/self_correction.hpp"
 
 namespace orbita::sph {
 
@@ -19,14 +19,14 @@ enum class ExternalType { none, point_mass, harmonic };
 
 struct SphOptions {
   int dim = 3;
-  KernelKind kernel = KernelKind::cubic;
+  kernels::KernelKind kernel = kernels::KernelKind::cubic;
   HMode h_mode = HMode::adaptive;
   double eta = 1.2;           // h = eta (m/rho)^(1/d)
   double h0 = 0;              // lecture's global-h constant (0: derived from eta)
   double h_tolerance = 1e-6;  // relative convergence of the Newton-Raphson h iteration
   // Dehnen & Aly (2012) self-contribution correction of the density (kernels/self_correction.hpp):
   // auto = on for the Wendland kernels in 3D, off otherwise.
-  SelfCorrection self_correction = SelfCorrection::automatic;
+  kernels::SelfCorrection self_correction = kernels::SelfCorrection::automatic;
   ForceForm force = ForceForm::symmetric;
   bool viscosity = true;
   double alpha = 1.0, alpha_min = 0.0, alpha_max = 1.0, beta = 2.0;

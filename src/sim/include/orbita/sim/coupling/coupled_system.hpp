@@ -30,9 +30,9 @@
 #include "orbita/core/particles.hpp"
 #include "orbita/core/timer.hpp"
 #include "orbita/core/vec3.hpp"
-#include "orbita/gravity/sinks.hpp"
 #include "orbita/nbody/integrator.hpp"
 #include "orbita/sim/coupling/gravity_config.hpp"
+#include "orbita/sim/sinks.hpp"
 #include "orbita/sph/hydro.hpp"
 #include "orbita/sph/integrator.hpp"
 #include "orbita/sph/setups.hpp"
@@ -51,7 +51,7 @@ struct CouplingConfig {
   bool sinks = false;                    // create sinks (leapfrog mode)
   bool gas_on_points = true;             // the gas's gravity acts on the points (false: passive
                                          // disc, the bodies follow the pure N-body orbit)
-  gravity::SinkParams sink;
+  sim::SinkParams sink;
 };
 
 struct Energies {

@@ -20,9 +20,9 @@
 #include <string>
 
 #include "orbita/core/errors.hpp"
-#include "orbita/sph/kernels/kind.hpp"
+#include "orbita/kernels/kind.hpp"
 
-namespace orbita::sph {
+namespace orbita::kernels {
 
 // N_H for a kernel of support `radius` (in units of h) at h = eta (m/rho)^(1/3), 3D.
 inline double neighbours_in_support(double radius, double eta) {
@@ -80,4 +80,4 @@ inline double self_correction_epsilon(SelfCorrection mode, KernelKind k, int dim
   return eps;
 }
 
-}  // namespace orbita::sph
+}  // namespace orbita::kernels

@@ -1,7 +1,7 @@
 // Sink bookkeeping and removal of gas particles.
-#include "orbita/gravity/sinks.hpp"
+#include "orbita/sim/sinks.hpp"
 
-namespace orbita::gravity {
+namespace orbita::sim {
 
 void Sinks::add(std::uint64_t id, double m, const Vec3& x, const Vec3& v, const Vec3& s, double r) {
   points.add("sink" + std::to_string(id), m, 0.0, x, v);
@@ -51,4 +51,4 @@ void remove_gas(sph::GasState& g, const std::vector<char>& remove) {
   g.tick_end.assign(k, 0);
 }
 
-}  // namespace orbita::gravity
+}  // namespace orbita::sim

@@ -11,9 +11,9 @@
 #include <numbers>
 #include <string_view>
 
-#include "orbita/sph/kernels/kind.hpp"
+#include "orbita/kernels/kind.hpp"
 
-namespace orbita::sph {
+namespace orbita::kernels {
 
 struct GaussianKernel {
   static constexpr KernelKind kind = KernelKind::gaussian;
@@ -68,4 +68,4 @@ struct GaussianKernel {
   }
 };
 
-}  // namespace orbita::sph
+}  // namespace orbita::kernels

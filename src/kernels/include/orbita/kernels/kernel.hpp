@@ -7,7 +7,7 @@
 // (Price 2012, J. Comp. Phys. 231, 759, eqs. 5 and 28.)
 // Softened gravity (3D only, Price & Monaghan 2007): per unit G m,
 //   potential  -phi(q)/h,   acceleration -(g(q)/q) dx / h^3,   d(phi/h)/dh = dphidh(q)/h^2.
-namespace orbita::sph {
+namespace orbita::kernels {
 
 template <int Dim>
 constexpr double inverse_power(double hinv) {
@@ -75,4 +75,4 @@ struct SoftenedGravity {
   }
 };
 
-}  // namespace orbita::sph
+}  // namespace orbita::kernels

@@ -6,10 +6,10 @@
 #include <numbers>
 #include <string_view>
 
-#include "orbita/sph/kernels/kind.hpp"
-#include "orbita/sph/kernels/polynomial_kernel.hpp"
+#include "orbita/kernels/kind.hpp"
+#include "orbita/kernels/polynomial_kernel.hpp"
 
-namespace orbita::sph {
+namespace orbita::kernels {
 
 namespace detail {
 template <std::size_t N, std::size_t M>
@@ -54,4 +54,4 @@ struct WendlandC6Spec {
 };
 using WendlandC6Kernel = PolynomialKernel<WendlandC6Spec>;
 
-}  // namespace orbita::sph
+}  // namespace orbita::kernels

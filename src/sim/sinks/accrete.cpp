@@ -1,9 +1,9 @@
 // Accretion of bound gas inside the accretion radius (Bate, Bonnell & Price 1995, sec. 2.3).
 #include <cmath>
 
-#include "orbita/gravity/sinks.hpp"
+#include "orbita/sim/sinks.hpp"
 
-namespace orbita::gravity {
+namespace orbita::sim {
 
 namespace {
 
@@ -55,4 +55,4 @@ std::size_t accrete(sph::GasState& g, Sinks& sinks, double G) {
   return accrete_onto(g, sinks.points, sinks.radius, &sinks.spin, G);
 }
 
-}  // namespace orbita::gravity
+}  // namespace orbita::sim

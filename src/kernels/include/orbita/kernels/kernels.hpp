@@ -11,13 +11,13 @@
 //   });
 #include <utility>
 
-#include "orbita/sph/kernel.hpp"
-#include "orbita/sph/kernels/bsplines.hpp"
-#include "orbita/sph/kernels/gaussian.hpp"
-#include "orbita/sph/kernels/kind.hpp"
-#include "orbita/sph/kernels/wendland.hpp"
+#include "orbita/kernels/bsplines.hpp"
+#include "orbita/kernels/gaussian.hpp"
+#include "orbita/kernels/kernel.hpp"
+#include "orbita/kernels/kind.hpp"
+#include "orbita/kernels/wendland.hpp"
 
-namespace orbita::sph {
+namespace orbita::kernels {
 
 // Calls f(K{}) with the kernel shape struct named by `kind`; all branches must return one type.
 template <class F>
@@ -41,4 +41,4 @@ decltype(auto) with_kernel(KernelKind kind, F&& f) {
   return std::forward<F>(f)(WendlandC6Kernel{});
 }
 
-}  // namespace orbita::sph
+}  // namespace orbita::kernels

@@ -5,10 +5,10 @@
 #include <numbers>
 #include <string_view>
 
-#include "orbita/sph/kernels/kind.hpp"
-#include "orbita/sph/kernels/polynomial_kernel.hpp"
+#include "orbita/kernels/kind.hpp"
+#include "orbita/kernels/polynomial_kernel.hpp"
 
-namespace orbita::sph {
+namespace orbita::kernels {
 
 namespace detail {
 // Sum of a_i (b_i - q)^n over the terms with b_i > q, on each interval between consecutive b_i.
@@ -63,4 +63,4 @@ struct QuinticSpec {
 };
 using QuinticKernel = PolynomialKernel<QuinticSpec>;
 
-}  // namespace orbita::sph
+}  // namespace orbita::kernels

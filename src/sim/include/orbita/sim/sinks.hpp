@@ -29,7 +29,7 @@
 #include "orbita/core/vec3.hpp"
 #include "orbita/sph/gas_state.hpp"
 
-namespace orbita::gravity {
+namespace orbita::sim {
 
 struct SinkParams {
   double rho_threshold = 1e10;  // creation density (code units)
@@ -67,4 +67,4 @@ std::size_t accrete(sph::GasState& g, Sinks& sinks, double G = 1.0);
 std::size_t accrete_onto(sph::GasState& g, PointMasses& points, const std::vector<double>& r_acc,
                          std::vector<Vec3>* spin, double G = 1.0);
 
-}  // namespace orbita::gravity
+}  // namespace orbita::sim

@@ -12,7 +12,7 @@
 #include <array>
 #include <cstddef>
 
-namespace orbita::sph {
+namespace orbita::kernels {
 
 // Ascending-power coefficients c_0 + c_1 q + ... + c_Deg q^Deg.
 template <std::size_t Deg>
@@ -187,4 +187,4 @@ constexpr PiecewiseShape<Deg, Pieces> finalize(PiecewiseShape<Deg, Pieces> s, do
   return s;
 }
 
-}  // namespace orbita::sph
+}  // namespace orbita::kernels

@@ -1,10 +1,13 @@
 #pragma once
 // The kernel choices, named as in scene files ([sph] kernel = "...").
 #include <array>
+#include <string>
 #include <string_view>
 #include <utility>
 
-namespace orbita::sph {
+#include "orbita/core/errors.hpp"
+
+namespace orbita::kernels {
 
 enum class KernelKind { cubic, gaussian, quartic, quintic, wendland_c2, wendland_c4, wendland_c6 };
 
@@ -25,7 +28,14 @@ constexpr std::string_view kernel_name(KernelKind k) {
   return "?";
 }
 
-// Throws orbita::InputError for an unknown name (defined in kernels.cpp).
-KernelKind parse_kernel(std::string_view name);
+// The kernel named `name`; throws orbita::InputError naming the known ones for any other.
+inline KernelKind parse_kernel(std::string_view name) {
+  std::string known;
+  for (const auto& [n, kind] : kernel_names) {
+    if (n == name) return kind;
+    known += (known.empty() ? "" : ", ") + std::string(n);
+  }
+  throw InputError("unknown SPH kernel '" + std::string(name) + "' (known: " + known + ")");
+}
 
-}  // namespace orbita::sph
+}  // namespace orbita::kernels

@@ -4,9 +4,9 @@
 #include <numeric>
 #include <sstream>
 
-#include "orbita/gravity/sinks.hpp"
+#include "orbita/sim/sinks.hpp"
 
-namespace orbita::gravity {
+namespace orbita::sim {
 
 namespace {
 
@@ -87,4 +87,4 @@ std::string create_sink(sph::GasState& g, Sinks& sinks, const SinkParams& p, std
   return "";
 }
 
-}  // namespace orbita::gravity
+}  // namespace orbita::sim

@@ -6,9 +6,9 @@
 //   K::grav_potential(q), K::grav_force(q), K::grav_force_over_q(q), K::grav_dphidh(q).
 #include <numbers>
 
-#include "orbita/sph/kernels/piecewise.hpp"
+#include "orbita/kernels/piecewise.hpp"
 
-namespace orbita::sph {
+namespace orbita::kernels {
 
 template <class Spec>
 struct PolynomialKernel : Spec {
@@ -22,4 +22,4 @@ struct PolynomialKernel : Spec {
   static constexpr double grav_dphidh(double q) { return Spec::shape.grav_dphidh(q); }
 };
 
-}  // namespace orbita::sph
+}  // namespace orbita::kernels
