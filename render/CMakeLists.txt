@@ -16,7 +16,7 @@ target_include_directories(orbita_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 # OSMesa is linked before VTK so that its GL entry points precede libOpenGL's (GLVND) in the
 # executable's symbol lookup scope; see src/osmesa_context.cpp.
 target_link_libraries(orbita_render
-  PUBLIC orbita::io orbita::sph OpenMP::OpenMP_CXX
+  PUBLIC orbita::io orbita::kernels orbita::analysis OpenMP::OpenMP_CXX
   PRIVATE PkgConfig::OSMESA ${VTK_LIBRARIES})
 # The executable must export our GLX stand-ins so libGLEW (loaded by VTK) binds to them.
 target_link_options(orbita_render INTERFACE

@@ -24,15 +24,14 @@
 #include <vector>
 
 #include "orbita/core/errors.hpp"
-#include "orbita/sph/options.hpp"
-#include "orbita/sph/setups.hpp"
 
 namespace orbita::render::detail {
 namespace {
 
-double number_parameter(const io::Snapshot& s, const std::string& key, double fallback) {
+// A number of the resolved scene stored in the snapshot (every key is there, defaults filled in).
+double number_parameter(const io::Snapshot& s, const std::string& key) {
   const std::string v = s.parameter(key);
-  if (v.empty()) return fallback;
+  if (v.empty()) throw InputError("render: the snapshot's parameters lack " + key);
   try {
     return std::stod(v);
   } catch (const std::exception&) {
@@ -117,18 +116,17 @@ bool is_shock_tube(const io::Snapshot& s) {
   return s.parameter("setup.type") == "\"sod\"";
 }
 
-std::optional<sph::ExactRiemann> shock_tube_exact(const io::Snapshot& s) {
+std::optional<analysis::ExactRiemann> shock_tube_exact(const io::Snapshot& s) {
   if (!is_shock_tube(s)) return std::nullopt;
-  const sph::SodParams d;
-  const double gamma = number_parameter(s, "eos.gamma", sph::SphOptions{}.eos.gamma);
-  const sph::Primitive L{number_parameter(s, "setup.rho_left", d.rho_l), 0.0,
-                         number_parameter(s, "setup.P_left", d.P_l)};
-  const sph::Primitive R{number_parameter(s, "setup.rho_right", d.rho_r), 0.0,
-                         number_parameter(s, "setup.P_right", d.P_r)};
-  return sph::ExactRiemann(L, R, gamma);
+  const double gamma = number_parameter(s, "eos.gamma");
+  const analysis::Primitive L{number_parameter(s, "setup.rho_left"), 0.0,
+                              number_parameter(s, "setup.P_left")};
+  const analysis::Primitive R{number_parameter(s, "setup.rho_right"), 0.0,
+                              number_parameter(s, "setup.P_right")};
+  return analysis::ExactRiemann(L, R, gamma);
 }
 
-sph::Primitive tube_exact(const sph::ExactRiemann& ex, const sph::ExactRiemann& mirror, double x,
+analysis::Primitive tube_exact(const analysis::ExactRiemann& ex, const analysis::ExactRiemann& mirror, double x,
                           double t) {
   // At t = 0 the similarity variable is +-infinity on either side of each interface.
   auto xi = [t](double d) { return t > 0 ? d / t : (d < 0 ? -1e300 : 1e300); };
@@ -147,7 +145,6 @@ RgbImage ProfilePlotter::draw(const io::Snapshot& s) {
   std::vector<double> x(n);
   for (std::size_t i = 0; i < n; ++i) x[i] = pos.values[i * pos.components];
   const auto ex = shock_tube_exact(s);
-  const double gamma = number_parameter(s, "eos.gamma", sph::SphOptions{}.eos.gamma);
 
   Panel panels[4] = {{"Density", "rho", {}, {}, {}, {}},
                      {"Pressure", "P", {}, {}, {}, {}},
@@ -163,15 +160,15 @@ RgbImage ProfilePlotter::draw(const io::Snapshot& s) {
   }
   need(s, "Density");
   if (ex) {
-    const sph::Primitive L = ex->sample(-1e300), R = ex->sample(1e300);
-    const sph::ExactRiemann mirror(R, L, ex->gamma());
+    const analysis::Primitive L = ex->sample(-1e300), R = ex->sample(1e300);
+    const analysis::ExactRiemann mirror(R, L, ex->gamma());
     const double x0 = *std::min_element(x.begin(), x.end());
     const double x1 = *std::max_element(x.begin(), x.end());
     constexpr int kSamples = 2000;  // line resolution: << the smallest smoothing length drawn
     for (int k = 0; k <= kSamples; ++k) {
       const double xk = x0 + (x1 - x0) * k / kSamples;
-      const sph::Primitive e = tube_exact(*ex, mirror, xk, s.time);
-      const double values[4] = {e.rho, e.P, e.u, e.P / ((gamma - 1) * e.rho)};
+      const analysis::Primitive e = tube_exact(*ex, mirror, xk, s.time);
+      const double values[4] = {e.rho, e.P, e.u, e.P / ((ex->gamma() - 1) * e.rho)};
       for (int q = 0; q < 4; ++q) {
         panels[q].ex_x.push_back(xk);
         panels[q].ex_y.push_back(values[q]);

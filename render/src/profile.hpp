@@ -5,7 +5,7 @@
 
 #include "orbita/io/snapshot.hpp"
 #include "orbita/render/image.hpp"
-#include "orbita/sph/riemann.hpp"
+#include "orbita/analysis/riemann.hpp"
 #include "osmesa_context.hpp"
 
 namespace orbita::render::detail {
@@ -15,11 +15,11 @@ bool is_shock_tube(const io::Snapshot& s);
 
 // The Sod problem of the snapshot (setup.rho_left, P_left, rho_right, P_right, eos.gamma, with
 // the setup's defaults when absent), or nothing when it is not a shock tube.
-std::optional<sph::ExactRiemann> shock_tube_exact(const io::Snapshot& s);
+std::optional<analysis::ExactRiemann> shock_tube_exact(const io::Snapshot& s);
 
 // Exact state at x and time t of the periodic Sod tube [-1, 1): the interface at x = 0 and its
 // mirror at x = +-1 (right state on its left), valid until the two wave systems meet.
-sph::Primitive tube_exact(const sph::ExactRiemann& ex, const sph::ExactRiemann& mirror, double x,
+analysis::Primitive tube_exact(const analysis::ExactRiemann& ex, const analysis::ExactRiemann& mirror, double x,
                           double t);
 
 // Draws the four panels (2 x 2, each panel_width x panel_height) into its own off-screen context.

@@ -7,7 +7,7 @@
 #include <numbers>
 #include <random>
 
-#include "kepler_reference.hpp"
+#include "orbita/analysis/kepler.hpp"
 #include "orbita/nbody/elements.hpp"
 #include "orbita/nbody/kepler.hpp"
 #include "random_orbit.hpp"
@@ -15,12 +15,12 @@
 namespace orbita::nbody {
 namespace {
 
-using test::LVec;
+using analysis::Vec3L;
 
-LVec to_l(const Vec3& v) {
+Vec3L to_l(const Vec3& v) {
   return {v.x(), v.y(), v.z()};
 }
-double rel_err(const Vec3& x, const LVec& ref) {
+double rel_err(const Vec3& x, const Vec3L& ref) {
   long double d2 = 0, r2 = 0;
   for (int c = 0; c < 3; ++c) {
     d2 += (x[c] - ref[c]) * (x[c] - ref[c]);
@@ -66,14 +66,14 @@ Case random_case(std::mt19937_64& rng, bool hyperbolic) {
 // and dt) are moved by one unit in the last place. No double-precision algorithm can do better than
 // this (a drift over 1e3 periods of an e = 0.9999 orbit amplifies input round-off by ~1e4 and
 // more), so the tolerance is max(stated, 8 x this floor).
-double conditioning_floor(const Vec3& r0, const Vec3& v0, double dt0, const test::LState& ref) {
+double conditioning_floor(const Vec3& r0, const Vec3& v0, double dt0, const analysis::StateL& ref) {
   double spread = 0.0;
   for (int k = 0; k < 7; ++k) {
     Vec3 r = r0, v = v0;
     double dt = dt0;
     double& q = k < 3 ? r[k] : (k < 6 ? v[k - 3] : dt);
     q = std::nextafter(q, k % 2 ? 1e300 : -1e300);
-    const test::LState p = test::reference_drift(1.0L, to_l(r), to_l(v), dt);
+    const analysis::StateL p = analysis::kepler_propagate(1.0L, to_l(r), to_l(v), dt);
     const Vec3 pr(static_cast<double>(p.r[0]), static_cast<double>(p.r[1]),
                   static_cast<double>(p.r[2]));
     const Vec3 pv(static_cast<double>(p.v[0]), static_cast<double>(p.v[1]),
@@ -82,7 +82,7 @@ double conditioning_floor(const Vec3& r0, const Vec3& v0, double dt0, const test
   }
   return spread;
 }
-double conditioning_floor(const Case& c, const test::LState& ref) {
+double conditioning_floor(const Case& c, const analysis::StateL& ref) {
   return conditioning_floor(c.r, c.v, c.dt, ref);
 }
 
@@ -121,7 +121,7 @@ TEST(KeplerDrift, RandomCasesAgainstLongDoubleReference) {
     const Case c = random_case(rng, i % 4 == 3);
     Vec3 r = c.r, v = c.v;
     kepler_drift(1.0, r, v, c.dt);
-    const test::LState ref = test::reference_drift(1.0L, to_l(c.r), to_l(c.v), c.dt);
+    const analysis::StateL ref = analysis::kepler_propagate(1.0L, to_l(c.r), to_l(c.v), c.dt);
     const double err = std::max(rel_err(r, ref.r), rel_err(v, ref.v));
     double tol = 1e-13;  // the tolerance on the relative position error
     double floor = 0.0;
@@ -150,7 +150,7 @@ TEST(KeplerDrift, RandomCasesAgainstLongDoubleReference) {
     const double trip = (r - c.r).norm() / c.r.norm();
     double trip_tol = 1e-14;
     if (trip > trip_tol) {
-      const test::LState back = test::reference_drift(1.0L, to_l(rf), to_l(vf), -c.dt);
+      const analysis::StateL back = analysis::kepler_propagate(1.0L, to_l(rf), to_l(vf), -c.dt);
       const double trip_floor = rel_err(c.r, back.r) + conditioning_floor(rf, vf, -c.dt, back);
       trip_tol = std::max(trip_tol, kTripFactor * trip_floor);
       worst_trip_over_floor = std::max(worst_trip_over_floor, trip / trip_floor);

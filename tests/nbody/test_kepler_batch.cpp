@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "../../src/nbody/kepler/kepler_batch.hpp"
-#include "kepler_reference.hpp"
+#include "orbita/analysis/kepler.hpp"
 #include "orbita/nbody/elements.hpp"
 #include "orbita/nbody/kepler.hpp"
 #include "random_orbit.hpp"
@@ -17,7 +17,7 @@
 namespace orbita::nbody {
 namespace {
 
-double rel_err(const Vec3& x, const test::LVec& ref) {
+double rel_err(const Vec3& x, const analysis::Vec3L& ref) {
   long double d2 = 0, r2 = 0;
   for (int c = 0; c < 3; ++c) {
     d2 += (x[c] - ref[c]) * (x[c] - ref[c]);
@@ -85,15 +85,15 @@ TEST(KeplerBatch, AgreesWithScalarSolverOnEveryPath) {
 }
 
 // One-ulp input sensitivity of a drift (as in test_kepler.cpp).
-double one_ulp_floor(const Vec3& r0, const Vec3& v0, double dt0, const test::LState& ref) {
+double one_ulp_floor(const Vec3& r0, const Vec3& v0, double dt0, const analysis::StateL& ref) {
   double spread = 0.0;
   for (int k = 0; k < 7; ++k) {
     Vec3 r = r0, v = v0;
     double dt = dt0;
     double& q = k < 3 ? r[k] : (k < 6 ? v[k - 3] : dt);
     q = std::nextafter(q, k % 2 ? 1e300 : -1e300);
-    const test::LState p =
-        test::reference_drift(1.0L, {r.x(), r.y(), r.z()}, {v.x(), v.y(), v.z()}, dt);
+    const analysis::StateL p =
+        analysis::kepler_propagate(1.0L, {r.x(), r.y(), r.z()}, {v.x(), v.y(), v.z()}, dt);
     const Vec3 pr(static_cast<double>(p.r[0]), static_cast<double>(p.r[1]),
                   static_cast<double>(p.r[2]));
     const Vec3 pv(static_cast<double>(p.v[0]), static_cast<double>(p.v[1]),
@@ -135,7 +135,7 @@ TEST(KeplerBatch, HardCasesMeetTheScalarSolversTolerance) {
       const double d = std::max((r[l] - rs).norm() / rs.norm(), (v[l] - vs).norm() / vs.norm());
       if (d <= 4e-15) continue;
       ++checked;
-      const test::LState ref = test::reference_drift(1.0L, {r0[l].x(), r0[l].y(), r0[l].z()},
+      const analysis::StateL ref = analysis::kepler_propagate(1.0L, {r0[l].x(), r0[l].y(), r0[l].z()},
                                                      {v0[l].x(), v0[l].y(), v0[l].z()}, dt);
       const double err = std::max(rel_err(r[l], ref.r), rel_err(v[l], ref.v));
       const double tol = std::max(1e-13, 8.0 * one_ulp_floor(r0[l], v0[l], dt, ref));
@@ -175,7 +175,7 @@ TEST(KeplerBatch, ShortDriftsAgainstLongDoubleReference) {
     // dt in units of the innermost period scale (a = 0.5: P = 2.2): up to P/5.
     ASSERT_EQ(detail::kepler_drift_batch(8, mu.data(), r.data(), v.data(), dt).failed, 0u);
     for (int l = 0; l < 8; ++l) {
-      const test::LState ref = test::reference_drift(mu[l], {r0[l].x(), r0[l].y(), r0[l].z()},
+      const analysis::StateL ref = analysis::kepler_propagate(mu[l], {r0[l].x(), r0[l].y(), r0[l].z()},
                                                      {v0[l].x(), v0[l].y(), v0[l].z()}, dt);
       worst = std::max({worst, rel_err(r[l], ref.r), rel_err(v[l], ref.v)});
     }

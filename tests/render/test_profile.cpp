@@ -10,7 +10,7 @@
 #include "orbita/io/snapshot.hpp"
 #include "orbita/render/image.hpp"
 #include "orbita/render/render_run.hpp"
-#include "orbita/sph/riemann.hpp"
+#include "orbita/analysis/riemann.hpp"
 
 namespace orbita::render {
 namespace {
@@ -24,13 +24,13 @@ fs::path make_sod_run(const std::string& name, double rho_factor) {
   const fs::path dir = fs::path(ORBITA_BINARY_DIR) / "render_test_out" / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const sph::ExactRiemann ex({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, kGamma);
+  const analysis::ExactRiemann ex({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, kGamma);
   GasParticles gas;
   const int n = 400;
   gas.resize(n);
   for (int i = 0; i < n; ++i) {
     const double x = -0.5 + (i + 0.5) / n;
-    const sph::Primitive e = ex.sample(x / kTime);
+    const analysis::Primitive e = ex.sample(x / kTime);
     gas.id[i] = std::uint64_t(i);
     gas.x[i] = x, gas.y[i] = 0, gas.z[i] = 0;
     gas.vx[i] = e.u, gas.vy[i] = 0, gas.vz[i] = 0;

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "exact_riemann.hpp"
+#include "orbita/analysis/riemann.hpp"
 #include "orbita/sph/simulation.hpp"
 
 namespace orbita::sph {
@@ -17,7 +17,7 @@ double sod_l1(SphOptions o, double n = 900) {
   p.n = n;
   Simulation sim(o, sod_setup(p, o));
   sim.run_to(0.2);
-  const test::ExactRiemann ex({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4);
+  const analysis::ExactRiemann ex({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4);
   double l1 = 0;
   int count = 0;
   for (std::size_t i = 0; i < sim.gas().size(); ++i) {

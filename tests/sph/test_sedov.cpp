@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "orbita/analysis/sedov.hpp"
 #include "orbita/sph/simulation.hpp"
 
 namespace orbita::sph {
@@ -11,8 +12,8 @@ namespace {
 
 TEST(Sedov, ShockRadiusAndEnergyConservation) {
   // 16^3 particles, E = 1 in a cold (P = 1e-5) unit-density medium, gamma = 5/3, run to
-  // t = 0.05: R = xi0 (E t^2/rho)^(1/5) = 0.3475 with xi0 = 1.15167 (Sedov 1959; Kamm & Timmes
-  // 2007 tabulate xi0 = 1.1517 for gamma = 5/3 in 3D).
+  // t = 0.05: R = xi0 (E t^2/rho)^(1/5) = 0.3475 with xi0 = 1.15167 (analysis::SedovTaylor, the
+  // similarity solution; Kamm & Timmes 2007 tabulate 1.15167 for gamma = 5/3 in 3D).
   // The shock is located as the peak of the radially binned density (bins of 0.005 = 1.4 % of
   // R): SPH smears the jump over ~2 h but the peak sits at the shock, within 2 % (the brief).
   // Energy: the blast starts from a discontinuous state and the leapfrog error is dominated by
@@ -47,7 +48,7 @@ TEST(Sedov, ShockRadiusAndEnergyConservation) {
   for (int b = 0; b < nb; ++b)
     if (cnt[b] > 0 && sum[b] / cnt[b] > sum[peak] / std::max(cnt[peak], 1.0)) peak = b;
   const double r_shock = (peak + 0.5) * rmax / nb;
-  const double r_exact = 1.15167 * std::pow(1.0 * t_end * t_end / 1.0, 0.2);
+  const double r_exact = analysis::SedovTaylor(5.0 / 3.0, 3, 1.0, 1.0).shock_radius(t_end);
   std::printf("Sedov: shock at %.4f (exact %.4f), max |dE/E0| = %.2e over %llu steps\n", r_shock,
               r_exact, worst, static_cast<unsigned long long>(sim.steps()));
   EXPECT_NEAR(r_shock / r_exact, 1.0, 0.02);

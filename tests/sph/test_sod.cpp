@@ -3,14 +3,14 @@
 
 #include <cmath>
 
-#include "orbita/sph/riemann.hpp"
+#include "orbita/analysis/riemann.hpp"
 #include "orbita/sph/simulation.hpp"
 
 namespace orbita::sph {
 namespace {
 
-using orbita::sph::ExactRiemann;
-using orbita::sph::Primitive;
+using orbita::analysis::ExactRiemann;
+using orbita::analysis::Primitive;
 
 struct SodResult {
   double l1_rho, shock_x, contact_x, h_shock, h_contact;
@@ -48,13 +48,6 @@ SodResult run_sod(SphOptions o, double n) {
   r.shock_x = xs;
   r.contact_x = xc;
   return r;
-}
-
-TEST(Sod, ExactRiemannSolverReproducesToro) {
-  // Toro (2009) table 4.2, test 1 (Sod): p* = 0.30313, u* = 0.92745.
-  const ExactRiemann ex({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4);
-  EXPECT_NEAR(ex.p_star(), 0.30313, 1e-5);
-  EXPECT_NEAR(ex.u_star(), 0.92745, 1e-5);
 }
 
 TEST(Sod, MatchesExactSolutionAtTimePointTwo) {

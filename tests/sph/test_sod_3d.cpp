@@ -7,11 +7,13 @@
 #include <cstdlib>
 #include <vector>
 
-#include "orbita/sph/riemann.hpp"
+#include "orbita/analysis/riemann.hpp"
 #include "orbita/sph/simulation.hpp"
 
 namespace orbita::sph {
 namespace {
+
+using analysis::ExactRiemann;
 
 constexpr double kGamma = 5.0 / 3.0, kTime = 0.2;
 

@@ -5,43 +5,12 @@
 #include <cmath>
 #include <vector>
 
+#include "orbita/analysis/toy_star.hpp"
 #include "orbita/sph/simulation.hpp"
 
 namespace orbita::sph {
 namespace {
 
-// Self-similar solution for gamma = 2: v = A(t) x, rho = H(t) - C(t) x^2 obeys
-//   dA/dt = 4 K C - nu^2 - A^2,  dC/dt = -3 A C
-// (from the Euler equations; linearised, omega^2 = 3 nu^2, Monaghan & Price 2004). Integrated
-// with RK4 to get the period of the same finite-amplitude oscillation.
-double exact_period(double A0, double K, double nu) {
-  double A = A0, C = nu * nu / (4 * K), t = 0;
-  const double dt = 1e-4;
-  auto rhs = [&](double a, double c, double& da, double& dc) {
-    da = 4 * K * c - nu * nu - a * a;
-    dc = -3 * a * c;
-  };
-  // Period = time between successive upward crossings of A = 0 (the same estimator as applied
-  // to the SPH run; A starts at its maximum A0 > 0).
-  double first = -1;
-  while (t < 100) {
-    double k1a, k1c, k2a, k2c, k3a, k3c, k4a, k4c;
-    rhs(A, C, k1a, k1c);
-    rhs(A + 0.5 * dt * k1a, C + 0.5 * dt * k1c, k2a, k2c);
-    rhs(A + 0.5 * dt * k2a, C + 0.5 * dt * k2c, k3a, k3c);
-    rhs(A + dt * k3a, C + dt * k3c, k4a, k4c);
-    const double An = A + dt / 6 * (k1a + 2 * k2a + 2 * k3a + k4a);
-    C += dt / 6 * (k1c + 2 * k2c + 2 * k3c + k4c);
-    if (A < 0 && An >= 0) {
-      const double tc = t - dt * A / (An - A);
-      if (first >= 0) return tc - first;
-      first = tc;
-    }
-    A = An;
-    t += dt;
-  }
-  return NAN;
-}
 
 TEST(ToyStar, BreathingModeFrequency) {
   // 200 particles, cubic kernel, no viscosity (the flow is smooth), P = rho^2/4, nu = 1,
@@ -84,7 +53,7 @@ TEST(ToyStar, BreathingModeFrequency) {
   }
   ASSERT_EQ(returns.size(), 3u);
   const double period = (returns[2] - returns[0]) / 2.0;
-  const double want = exact_period(A0, 0.25, 1.0);
+  const double want = analysis::toy_star_period(A0, 0.25, 1.0);
   std::printf("toy star: period %.5f, exact %.5f (linear 2 pi/sqrt 3 = %.5f), max |dE/E0| %.1e\n",
               period, want, 2 * M_PI / std::sqrt(3.0), worst_dE);
   EXPECT_NEAR(period / want, 1.0, 0.01);

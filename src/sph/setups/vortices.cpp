@@ -113,4 +113,23 @@ InitialConditions gresho_setup(const GreshoParams& p, const SphOptions& o) {
   return ic;
 }
 
+
+double kh_mode_amplitude(const GasState& g, double k, double y_lower, double y_upper) {
+  // McNally, Lyra & Passy (2012, ApJS 201, 18, eqs. 10-13) with particle volumes m/rho: the
+  // sin and cos projections of v_y weighted by exp(-k |y - y_interface|) (the linear
+  // eigenfunction's decay), each particle taking its nearer interface; M = 2 |(S, C)| / D.
+  double S = 0, C = 0, D = 0;
+  const double mid = 0.5 * (y_lower + y_upper);
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const double V = g.m[i] / g.rho[i];
+    const double yi = g.y[i] < mid ? y_lower : y_upper;
+    const double w = V * std::exp(-k * std::abs(g.y[i] - yi));
+    S += g.vy[i] * std::sin(k * g.x[i]) * w;
+    C += g.vy[i] * std::cos(k * g.x[i]) * w;
+    D += w;
+  }
+  if (!(D > 0)) throw InputError("kh_mode_amplitude: no particles");
+  return 2.0 * std::hypot(S / D, C / D);
+}
+
 }  // namespace orbita::sph

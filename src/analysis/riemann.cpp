@@ -1,11 +1,11 @@
-#include "orbita/sph/riemann.hpp"
+#include "orbita/analysis/riemann.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "orbita/core/errors.hpp"
 
-namespace orbita::sph {
+namespace orbita::analysis {
 
 ExactRiemann::ExactRiemann(Primitive L, Primitive R, double gamma) : L_(L), R_(R), g_(gamma) {
   if (!(L.rho > 0 && R.rho > 0 && L.P > 0 && R.P > 0))
@@ -90,4 +90,4 @@ void ExactRiemann::f(double p, const Primitive& K, double cK, double& val, doubl
   }
 }
 
-}  // namespace orbita::sph
+}  // namespace orbita::analysis

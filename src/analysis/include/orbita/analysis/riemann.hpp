@@ -4,7 +4,7 @@
 // (eq. 4.5, f_L(p) + f_R(p) + u_R - u_L = 0 with the shock / rarefaction branches of eqs. 4.6-4.7),
 // then self-similar sampling in xi = x / t (sec. 4.5). Written independently of the SPH code: it is
 // the reference of the shock-tube tests and the line drawn by the renderer's profile plots.
-namespace orbita::sph {
+namespace orbita::analysis {
 
 struct Primitive {
   double rho, u, P;
@@ -35,4 +35,4 @@ class ExactRiemann {
   double g_, cL_ = 0, cR_ = 0, pstar_ = 0, ustar_ = 0;
 };
 
-}  // namespace orbita::sph
+}  // namespace orbita::analysis

@@ -1,5 +1,5 @@
 #pragma once
-// Independent two-body reference for the tests: the classical f and g functions in terms of the
+// Two-body (Kepler) motion, independent of the N-body code (the reference of its tests): the classical f and g functions in terms of the
 // change of eccentric (hyperbolic) anomaly, in long double (64-bit mantissa, ~2000 times finer
 // than double). This is the lecture's form
 //   f = 1 + (a/r0)(cos dE - 1),  g = dt + (sin dE - dE)/n,
@@ -10,15 +10,16 @@
 #include <array>
 #include <cmath>
 
-namespace orbita::nbody::test {
+namespace orbita::analysis {
 
-using LVec = std::array<long double, 3>;
+using Vec3L = std::array<long double, 3>;
 
-struct LState {
-  LVec r, v;
+struct StateL {
+  Vec3L r, v;
 };
 
-inline long double ldot(const LVec& a, const LVec& b) {
+namespace detail {
+inline long double ldot(const Vec3L& a, const Vec3L& b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
@@ -37,10 +38,14 @@ long double ref_solve(F&& f, DF&& df, long double x, long double lo, long double
   return x;
 }
 
-inline LState reference_drift(long double mu, const LVec& r0v, const LVec& v0v, long double dt) {
-  const long double r0 = std::sqrt(ldot(r0v, r0v));
-  const long double v2 = ldot(v0v, v0v);
-  const long double sigma = ldot(r0v, v0v);
+}  // namespace detail
+
+// Position and velocity a time dt after (r0, v0) on the two-body orbit of gravitational
+// parameter mu (any conic but the parabola).
+inline StateL kepler_propagate(long double mu, const Vec3L& r0v, const Vec3L& v0v, long double dt) {
+  const long double r0 = std::sqrt(detail::ldot(r0v, r0v));
+  const long double v2 = detail::ldot(v0v, v0v);
+  const long double sigma = detail::ldot(r0v, v0v);
   const long double a = 1.0L / (2.0L / r0 - v2 / mu);
   long double f, g, fd, gd;
   if (a > 0) {
@@ -53,7 +58,7 @@ inline LState reference_drift(long double mu, const LVec& r0v, const LVec& v0v, 
     const long double e = std::sqrt(ec * ec + es * es);
     auto K = [&](long double x) { return x - ec * std::sin(x) + es * (1.0L - std::cos(x)) - Mr; };
     auto dK = [&](long double x) { return 1.0L - ec * std::cos(x) + es * std::sin(x); };
-    const long double dE = ref_solve(K, dK, Mr, Mr - 2 * e - 1e-30L, Mr + 2 * e + 1e-30L);
+    const long double dE = detail::ref_solve(K, dK, Mr, Mr - 2 * e - 1e-30L, Mr + 2 * e + 1e-30L);
     const long double r = a * (1.0L - ec * std::cos(dE) + es * std::sin(dE));
     f = 1.0L + (a / r0) * (std::cos(dE) - 1.0L);
     g = (Mr + std::sin(dE) - dE) / n;
@@ -68,14 +73,14 @@ inline LState reference_drift(long double mu, const LVec& r0v, const LVec& v0v, 
     long double lo = -1.0L, hi = 1.0L;
     while (K(hi) < 0) hi *= 2;
     while (K(lo) > 0) lo *= 2;
-    const long double dH = ref_solve(K, dK, 0.5L * (lo + hi), lo, hi);
+    const long double dH = detail::ref_solve(K, dK, 0.5L * (lo + hi), lo, hi);
     const long double r = a * (1.0L - ec * std::cosh(dH) - es * std::sinh(dH));
     f = 1.0L - (a / r0) * (1.0L - std::cosh(dH));
     g = dt - (std::sinh(dH) - dH) / n;
     fd = -std::sqrt(-mu * a) * std::sinh(dH) / (r * r0);
     gd = 1.0L - (a / r) * (1.0L - std::cosh(dH));
   }
-  LState s;
+  StateL s;
   for (int c = 0; c < 3; ++c) {
     s.r[c] = f * r0v[c] + g * v0v[c];
     s.v[c] = fd * r0v[c] + gd * v0v[c];
@@ -83,4 +88,4 @@ inline LState reference_drift(long double mu, const LVec& r0v, const LVec& v0v, 
   return s;
 }
 
-}  // namespace orbita::nbody::test
+}  // namespace orbita::analysis
