@@ -16,8 +16,8 @@
 #include <string>
 
 #include "orbita/core/config.hpp"
-#include "orbita/sim/coupling/coupled_model.hpp"
-#include "orbita/sim/coupling/coupled_system.hpp"
+#include "orbita/sim/gas_system.hpp"
+#include "orbita/sim/model.hpp"
 
 int main(int argc, char** argv) {
   using namespace orbita;
@@ -37,9 +37,9 @@ int main(int argc, char** argv) {
   root.section("run").number("t_end", 3.0);
   root.section("output").string("dir", "");
   root.section("output").number("snapshot_every", 0.05);
-  auto sys = sim::coupling::make_coupled_system(root);
+  auto sys = sim::make_gas_system(root);
   cfg.finish();
-  const double E0 = sys->energies().total();
+  const double E0 = sys->conserved().total();
   const auto start = std::chrono::steady_clock::now();
   const std::clock_t cpu0 =
       std::clock();  // process CPU time, all threads: honest on a shared machine
@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
   while (sys->time() < t_end) {
     sys->step(std::min(t_end, next_check));
     if (sys->time() >= next_check - 1e-12) {
-      const double e = std::abs(sys->energies().total() - E0) / std::abs(E0);
+      const double e = std::abs(sys->conserved().total() - E0) / std::abs(E0);
       max_err = std::max(max_err, e);
       next_check += 0.1;
     }
@@ -55,8 +55,8 @@ int main(int argc, char** argv) {
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
-  const double err = std::abs(sys->energies().total() - E0) / std::abs(E0);
-  const auto& in = sys->integrator();
+  const double err = std::abs(sys->conserved().total() - E0) / std::abs(E0);
+  const auto& in = *sys;
   const double updates = static_cast<double>(in.particle_updates());
   std::printf("%s, N = %zu, to t = %.2f\n", scene.stem().c_str(), sys->gas().size(), t_end);
   std::printf(
@@ -70,9 +70,9 @@ int main(int argc, char** argv) {
   std::printf("  per particle-update %.2f us  (Phantom 19.7 us per particle-step)\n",
               1e6 * wall / updates);
   std::printf("  |dE/E| at t_end    %.3e (Phantom 5.1e-3), max over t %.3e\n", err, max_err);
-  const auto& led = sys->accretion_ledger();
-  std::printf("  point masses       %zu (%llu gas particles accreted)\n", sys->points().size(),
-              static_cast<unsigned long long>(led.accreted));
+  const auto* led = sys->accretion_ledger();
+  std::printf("  point masses       %zu (%llu gas particles accreted)\n", sys->bodies().size(),
+              static_cast<unsigned long long>(led ? led->accreted : 0));
   for (const auto& m : sys->take_messages()) std::printf("    %s\n", m.c_str());
   for (const auto& [name, t] : sys->timers().phases())
     std::printf("  %-18s %.1f s\n", name.c_str(), t);

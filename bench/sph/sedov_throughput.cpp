@@ -11,7 +11,8 @@
 #include <string>
 
 #include "orbita/kernels/kernels.hpp"
-#include "orbita/sph/simulation.hpp"
+#include "orbita/sim/gas_system.hpp"
+#include "orbita/sph/setups.hpp"
 
 namespace orbita::sph::bench {
 
@@ -61,7 +62,7 @@ InitialConditions warm_state(const ThroughputParams& p, int threads) {
   const double c0 = cpu_seconds();
   InitialConditions ic = sedov_setup(sp, o);
   const double setup = seconds_since(w0);
-  Simulation sim(o, std::move(ic));
+  sim::GasSystem sim({o}, std::move(ic));
   const double init = seconds_since(w0) - setup;
   std::printf("sedov %d^3: first density/forces:", p.n);
   for (const auto& [name, t] : sim.hydro().timers().phases())
@@ -88,7 +89,7 @@ InitialConditions warm_state(const ThroughputParams& p, int threads) {
   }
   std::printf(", rest %.1f s (integrator, time steps)\n", seconds_since(w0) - setup - phases);
   std::fflush(stdout);
-  return InitialConditions{3, sim.box(), sim.gas()};
+  return InitialConditions{3, sim.hydro().box(), sim.gas()};
 }
 
 void timed_run(const ThroughputParams& p, const InitialConditions& warm, int threads) {
@@ -96,8 +97,7 @@ void timed_run(const ThroughputParams& p, const InitialConditions& warm, int thr
   SphOptions o;
   o.kernel = p.kernel;
   const double heap0 = heap_bytes();
-  Simulation sim(o, warm);  // global steps from the warm state (one density/force pass)
-  sim.set_clock(p.t_warm, sim.next_dt(), 0);
+  sim::GasSystem sim({o}, warm);  // global steps from the warm state (one density/force pass)
   const double N = static_cast<double>(sim.gas().size());
   const int steps = p.steps > 0 ? p.steps : auto_steps(N);
   const auto before = sim.hydro().timers().phases();
@@ -117,7 +117,7 @@ void timed_run(const ThroughputParams& p, const InitialConditions& warm, int thr
       "sedov %d^3 (%zu particles, %s) threads %d, %d steps: %.3e particle-steps/s, "
       "%.3e pairs/s, %.1f neighbours, t = %.4f\n",
       p.n, sim.gas().size(), std::string(kernels::kernel_name(p.kernel)).c_str(), threads, steps,
-      ps / wall, pairs / wall, pairs / ps, sim.time());
+      ps / wall, pairs / wall, pairs / ps, p.t_warm + sim.time());
   // On a shared machine wall time includes waiting for a core; CPU time does not. The
   // per-CPU-second rate x threads is what an idle machine would give with perfect scaling.
   std::printf(

@@ -8,7 +8,8 @@
 #include <cstdio>
 #include <ctime>
 
-#include "orbita/sph/simulation.hpp"
+#include "orbita/sim/gas_system.hpp"
+#include "orbita/sph/setups.hpp"
 
 namespace orbita::sph::bench {
 
@@ -27,7 +28,7 @@ void run_one(int n, bool individual, double t_end, int outputs) {
   p.n = static_cast<double>(n) * n * n;
   const auto w0 = std::chrono::steady_clock::now();
   const double c0 = cpu_seconds();
-  Simulation sim(o, sedov_setup(p, o));
+  sim::GasSystem sim({o}, sedov_setup(p, o));
   const double E0 = sim.conserved().total();
   double worst = 0;
   int max_bin = 0;
@@ -36,7 +37,7 @@ void run_one(int n, bool individual, double t_end, int outputs) {
     while (sim.time() < t_out) {
       sim.step(t_out);
       worst = std::max(worst, std::abs(sim.conserved().total() / E0 - 1.0));
-      const auto& h = sim.integrator().bin_histogram();
+      const auto& h = sim.bin_histogram();
       for (std::size_t b = 0; b < h.size(); ++b)
         if (h[b]) max_bin = std::max(max_bin, static_cast<int>(b));
     }

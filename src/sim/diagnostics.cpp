@@ -7,16 +7,17 @@
 
 namespace orbita::sim {
 
-Diagnostics point_mass_diagnostics(const PointMasses& b) {
-  Diagnostics d;
+Conserved point_mass_diagnostics(const PointMasses& b) {
+  Conserved d;
   const std::size_t n = b.size();
   for (std::size_t i = 0; i < n; ++i) {
-    d.energy_kinetic += 0.5 * b.mass[i] * b.vel[i].squaredNorm();
+    d.kinetic += 0.5 * b.mass[i] * b.vel[i].squaredNorm();
+    d.mass += b.mass[i];
     d.momentum += b.mass[i] * b.vel[i];
     d.angular_momentum += b.mass[i] * b.pos[i].cross(b.vel[i]);
     for (std::size_t j = i + 1; j < n; ++j)
       if (b.mass[i] > 0 && b.mass[j] > 0)
-        d.energy_potential -= b.mass[i] * b.mass[j] / (b.pos[i] - b.pos[j]).norm();
+        d.potential -= b.mass[i] * b.mass[j] / (b.pos[i] - b.pos[j]).norm();
   }
   return d;
 }

@@ -4,6 +4,7 @@
 #include "orbita/core/errors.hpp"
 #include "orbita/nbody/integrator.hpp"
 #include "orbita/sim/diagnostics.hpp"
+#include "orbita/sim/gas_system.hpp"
 #include "orbita/sim/model.hpp"
 
 namespace orbita::sim {
@@ -27,8 +28,8 @@ class NBodyModel final : public Model {
     ++steps_;
   }
   PointMasses bodies() const override { return synchronized(); }
-  Diagnostics diagnostics() const override {
-    Diagnostics d = point_mass_diagnostics(synchronized());
+  Conserved diagnostics() const override {
+    Conserved d = point_mass_diagnostics(synchronized());
     d.time = time();
     d.dt = dt_last_;
     return d;
@@ -68,7 +69,7 @@ class NBodyModel final : public Model {
 
 }  // namespace
 
-std::unique_ptr<Model> make_nbody_model(Section root, const UnitSystem& /*units*/) {
+std::unique_ptr<Model> make_nbody_model(Section root) {
   const nbody::Options opts = nbody::parse_options(root.section("nbody"));
   PointMasses bodies = nbody::read_bodies(root, opts);
   if (bodies.size() == 0)
@@ -76,9 +77,9 @@ std::unique_ptr<Model> make_nbody_model(Section root, const UnitSystem& /*units*
   return std::make_unique<NBodyModel>(opts, std::move(bodies));
 }
 
-std::unique_ptr<Model> make_model(Section root, const UnitSystem& units) {
-  if (root.has("sph") || root.has("setup")) return make_sph_model(root, units);
-  return make_nbody_model(root, units);
+std::unique_ptr<Model> make_model(Section root, const UnitSystem& /*units*/) {
+  if (root.has("sph") || root.has("setup")) return make_gas_model(make_gas_system(root));
+  return make_nbody_model(root);
 }
 
 }  // namespace orbita::sim

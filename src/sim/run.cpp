@@ -53,20 +53,17 @@ class Output {
   }
 
   void row() {
-    const Diagnostics d = scene_.model->diagnostics();
-    if (!std::isfinite(d.energy_total()))
+    const Conserved d = scene_.model->diagnostics();
+    if (!std::isfinite(d.total()))
       throw RunError(fmt::format("non-finite energy at t = {} (the run has diverged)", d.time));
-    io::DiagnosticsRow r{
-        d.time,           d.dt,       d.energy_kinetic,  d.energy_potential, d.energy_thermal,
-        d.energy_total(), d.momentum, d.angular_momentum};
-    series_->append(r);
+    series_->append(d);
     if (!initial_ids_.empty())
       series_->append(orbits_row(d.time, scene_.model->bodies(), initial_ids_));
     if (!have_e0_) {
-      e0_ = d.energy_total();
+      e0_ = d.total();
       have_e0_ = true;
     } else if (e0_ != 0) {
-      max_de_ = std::max(max_de_, std::abs((d.energy_total() - e0_) / e0_));
+      max_de_ = std::max(max_de_, std::abs((d.total() - e0_) / e0_));
     }
   }
 

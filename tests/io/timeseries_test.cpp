@@ -13,14 +13,13 @@ namespace fs = std::filesystem;
 using namespace orbita;
 
 namespace {
-io::DiagnosticsRow diag(double t) {
-  io::DiagnosticsRow r;
+Conserved diag(double t) {
+  Conserved r;
   r.time = t;
   r.dt = 0.1;
-  r.energy_kinetic = 1 + t;
-  r.energy_potential = -2 - t;
-  r.energy_thermal = 0.5;
-  r.energy_total = -0.5;
+  r.kinetic = 1 + t;
+  r.potential = -2 - t;
+  r.thermal = 0.5;
   r.momentum = Vec3(t, 0, 1e-15);
   r.angular_momentum = Vec3(0, 0, 3);
   return r;

@@ -74,9 +74,9 @@ std::filesystem::path make_run(const std::string& name, const RunSpec& spec) {
     o.semi_major_axis = {0, 1};
     o.eccentricity = {0, 0.01 + 0.001 * std::sin(t)};
     ts.append(o);
-    io::DiagnosticsRow d;
+    Conserved d;
     d.time = t;
-    d.energy_total = -0.5e-3 * (1 + 1e-8 * r * r);
+    d.kinetic = -0.5e-3 * (1 + 1e-8 * r * r);
     d.angular_momentum = Vec3(0, 0, 1e-3 * (1 + 1e-13 * r));
     ts.append(d);
   }

@@ -5,7 +5,8 @@
 #include <string>
 
 #include "orbita/core/config.hpp"
-#include "orbita/sim/coupling/coupled_model.hpp"
+#include "orbita/sim/gas_system.hpp"
+#include "orbita/sim/model.hpp"
 
 namespace {
 
@@ -45,8 +46,8 @@ a = 1.0
 
 void expect_restart_identical(const char* scene) {
   Config c1 = Config::parse(scene, "a"), c2 = Config::parse(scene, "b");
-  auto a = sim::coupling::make_coupled_model(c1.root(), UnitSystem{});
-  auto b = sim::coupling::make_coupled_model(c2.root(), UnitSystem{});
+  auto a = sim::make_gas_model(sim::make_gas_system(c1.root()));
+  auto b = sim::make_gas_model(sim::make_gas_system(c2.root()));
   for (int k = 0; k < 5; ++k) a->step(1e9);
   b->restore(a->save());
   for (int k = 0; k < 5; ++k) {
@@ -67,7 +68,7 @@ void expect_restart_identical(const char* scene) {
     EXPECT_EQ(pa.pos[k], pb.pos[k]);
     EXPECT_EQ(pa.vel[k], pb.vel[k]);
   }
-  EXPECT_EQ(a->diagnostics().energy_total(), b->diagnostics().energy_total());
+  EXPECT_EQ(a->diagnostics().total(), b->diagnostics().total());
 }
 
 TEST(CoupledCheckpoint, SelfGravitatingGasRestartsBitIdentically) {

@@ -11,8 +11,8 @@
 #include <cstdio>
 
 #include "orbita/core/config.hpp"
-#include "orbita/sim/coupling/coupled_model.hpp"
-#include "orbita/sim/coupling/coupled_system.hpp"
+#include "orbita/sim/gas_system.hpp"
+#include "orbita/sim/model.hpp"
 
 namespace {
 
@@ -48,7 +48,7 @@ constexpr double kRoundOff = 2.5e-13;
 
 TEST(CloudSinks, CollapseFormsSinksAndAccretionConservesMassAndAngularMomentum) {
   Config cfg = Config::parse(kCloud, "cloud");
-  auto sys = sim::coupling::make_coupled_system(cfg.root());
+  auto sys = sim::make_gas_system(cfg.root());
   cfg.finish();
   const sph::GasState& g0 = sys->gas();
   double M0 = 0, Lscale = 0;
@@ -58,9 +58,9 @@ TEST(CloudSinks, CollapseFormsSinksAndAccretionConservesMassAndAngularMomentum) 
         g0.m[i] * std::hypot(g0.x[i], g0.y[i], g0.z[i]) * std::hypot(g0.vx[i], g0.vy[i], g0.vz[i]);
   }
   // Until the first sink has accreted a few times (or t = 2, ~1.8 free-fall times).
-  while (sys->time() < 2.0 && sys->accretion_ledger().events < 4) sys->step(2.0);
-  const auto& led = sys->accretion_ledger();
-  const PointMasses& s = sys->points();
+  while (sys->time() < 2.0 && sys->accretion_ledger()->events < 4) sys->step(2.0);
+  const auto& led = *sys->accretion_ledger();
+  const PointMasses& s = sys->bodies();
   double M = 0;
   for (double m : sys->gas().m) M += m;
   for (double m : s.mass) M += m;

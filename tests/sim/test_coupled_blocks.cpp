@@ -8,8 +8,8 @@
 #include <cstdio>
 
 #include "orbita/core/config.hpp"
-#include "orbita/sim/coupling/coupled_model.hpp"
-#include "orbita/sim/coupling/coupled_system.hpp"
+#include "orbita/sim/gas_system.hpp"
+#include "orbita/sim/model.hpp"
 
 namespace {
 
@@ -36,8 +36,8 @@ theta = 0.5
 TEST(CoupledBlocks, RestartIsBitIdentical) {
   const std::string scene = evrard(400);
   Config c1 = Config::parse(scene, "a"), c2 = Config::parse(scene, "b");
-  auto a = sim::coupling::make_coupled_system(c1.root());
-  auto b = sim::coupling::make_coupled_system(c2.root());
+  auto a = sim::make_gas_system(c1.root());
+  auto b = sim::make_gas_system(c2.root());
   for (int k = 0; k < 4; ++k) a->step(1e9);
   b->restore(a->save());
   for (int k = 0; k < 4; ++k) {
@@ -45,7 +45,7 @@ TEST(CoupledBlocks, RestartIsBitIdentical) {
     b->step(1e9);
   }
   // The blocks really subdivided (otherwise this would repeat the global-step test).
-  EXPECT_GT(a->integrator().substeps(), 2 * a->steps());
+  EXPECT_GT(a->substeps(), 2 * a->steps());
   EXPECT_EQ(a->time(), b->time());
   const sph::GasState &ga = a->gas(), &gb = b->gas();
   ASSERT_EQ(ga.size(), gb.size());
@@ -55,7 +55,7 @@ TEST(CoupledBlocks, RestartIsBitIdentical) {
     ASSERT_EQ(ga.vz[i], gb.vz[i]) << i;
     ASSERT_EQ(ga.u[i], gb.u[i]) << i;
   }
-  EXPECT_EQ(a->energies().total(), b->energies().total());
+  EXPECT_EQ(a->conserved().total(), b->conserved().total());
 }
 
 // N ~ 1000 to t = 3, energies every 0.1. Bound: the 1 % (Phantom: 5.1e-3 at N = 10^4;
@@ -63,14 +63,14 @@ TEST(CoupledBlocks, RestartIsBitIdentical) {
 // substep below 3/4 (measured ~0.4; the dense core steps ~10x more often than the outskirts).
 TEST(CoupledBlocks, EvrardEnergyConservedWithFewerUpdates) {
   Config cfg = Config::parse(evrard(1000), "evrard");
-  auto sys = sim::coupling::make_coupled_system(cfg.root());
-  const double E0 = sys->energies().total();
+  auto sys = sim::make_gas_system(cfg.root());
+  const double E0 = sys->conserved().total();
   double max_err = 0;
   for (int k = 1; k <= 30; ++k) {
     sys->run_to(0.1 * k);
-    max_err = std::max(max_err, std::abs(sys->energies().total() - E0) / std::abs(E0));
+    max_err = std::max(max_err, std::abs(sys->conserved().total() - E0) / std::abs(E0));
   }
-  const auto& in = sys->integrator();
+  const auto& in = *sys;
   const double n = static_cast<double>(sys->gas().size());
   const double fraction =
       static_cast<double>(in.particle_updates()) / (n * static_cast<double>(in.substeps()));

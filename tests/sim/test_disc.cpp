@@ -10,7 +10,8 @@
 #include "orbita/core/config.hpp"
 #include "orbita/nbody/integrator.hpp"
 #include "orbita/nbody/options.hpp"
-#include "orbita/sim/coupling/coupled_model.hpp"
+#include "orbita/sim/gas_system.hpp"
+#include "orbita/sim/model.hpp"
 
 namespace {
 
@@ -69,7 +70,7 @@ constexpr int kSteps = 100;
 // the bound is round-off accumulated over 100 steps: 1e-12 relative in position.
 TEST(Disc, PassiveGasLeavesThePureNBodyOrbit) {
   Config cfg = Config::parse(disc_scene(1e-3, false), "disc");
-  auto model = sim::coupling::make_coupled_model(cfg.root(), UnitSystem{});
+  auto model = sim::make_gas_model(sim::make_gas_system(cfg.root()));
   Config ref_cfg = Config::parse(disc_scene(1e-3, false), "disc_ref");
   const nbody::Options opts = nbody::parse_options(ref_cfg.root().section("nbody"));
   auto wh = nbody::make_integrator(opts);
@@ -97,9 +98,9 @@ TEST(Disc, PassiveGasLeavesThePureNBodyOrbit) {
 // gives dv ~ G m dt / eps^2 ~ 8e-4 and |da|/a ~ 2 dv / v ~ 1.6e-3, which either bound catches.
 TEST(Disc, SemiMajorAxisChangesSmoothlyWithGas) {
   Config cfg = Config::parse(disc_scene(1e-2, true), "disc");
-  auto model = sim::coupling::make_coupled_model(cfg.root(), UnitSystem{});
+  auto model = sim::make_gas_model(sim::make_gas_system(cfg.root()));
   std::vector<double> a{semi_major_axis(model->bodies())}, jumps;
-  const double E0 = model->diagnostics().energy_total();
+  const double E0 = model->diagnostics().total();
   for (int k = 0; k < kSteps; ++k) {
     model->step(1e9);
     a.push_back(semi_major_axis(model->bodies()));
@@ -109,7 +110,7 @@ TEST(Disc, SemiMajorAxisChangesSmoothlyWithGas) {
   std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
   const double median = sorted[sorted.size() / 2];
   const double worst = *std::max_element(jumps.begin(), jumps.end());
-  const double dE = std::abs(model->diagnostics().energy_total() - E0) / std::abs(E0);
+  const double dE = std::abs(model->diagnostics().total() - E0) / std::abs(E0);
   std::printf("disc: a %.6f -> %.6f, median |da|/a per step %.2e, max %.2e, |dE/E| %.2e\n",
               a.front(), a.back(), median, worst, dE);
   EXPECT_LT(worst, 2e-4);

@@ -3,15 +3,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
-#include "orbita/sim/coupling/coupled_system.hpp"
-#include "orbita/sim/coupling/setups.hpp"
+#include "orbita/sim/gas_system.hpp"
+#include "orbita/sph/gravity_setups.hpp"
 
 namespace {
 
-using namespace orbita::sim::coupling;
+using orbita::sph::evrard_setup;
+using orbita::sph::EvrardParams;
 
-CoupledSystem make_evrard(double n) {
+std::unique_ptr<orbita::sim::GasSystem> make_evrard(double n) {
   orbita::sph::SphOptions o;
   o.eos.type = orbita::sph::EosType::adiabatic;
   o.eos.gamma = 5.0 / 3.0;
@@ -20,10 +22,11 @@ CoupledSystem make_evrard(double n) {
   o.alpha_max = 1.0;
   EvrardParams p;
   p.n = n;
-  CouplingConfig c;
-  c.gravity.enabled = true;
-  c.gravity.tree.theta = 0.5;
-  return CoupledSystem(o, evrard_setup(p, o), c, {});
+  orbita::sim::GasPhysics physics{o};
+  physics.gravity.self_gravity = true;
+  physics.gravity.tree.theta = 0.5;
+  physics.gravity.tree.kernel = o.kernel;
+  return std::make_unique<orbita::sim::GasSystem>(physics, evrard_setup(p, o));
 }
 
 TEST(Evrard, SetupHasTheAnalyticProfile) {
@@ -56,21 +59,21 @@ TEST(Evrard, SetupHasTheAnalyticProfile) {
 // at t ~ 1.0-1.2 (Evrard 1988, fig. 2; Springel 2005): checked in [0.85, 1.35] given the
 // sampling interval of 0.1 and low-resolution softening of the central density peak.
 TEST(Evrard, EnergyConservedAndBounceNearUnitTime) {
-  CoupledSystem sys = make_evrard(1000);
-  const double E0 = sys.energies().total();
-  EXPECT_NEAR(sys.energies().potential, -2.0 / 3.0, 0.05);  // -(2/3) G M^2 / R for rho ∝ 1/r
+  auto sys = make_evrard(1000);
+  const double E0 = sys->conserved().total();
+  EXPECT_NEAR(sys->conserved().potential, -2.0 / 3.0, 0.05);  // -(2/3) G M^2 / R for rho ∝ 1/r
   double t_umax = 0, umax = 0, t_wmin = 0, wmin = 0, max_err = 0;
   for (int k = 1; k <= 30; ++k) {
-    sys.run_to(0.1 * k);
-    const Energies e = sys.energies();
-    if (e.thermal > umax) umax = e.thermal, t_umax = sys.time();
-    if (e.potential < wmin) wmin = e.potential, t_wmin = sys.time();
+    sys->run_to(0.1 * k);
+    const orbita::Conserved e = sys->conserved();
+    if (e.thermal > umax) umax = e.thermal, t_umax = sys->time();
+    if (e.potential < wmin) wmin = e.potential, t_wmin = sys->time();
     max_err = std::max(max_err, std::abs(e.total() - E0) / std::abs(E0));
   }
   std::printf(
       "Evrard N=%zu: max |dE/E| = %.3e, thermal peak t = %.2f, potential minimum t = %.2f, "
       "steps = %llu\n",
-      sys.gas().size(), max_err, t_umax, t_wmin, static_cast<unsigned long long>(sys.steps()));
+      sys->gas().size(), max_err, t_umax, t_wmin, static_cast<unsigned long long>(sys->steps()));
   EXPECT_LT(max_err, 0.01);
   EXPECT_GT(t_umax, 0.85);
   EXPECT_LT(t_umax, 1.35);

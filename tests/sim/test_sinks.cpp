@@ -2,6 +2,7 @@
 // linear momentum and angular momentum (orbital + spin) to round-off.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <random>
 
@@ -10,7 +11,7 @@
 namespace {
 
 using orbita::Vec3;
-using orbita::sim::Sinks;
+using orbita::sim::BodySet;
 using orbita::sph::GasState;
 
 // Random particles in a ball with random velocities (thermal energy through P/rho).
@@ -40,8 +41,14 @@ struct Totals {
   double M;
   Vec3 p, L;
 };
-Totals totals(const GasState& g, const Sinks& s) {
-  Totals t{s.mass(), s.momentum(), s.angular_momentum()};
+Totals totals(const GasState& g, const BodySet& s) {
+  Totals t{0, Vec3::Zero(), Vec3::Zero()};
+  const orbita::PointMasses& b = s.points;
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    t.M += b.mass[k];
+    t.p += b.mass[k] * b.vel[k];
+    t.L += b.mass[k] * b.pos[k].cross(b.vel[k]) + s.spin[k];
+  }
   for (std::size_t i = 0; i < g.size(); ++i) {
     const Vec3 x(g.x[i], g.y[i], g.z[i]), v(g.vx[i], g.vy[i], g.vz[i]);
     t.M += g.m[i];
@@ -57,7 +64,7 @@ constexpr double kRoundOff = 1e-13;
 
 TEST(Sinks, AccretionConservesMassMomentumAngularMomentum) {
   GasState g = random_gas(2000, 1.0, 0.05, 7);
-  Sinks s;
+  BodySet s;
   s.add(1, 0.5, {0.1, -0.05, 0.02}, {0.01, 0.02, -0.03}, Vec3::Zero(), 0.3);
   s.add(2, 0.3, {-0.4, 0.3, 0.1}, {-0.02, 0.0, 0.01}, Vec3::Zero(), 0.25);
   const Totals before = totals(g, s);
@@ -75,7 +82,7 @@ TEST(Sinks, AccretionConservesMassMomentumAngularMomentum) {
 
 TEST(Sinks, UnboundParticlesAreNotAccreted) {
   GasState g = random_gas(500, 0.2, 50.0, 3);  // v ~ 50 >> escape speed sqrt(2 M / r) ~ 3
-  Sinks s;
+  BodySet s;
   s.add(1, 0.1, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 0.3);
   EXPECT_EQ(orbita::sim::accrete(g, s), 0u);
 }
@@ -87,7 +94,7 @@ TEST(Sinks, CreationNeedsDensityConvergenceAndBoundGroup) {
   GasState g = random_gas(500, 0.2, 0.01, 11);
   for (std::size_t i = 0; i < g.size(); ++i) g.rho[i] = 100.0;
   p.rho_threshold = 1000.0;
-  Sinks s;
+  BodySet s;
   EXPECT_EQ(orbita::sim::create_sink(g, s, p, 1), "");  // below the threshold
   p.rho_threshold = 10.0;
   for (std::size_t i = 0; i < g.size(); ++i) g.divv[i] = 1.0;

@@ -4,7 +4,8 @@
 #include <cmath>
 
 #include "disordered_box.hpp"
-#include "orbita/sph/simulation.hpp"
+#include "orbita/sim/gas_system.hpp"
+#include "orbita/sph/setups.hpp"
 
 namespace orbita::sph {
 namespace {
@@ -16,7 +17,7 @@ struct MomentumCheck {
 MomentumCheck net_force(ForceForm form) {
   SphOptions o;
   o.force = form;
-  Simulation sim(o, test::disordered_box(o, 2000, 3));
+  sim::GasSystem sim({o}, test::disordered_box(o, 2000, 3));
   return {test::net_force_fraction(sim.gas())};
 }
 
@@ -46,7 +47,7 @@ TEST(Conservation, LeapfrogConservesEnergyBetterThanEuler) {
     o.viscosity = false;
     o.conductivity = false;
     o.integrator = it;
-    Simulation sim(o, test::disordered_box(o, 2000, 5));
+    sim::GasSystem sim({o}, test::disordered_box(o, 2000, 5));
     const double E0 = sim.conserved().total();
     double worst = 0;
     for (int k = 0; k < 40; ++k) {
@@ -65,7 +66,7 @@ TEST(Conservation, ViscosityAndConductivityConserveEnergy) {
   // Dissipative terms turn kinetic into thermal energy pair by pair; the total changes only by
   // the time-integration error (leapfrog, ~1e-5 relative over 40 steps here; bound 1e-4).
   SphOptions o;
-  Simulation sim(o, test::disordered_box(o, 2000, 9));
+  sim::GasSystem sim({o}, test::disordered_box(o, 2000, 9));
   const double E0 = sim.conserved().total(), K0 = sim.conserved().kinetic;
   for (int k = 0; k < 40; ++k) sim.step(1e9);
   EXPECT_NEAR(sim.conserved().total() / E0, 1.0, 1e-4);
@@ -84,16 +85,15 @@ TEST(Conservation, AngularMomentumInCentralPotential) {
   // total angular momentum is conserved to round-off (~1e-15 per step); bound 1e-12 after 30
   // steps. Energy (with the external potential) to the integration error, bound 1e-4.
   SphOptions o;
-  o.external = ExternalType::point_mass;
-  o.external_mass = 10.0;
-  o.external_softening = 0.0;
+  sim::GasPhysics physics{o};
+  physics.external = {gravity::ExternalType::point_mass, 10.0, 0.0, 1.0};
   UniformParams p;
   p.n = 1000;
   p.u = 0.1;
   p.box = Box{{0.8, -0.2, -0.2}, {1.2, 0.2, 0.2}, {false, false, false}};
   InitialConditions ic = uniform_setup(p, o);
   for (std::size_t i = 0; i < ic.gas.size(); ++i) ic.gas.vy[i] = std::sqrt(10.0 / ic.gas.x[i]);
-  Simulation sim(o, std::move(ic));
+  sim::GasSystem sim(physics, std::move(ic));
   const Conserved c0 = sim.conserved();
   for (int k = 0; k < 30; ++k) sim.step(1e9);
   const Conserved c1 = sim.conserved();

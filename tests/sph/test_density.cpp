@@ -5,7 +5,8 @@
 #include <random>
 
 #include "orbita/kernels/kernels.hpp"
-#include "orbita/sph/simulation.hpp"
+#include "orbita/sim/gas_system.hpp"
+#include "orbita/sph/setups.hpp"
 
 namespace orbita::sph {
 namespace {
@@ -42,7 +43,7 @@ TEST(AdaptiveH, ConvergesOnAPerturbedLattice) {
     ic.gas.y[i] += d(rng);
     ic.gas.z[i] += d(rng);
   }
-  Simulation sim(o, std::move(ic));
+  sim::GasSystem sim({o}, std::move(ic));
   const GasState& g = sim.gas();
   double worst = 0, spread = 0;
   for (std::size_t i = 0; i < g.size(); ++i) {
@@ -65,7 +66,7 @@ TEST(GlobalH, LectureHFollowsMeanDensity) {
   UniformParams p;
   p.n = 2000;
   p.rho = 3.0;
-  Simulation sim(o, uniform_setup(p, o));
+  sim::GasSystem sim({o}, uniform_setup(p, o));
   const GasState& g = sim.gas();
   const double want = o.eta * std::cbrt(g.m[0] / p.rho);
   for (std::size_t i = 0; i < g.size(); ++i) EXPECT_DOUBLE_EQ(g.h[i], g.h[0]);

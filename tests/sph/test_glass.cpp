@@ -5,8 +5,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "orbita/sim/gas_system.hpp"
 #include "orbita/sph/lattice.hpp"
-#include "orbita/sph/simulation.hpp"
+#include "orbita/sph/setups.hpp"
 
 namespace orbita::sph {
 namespace {
@@ -39,7 +40,7 @@ double density_rms(int dim, LatticeType type, double n, int iterations, kernels:
     ic.gas.y = pts.y;
     ic.gas.z = pts.z;
   }
-  Simulation sim(o, std::move(ic));
+  sim::GasSystem sim({o}, std::move(ic));
   const GasState& gs = sim.gas();
   double s1 = 0, s2 = 0;
   for (std::size_t i = 0; i < gs.size(); ++i) {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "orbita/sim/gas_system.hpp"
 #include "orbita/sph/setups.hpp"
-#include "orbita/sph/simulation.hpp"
 
 namespace orbita::sph {
 namespace {
@@ -60,7 +60,7 @@ TEST(StretchedSphere, GlassSphereSphDensityMatchesProfile) {
   }
   SphOptions o;
   finish_particles(ic.gas, 3, o.eta, rho);
-  Simulation sim(o, std::move(ic));
+  sim::GasSystem sim({o}, std::move(ic));
   const GasState& g = sim.gas();
   for (double lo = 0.2; lo < 0.69; lo += 0.1) {
     double sum = 0, want = 0;

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "orbita/sim/gas_system.hpp"
 #include "orbita/sph/setups.hpp"
-#include "orbita/sph/simulation.hpp"
 
 namespace orbita::sph {
 namespace {
@@ -58,7 +58,7 @@ TEST(Gresho, VortexStaysCloseToTheSteadyStateAtTimeOne) {
   o.eos.gamma = 5.0 / 3.0;
   GreshoParams p;
   p.n = 4096;
-  Simulation sim(o, gresho_setup(p, o));
+  sim::GasSystem sim({o}, gresho_setup(p, o));
   const L1 l1_0 = l1_vphi(sim.gas());
   sim.run_to(1.0);
   const L1 l1 = l1_vphi(sim.gas());

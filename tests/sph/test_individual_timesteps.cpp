@@ -8,7 +8,8 @@
 #include <cstdio>
 #include <vector>
 
-#include "orbita/sph/simulation.hpp"
+#include "orbita/sim/gas_system.hpp"
+#include "orbita/sph/setups.hpp"
 
 namespace orbita::sph {
 namespace {
@@ -48,7 +49,7 @@ SedovRun sedov(bool individual, double courant) {
   o.individual_timesteps = individual;
   SedovParams p;
   p.n = 16 * 16 * 16;
-  Simulation sim(o, sedov_setup(p, o));
+  sim::GasSystem sim({o}, sedov_setup(p, o));
   const double E0 = sim.conserved().total();
   SedovRun r;
   std::vector<std::uint64_t> started(64, 0);
@@ -57,7 +58,7 @@ SedovRun sedov(bool individual, double courant) {
     while (sim.time() < t_out) {
       sim.step(t_out);
       r.worst_dE = std::max(r.worst_dE, std::abs(sim.conserved().total() / E0 - 1.0));
-      const auto& h = sim.integrator().bin_histogram();
+      const auto& h = sim.bin_histogram();
       for (std::size_t b = 0; b < h.size(); ++b) started[b] += h[b];
     }
   }

@@ -4,7 +4,8 @@
 #include <cmath>
 #include <random>
 
-#include "orbita/sph/simulation.hpp"
+#include "orbita/sim/gas_system.hpp"
+#include "orbita/sph/setups.hpp"
 
 namespace orbita::sph {
 namespace {
@@ -37,7 +38,7 @@ MomentumRun momentum_drift(bool individual, double courant) {
   SphOptions o;
   o.individual_timesteps = individual;
   o.courant = courant;
-  Simulation sim(o, hot_spot_box(o));
+  sim::GasSystem sim({o}, hot_spot_box(o));
   const Conserved c0 = sim.conserved();
   double scale = 0;
   const GasState& g = sim.gas();
@@ -47,7 +48,7 @@ MomentumRun momentum_drift(bool individual, double courant) {
   for (int k = 1; k <= 10; ++k) {
     while (sim.time() < 0.01 * k) {
       sim.step(0.01 * k);
-      const auto& h = sim.integrator().bin_histogram();
+      const auto& h = sim.bin_histogram();
       for (std::size_t b = 0; b < h.size(); ++b) started[b] += h[b];
     }
   }
@@ -81,8 +82,8 @@ TEST(IndividualTimesteps, SingleBinBlockIsTheGlobalLeapfrogBitForBit) {
   // then be exactly one global KDK step (same operations in the same order).
   SphOptions og, oi;
   oi.individual_timesteps = true;
-  Simulation glob(og, hot_spot_box(og));
-  Simulation ind(oi, hot_spot_box(oi));
+  sim::GasSystem glob({og}, hot_spot_box(og));
+  sim::GasSystem ind({oi}, hot_spot_box(oi));
   // Steps of half the first stable step: below every particle's stable step for these few
   // steps, so the global run takes exactly these steps and the blocks are single-bin.
   const double dt0 = 0.5 * glob.next_dt();

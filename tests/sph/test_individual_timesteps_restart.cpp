@@ -1,44 +1,34 @@
-// Individual time steps: restart from the checkpointed arrays, and the scene keys.
+// Individual time steps: restart from a checkpoint, and the scene keys.
 #include <gtest/gtest.h>
 
 #include "orbita/core/config.hpp"
 #include "orbita/core/errors.hpp"
-#include "orbita/sph/simulation.hpp"
+#include "orbita/sim/gas_system.hpp"
+#include "orbita/sph/setups.hpp"
 
 namespace orbita::sph {
 namespace {
 
-TEST(IndividualTimesteps, RestartFromNamedArraysIsBitIdentical) {
-  // What a checkpoint holds (src/sim/sph_model.cpp, src/sim/coupling/checkpoint.cpp): the ids,
-  // every named_arrays() array (dt_stable included) and the clock. Bins and the integer clock
-  // are rebuilt at each block start, so nothing else may be needed to continue bit for bit.
+TEST(IndividualTimesteps, RestartFromCheckpointIsBitIdentical) {
+  // A checkpoint (src/sim/gas/checkpoint.cpp) holds the ids, every named_arrays() array
+  // (dt_stable included) and the clock. Bins and the integer clock are rebuilt at each block
+  // start, so nothing else may be needed to continue bit for bit.
   SphOptions o;
   o.individual_timesteps = true;
   o.av_switch = ViscositySwitch::cullen_dehnen;  // per-particle alpha with per-particle dt
   SedovParams p;
   p.n = 12 * 12 * 12;
-  Simulation a(o, sedov_setup(p, o));
-  auto advance = [](Simulation& s, int blocks) {
+  sim::GasSystem a({o}, sedov_setup(p, o));
+  auto advance = [](sim::GasSystem& s, int blocks) {
     for (int k = 0; k < blocks; ++k) s.step(s.time() + 0.005);
   };
   advance(a, 4);
   ASSERT_GT(a.substeps(), a.steps());  // several bins were in use
-  GasState saved;
-  saved.id = a.gas().id;
-  for (const auto& [name, arr] : a.gas().named_arrays()) {
-    for (auto& [name2, dst] : saved.named_arrays())
-      if (std::string(name) == name2) *dst = *arr;
-  }
-  const double t = a.time(), dt = a.next_dt();
-  const auto steps = a.steps();
+  const sim::State saved = a.save();
   advance(a, 4);
 
-  Simulation b(o, sedov_setup(p, o));
-  b.gas().id = saved.id;
-  for (auto& [name, dst] : b.gas().named_arrays())
-    for (const auto& [name2, src] : saved.named_arrays())
-      if (std::string(name) == name2) *dst = *src;
-  b.set_clock(t, dt, steps);
+  sim::GasSystem b({o}, sedov_setup(p, o));
+  b.restore(saved);
   advance(b, 4);
   ASSERT_EQ(a.time(), b.time());
   ASSERT_EQ(a.gas().size(), b.gas().size());

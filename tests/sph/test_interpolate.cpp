@@ -4,8 +4,9 @@
 #include <cmath>
 #include <random>
 
+#include "orbita/sim/gas_system.hpp"
 #include "orbita/sph/interpolate.hpp"
-#include "orbita/sph/simulation.hpp"
+#include "orbita/sph/setups.hpp"
 
 namespace orbita::sph {
 namespace {
@@ -19,13 +20,13 @@ TEST(Interpolation, ReproducesConstantAndLinearFieldsInsideALattice) {
   SphOptions o;
   UniformParams p;
   p.n = 4000;
-  Simulation sim(o, uniform_setup(p, o));
+  sim::GasSystem sim({o}, uniform_setup(p, o));
   const GasState& g = sim.gas();
   const std::size_t n = g.size();
   std::vector<double> one(n, 1.0), lin(n);
   for (std::size_t i = 0; i < n; ++i) lin[i] = 2.0 + 3.0 * g.x[i] - 1.5 * g.y[i] + 0.5 * g.z[i];
   Interpolator interp(o.kernel, 3, g.x.data(), g.y.data(), g.z.data(), g.m.data(), g.rho.data(),
-                      g.h.data(), n, sim.box());
+                      g.h.data(), n, sim.hydro().box());
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> u(-0.3, 0.3);
   Candidates c;

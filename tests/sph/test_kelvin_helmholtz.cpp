@@ -6,8 +6,8 @@
 #include <numbers>
 
 #include "orbita/analysis/shear_layer.hpp"
+#include "orbita/sim/gas_system.hpp"
 #include "orbita/sph/setups.hpp"
-#include "orbita/sph/simulation.hpp"
 
 namespace orbita::sph {
 namespace {
@@ -41,7 +41,7 @@ TEST(KelvinHelmholtz, LinearGrowthRateOfTheSmoothLayer) {
   analysis::ShearLayer theory;
   theory.smoothing = p.smoothing;
   const double want = analysis::shear_layer_frequency(theory, k2).imag();
-  Simulation sim(o, kelvin_helmholtz_setup(p, o));
+  sim::GasSystem sim({o}, kelvin_helmholtz_setup(p, o));
   sim.run_to(0.5);
   double st = 0, sl = 0, stt = 0, stl = 0;
   int n = 0;

@@ -7,8 +7,9 @@
 #include <cmath>
 
 #include "orbita/kernels/kernels.hpp"
+#include "orbita/sim/gas_system.hpp"
 #include "orbita/sph/lattice.hpp"
-#include "orbita/sph/simulation.hpp"
+#include "orbita/sph/setups.hpp"
 
 namespace orbita::sph {
 namespace {
@@ -40,7 +41,7 @@ double solver_error(kernels::KernelKind k, double eta, int dim, LatticeType type
   o.h_mode = HMode::adaptive;
   o.self_correction = mode;
   const UniformParams p = periodic_lattice(dim, type);
-  Simulation sim(o, uniform_setup(p, o));
+  sim::GasSystem sim({o}, uniform_setup(p, o));
   const GasState& g = sim.gas();
   double lo = 1e300, hi = -1e300, sum = 0;
   for (std::size_t i = 0; i < g.size(); ++i) {

@@ -6,7 +6,8 @@
 #include <numbers>
 
 #include "orbita/analysis/riemann.hpp"
-#include "orbita/sph/simulation.hpp"
+#include "orbita/sim/gas_system.hpp"
+#include "orbita/sph/setups.hpp"
 
 namespace orbita::sph {
 namespace {
@@ -15,7 +16,7 @@ double sod_l1(SphOptions o, double n = 900) {
   o.eos.gamma = 1.4;
   SodParams p;
   p.n = n;
-  Simulation sim(o, sod_setup(p, o));
+  sim::GasSystem sim({o}, sod_setup(p, o));
   sim.run_to(0.2);
   const analysis::ExactRiemann ex({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4);
   double l1 = 0;
@@ -87,7 +88,7 @@ TEST(Modes, CullenDehnenSwitchStaysOffInSmoothFlow) {
   o.conductivity = false;
   GreshoParams p;
   p.n = 1600;
-  Simulation sim(o, gresho_setup(p, o));
+  sim::GasSystem sim({o}, gresho_setup(p, o));
   sim.run_to(0.1);
   double mean = 0;
   for (double a : sim.gas().alpha) mean += a;
@@ -113,7 +114,7 @@ TEST(Modes, IsothermalSoundSpeed) {
   InitialConditions ic = uniform_setup(p, o);
   for (std::size_t i = 0; i < ic.gas.size(); ++i)
     ic.gas.vx[i] = 1e-4 * std::sin(2 * std::numbers::pi * ic.gas.x[i]);
-  Simulation sim(o, std::move(ic));
+  sim::GasSystem sim({o}, std::move(ic));
   double prev = sim.conserved().kinetic, prev_t = 0;
   double t_min = -1;
   while (sim.time() < 0.4) {
@@ -141,7 +142,7 @@ double gresho_vphi_l1(ViscositySwitch sw, double t_end) {
   o.conductivity = false;
   GreshoParams p;
   p.n = 1600;
-  Simulation sim(o, gresho_setup(p, o));
+  sim::GasSystem sim({o}, gresho_setup(p, o));
   sim.run_to(t_end);
   double l1 = 0;
   int n = 0;

@@ -1,7 +1,8 @@
-// Checkpoint/restart: copying the state arrays and clock into a fresh run continues bit for bit.
+// Checkpoint/restart: a fresh run restored from save() continues bit for bit.
 #include <gtest/gtest.h>
 
-#include "orbita/sph/simulation.hpp"
+#include "orbita/sim/gas_system.hpp"
+#include "orbita/sph/setups.hpp"
 
 namespace orbita::sph {
 namespace {
@@ -12,17 +13,13 @@ TEST(Restart, ContinuesBitIdentically) {
   SodParams p;
   p.n = 450;
   o.eos.gamma = 1.4;
-  Simulation a(o, sod_setup(p, o));
+  sim::GasSystem a({o}, sod_setup(p, o));
   for (int k = 0; k < 30; ++k) a.step(1.0);
-  const GasState saved = a.gas();
-  const double t = a.time(), dt = a.next_dt();
-  const auto steps = a.steps();
+  const sim::State saved = a.save();
   for (int k = 0; k < 30; ++k) a.step(1.0);
 
-  Simulation b(o, sod_setup(p, o));
-  b.gas() = saved;
-  b.set_clock(t, dt, steps);
-  b.hydro().set_global_h(a.hydro().global_h());
+  sim::GasSystem b({o}, sod_setup(p, o));
+  b.restore(saved);
   for (int k = 0; k < 30; ++k) b.step(1.0);
   ASSERT_EQ(a.time(), b.time());
   ASSERT_EQ(a.gas().size(), b.gas().size());
@@ -54,7 +51,7 @@ TEST(Threads, ParallelRunIsBitIdenticalToSerial) {
     o.av_switch = ViscositySwitch::cullen_dehnen;
     SedovParams p;
     p.n = 18 * 18 * 18;
-    Simulation sim(o, sedov_setup(p, o));
+    sim::GasSystem sim({o}, sedov_setup(p, o));
     for (int k = 0; k < 5; ++k) sim.step(1.0);
     omp_set_num_threads(saved);
     return sim.gas();

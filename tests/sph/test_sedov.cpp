@@ -5,7 +5,8 @@
 #include <vector>
 
 #include "orbita/analysis/sedov.hpp"
-#include "orbita/sph/simulation.hpp"
+#include "orbita/sim/gas_system.hpp"
+#include "orbita/sph/setups.hpp"
 
 namespace orbita::sph {
 namespace {
@@ -24,7 +25,7 @@ TEST(Sedov, ShockRadiusAndEnergyConservation) {
   o.courant = 0.06;
   SedovParams p;
   p.n = 16 * 16 * 16;
-  Simulation sim(o, sedov_setup(p, o));
+  sim::GasSystem sim({o}, sedov_setup(p, o));
   const double E0 = sim.conserved().total();
   double worst = 0;
   const double t_end = 0.05;

@@ -11,8 +11,9 @@
 #include "disordered_box.hpp"
 #include "orbita/core/config.hpp"
 #include "orbita/kernels/kernels.hpp"
+#include "orbita/sim/gas_system.hpp"
 #include "orbita/sph/hydro.hpp"
-#include "orbita/sph/simulation.hpp"
+#include "orbita/sph/setups.hpp"
 
 namespace orbita::sph {
 namespace {
@@ -206,7 +207,7 @@ Budget conservation(kernels::SelfCorrection mode, double courant, int steps) {
   o.viscosity = false;
   o.conductivity = false;
   o.courant = courant;
-  Simulation sim(o, test::disordered_box(o, 864, 5));
+  sim::GasSystem sim({o}, test::disordered_box(o, 864, 5));
   const double net = test::net_force_fraction(sim.gas());
   const double E0 = sim.conserved().total();
   double worst = 0;
@@ -246,7 +247,7 @@ TEST(SelfCorrection, RemovesTheWendlandBiasOnAGlass) {
   p.lattice = LatticeType::glass;
   const InitialConditions glass = uniform_setup(p, on);
   auto mean_error = [&](const SphOptions& o) {
-    Simulation sim(o, glass);
+    sim::GasSystem sim({o}, glass);
     double sum = 0;
     for (std::size_t i = 0; i < sim.gas().size(); ++i) sum += sim.gas().rho[i] / p.rho - 1.0;
     return sum / static_cast<double>(sim.gas().size());
@@ -277,7 +278,7 @@ TEST(SelfCorrection, NoneAndAutoWithoutFitAreBitForBit) {
       p.lattice = LatticeType::cubic;
       InitialConditions ic = uniform_setup(p, a);
       for (std::size_t i = 0; i < ic.gas.size(); ++i) ic.gas.vx[i] = 0.1 * std::sin(7.0 * i);
-      Simulation sa(a, ic), sb(b, ic);
+      sim::GasSystem sa({a}, ic), sb({b}, ic);
       sa.step(1e9);
       sb.step(1e9);
       for (std::size_t i = 0; i < sa.gas().size(); ++i) {

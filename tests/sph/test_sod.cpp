@@ -4,7 +4,8 @@
 #include <cmath>
 
 #include "orbita/analysis/riemann.hpp"
-#include "orbita/sph/simulation.hpp"
+#include "orbita/sim/gas_system.hpp"
+#include "orbita/sph/setups.hpp"
 
 namespace orbita::sph {
 namespace {
@@ -20,7 +21,7 @@ SodResult run_sod(SphOptions o, double n) {
   o.eos.gamma = 1.4;
   SodParams p;
   p.n = n;
-  Simulation sim(o, sod_setup(p, o));
+  sim::GasSystem sim({o}, sod_setup(p, o));
   sim.run_to(0.2);
   const ExactRiemann ex({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4);
   const GasState& g = sim.gas();

@@ -8,7 +8,8 @@
 #include <vector>
 
 #include "orbita/analysis/riemann.hpp"
-#include "orbita/sph/simulation.hpp"
+#include "orbita/sim/gas_system.hpp"
+#include "orbita/sph/setups.hpp"
 
 namespace orbita::sph {
 namespace {
@@ -88,7 +89,7 @@ TEST(Sod3D, MatchesExactSolutionAtTimePointTwo) {
   p.dim = 3;
   p.width = 0.09375;  // 6 left / 3 right fcc cells across: wider than 2 x the kernel support
   p.n = 11250;
-  Simulation sim(o, sod_setup(p, o));
+  sim::GasSystem sim({o}, sod_setup(p, o));
   sim.run_to(kTime);
   const ExactRiemann ex({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, kGamma);
   constexpr double dx = 0.02;  // > the right lattice plane spacing (0.015): no empty bins

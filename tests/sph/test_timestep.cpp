@@ -5,8 +5,9 @@
 
 #include <cmath>
 
+#include "orbita/sim/gas_system.hpp"
 #include "orbita/sph/hydro_pair.hpp"
-#include "orbita/sph/simulation.hpp"
+#include "orbita/sph/setups.hpp"
 #include "orbita/sph/timestep.hpp"
 
 namespace orbita::sph {
@@ -54,7 +55,7 @@ TEST(Timestep, StaticLatticeStepIsCourantOverSoundSpeed) {
   o.eos.type = EosType::adiabatic;
   UniformParams p;
   p.n = 4000;
-  Simulation sim(o, uniform_setup(p, o));
+  sim::GasSystem sim({o}, uniform_setup(p, o));
   const GasState& g = sim.gas();
   const double want = o.courant * g.h[0] / g.cs[0];
   EXPECT_NEAR(sim.next_dt() / want, 1.0, 1e-6);  // h and c equal across sites to the h tolerance

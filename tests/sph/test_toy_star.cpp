@@ -6,11 +6,11 @@
 #include <vector>
 
 #include "orbita/analysis/toy_star.hpp"
-#include "orbita/sph/simulation.hpp"
+#include "orbita/sim/gas_system.hpp"
+#include "orbita/sph/setups.hpp"
 
 namespace orbita::sph {
 namespace {
-
 
 TEST(ToyStar, BreathingModeFrequency) {
   // 200 particles, cubic kernel, no viscosity (the flow is smooth), P = rho^2/4, nu = 1,
@@ -23,12 +23,13 @@ TEST(ToyStar, BreathingModeFrequency) {
   o.eos.type = EosType::polytropic;
   o.eos.gamma = 2.0;
   o.eos.K = 0.25;
-  o.external = ExternalType::harmonic;
-  o.external_nu = 1.0;
+  sim::GasPhysics physics{o};
+  physics.external = {gravity::ExternalType::harmonic, 1.0, 0.0, 1.0};
   ToyStarParams p;
   p.n = 200;
   p.amplitude = 0.05;
-  Simulation sim(o, toy_star_setup(p, o));
+  p.nu = 1.0;
+  sim::GasSystem sim(physics, toy_star_setup(p, o));
   auto fitted_A = [&]() {
     const GasState& g = sim.gas();
     double a = 0, b = 0;

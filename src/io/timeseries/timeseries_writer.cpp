@@ -51,9 +51,8 @@ TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& path, const Unit
     m.file = h5::File::open_write(path);
     h5::Group root(m.file);
     h5::Group d = root.open_group("diagnostics");
-    for (const char* n : {"time", "dt", "energy_kinetic", "energy_potential", "energy_thermal",
-                          "energy_total", "momentum", "angular_momentum"})
-      m.diag.emplace(n, Column{ExtendibleDataset(d, n), {}});
+    for (const ConservedField& c : conserved_fields())
+      m.diag.emplace(c.name, Column{ExtendibleDataset(d, c.name), {}});
     const auto times = d.read_doubles("time");
     hsize_t keep = 0;
     while (keep < times.size() && times[keep] <= t_resume) ++keep;
@@ -80,20 +79,14 @@ TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& path, const Unit
       write_units_group(root, u);
       root.create_group("Parameters").attr("resolved_scene_toml", scene_toml);
       h5::Group d = root.create_group("diagnostics");
-      const std::string tl = u.label(dim::time), el = u.label(dim::energy);
-      auto add = [&](const char* n, std::vector<hsize_t> inner, std::string units,
-                     const char* desc) {
-        m.diag.emplace(n, Column{ExtendibleDataset(d, n, std::move(inner), units, desc), {}});
-      };
-      add("time", {}, tl, "Simulated time of the row");
-      add("dt", {}, tl, "Time step taken");
-      add("energy_kinetic", {}, el, "Total kinetic energy");
-      add("energy_potential", {}, el, "Total gravitational potential energy");
-      add("energy_thermal", {}, el, "Total thermal energy of the gas");
-      add("energy_total", {}, el, "Kinetic + potential + thermal energy");
-      add("momentum", {3}, u.label(dim::momentum), "Total linear momentum");
-      add("angular_momentum", {3}, u.label(dim::angular_momentum),
-          "Total angular momentum about the origin");
+      for (const ConservedField& c : conserved_fields()) {
+        std::vector<hsize_t> inner;
+        if (c.components > 1) inner.push_back(static_cast<hsize_t>(c.components));
+        m.diag.emplace(c.name, Column{ExtendibleDataset(d, c.name, std::move(inner), u.label(c.dim),
+                                                        c.description),
+                                      {}});
+      }
+      const std::string tl = u.label(dim::time);
       if (nb > 0) {
         h5::Group o = root.create_group("orbits");
         o.write_strings("names", body_names);
@@ -141,20 +134,13 @@ TimeseriesWriter::~TimeseriesWriter() {
   }
 }
 
-void TimeseriesWriter::append(const DiagnosticsRow& r) {
-  auto& c = impl_->diag;
-  auto put = [&](const char* n, std::initializer_list<double> v) {
-    auto& b = c.at(n).buffer;
-    b.insert(b.end(), v);
-  };
-  put("time", {r.time});
-  put("dt", {r.dt});
-  put("energy_kinetic", {r.energy_kinetic});
-  put("energy_potential", {r.energy_potential});
-  put("energy_thermal", {r.energy_thermal});
-  put("energy_total", {r.energy_total});
-  put("momentum", {r.momentum.x(), r.momentum.y(), r.momentum.z()});
-  put("angular_momentum", {r.angular_momentum.x(), r.angular_momentum.y(), r.angular_momentum.z()});
+void TimeseriesWriter::append(const Conserved& r) {
+  double v[3];
+  for (const ConservedField& f : conserved_fields()) {
+    f.get(r, v);
+    auto& b = impl_->diag.at(f.name).buffer;
+    b.insert(b.end(), v, v + f.components);
+  }
   ++impl_->diag_rows;
   impl_->maybe_flush();
 }

@@ -1,4 +1,5 @@
 // Accretion of bound gas inside the accretion radius (Bate, Bonnell & Price 1995, sec. 2.3).
+#include <algorithm>
 #include <cmath>
 
 #include "orbita/sim/sinks.hpp"
@@ -9,12 +10,12 @@ namespace {
 
 // Adds particle j to point k, conserving mass, momentum and angular momentum (spin absorbs the
 // orbital angular momentum about the new centre of mass).
-void absorb(const sph::GasState& g, std::size_t j, PointMasses& p, std::size_t k, Vec3* spin) {
+void absorb(const sph::GasState& g, std::size_t j, PointMasses& p, std::size_t k, Vec3& spin) {
   const double M = p.mass[k], m = g.m[j], Mn = M + m;
   const Vec3 xj(g.x[j], g.y[j], g.z[j]), vj(g.vx[j], g.vy[j], g.vz[j]);
   const Vec3 x = p.pos[k], v = p.vel[k];
   const Vec3 xn = (M * x + m * xj) / Mn, vn = (M * v + m * vj) / Mn;
-  if (spin) *spin += M * (x - xn).cross(v - vn) + m * (xj - xn).cross(vj - vn);
+  spin += M * (x - xn).cross(v - vn) + m * (xj - xn).cross(vj - vn);
   p.mass[k] = Mn;
   p.pos[k] = xn;
   p.vel[k] = vn;
@@ -22,15 +23,16 @@ void absorb(const sph::GasState& g, std::size_t j, PointMasses& p, std::size_t k
 
 }  // namespace
 
-std::size_t accrete_onto(sph::GasState& g, PointMasses& points, const std::vector<double>& r_acc,
-                         std::vector<Vec3>* spin, double G) {
+std::size_t accrete(sph::GasState& g, BodySet& bodies, double G) {
+  PointMasses& points = bodies.points;
+  const std::vector<double>& r_acc = bodies.accretion_radius;
   const std::size_t n = g.size(), np = points.size();
   if (np == 0 || n == 0) return 0;
   std::vector<char> remove(n, 0);
   std::size_t count = 0;
   for (std::size_t j = 0; j < n; ++j) {
     const Vec3 xj(g.x[j], g.y[j], g.z[j]), vj(g.vx[j], g.vy[j], g.vz[j]);
-    // The nearest point whose radius contains j and to which j is bound.
+    // The nearest body whose radius contains j and to which j is bound.
     std::size_t best = np;
     double best_r = INFINITY;
     for (std::size_t k = 0; k < np; ++k) {
@@ -43,16 +45,12 @@ std::size_t accrete_onto(sph::GasState& g, PointMasses& points, const std::vecto
       if (e < 0) best = k, best_r = r;
     }
     if (best == np) continue;
-    absorb(g, j, points, best, spin ? &(*spin)[best] : nullptr);
+    absorb(g, j, points, best, bodies.spin[best]);
     remove[j] = 1;
     ++count;
   }
   if (count) remove_gas(g, remove);
   return count;
-}
-
-std::size_t accrete(sph::GasState& g, Sinks& sinks, double G) {
-  return accrete_onto(g, sinks.points, sinks.radius, &sinks.spin, G);
 }
 
 }  // namespace orbita::sim

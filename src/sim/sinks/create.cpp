@@ -49,7 +49,7 @@ GroupEnergies energies(const sph::GasState& g, const std::vector<std::size_t>& g
 
 }  // namespace
 
-std::string create_sink(sph::GasState& g, Sinks& sinks, const SinkParams& p, std::uint64_t id) {
+std::string create_sink(sph::GasState& g, BodySet& sinks, const SinkParams& p, std::uint64_t id) {
   const std::size_t n = g.size();
   std::vector<std::size_t> cand;
   for (std::size_t i = 0; i < n; ++i)
@@ -62,7 +62,7 @@ std::string create_sink(sph::GasState& g, Sinks& sinks, const SinkParams& p, std
     const Vec3 xi(g.x[i], g.y[i], g.z[i]);
     bool near_sink = false;  // (2)
     for (std::size_t k = 0; k < sinks.size(); ++k)
-      if ((sinks.points.pos[k] - xi).norm() < 2.0 * std::max(p.radius, sinks.radius[k]))
+      if ((sinks.points.pos[k] - xi).norm() < 2.0 * std::max(p.radius, sinks.accretion_radius[k]))
         near_sink = true;
     if (near_sink) continue;
     std::vector<std::size_t> grp;

@@ -1,3 +1,6 @@
+// [setup]: the type and the parameters of each setup, read from the scene.
+#include "orbita/core/errors.hpp"
+#include "orbita/sph/gravity_setups.hpp"
 #include "orbita/sph/setups.hpp"
 
 namespace orbita::sph {
@@ -9,71 +12,86 @@ LatticeType read_lattice(Section& s, const char* fallback) {
                                 {"glass", LatticeType::glass}});
 }
 
-namespace {
-enum class SetupType { uniform, sod, sedov, toy_star, kelvin_helmholtz, gresho };
-}  // namespace
+SetupType read_setup_type(Section& s) {
+  return s.choice<SetupType>("type", "uniform",
+                             {{"uniform", SetupType::uniform},
+                              {"sod", SetupType::sod},
+                              {"sedov", SetupType::sedov},
+                              {"toy_star", SetupType::toy_star},
+                              {"kelvin_helmholtz", SetupType::kelvin_helmholtz},
+                              {"gresho", SetupType::gresho},
+                              {"evrard", SetupType::evrard},
+                              {"cloud", SetupType::cloud},
+                              {"disc", SetupType::disc}});
+}
 
-InitialConditions make_initial_conditions(Section s, const SphOptions& o) {
-  const SetupType type = s.choice<SetupType>("type", "uniform",
-                                             {{"uniform", SetupType::uniform},
-                                              {"sod", SetupType::sod},
-                                              {"sedov", SetupType::sedov},
-                                              {"toy_star", SetupType::toy_star},
-                                              {"kelvin_helmholtz", SetupType::kelvin_helmholtz},
-                                              {"gresho", SetupType::gresho}});
-  const Bounds count{1.0, 1e9, false, false};
-  switch (type) {
-    case SetupType::sod: {
-      SodParams p;
-      p.n = static_cast<double>(s.integer("n_particles", static_cast<std::int64_t>(p.n), count));
-      p.rho_l = s.number("rho_left", p.rho_l, Bounds::positive());
-      p.P_l = s.number("P_left", p.P_l, Bounds::positive());
-      p.rho_r = s.number("rho_right", p.rho_r, Bounds::positive());
-      p.P_r = s.number("P_right", p.P_r, Bounds::positive());
-      p.dim = static_cast<int>(s.integer("dim", p.dim, Bounds::between(1, 3)));
-      if (p.dim == 2) s.fail("dim", "must be 1 (line) or 3 (tube)");
-      if (p.dim == 3) {
-        p.width = s.number("width", p.width, Bounds::positive());
-        p.lattice = read_lattice(s, "close_packed");
-      }
-      return sod_setup(p, o);
-    }
-    case SetupType::sedov: {
-      SedovParams p;
-      p.n = static_cast<double>(s.integer("n_particles", static_cast<std::int64_t>(p.n), count));
-      p.energy = s.number("energy", p.energy, Bounds::positive());
-      p.rho = s.number("rho", p.rho, Bounds::positive());
-      p.pressure = s.number("pressure", p.pressure, Bounds::positive());
-      p.lattice = read_lattice(s, "cubic");
-      return sedov_setup(p, o);
-    }
-    case SetupType::toy_star: {
-      ToyStarParams p;
-      p.n = static_cast<double>(s.integer("n_particles", static_cast<std::int64_t>(p.n), count));
-      p.radius = s.number("radius", p.radius, Bounds::positive());
-      p.amplitude = s.number("amplitude", p.amplitude, Bounds::any());
-      return toy_star_setup(p, o);
-    }
-    case SetupType::kelvin_helmholtz: {
-      KelvinHelmholtzParams p;
-      p.n = static_cast<double>(s.integer("n_particles", static_cast<std::int64_t>(p.n), count));
-      p.amplitude = s.number("amplitude", p.amplitude, Bounds::any());
-      p.pressure = s.number("pressure", p.pressure, Bounds::positive());
-      p.smoothing = s.number("smoothing", p.smoothing, Bounds::non_negative());
-      return kelvin_helmholtz_setup(p, o);
-    }
-    case SetupType::gresho: {
-      GreshoParams p;
-      p.n = static_cast<double>(s.integer("n_particles", static_cast<std::int64_t>(p.n), count));
-      p.lattice = read_lattice(s, "close_packed");
-      return gresho_setup(p, o);
-    }
-    case SetupType::uniform:
-      break;
+bool is_gravity_setup(SetupType t) {
+  return t == SetupType::evrard || t == SetupType::cloud || t == SetupType::disc;
+}
+
+namespace {
+
+double particle_count(Section& s, double fallback, double at_least = 1) {
+  return static_cast<double>(s.integer("n_particles", static_cast<std::int64_t>(fallback),
+                                       Bounds{at_least, 1e9, false, false}));
+}
+
+InitialConditions sod(Section& s, const SphOptions& o) {
+  SodParams p;
+  p.n = particle_count(s, p.n);
+  p.rho_l = s.number("rho_left", p.rho_l, Bounds::positive());
+  p.P_l = s.number("P_left", p.P_l, Bounds::positive());
+  p.rho_r = s.number("rho_right", p.rho_r, Bounds::positive());
+  p.P_r = s.number("P_right", p.P_r, Bounds::positive());
+  p.dim = static_cast<int>(s.integer("dim", p.dim, Bounds::between(1, 3)));
+  if (p.dim == 2) s.fail("dim", "must be 1 (line) or 3 (tube)");
+  if (p.dim == 3) {
+    p.width = s.number("width", p.width, Bounds::positive());
+    p.lattice = read_lattice(s, "close_packed");
   }
+  return sod_setup(p, o);
+}
+
+InitialConditions sedov(Section& s, const SphOptions& o) {
+  SedovParams p;
+  p.n = particle_count(s, p.n);
+  p.energy = s.number("energy", p.energy, Bounds::positive());
+  p.rho = s.number("rho", p.rho, Bounds::positive());
+  p.pressure = s.number("pressure", p.pressure, Bounds::positive());
+  p.lattice = read_lattice(s, "cubic");
+  return sedov_setup(p, o);
+}
+
+InitialConditions toy_star(Section& s, const SphOptions& o, const SetupContext& ctx) {
+  ToyStarParams p;
+  p.n = particle_count(s, p.n);
+  p.radius = s.number("radius", p.radius, Bounds::positive());
+  p.amplitude = s.number("amplitude", p.amplitude, Bounds::any());
+  if (!ctx.harmonic_nu) s.fail("type", "the toy_star setup needs [external] type = \"harmonic\"");
+  p.nu = *ctx.harmonic_nu;
+  return toy_star_setup(p, o);
+}
+
+InitialConditions kelvin_helmholtz(Section& s, const SphOptions& o) {
+  KelvinHelmholtzParams p;
+  p.n = particle_count(s, p.n);
+  p.amplitude = s.number("amplitude", p.amplitude, Bounds::any());
+  p.pressure = s.number("pressure", p.pressure, Bounds::positive());
+  p.smoothing = s.number("smoothing", p.smoothing, Bounds::non_negative());
+  return kelvin_helmholtz_setup(p, o);
+}
+
+InitialConditions gresho(Section& s, const SphOptions& o) {
+  GreshoParams p;
+  p.n = particle_count(s, p.n);
+  p.lattice = read_lattice(s, "close_packed");
+  return gresho_setup(p, o);
+}
+
+InitialConditions uniform(Section& s, const SphOptions& o) {
   UniformParams p;
   p.dim = static_cast<int>(s.integer("dim", 3, Bounds::between(1, 3)));
-  p.n = static_cast<double>(s.integer("n_particles", static_cast<std::int64_t>(p.n), count));
+  p.n = particle_count(s, p.n);
   p.rho = s.number("rho", p.rho, Bounds::positive());
   p.u = s.number("u", p.u, Bounds::positive());
   p.lattice = read_lattice(s, "close_packed");
@@ -86,6 +104,77 @@ InitialConditions make_initial_conditions(Section s, const SphOptions& o) {
     if (a < p.dim && !(hi[a] > lo[a])) s.fail("box_hi", "must exceed box_lo on every axis");
   }
   return uniform_setup(p, o);
+}
+
+InitialConditions evrard(Section& s, const SphOptions& o) {
+  EvrardParams p;
+  // Fewer particles than about one kernel's neighbours (~58 at eta 1.2) make no SPH sphere (the
+  // glass cannot relax, the h iteration cannot converge): refused at the key.
+  p.n = particle_count(s, p.n, 64);
+  p.mass = s.number("mass", p.mass, Bounds::positive());
+  p.radius = s.number("radius", p.radius, Bounds::positive());
+  p.u0 = s.number("u0", p.u0, Bounds::positive());
+  p.lattice = read_lattice(s, "glass");
+  return evrard_setup(p, o);
+}
+
+InitialConditions cloud(Section& s, SphOptions& o) {
+  CloudParams p;
+  p.n = particle_count(s, p.n);
+  p.mass = s.number("mass", p.mass, Bounds::positive());
+  p.radius = s.number("radius", p.radius, Bounds::positive());
+  p.alpha = s.number("alpha_thermal", p.alpha, Bounds::positive());
+  p.beta = s.number("beta_rotation", p.beta, Bounds::non_negative());
+  p.amplitude = s.number("amplitude", p.amplitude, Bounds::between(0.0, 0.9));
+  if (o.eos.type != EosType::isothermal && o.eos.type != EosType::barotropic)
+    s.fail("type", "the cloud setup needs [eos] type = \"isothermal\" or \"barotropic\"");
+  o.eos.cs = cloud_sound_speed(p);
+  return cloud_setup(p, o);
+}
+
+InitialConditions disc(Section& s, SphOptions& o, const SetupContext& ctx) {
+  DiscParams p;
+  p.n = particle_count(s, p.n);
+  p.disc_mass = s.number("disc_mass", p.disc_mass, Bounds::non_negative());
+  p.r_in = s.number("r_in", p.r_in, Bounds::positive());
+  p.r_out = s.number("r_out", p.r_out, Bounds::positive());
+  p.p = s.number("p", p.p, Bounds::any());
+  p.aspect_ratio = s.number("aspect_ratio", p.aspect_ratio, Bounds::positive());
+  p.r0 = s.number("r0", p.r0, Bounds::positive());
+  p.alpha_ss = s.number("alpha_ss", p.alpha_ss, Bounds::non_negative());
+  p.seed = static_cast<std::uint64_t>(s.integer("seed", 1, Bounds::non_negative()));
+  if (o.eos.type != EosType::locally_isothermal)
+    s.fail(
+        "type",
+        "the disc setup needs [eos] type = \"locally_isothermal\" (cs is set from aspect_ratio)");
+  if (!ctx.star_mass) s.fail("type", "the disc setup needs the star as the first [[bodies]] entry");
+  return disc_setup(p, *ctx.star_mass, o);
+}
+
+}  // namespace
+
+InitialConditions make_initial_conditions(Section s, SphOptions& o, const SetupContext& ctx) {
+  switch (read_setup_type(s)) {
+    case SetupType::sod:
+      return sod(s, o);
+    case SetupType::sedov:
+      return sedov(s, o);
+    case SetupType::toy_star:
+      return toy_star(s, o, ctx);
+    case SetupType::kelvin_helmholtz:
+      return kelvin_helmholtz(s, o);
+    case SetupType::gresho:
+      return gresho(s, o);
+    case SetupType::evrard:
+      return evrard(s, o);
+    case SetupType::cloud:
+      return cloud(s, o);
+    case SetupType::disc:
+      return disc(s, o, ctx);
+    case SetupType::uniform:
+      break;
+  }
+  return uniform(s, o);
 }
 
 }  // namespace orbita::sph

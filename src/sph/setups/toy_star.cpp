@@ -8,9 +8,7 @@ namespace orbita::sph {
 InitialConditions toy_star_setup(const ToyStarParams& p, const SphOptions& o) {
   if (o.eos.type != EosType::polytropic)
     throw InputError("toy_star setup needs a polytropic EOS ([eos] type = \"polytropic\")");
-  if (o.external != ExternalType::harmonic)
-    throw InputError("toy_star setup needs [external] type = \"harmonic\"");
-  const double g1 = o.eos.gamma - 1.0, nu2 = o.external_nu * o.external_nu, R = p.radius;
+  const double g1 = o.eos.gamma - 1.0, nu2 = p.nu * p.nu, R = p.radius;
   auto density = [&](double x) {
     const double s = g1 * nu2 * (R * R - x * x) / (2.0 * o.eos.K * o.eos.gamma);
     return s > 0 ? std::pow(s, 1.0 / g1) : 0.0;

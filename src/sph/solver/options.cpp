@@ -84,16 +84,6 @@ SphOptions read_options(Section root, int dim) {
               "individual time steps need a per-particle h ([sph] h_mode adaptive or evolved)");
   }
 
-  Section x = root.section("external");
-  o.external = x.choice<ExternalType>("type", "none",
-                                      {{"none", ExternalType::none},
-                                       {"point_mass", ExternalType::point_mass},
-                                       {"harmonic", ExternalType::harmonic}});
-  if (o.external == ExternalType::point_mass) {
-    o.external_mass = x.number("mass", 1.0, Bounds::positive());
-    o.external_softening = x.number("softening", 0.0, Bounds::non_negative());
-  }
-  if (o.external == ExternalType::harmonic) o.external_nu = x.number("nu", 1.0, Bounds::positive());
   return o;
 }
 

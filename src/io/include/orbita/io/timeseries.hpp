@@ -7,16 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "orbita/core/conserved.hpp"
 #include "orbita/core/particles.hpp"
 #include "orbita/core/units.hpp"
 
 namespace orbita::io {
-
-struct DiagnosticsRow {
-  double time = 0, dt = 0;
-  double energy_kinetic = 0, energy_potential = 0, energy_thermal = 0, energy_total = 0;
-  Vec3 momentum = Vec3::Zero(), angular_momentum = Vec3::Zero();
-};
 
 // One row of /orbits: per body position, velocity and osculating elements (heliocentric about
 // body 0, or about the system's centre of mass for a single body).
@@ -39,7 +34,7 @@ class TimeseriesWriter {
   TimeseriesWriter(const TimeseriesWriter&) = delete;
   TimeseriesWriter& operator=(const TimeseriesWriter&) = delete;
 
-  void append(const DiagnosticsRow& d);
+  void append(const Conserved& d);
   void append(const OrbitsRow& o);  // bodies must match the names given at creation
   void flush();
   std::size_t rows() const;

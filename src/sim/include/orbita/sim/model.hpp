@@ -1,31 +1,23 @@
 #pragma once
-// A Model is one kind of simulation (N-body only; SPH gas with optional self-gravity and point
-// masses). The run driver (run.hpp) owns time-stepping policy, output, progress and checkpoints;
-// a Model only knows its physics. All state needed to continue a run is in save()/restore().
-#include <cstdint>
-#include <map>
+// A Model is one kind of simulation: point masses alone (N-body), or gas with what acts on it
+// (the gas driver, gas_system.hpp). The run driver (run.hpp) owns time-stepping policy, output,
+// progress and checkpoints; a Model only knows its physics. All state needed to continue a run is
+// in save()/restore().
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "orbita/core/config.hpp"
+#include "orbita/core/conserved.hpp"
 #include "orbita/core/domain.hpp"
 #include "orbita/core/particles.hpp"
 #include "orbita/core/timer.hpp"
 #include "orbita/core/units.hpp"
+#include "orbita/sim/state.hpp"
 
 namespace orbita::sim {
 
-// Conserved quantities of the whole system, synchronised to time().
-struct Diagnostics {
-  double time = 0, dt = 0;
-  double energy_kinetic = 0, energy_potential = 0, energy_thermal = 0;
-  Vec3 momentum = Vec3::Zero();
-  Vec3 angular_momentum = Vec3::Zero();
-  double energy_total() const { return energy_kinetic + energy_potential + energy_thermal; }
-};
-
-using State = std::map<std::string, std::vector<double>>;
+class GasSystem;
 
 class Model {
  public:
@@ -42,7 +34,8 @@ class Model {
   virtual PointMasses bodies() const { return {}; }
   // The simulated region (bounds, periodic axes, dimension), written into every snapshot header.
   virtual Domain domain() const { return {}; }
-  virtual Diagnostics diagnostics() const = 0;
+  // Conserved quantities of the whole system, synchronised to time().
+  virtual Conserved diagnostics() const = 0;
   // Human-readable events since the last call (collisions, ejections, sinks formed...).
   virtual std::vector<std::string> take_messages() { return {}; }
   virtual const PhaseTimers& timers() const = 0;
@@ -52,11 +45,13 @@ class Model {
   virtual void restore(const State& state) = 0;
 };
 
-// Builds the model a scene describes (reads its keys; unknown keys are caught by Config::finish).
+// Builds the model a scene describes (reads its keys; unknown keys are caught by Config::finish):
+// the gas model for scenes with [sph] or [setup], the N-body model otherwise.
 std::unique_ptr<Model> make_model(Section root, const UnitSystem& units);
 
-// Builders for each kind, chosen by make_model.
-std::unique_ptr<Model> make_nbody_model(Section root, const UnitSystem& units);
-std::unique_ptr<Model> make_sph_model(Section root, const UnitSystem& units);
+std::unique_ptr<Model> make_nbody_model(Section root);
+// The gas driver a gas scene describes, and the Model around one.
+std::unique_ptr<GasSystem> make_gas_system(Section root);
+std::unique_ptr<Model> make_gas_model(std::unique_ptr<GasSystem> sys);
 
 }  // namespace orbita::sim

@@ -25,8 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "orbita/core/particles.hpp"
-#include "orbita/core/vec3.hpp"
+#include "orbita/sim/bodies.hpp"
 #include "orbita/sph/gas_state.hpp"
 
 namespace orbita::sim {
@@ -37,34 +36,25 @@ struct SinkParams {
   double G = 1.0;
 };
 
-// Sinks as point masses plus their spins (intrinsic angular momentum) and accretion radii.
-struct Sinks {
-  PointMasses points;
-  std::vector<Vec3> spin;
-  std::vector<double> radius;
-
-  std::size_t size() const { return points.size(); }
-  void add(std::uint64_t id, double m, const Vec3& x, const Vec3& v, const Vec3& s, double r);
-  // Total mass, momentum and angular momentum (about the origin, including spins).
-  double mass() const;
-  Vec3 momentum() const;
-  Vec3 angular_momentum() const;
-};
-
 // Removes the gas particles with remove[i] != 0 (every array of GasState, order preserved).
 void remove_gas(sph::GasState& g, const std::vector<char>& remove);
 
 // Tests the creation criteria and creates at most one sink (the densest candidate that passes),
 // removing its gas. Returns a description of the sink made, or "" when none was.
-std::string create_sink(sph::GasState& g, Sinks& sinks, const SinkParams& p, std::uint64_t id);
+std::string create_sink(sph::GasState& g, BodySet& bodies, const SinkParams& p, std::uint64_t id);
 
-// Accretes bound gas inside the sinks' radii. Returns the number of particles accreted.
-std::size_t accrete(sph::GasState& g, Sinks& sinks, double G = 1.0);
+// Accretes bound gas inside the bodies' accretion radii onto the nearest such body (stars,
+// planets and sinks alike). Returns the number of particles accreted.
+std::size_t accrete(sph::GasState& g, BodySet& bodies, double G = 1.0);
 
-// Same accretion onto plain point masses (stars, planets) with accretion radii r_acc and no spin
-// bookkeeping beyond the returned spin change (added to `spin` if not null). Mass, momentum and
-// centre of mass are updated as above.
-std::size_t accrete_onto(sph::GasState& g, PointMasses& points, const std::vector<double>& r_acc,
-                         std::vector<Vec3>* spin, double G = 1.0);
+// The accretion and sink-creation passes of a run: the largest change of the total mass and of
+// the total angular momentum (gas orbital + bodies orbital + spins, about the origin) across any
+// one pass, which conserve both exactly up to round-off.
+struct AccretionLedger {
+  std::uint64_t events = 0;    // passes that removed gas (accretion or sink creation)
+  std::uint64_t accreted = 0;  // gas particles removed
+  double max_mass_change = 0;  // |M_after - M_before|
+  double max_L_change = 0;     // |L_after - L_before|
+};
 
 }  // namespace orbita::sim

@@ -15,7 +15,6 @@ enum class HMode { global, evolved, adaptive };
 enum class ForceForm { symmetric, lecture };
 enum class ViscositySwitch { none, morris_monaghan, cullen_dehnen };
 enum class IntegratorType { leapfrog, euler };
-enum class ExternalType { none, point_mass, harmonic };
 
 struct SphOptions {
   int dim = 3;
@@ -43,11 +42,9 @@ struct SphOptions {
   bool individual_timesteps = false;
   int max_bins = 24;
   int bin_difference = 2;
-  ExternalType external = ExternalType::none;
-  double external_mass = 1.0, external_softening = 0.0, external_nu = 1.0;
 };
 
-// Reads [sph], [eos], [integrator] and [external] from the scene root.
+// Reads [sph], [eos] and [integrator] from the scene root.
 SphOptions read_options(Section root, int dim);
 
 }  // namespace orbita::sph

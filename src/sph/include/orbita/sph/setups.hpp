@@ -1,8 +1,8 @@
 #pragma once
 // Initial conditions for the standard SPH tests. Each setup returns the particles, the box and
 // the dimension; h starts at eta (m/rho)^(1/d) of the intended density. Equal-mass particles.
-#include <complex>
 #include <functional>
+#include <optional>
 
 #include "orbita/core/config.hpp"
 #include "orbita/sph/box.hpp"
@@ -54,6 +54,7 @@ InitialConditions sedov_setup(const SedovParams& p, const SphOptions& o);
 // static profile rho^(gamma-1) = (gamma-1) nu^2 (R^2 - x^2) / (2 K gamma), perturbed by v = A x.
 struct ToyStarParams {
   double n = 200, radius = 1.0, amplitude = 0.05;
+  double nu = 1.0;  // of the harmonic potential the star sits in
 };
 InitialConditions toy_star_setup(const ToyStarParams& p, const SphOptions& o);
 
@@ -101,9 +102,32 @@ LatticePoints power_law_sphere(const SphereParams& p, double slope);
 // Reads the key `lattice` = "cubic" | "close_packed" | "glass" of a [setup] section.
 LatticeType read_lattice(Section& s, const char* fallback);
 
-// Reads [setup] type = "uniform" | "sod" | "sedov" | "toy_star" | "kelvin_helmholtz" | "gresho"
-// and its parameters (n_particles, ...).
-InitialConditions make_initial_conditions(Section setup, const SphOptions& o);
+// What a setup may need from the rest of the scene.
+struct SetupContext {
+  std::optional<double> star_mass;    // mass of body 0 (the disc's star), if there are bodies
+  std::optional<double> harmonic_nu;  // the [external] harmonic potential's nu, if any
+};
+
+enum class SetupType {
+  uniform,
+  sod,
+  sedov,
+  toy_star,
+  kelvin_helmholtz,
+  gresho,
+  evrard,
+  cloud,
+  disc
+};
+// Reads [setup] type (default "uniform").
+SetupType read_setup_type(Section& setup);
+// The setups meant to run with self-gravity or point masses (gravity_setups.hpp).
+bool is_gravity_setup(SetupType t);
+
+// Reads [setup] (its type and parameters: n_particles, ...) and makes the particles. Setups that
+// fix part of the physics set it in `o`: the cloud's sound speed; the disc's locally isothermal
+// EOS and viscosity.
+InitialConditions make_initial_conditions(Section setup, SphOptions& o, const SetupContext& ctx);
 
 // Sets ids 0..n-1, zero accelerations and h = eta (m_i/rho_i)^(1/d) with the given densities.
 void finish_particles(GasState& g, int dim, double eta, const std::vector<double>& rho);

@@ -1,0 +1,98 @@
+// The gas driver's checkpoint: the gas arrays (with the per-particle state that outlives a
+// step, dt_stable), the clock, the bodies and what each operator keeps. The integer block clocks
+// are rebuilt at each block start.
+#include <fmt/format.h>
+
+#include "orbita/core/errors.hpp"
+#include "orbita/sim/gas_system.hpp"
+
+namespace orbita::sim {
+
+namespace {
+
+constexpr std::size_t kBodyRow = 16;  // id, mass, radius, pos, vel, acc, spin, accretion radius
+
+const std::vector<double>& entry(const State& st, const std::string& key) {
+  const auto it = st.find(key);
+  if (it == st.end()) throw InputError("checkpoint lacks '" + key + "'");
+  return it->second;
+}
+
+std::vector<double> body_rows(const BodySet& b) {
+  std::vector<double> rows;
+  const PointMasses& p = b.points;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const double row[kBodyRow] = {static_cast<double>(p.id[k]),
+                                  p.mass[k],
+                                  p.radius[k],
+                                  p.pos[k].x(),
+                                  p.pos[k].y(),
+                                  p.pos[k].z(),
+                                  p.vel[k].x(),
+                                  p.vel[k].y(),
+                                  p.vel[k].z(),
+                                  p.acc[k].x(),
+                                  p.acc[k].y(),
+                                  p.acc[k].z(),
+                                  b.spin[k].x(),
+                                  b.spin[k].y(),
+                                  b.spin[k].z(),
+                                  b.accretion_radius[k]};
+    rows.insert(rows.end(), std::begin(row), std::end(row));
+  }
+  return rows;
+}
+
+// Bodies from their rows; those of the run's initial set keep their names, new ones (sinks) are
+// named by id.
+BodySet bodies_from_rows(const std::vector<double>& rows, const PointMasses& initial) {
+  if (rows.size() % kBodyRow) throw InputError("checkpoint bodies are malformed");
+  BodySet b;
+  for (std::size_t r = 0; r < rows.size() / kBodyRow; ++r) {
+    const double* p = &rows[r * kBodyRow];
+    const auto id = static_cast<std::uint64_t>(p[0]);
+    std::string name = "sink" + std::to_string(id);
+    for (std::size_t k = 0; k < initial.size(); ++k)
+      if (initial.id[k] == id) name = initial.name[k];
+    b.points.add(name, p[1], p[2], {p[3], p[4], p[5]}, {p[6], p[7], p[8]});
+    b.points.id.back() = id;
+    b.points.acc.back() = {p[9], p[10], p[11]};
+    b.spin.push_back({p[12], p[13], p[14]});
+    b.accretion_radius.push_back(p[15]);
+  }
+  return b;
+}
+
+}  // namespace
+
+State GasSystem::save() const {
+  State st;
+  for (const auto& [name, a] : gas_.named_arrays()) st[std::string("sph_") + name] = *a;
+  st["sph_id"] = std::vector<double>(gas_.id.begin(), gas_.id.end());
+  st["clock"] = {time_, static_cast<double>(steps_), hydro_->global_h()};
+  if (bodies_.size() > 0 || ledger_) st["bodies"] = body_rows(bodies_);
+  for (const auto& op : operators_) op->save(st);
+  return st;
+}
+
+void GasSystem::restore(const State& st) {
+  const std::vector<double>& ids = entry(st, "sph_id");
+  gas_.resize(ids.size());
+  for (std::size_t i = 0; i < ids.size(); ++i) gas_.id[i] = static_cast<std::uint64_t>(ids[i]);
+  for (auto& [name, a] : gas_.named_arrays()) {
+    *a = entry(st, std::string("sph_") + name);
+    if (a->size() != ids.size())
+      throw InputError(fmt::format("checkpoint array 'sph_{}' has the wrong length", name));
+  }
+  const std::vector<double>& clock = entry(st, "clock");
+  if (clock.size() != 3) throw InputError("checkpoint clock is malformed");
+  time_ = clock[0];
+  steps_ = static_cast<std::uint64_t>(clock[1]);
+  hydro_->set_global_h(clock[2]);
+  if (st.count("bodies")) bodies_ = bodies_from_rows(st.at("bodies"), bodies_.points);
+  for (auto& op : operators_) op->restore(st);
+  // The derivatives (a, du/dt, ...) were restored with the state: no re-evaluation, the next
+  // step continues bit for bit.
+}
+
+}  // namespace orbita::sim

@@ -1,0 +1,67 @@
+// The gas driver's time steps: the first evaluation, the stable steps with the neighbour limiter,
+// and the length of the next step or block.
+#include <algorithm>
+#include <cmath>
+
+#include "orbita/sim/gas_system.hpp"
+
+namespace orbita::sim {
+
+void GasSystem::initialise() {
+  const sph::SphOptions& o = hydro_->options();
+  gas_.active.assign(gas_.size(), 1);
+  // The lecture's h = h0/<rho>^(1/d) needs <rho>: iterated to a fixed point from the setup's h.
+  if (o.h_mode == sph::HMode::global)
+    for (int k = 0; k < 4; ++k) hydro_->density(gas_);
+  const double alpha = o.av_switch != sph::ViscositySwitch::none ? o.alpha_min : o.alpha;
+  std::fill(gas_.alpha.begin(), gas_.alpha.end(), alpha);
+  evaluate();
+  gas_.divv_prev = gas_.divv;
+  stable_steps(true);
+}
+
+void GasSystem::refresh() {
+  gas_.active.assign(gas_.size(), 1);
+  evaluate();
+  stable_steps(true);
+}
+
+void GasSystem::stable_steps(bool separate_pass) {
+  const sph::SphOptions& o = hydro_->options();
+  const std::size_t n = gas_.size();
+  hydro_->particle_timesteps(gas_, work_);
+  if (gas_.dt_stable.size() != n) gas_.dt_stable.assign(n, INFINITY);
+  for (std::size_t i = 0; i < n; ++i)
+    if (gas_.active[i]) gas_.dt_stable[i] = work_[i];
+  if (!o.individual_timesteps) return;
+  // Saitoh & Makino (2009): dt_i <= 2^bin_difference dt_j for all neighbours j. cap_ keeps the
+  // caps of the inactive neighbours, which the block uses to wake them. Within a block the caps
+  // come from the force loop (one step late for the operators' forces); at the start
+  // (initialise, refresh) from a separate pass over the fresh steps.
+  if (separate_pass || hydro_->limiter_caps().size() != n)
+    hydro_->limit_timesteps(gas_, std::ldexp(1.0, o.bin_difference), cap_);
+  else
+    cap_ = hydro_->limiter_caps();
+  for (std::size_t i = 0; i < n; ++i)
+    if (gas_.active[i]) gas_.dt_stable[i] = std::min(gas_.dt_stable[i], cap_[i]);
+}
+
+double GasSystem::operator_timestep() const {
+  double dt = INFINITY;
+  for (const auto& op : operators_) dt = std::min(dt, op->timestep());
+  return dt;
+}
+
+double GasSystem::block_dt() const {
+  const sph::SphOptions& o = hydro_->options();
+  if (!o.individual_timesteps) return std::min(hydro_->timestep(gas_), operator_timestep());
+  double lo = INFINITY, hi = 0;
+  for (double d : gas_.dt_stable) lo = std::min(lo, d), hi = std::max(hi, d);
+  return std::min(hi, std::ldexp(lo, o.max_bins - 1));
+}
+
+double GasSystem::next_dt() const {
+  return split_ ? split_->fixed_step() : block_dt();
+}
+
+}  // namespace orbita::sim

@@ -1,0 +1,77 @@
+#include "wh_bodies.hpp"
+
+#include <cmath>
+
+#include "orbita/core/errors.hpp"
+#include "body_potential.hpp"
+#include "orbita/gravity/gravity.hpp"
+
+namespace orbita::sim {
+
+WisdomHolmanBodies::WisdomHolmanBodies(const GravityOptions& g, const BodyOptions& b,
+                                       BodySet& bodies, sph::GasState& gas, PhaseTimers& timers,
+                                       double t0)
+    : opt_(g),
+      nbody_(b.nbody),
+      gas_on_bodies_(b.gas_on_bodies),
+      bodies_(bodies),
+      gas_(gas),
+      timers_(timers) {
+  if (nbody_.integrator != nbody::IntegratorKind::wh || nbody_.splitting != nbody::Splitting::dkd)
+    throw InputError("gas + bodies: [nbody] integrator must be \"wh\" with splitting \"dkd\"");
+  if (!(nbody_.dt > 0)) throw InputError("gas + bodies: [nbody] dt must be positive");
+  if (bodies_.size() == 0) throw InputError("gas + bodies: the scene has no [[bodies]]");
+  restart(t0);
+}
+
+void WisdomHolmanBodies::restart(double t) {
+  wh_ = nbody::make_integrator(nbody_);
+  wh_->init(bodies_.points, t);
+  // The bodies' kick from the gas: gas-body forces at the mid-step positions of both, the gas's
+  // share kept in pg* and applied by split_step (same instant, equal and opposite).
+  wh_->set_external_force([this](const PointMasses& b, std::vector<Vec3>& acc) {
+    const std::size_t n = gas_.size();
+    pgx_.assign(n, 0.0), pgy_.assign(n, 0.0), pgz_.assign(n, 0.0);
+    acc.assign(b.size(), Vec3::Zero());
+    std::vector<double> eps(b.size(), opt_.point_softening);
+    const auto gv = gravity::GasView::of(gas_.x, gas_.y, gas_.z, gas_.m, gas_.h);
+    const gravity::GasOutput go{pgx_.data(), pgy_.data(), pgz_.data(), nullptr};
+    gravity::point_mass_gas_forces(gv, gravity::PointView::of(b.pos, b.mass, &eps), opt_.tree, go,
+                                   gravity::PointOutput{acc.data(), nullptr});
+    if (!gas_on_bodies_) acc.assign(b.size(), Vec3::Zero());  // passive disc: exact zeros
+  });
+}
+
+void WisdomHolmanBodies::split_step(sph::GasState& gas) {
+  const double dt = nbody_.dt;
+  {
+    auto s = timers_.scope("bodies (WH)");
+    pgx_.assign(gas.size(), 0.0), pgy_.assign(gas.size(), 0.0), pgz_.assign(gas.size(), 0.0);
+    wh_->step();  // calls the external force once, at mid-step (DKD), filling pg*
+  }
+  for (std::size_t i = 0; i < gas.size(); ++i) {
+    gas.vx[i] += dt * pgx_[i];
+    gas.vy[i] += dt * pgy_[i];
+    gas.vz[i] += dt * pgz_[i];
+  }
+  bodies_.points = wh_->synchronized();
+}
+
+void WisdomHolmanBodies::add_potential(const sph::GasState& g, Conserved& c) const {
+  const std::vector<double> eps(bodies_.size(), opt_.point_softening);
+  c.potential += body_potential(g, bodies_.points, eps, opt_.tree, false);
+}
+
+void WisdomHolmanBodies::save(State& st) const {
+  for (const auto& [name, a] : wh_->save()) st["wh_" + name] = a;
+}
+
+void WisdomHolmanBodies::restore(const State& st) {
+  restart(0.0);
+  std::map<std::string, std::vector<double>> w;
+  for (const auto& [key, a] : st)
+    if (key.rfind("wh_", 0) == 0) w[key.substr(3)] = a;
+  wh_->restore(w, bodies_.points);
+}
+
+}  // namespace orbita::sim
