@@ -5,10 +5,10 @@
 
 #include <cmath>
 
+#include "hydro/hydro_pair.hpp"
+#include "hydro/timestep.hpp"
 #include "orbita/sim/gas_system.hpp"
-#include "orbita/sph/hydro_pair.hpp"
 #include "orbita/sph/setups.hpp"
-#include "orbita/sph/timestep.hpp"
 
 namespace orbita::sph {
 namespace {

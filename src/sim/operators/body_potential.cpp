@@ -14,10 +14,10 @@ double body_potential(const sph::GasState& g, const PointMasses& p, const std::v
   const auto gv = gravity::GasView::of(g.x, g.y, g.z, g.m, g.h);
   std::vector<double> sx(g.size()), sy(g.size()), sz(g.size());
   std::vector<Vec3> pacc(np, Vec3::Zero());
-  double W = gravity::point_mass_gas_forces(
-      gv, gravity::PointView::of(p.pos, p.mass, &eps), forces,
-      gravity::GasOutput{sx.data(), sy.data(), sz.data(), nullptr},
-      gravity::PointOutput{pacc.data(), nullptr});
+  double W =
+      gravity::point_mass_gas_forces(gv, gravity::PointView::of(p.pos, p.mass, &eps), forces,
+                                     gravity::GasOutput{sx.data(), sy.data(), sz.data(), nullptr},
+                                     gravity::PointOutput{pacc.data(), nullptr});
   const double G = forces.G;
   for (std::size_t i = 0; i < np; ++i)
     for (std::size_t j = i + 1; j < np; ++j) {

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "orbita/core/errors.hpp"
 #include "body_potential.hpp"
+#include "orbita/core/errors.hpp"
 #include "orbita/gravity/gravity.hpp"
 
 namespace orbita::sim {

@@ -22,8 +22,7 @@ InitialConditions cloud_setup(const CloudParams& p, const SphOptions& o) {
   const LatticePoints pts = ball_lattice(R, p.n);
   InitialConditions ic;
   ic.dim = 3;
-  ic.box =
-      Box{{-100 * R, -100 * R, -100 * R}, {100 * R, 100 * R, 100 * R}, {false, false, false}};
+  ic.box = Box{{-100 * R, -100 * R, -100 * R}, {100 * R, 100 * R, 100 * R}, {false, false, false}};
   std::vector<std::size_t> in;
   for (std::size_t i = 0; i < pts.size(); ++i)
     if (pts.x[i] * pts.x[i] + pts.y[i] * pts.y[i] + pts.z[i] * pts.z[i] < R * R) in.push_back(i);

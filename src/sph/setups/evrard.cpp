@@ -24,8 +24,7 @@ InitialConditions evrard_setup(const EvrardParams& p, const SphOptions& o) {
   const LatticePoints pts = power_law_sphere(sp, 1.0);
   InitialConditions ic;
   ic.dim = 3;
-  ic.box =
-      Box{{-100 * R, -100 * R, -100 * R}, {100 * R, 100 * R, 100 * R}, {false, false, false}};
+  ic.box = Box{{-100 * R, -100 * R, -100 * R}, {100 * R, 100 * R, 100 * R}, {false, false, false}};
   GasState& g = ic.gas;
   g.resize(pts.size());
   std::vector<double> rho(pts.size());

@@ -9,8 +9,7 @@ namespace orbita::sph {
 // radially, r = R (r_u / R)^(3/2), which maps the uniform M(r_u) ∝ r_u^3 onto M(r) = M (r/R)^2.
 struct EvrardParams {
   double n = 10000, mass = 1.0, radius = 1.0, u0 = 0.05;
-  LatticeType lattice =
-      LatticeType::glass;  // [setup] lattice: the uniform arrangement stretched
+  LatticeType lattice = LatticeType::glass;  // [setup] lattice: the uniform arrangement stretched
 };
 InitialConditions evrard_setup(const EvrardParams& p, const SphOptions& o);
 

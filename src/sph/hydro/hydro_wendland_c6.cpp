@@ -1,6 +1,8 @@
 // Instantiation of the SPH operator for the wendland_c6 kernel (one file per kernel keeps builds
 // parallel).
-#include "orbita/sph/hydro_impl.hpp"
+#include "hydro_density.hpp"
+#include "hydro_forces.hpp"
+#include "hydro_limiter.hpp"
 
 namespace orbita::sph {
 std::unique_ptr<Hydro> make_hydro_wendland_c6(const SphOptions& o, const Box& b) {

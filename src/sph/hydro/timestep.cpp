@@ -1,4 +1,4 @@
-#include "orbita/sph/timestep.hpp"
+#include "timestep.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -25,17 +25,6 @@ void update_alpha(const SphOptions& o, GasState& s, std::size_t i, double dt) {
   s.divv_prev[i] = s.divv[i];
 }
 
-// C_cour h / (max(v_sig, c) max(alpha, 1)) and C_force sqrt(h / |a|) (Price et al. 2018,
-// eqs. 73-74; the max(alpha, 1) factor as in Phantom's force routine).
-double particle_dt(const SphOptions& o, const GasState& s, std::size_t i) {
-  double dt = INFINITY;
-  const double vs = courant_signal_speed(s, i);
-  if (vs > 0) dt = o.courant * s.h[i] / vs;
-  const double a = std::sqrt(s.ax[i] * s.ax[i] + s.ay[i] * s.ay[i] + s.az[i] * s.az[i]);
-  if (a > 0) dt = std::min(dt, o.force_factor * std::sqrt(s.h[i] / a));
-  return dt;
-}
-
 }  // namespace
 
 void update_viscosity_switch(const SphOptions& o, GasState& s, double dt) {
@@ -53,14 +42,14 @@ double stable_timestep(const SphOptions& o, const GasState& s) {
   double dt = INFINITY;
   const std::size_t n = s.size();
 #pragma omp parallel for reduction(min : dt) if (n > 4000)
-  for (std::size_t i = 0; i < n; ++i) dt = std::min(dt, particle_dt(o, s, i));
+  for (std::size_t i = 0; i < n; ++i) dt = std::min(dt, particle_timestep(o, s, i));
   return dt;
 }
 
 void particle_stable_timesteps(const SphOptions& o, const GasState& s, std::vector<double>& dt) {
   const std::size_t n = s.size();
   dt.resize(n);
-  for (std::size_t i = 0; i < n; ++i) dt[i] = particle_dt(o, s, i);
+  for (std::size_t i = 0; i < n; ++i) dt[i] = particle_timestep(o, s, i);
 }
 
 }  // namespace orbita::sph

@@ -2,6 +2,7 @@
 // Per-particle rules that do not depend on the kernel: the viscosity switches and the global
 // time step.
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "orbita/sph/gas_state.hpp"
@@ -28,8 +29,18 @@ inline double courant_signal_speed(const GasState& s, std::size_t i) {
   return std::max(s.vsig[i], s.cs[i]) * std::max(s.alpha[i], 1.0);
 }
 
-// min over particles of C_cour h/v and C_force sqrt(h/|a|) (Price et al. 2018, eqs. 73-74),
-// v = courant_signal_speed.
+// Particle i's stable step: C_cour h / v and C_force sqrt(h / |a|) (Price et al. 2018, eqs. 73-74),
+// v = courant_signal_speed (the max(alpha, 1) factor as in Phantom's force routine).
+inline double particle_timestep(const SphOptions& o, const GasState& s, std::size_t i) {
+  double dt = INFINITY;
+  const double vs = courant_signal_speed(s, i);
+  if (vs > 0) dt = o.courant * s.h[i] / vs;
+  const double a = std::sqrt(s.ax[i] * s.ax[i] + s.ay[i] * s.ay[i] + s.az[i] * s.az[i]);
+  if (a > 0) dt = std::min(dt, o.force_factor * std::sqrt(s.h[i] / a));
+  return dt;
+}
+
+// min over particles of particle_timestep.
 double stable_timestep(const SphOptions& o, const GasState& s);
 // The same criterion per particle: dt[i] (resized to s.size()).
 void particle_stable_timesteps(const SphOptions& o, const GasState& s, std::vector<double>& dt);

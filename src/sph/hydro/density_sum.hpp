@@ -1,0 +1,55 @@
+#pragma once
+// The density sum of one particle (Price 2012, eqs. 10, 30):
+//   rho_i = sum_j m_j W(r_ij, h_i) - eps m_i W(0, h_i),
+//   d rho_i/dh = sum_j m_j dW(r_ij, h_i)/dh + d eps m_i W(0, h_i)/h_i,
+// eps the Dehnen & Aly (2012, sec. 5.1) self-contribution correction (kernels/self_correction.hpp;
+// 0 unless on): a constant of the run, so it has no position gradient (forces unchanged but for
+// rho and Omega, momentum still exact) and Omega stays the derivative of the rho actually used.
+#include <cmath>
+
+#include "orbita/kernels/kernels.hpp"
+#include "orbita/sph/gas_state.hpp"
+#include "orbita/sph/tree.hpp"
+
+namespace orbita::sph {
+
+struct DensitySum {
+  double rho = 0, drhodh = 0;
+  int n = 0;  // neighbours inside the support
+};
+
+// The sums at h over the candidates (the particle itself among them, at r = 0), with the self
+// term reduced by self_m = eps m_i: rho -= self_m W(0, h) and, as dW(0, h)/dh = -d W(0, h)/h,
+// d rho/dh += d self_m W(0, h)/h. self_m = 0 leaves both sums bit for bit unchanged.
+template <class K, int Dim>
+DensitySum density_sum(const GasState& s, double xi, double yi, double zi, double h,
+                       const Candidates& c, double self_m) {
+  using Kern = kernels::Kernel<K, Dim>;
+  constexpr double R = K::radius;
+  const double hi = 1.0 / h;
+  const double r2max = R * R * h * h;
+  double rho = 0, dr = 0;
+  int nn = 0;
+  const std::size_t nc = c.size();
+  for (std::size_t k = 0; k < nc; ++k) {
+    const double dx = xi - c.x[k], dy = yi - c.y[k], dz = zi - c.z[k];
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    if (r2 >= r2max) continue;
+    const double q = std::sqrt(r2) * hi;
+    const double mj = s.m[c.j[k]];
+    double f, df;
+    K::f_df(q, f, df);
+    rho += mj * f;
+    dr += mj * (Dim * f + q * df);
+    ++nn;
+  }
+  if (self_m != 0) {
+    const double f0 = K::f(0.0);
+    rho -= self_m * f0;
+    dr -= Dim * self_m * f0;  // q f'(q) = 0 at q = 0
+  }
+  const double norm = Kern::sigma * kernels::inverse_power<Dim>(hi);
+  return {rho * norm, -dr * norm * hi, nn};
+}
+
+}  // namespace orbita::sph

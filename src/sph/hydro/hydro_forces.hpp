@@ -1,0 +1,87 @@
+#pragma once
+// HydroImpl::forces: for the active particles, the hydro accelerations, du/dt, div v, dh/dt and
+// the largest pair signal speed, from the pair terms of hydro_pair.hpp; with individual time steps
+// also the limiter caps of their neighbours (hydro_limiter.hpp).
+#include <omp.h>
+
+#include <cmath>
+
+#include "hydro_impl.hpp"
+#include "hydro_pair.hpp"
+
+namespace orbita::sph {
+
+template <class K, int Dim>
+void HydroImpl<K, Dim>::forces(GasState& s) {
+  auto t = timers_.scope("forces");
+  const std::size_t n = s.size();
+  pterm_.resize(n);
+  // Limiter caps gathered in the force loop (individual time steps only).
+  const bool limit = opt_.individual_timesteps && s.dt_stable.size() == n;
+  if (limit)
+    caps_.assign(n, INFINITY);
+  else
+    caps_.clear();
+  const bool lecture = opt_.force == ForceForm::lecture;
+  for (std::size_t i = 0; i < n; ++i)
+    pterm_[i] = lecture ? s.P[i] / s.rho[i] : s.P[i] / (s.omega[i] * s.rho[i] * s.rho[i]);
+  std::uint64_t count = 0;
+#pragma omp parallel reduction(+ : count) if (n > kParallelMin)
+  {
+    Candidates c;
+    std::vector<std::uint32_t> nb;  // neighbours of the current particle (limiter)
+#pragma omp for schedule(dynamic, 8)
+    for (std::size_t l = 0; l < tree_.leaves().size(); ++l)
+      if (leaf_active_[l]) force_leaf(s, l, c, count, nb);
+  }
+  force_interactions_ = count;
+}
+
+template <class K, int Dim>
+void HydroImpl<K, Dim>::force_leaf(GasState& s, std::size_t l, Candidates& c, std::uint64_t& count,
+                                   std::vector<std::uint32_t>& nb) {
+  const auto& node = tree_.node(tree_.leaves()[l]);
+  tree_.gather(l, R * node.hmax, R, c);
+  const bool lecture = opt_.force == ForceForm::lecture;
+  const bool evolve_u = opt_.eos.evolves_u();
+  const PairSwitches sw{lecture, opt_.viscosity, opt_.conductivity && evolve_u, opt_.beta,
+                        opt_.alpha_u};
+  const bool limit = !caps_.empty();
+  const std::size_t nc = c.size();
+  for (std::uint32_t i = node.start; i < node.start + node.count; ++i) {
+    if (!s.active[i]) continue;
+    const PairParticle pi{s.x[i],   s.y[i],  s.z[i], s.vx[i], s.vy[i],   s.vz[i],   s.h[i],
+                          s.rho[i], s.cs[i], s.P[i], s.u[i],  pterm_[i], s.alpha[i]};
+    double capi = INFINITY;  // limiter: min over neighbours of dt_stable_j
+    nb.clear();
+    const double r2i = R * R * pi.h * pi.h;
+    PairSums a;
+    std::uint64_t nn = 0;
+    for (std::size_t k = 0; k < nc; ++k) {
+      const std::uint32_t j = c.j[k];
+      const double dx = pi.x - c.x[k], dy = pi.y - c.y[k], dz = pi.z - c.z[k];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      const double hj = s.h[j];
+      if (j == i || (r2 >= r2i && r2 >= R * R * hj * hj)) continue;
+      ++nn;
+      if (limit) {
+        capi = std::min(capi, s.dt_stable[j]);
+        nb.push_back(j);
+      }
+      add_pair<kernels::Kernel<K, Dim>>(a, pi, s, j, dx, dy, dz, r2, pterm_.data(), sw);
+    }
+    count += nn;
+    s.ax[i] = a.ax;
+    s.ay[i] = a.ay;
+    s.az[i] = a.az;
+    // div v_i = -(1/(Omega_i rho_i)) sum_j m_j v_ij . grad W(h_i)  (Price 2012, eq. 40)
+    s.divv[i] = -a.du / (s.omega[i] * pi.rho);
+    const double pdv = lecture ? pi.P / (pi.rho * pi.rho) * a.du : pi.pterm * a.du;
+    s.dudt[i] = evolve_u ? pdv + a.dv : 0.0;
+    s.dhdt[i] = pi.h * s.divv[i] / Dim;
+    s.vsig[i] = a.vsig;
+    if (limit) limit_pairs(s, i, nb, capi);
+  }
+}
+
+}  // namespace orbita::sph
