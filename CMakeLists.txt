@@ -10,7 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(ORBITA_WITH_RENDER "Build the VTK/OSMesa render module" ON)
+option(ORBITA_WITH_RENDER "Build the VTK/OSMesa pictures, orbita::render (orbita::maps always)" ON)
 option(ORBITA_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ORBITA_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(ORBITA_NATIVE "Compile with -march=native" ON)
@@ -27,8 +27,10 @@ set(HDF5_PREFER_PARALLEL FALSE)
 find_package(HDF5 REQUIRED COMPONENTS C)
 
 add_subdirectory(src)
+# Rendering: the VTK-free maps always, the VTK/OSMesa pictures on request.
+add_subdirectory(render/maps)
 if(ORBITA_WITH_RENDER)
-  add_subdirectory(render)
+  add_subdirectory(render/vtk)
 endif()
 add_subdirectory(src/app)
 

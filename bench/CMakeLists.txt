@@ -13,6 +13,5 @@ orbita_bench(nbody DEPS orbita::nbody)
 orbita_bench(sph DEPS orbita::sph)
 orbita_bench(gravity DEPS orbita::gravity)
 orbita_bench(sim DEPS orbita::sim)
-if(ORBITA_WITH_RENDER)
-  orbita_bench(render DEPS orbita::render)
-endif()
+# The column, slice and grid maps: VTK-free, so built with or without ORBITA_WITH_RENDER.
+orbita_bench(render DEPS orbita::maps)

@@ -15,10 +15,12 @@
 #include <random>
 #include <string>
 
-#include "orbita/render/interpolate.hpp"
+#include "orbita/maps/column.hpp"
+#include "orbita/maps/grid_map.hpp"
+#include "orbita/maps/slice.hpp"
 
 using namespace orbita;
-using namespace orbita::render;
+using namespace orbita::maps;
 
 namespace {
 

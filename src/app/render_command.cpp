@@ -6,6 +6,7 @@
 #include "orbita/core/errors.hpp"
 
 #ifdef ORBITA_HAVE_RENDER
+#include "orbita/maps/options.hpp"
 #include "orbita/render/options.hpp"
 #include "orbita/render/render_run.hpp"
 #endif
@@ -44,18 +45,18 @@ int render_command(const RenderArgs& a) {
 #ifdef ORBITA_HAVE_RENDER
   render::RenderOptions o;
   if (!a.field.empty()) o.field = a.field;
-  if (!a.mode.empty()) o.mode = render::parse_mode(a.mode);
-  if (!a.axis.empty()) o.axis = render::parse_axis(a.axis);
+  if (!a.mode.empty()) o.mode = maps::parse_mode(a.mode);
+  if (!a.axis.empty()) o.axis = maps::parse_axis(a.axis);
   if (a.resolution > 0) o.resolution = a.resolution;
   if (!a.range.empty()) o.range = render::parse_range(a.range);
   // Densities span decades (collapse cores, disc gaps): log scale unless asked otherwise, as in
   // SPLASH.
   o.log = a.log || (!a.linear && o.field == "Density");
-  if (!a.cmap.empty()) o.cmap = render::parse_colormap(a.cmap);
+  if (!a.cmap.empty()) o.cmap = maps::parse_colormap(a.cmap);
   o.movie = a.movie;
   o.vtk = a.vtk;
   o.shepard = a.shepard;
-  if (!a.weight.empty()) o.weight = render::parse_weight(a.weight);
+  if (!a.weight.empty()) o.weight = maps::parse_weight(a.weight);
   o.grid_side = a.grid_side;
   o.camera_orbit_deg = a.orbit;
   o.camera_elevation_deg = a.elevation;

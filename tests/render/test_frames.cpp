@@ -5,10 +5,14 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "orbita/maps/rgb_image.hpp"
 #include "orbita/render/frames.hpp"
+#include "orbita/render/image.hpp"
 
 namespace orbita::render {
 namespace {
+
+using maps::RgbImage;
 
 struct TwoBodies {
   std::vector<double> x{0.0, 1.0}, y{0.0, 0.0}, z{0.0, 0.0}, m{1.0, 1e-3};

@@ -6,16 +6,20 @@
 #include <cstdlib>
 #include <vector>
 
+#include "orbita/analysis/riemann.hpp"
 #include "orbita/core/particles.hpp"
 #include "orbita/io/snapshot.hpp"
+#include "orbita/maps/options.hpp"
+#include "orbita/maps/rgb_image.hpp"
 #include "orbita/render/image.hpp"
 #include "orbita/render/render_run.hpp"
-#include "orbita/analysis/riemann.hpp"
 
 namespace orbita::render {
 namespace {
 
 namespace fs = std::filesystem;
+using maps::Mode;
+using maps::RgbImage;
 constexpr double kGamma = 5.0 / 3.0, kTime = 0.2;
 
 // A 1D Sod run directory with one snapshot at t = 0.2: 400 particles on |x| < 0.5 carrying the
@@ -106,10 +110,6 @@ RgbImage render_profile(const fs::path& dir, Mode mode) {
   for (const auto& q : r.pictures) listed = listed || q == p;
   EXPECT_TRUE(listed);
   return read_png(p);
-}
-
-TEST(Profile, ParsesTheMode) {
-  EXPECT_EQ(parse_mode("profile"), Mode::profile);
 }
 
 TEST(Profile, SodRunDrawsParticlesOnTheExactSolution) {

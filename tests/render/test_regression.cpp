@@ -8,13 +8,21 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "orbita/render/colormap.hpp"
+#include "orbita/maps/colormap.hpp"
+#include "orbita/maps/colour_scale.hpp"
+#include "orbita/maps/map2d.hpp"
+#include "orbita/maps/rgb_image.hpp"
 #include "orbita/render/frames.hpp"
+#include "orbita/render/image.hpp"
 
 namespace orbita::render {
 namespace {
 
 namespace fs = std::filesystem;
+using maps::Colormap;
+using maps::ColourScale;
+using maps::Map2D;
+using maps::RgbImage;
 
 // Software rasterisation (Mesa llvmpipe) and FreeType text are deterministic for one build, but
 // anti-aliasing and font hinting may shift edge pixels between Mesa/VTK versions: 3 grey levels
@@ -112,27 +120,6 @@ TEST(Regression, NegativeControlDiffersFromTheBaseline) {
   if (!fs::exists(p)) GTEST_SKIP() << "no baseline yet";
   EXPECT_GT(rms_difference(render_map(Colormap::magma, true), read_png(p)), 4 * kMaxRms);
   EXPECT_GT(rms_difference(render_map(Colormap::viridis, false), read_png(p)), 4 * kMaxRms);
-}
-
-TEST(Colormap, AnchorsAndOrdering) {
-  EXPECT_EQ(sample(Colormap::viridis, 0.0), (Rgb{0x44, 0x01, 0x54}));
-  EXPECT_EQ(sample(Colormap::viridis, 1.0), (Rgb{0xfd, 0xe7, 0x25}));
-  EXPECT_EQ(sample(Colormap::inferno, -3.0), (Rgb{0x00, 0x00, 0x04}));   // clamped
-  EXPECT_EQ(sample(Colormap::diverging, 0.5), (Rgb{0xf7, 0xf7, 0xf7}));  // white centre
-  // Perceptually ordered maps: luminance (Rec. 709 weights) increases monotonically.
-  for (Colormap c : {Colormap::viridis, Colormap::inferno, Colormap::magma}) {
-    double last = -1;
-    for (int k = 0; k <= 100; ++k) {
-      const Rgb p = sample(c, k / 100.0);
-      const double l = 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
-      EXPECT_GE(l, last - 0.5) << to_string(c) << " at " << k;
-      last = l;
-    }
-  }
-  const ColourScale s = auto_scale({0.0, 1e-6, 1.0, 100.0, -5.0}, true);
-  EXPECT_DOUBLE_EQ(s.hi, 100.0);
-  EXPECT_DOUBLE_EQ(s.lo, 1e-2);  // max x 1e-4 dominates the smallest positive value
-  EXPECT_DOUBLE_EQ(s.normalise(1.0), 0.5);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include "orbita/core/errors.hpp"
 #include "orbita/io/snapshot.hpp"
+#include "orbita/maps/rgb_image.hpp"
 #include "orbita/render/image.hpp"
 #include "orbita/render/render_run.hpp"
 #include "orbita/render/vtk_export.hpp"
@@ -18,6 +19,8 @@ namespace orbita::render {
 namespace {
 
 namespace fs = std::filesystem;
+using maps::Mode;
+using maps::RgbImage;
 
 // Standard deviation of the luminance: 0 for a blank picture.
 double luminance_spread(const RgbImage& img) {
@@ -192,16 +195,8 @@ TEST_F(RenderRun, BadInputsAreInputErrors) {
   EXPECT_NO_THROW(render_run(run, o));
 }
 
-TEST(Options, ParsersNameTheValidChoices) {
-  EXPECT_EQ(parse_mode("3d"), Mode::view3d);
-  EXPECT_EQ(parse_axis("x"), Axis::x);
-  EXPECT_EQ(parse_colormap("magma"), Colormap::magma);
-  try {
-    parse_mode("surface");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("slice, column, grid, 3d, volume"), std::string::npos);
-  }
+// The colour range and the picture options; the map's choices are tested in tests/maps.
+TEST(Options, RangeAndPictureOptionsAreChecked) {
   EXPECT_EQ(parse_range("-1e-3:2.5"), std::make_pair(-1e-3, 2.5));
   EXPECT_THROW(parse_range("3:1"), InputError);
   EXPECT_THROW(parse_range("1:"), InputError);
@@ -211,8 +206,31 @@ TEST(Options, ParsersNameTheValidChoices) {
   o.range = {{-1.0, 1.0}};
   EXPECT_THROW(validate(o), InputError);
   o.range.reset();
-  o.resolution = 4;
+  o.resolution = 4;  // a map option: RenderOptions extends maps::MapOptions
   EXPECT_THROW(validate(o), InputError);
+}
+
+// End to end: a run whose scene says setup.type = "uniform" (the periodic box [-0.5, 0.5)^3);
+// grid mode's .vti must be the box itself and uniform to its faces (the same 2e-3 summation
+// error; the grid's cell centres are points like the slice's pixels).
+TEST(Periodic, RenderRunUsesTheBoxOfAPeriodicScene) {
+  const auto run = testing::make_run("periodic", {1, 0, 0, 16});
+  RenderOptions o;
+  o.quiet = true;
+  o.mode = maps::Mode::grid;
+  o.resolution = 32;
+  o.vtk = false;
+  render_run(run, o);
+  const VtkContents g = read_vtk_xml(run / "render" / "vtk" / "Density_grid_0000.vti");
+  ASSERT_EQ(g.dimensions[0], 32);
+  ASSERT_EQ(g.dimensions[2], 32);  // the box depth, cubic cells
+  const VtkArray* rho = nullptr;
+  for (const auto& a : g.point_arrays)
+    if (a.name == "Density") rho = &a;
+  ASSERT_NE(rho, nullptr);
+  double worst = 0;
+  for (double x : rho->values) worst = std::max(worst, std::abs(x - 1.0));
+  EXPECT_LT(worst, 2e-3);
 }
 
 }  // namespace

@@ -7,6 +7,8 @@
 #include <string>
 
 #include "orbita/core/errors.hpp"
+#include "orbita/maps/options.hpp"
+#include "orbita/maps/rgb_image.hpp"
 #include "orbita/render/image.hpp"
 #include "orbita/render/render_run.hpp"
 #include "orbita/render/vtk_export.hpp"
@@ -16,6 +18,8 @@ namespace orbita::render {
 namespace {
 
 namespace fs = std::filesystem;
+using maps::Mode;
+using maps::RgbImage;
 
 RenderOptions volume_options() {
   RenderOptions o;
@@ -116,7 +120,7 @@ TEST_F(View3D, GridSideIsAnOptionWithAMemoryCheck) {
   o.field = "Density";
   o.mode = Mode::grid;
   o.resolution = 32;
-  o.grid_side = 48;  // larger than the picture: no longer min(resolution, 256)
+  o.grid_side = 48;  // larger than the picture: not min(resolution, 256)
   render_run(run, o);
   EXPECT_EQ(read_vtk_xml(run / "render" / "vtk" / "Density_grid_0000.vti").dimensions[0], 48);
   // 2^20 cells a side would need ~1e19 bytes: refused before allocating, naming the option.
@@ -132,7 +136,6 @@ TEST_F(View3D, GridSideIsAnOptionWithAMemoryCheck) {
   o.grid_side = 0;
   o.camera_elevation_deg = 90;
   EXPECT_THROW(validate(o), InputError);
-  EXPECT_EQ(parse_mode("volume"), Mode::volume);
 }
 
 }  // namespace

@@ -1,0 +1,35 @@
+#pragma once
+// What `orbita render RUN_DIR [--field ..] [--mode ..] [--axis ..] [--resolution N] [--range lo:hi]
+// [--log] [--cmap NAME] [--movie] [--vtk] [--orbit DEG] [--elevation DEG]` asks for: the map
+// (maps::MapOptions, orbita/maps/options.hpp, with the parsers of its choices) and how it becomes
+// pictures and files.
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "orbita/maps/colormap.hpp"
+#include "orbita/maps/options.hpp"
+
+namespace orbita::render {
+
+struct RenderOptions : maps::MapOptions {
+  std::optional<std::pair<double, double>> range;  // fixed colour range (code units); else auto
+  bool log = false;                                // logarithmic colour scale
+  maps::Colormap cmap = maps::Colormap::viridis;
+  bool movie = false;  // also encode RUN_DIR/render/movie.mp4 (needs the ffmpeg tool)
+  bool vtk = true;     // also write .vtu per snapshot, .pvd, orbits .vtp (--no-vtk: off)
+  bool quiet = false;  // no progress line
+  // 3D views (3d, volume): the camera turns by camera_orbit_deg around the view centre over the
+  // frames of the run (frame k of n at camera_orbit_deg k / n; 0 = fixed camera; default one
+  // full turn), camera_elevation_deg above the image plane.
+  double camera_orbit_deg = 360;
+  double camera_elevation_deg = 25;
+};
+
+// "lo:hi" with lo < hi (both finite; with --log both > 0 is checked by validate()).
+std::pair<double, double> parse_range(const std::string& s);
+// Checks the combination: the map's (maps::validate: resolution 8..8192, a field, grid side 0 or
+// >= 2), then log range positive, finite orbit, elevation within +-89 degrees. Throws InputError.
+void validate(const RenderOptions& o);
+
+}  // namespace orbita::render

@@ -1,0 +1,92 @@
+#include "run_plots.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "orbita/render/image.hpp"
+
+namespace orbita::render::detail {
+
+void write_run_plots(FrameRenderer& frames, const io::Timeseries& ts, const UnitSystem& units,
+                     const std::filesystem::path& dir,
+                     std::vector<std::filesystem::path>& written) {
+  const std::string t_label = "time [" + units.display_time_label + "]";
+  if (ts.time.size() >= 2 && ts.energy_total.size() == ts.time.size()) {
+    const double e0 = ts.energy_total[0];
+    Series s{"|dE/E0|", {}, {}};
+    for (std::size_t i = 1; i < ts.time.size(); ++i) {
+      s.x.push_back(units.display_time(ts.time[i]));
+      s.y.push_back(e0 != 0 ? std::abs((ts.energy_total[i] - e0) / e0)
+                            : std::abs(ts.energy_total[i] - e0));
+    }
+    PlotSpec spec{
+        "Relative energy error", t_label, e0 != 0 ? "|E - E0| / |E0|" : "|E - E0|", true, {s}};
+    const auto p = dir / "energy_error.png";
+    write_png(p, frames.plot(spec));
+    written.push_back(p);
+  }
+  if (ts.time.size() >= 2 && ts.angular_momentum.size() == ts.time.size()) {
+    // |L - L0| / |L0| of the total angular momentum vector (|L - L0| when L0 = 0).
+    const Vec3 L0 = ts.angular_momentum[0];
+    const double n0 = L0.norm();
+    Series s{"|dL|/|L0|", {}, {}};
+    for (std::size_t i = 1; i < ts.time.size(); ++i) {
+      const double d = (ts.angular_momentum[i] - L0).norm();
+      s.x.push_back(units.display_time(ts.time[i]));
+      s.y.push_back(n0 > 0 ? d / n0 : d);
+    }
+    // Exactly conserved (every row equal to the first): nothing to show on a log axis.
+    if (std::any_of(s.y.begin(), s.y.end(), [](double y) { return y > 0; })) {
+      PlotSpec spec{
+          "Angular momentum error", t_label, n0 > 0 ? "|L - L0| / |L0|" : "|L - L0|", true, {s}};
+      const auto p = dir / "angular_momentum_error.png";
+      write_png(p, frames.plot(spec));
+      written.push_back(p);
+    }
+  }
+  if (ts.orbit_time.size() >= 2 && !ts.eccentricity.empty()) {
+    PlotSpec spec{"Osculating eccentricity", t_label, "e", false, {}};
+    const std::size_t bodies = ts.body_names.size();
+    // Body 0 is the reference of the heliocentric elements (no orbit of its own) when there are
+    // several bodies.
+    for (std::size_t b = bodies > 1 ? 1 : 0; b < bodies; ++b) {
+      Series s{ts.body_names[b], {}, {}};
+      for (std::size_t r = 0; r < ts.orbit_time.size() && r < ts.eccentricity.size(); ++r) {
+        if (b >= ts.eccentricity[r].size() || !std::isfinite(ts.eccentricity[r][b])) continue;
+        s.x.push_back(units.display_time(ts.orbit_time[r]));
+        s.y.push_back(ts.eccentricity[r][b]);
+      }
+      spec.series.push_back(std::move(s));
+    }
+    // A conserved eccentricity (two bodies: constant to ~1e-10) would be a flat line on an axis
+    // whose ticks all read the same rounded value: plot e - e(0) per body instead, with e(0) in
+    // the legend, when every series varies by less than 1e-3 of its scale.
+    bool flat = !spec.series.empty();
+    for (const Series& s : spec.series) {
+      if (s.y.empty()) continue;
+      const auto [lo, hi] = std::minmax_element(s.y.begin(), s.y.end());
+      flat = flat && *hi - *lo < 1e-3 * std::max(std::abs(*hi), 1e-3);
+    }
+    if (flat) {
+      spec.y_label = "e - e(0)";
+      spec.title = "Osculating eccentricity: change since t = 0";
+      spec.series.erase(std::remove_if(spec.series.begin(), spec.series.end(),
+                                       [](const Series& s) { return s.y.empty(); }),
+                        spec.series.end());
+      for (Series& s : spec.series) {
+        const double e0 = s.y.front();
+        for (double& y : s.y) y -= e0;
+        char name[96];
+        std::snprintf(name, sizeof name, "%s (e(0) = %.6g)", s.name.c_str(), e0);
+        s.name = name;
+      }
+      spec.show_legend = true;
+    }
+    const auto p = dir / "eccentricity.png";
+    write_png(p, frames.plot(spec));
+    written.push_back(p);
+  }
+}
+
+}  // namespace orbita::render::detail
