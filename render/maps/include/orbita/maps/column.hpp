@@ -18,11 +18,11 @@ namespace orbita::maps {
 // How column projections deposit particles much larger than a pixel.
 //   direct:  every particle on the image itself (pixel averages to ~1e-5 of the particle's peak;
 //            work ~ sum over particles of (4 h / pixel)^2).
-//   pyramid: particles with h > 6 pixels on a level 2^l coarser where h is 3..6 pixels, with the
-//            same exact-mass deposit; levels added into the image by a conservative limited
-//            piecewise-linear prolongation. Same mass in the image to rounding; pixel values
-//            differ from direct by O((pixel / h)^2) of the large particles' peaks (tests bound
-//            it); work bounded by ~600 pixels per particle.
+//   pyramid: particles with h > 8 pixels on a level 2^l coarser where h is 4..8 pixels, with the
+//            same exact-mass deposit; levels added into the image by a conservative refinement,
+//            exact for maps polynomial of degree 4, with a positivity limiter. Same mass in the
+//            image to rounding; pixel values differ from direct by up to ~1e-3 of the large
+//            particles' peaks (tests bound it); work bounded by ~1000 pixels per particle.
 enum class ColumnMethod { direct, pyramid };
 
 // Column projection with `weight` (ProjectionWeight, options.hpp; 0 where no particle reaches).
