@@ -8,62 +8,69 @@
 #include "orbita/io/timeseries.hpp"
 
 namespace orbita::render::testing {
+namespace {
 
-std::filesystem::path make_run(const std::string& name, const RunSpec& spec) {
-  const auto dir = std::filesystem::path(ORBITA_BINARY_DIR) / "render_test_out" / name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  const UnitSystem units = UnitSystem::solar();
-  const double period = 2 * M_PI;  // a = 1, M = 1, G = 1
-
+// lattice^3 particles on a cubic lattice filling [-0.5, 0.5)^3, rho = 1, h = 1.5 spacing, in
+// snapshots whose scene is the uniform periodic box.
+void write_lattice_snapshots(const std::filesystem::path& dir, const RunSpec& spec,
+                             const UnitSystem& units) {
+  const int n = spec.lattice;
+  const double d = 1.0 / n;
   GasParticles gas;
-  if (spec.lattice > 0) {
-    const int n = spec.lattice;
-    const double d = 1.0 / n;
-    gas.resize(std::size_t(n) * n * n);
-    std::size_t q = 0;
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j)
-        for (int k = 0; k < n; ++k, ++q) {
-          gas.id[q] = q + 1;
-          gas.x[q] = -0.5 + (i + 0.5) * d, gas.y[q] = -0.5 + (j + 0.5) * d;
-          gas.z[q] = -0.5 + (k + 0.5) * d;
-          gas.m[q] = d * d * d;
-          gas.rho[q] = 1.0;
-          gas.h[q] = 1.5 * d;
-          gas.u[q] = 1.0;
-          gas.P[q] = 2.0 / 3.0;
-        }
-    for (int k = 0; k < spec.snapshots; ++k) {
-      io::SnapshotContent s;
-      s.time = 0.1 * k;
-      s.index = std::size_t(k);
-      s.units = units;
-      s.parameters = {{"sph.kernel", "\"cubic\""}, {"setup.type", "\"uniform\""}};
-      s.gas = gas.view();
-      io::write_snapshot(io::snapshot_path(dir, std::size_t(k)), s);
-    }
-    return dir;
+  gas.resize(std::size_t(n) * n * n);
+  std::size_t q = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k, ++q) {
+        gas.id[q] = q + 1;
+        gas.x[q] = -0.5 + (i + 0.5) * d, gas.y[q] = -0.5 + (j + 0.5) * d;
+        gas.z[q] = -0.5 + (k + 0.5) * d;
+        gas.m[q] = d * d * d;
+        gas.rho[q] = 1.0;
+        gas.h[q] = 1.5 * d;
+        gas.u[q] = 1.0;
+        gas.P[q] = 2.0 / 3.0;
+      }
+  for (int k = 0; k < spec.snapshots; ++k) {
+    io::SnapshotContent s;
+    s.time = 0.1 * k;
+    s.index = std::size_t(k);
+    s.units = units;
+    s.parameters = {{"sph.kernel", "\"cubic\""}, {"setup.type", "\"uniform\""}};
+    s.gas = gas.view();
+    io::write_snapshot(io::snapshot_path(dir, std::size_t(k)), s);
   }
-  if (spec.gas > 0) {
-    std::mt19937 rng(11);
-    std::uniform_real_distribution<double> c(-0.5, 0.5);
-    gas.resize(spec.gas);
-    const double mass = 1e-3 / spec.gas, volume = 4.0 / 3.0 * M_PI * 0.125;
-    for (int i = 0; i < spec.gas;) {
-      const double x = c(rng), y = c(rng), z = c(rng);
-      if (x * x + y * y + z * z > 0.25) continue;
-      gas.id[i] = i + 10;
-      gas.x[i] = x, gas.y[i] = y, gas.z[i] = z;
-      gas.vx[i] = -y, gas.vy[i] = x;
-      gas.m[i] = mass;
-      gas.rho[i] = 1e-3 / volume;
-      gas.h[i] = 1.2 * std::cbrt(mass / gas.rho[i]);
-      gas.u[i] = 1.0 + x;
-      gas.P[i] = 2.0 / 3.0 * gas.rho[i] * gas.u[i];
-      ++i;
-    }
+}
+
+// A uniform ball of `count` particles of radius 0.5 around the origin, total mass 1e-3, rotating
+// about z, with u = 1 + x.
+GasParticles gas_ball(int count) {
+  GasParticles gas;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> c(-0.5, 0.5);
+  gas.resize(count);
+  const double mass = 1e-3 / count, volume = 4.0 / 3.0 * M_PI * 0.125;
+  for (int i = 0; i < count;) {
+    const double x = c(rng), y = c(rng), z = c(rng);
+    if (x * x + y * y + z * z > 0.25) continue;
+    gas.id[i] = i + 10;
+    gas.x[i] = x, gas.y[i] = y, gas.z[i] = z;
+    gas.vx[i] = -y, gas.vy[i] = x;
+    gas.m[i] = mass;
+    gas.rho[i] = 1e-3 / volume;
+    gas.h[i] = 1.2 * std::cbrt(mass / gas.rho[i]);
+    gas.u[i] = 1.0 + x;
+    gas.P[i] = 2.0 / 3.0 * gas.rho[i] * gas.u[i];
+    ++i;
   }
+  return gas;
+}
+
+// The planet on its circular orbit (a = 1, period 2 pi), and a slowly drifting energy and
+// angular momentum.
+void write_timeseries(const std::filesystem::path& dir, const RunSpec& spec,
+                      const UnitSystem& units) {
+  const double period = 2 * M_PI;  // a = 1, M = 1, G = 1
   io::TimeseriesWriter ts(dir / "timeseries.h5", units, {"star", "planet"}, "");
   for (int r = 0; r < spec.orbit_rows; ++r) {
     const double t = period * r / (spec.orbit_rows - 1);
@@ -81,6 +88,22 @@ std::filesystem::path make_run(const std::string& name, const RunSpec& spec) {
     ts.append(d);
   }
   ts.flush();
+}
+
+}  // namespace
+
+std::filesystem::path make_run(const std::string& name, const RunSpec& spec) {
+  const auto dir = std::filesystem::path(ORBITA_BINARY_DIR) / "render_test_out" / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const UnitSystem units = UnitSystem::solar();
+  if (spec.lattice > 0) {
+    write_lattice_snapshots(dir, spec, units);
+    return dir;
+  }
+  const GasParticles gas = spec.gas > 0 ? gas_ball(spec.gas) : GasParticles{};
+  write_timeseries(dir, spec, units);
+  const double period = 2 * M_PI;
   for (int k = 0; k < spec.snapshots; ++k) {
     const double t = period * k / std::max(1, spec.snapshots - 1);
     PointMasses pm;

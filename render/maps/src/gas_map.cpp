@@ -14,6 +14,31 @@
 #include "orbita/maps/slice.hpp"
 
 namespace orbita::maps {
+namespace {
+
+// Periodic images reach beyond the box by their support: outside a periodic box there is no
+// gas, so pixels (and cells) there are cleared (a non-square box, e.g. the Sod tube, is then
+// drawn with sharp walls).
+void clear_outside_box(const PeriodicBox& b, GasMap& out) {
+  auto outside = [&](int d, double x) { return b.periodic[d] && (x < b.lo[d] || x > b.hi[d]); };
+  Map2D& m = out.map;
+  for (int j = 0; j < m.ny; ++j)
+    for (int i = 0; i < m.nx; ++i)
+      if (outside(0, m.x0 + (i + 0.5) * m.dx()) || outside(1, m.y0 + (j + 0.5) * m.dy()))
+        m.at(i, j) = 0.0;
+  if (!out.grid) return;
+  Grid3D& g = *out.grid;
+  for (int l = 0; l < g.n[2]; ++l)
+    for (int k = 0; k < g.n[1]; ++k)
+      for (int i = 0; i < g.n[0]; ++i)
+        if (outside(0, g.lo[0] + (i + 0.5) * g.spacing(0)) ||
+            outside(1, g.lo[1] + (k + 0.5) * g.spacing(1)) ||
+            outside(2, g.lo[2] + (l + 0.5) * g.spacing(2)))
+          g.v[g.index(i, k, l)] = 0.0;
+}
+
+}  // namespace
+
 std::string field_title(const io::Snapshot& s, const MapOptions& o) {
   const std::string base = o.field.substr(
       0, o.field.rfind('.') == std::string::npos ? o.field.size() : o.field.rfind('.'));
@@ -92,28 +117,7 @@ GasMap gas_map(const io::Snapshot& s, const MapOptions& o, const RunScan& scan,
       break;
     }
   }
-  // Periodic images reach beyond the box by their support: outside a periodic box there is no
-  // gas, so pixels (and cells) there are cleared (a non-square box, e.g. the Sod tube, is then
-  // drawn with sharp walls).
-  if (scan.box) {
-    const PeriodicBox& b = *scan.box;
-    auto outside = [&](int d, double x) { return b.periodic[d] && (x < b.lo[d] || x > b.hi[d]); };
-    Map2D& m = out.map;
-    for (int j = 0; j < m.ny; ++j)
-      for (int i = 0; i < m.nx; ++i)
-        if (outside(0, m.x0 + (i + 0.5) * m.dx()) || outside(1, m.y0 + (j + 0.5) * m.dy()))
-          m.at(i, j) = 0.0;
-    if (out.grid) {
-      Grid3D& g = *out.grid;
-      for (int l = 0; l < g.n[2]; ++l)
-        for (int k = 0; k < g.n[1]; ++k)
-          for (int i = 0; i < g.n[0]; ++i)
-            if (outside(0, g.lo[0] + (i + 0.5) * g.spacing(0)) ||
-                outside(1, g.lo[1] + (k + 0.5) * g.spacing(1)) ||
-                outside(2, g.lo[2] + (l + 0.5) * g.spacing(2)))
-              g.v[g.index(i, k, l)] = 0.0;
-    }
-  }
+  if (scan.box) clear_outside_box(*scan.box, out);
   return out;
 }
 

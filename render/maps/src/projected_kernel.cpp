@@ -71,7 +71,12 @@ ProjectedKernel::ProjectedKernel(kernels::KernelKind kind) : kind_(kind) {
   for (int i = 0; i < ny_; ++i) y_[i] *= norm, f_[i] *= norm;
   f_.back() = F_max;
 
-  // Y and its Laplacian Y'' + Y'/q on a grid uniform in q^2, for the corrected midpoint rule.
+  tabulate_q2(Y_exact, norm);
+  tabulate_g();
+}
+
+// Y and its Laplacian Y'' + Y'/q on a grid uniform in q^2, for the corrected midpoint rule.
+void ProjectedKernel::tabulate_q2(const std::function<double(double)>& Y_exact, double norm) {
   // Derivatives of the quadrature Y by central differences (step 1e-3 of R: truncation ~1e-7,
   // rounding ~1e-13 / 1e-6 relative; they are multiplied by (pixel / h)^2 / 24 < 2e-3).
   R2_ = R_ * R_;
@@ -100,8 +105,10 @@ ProjectedKernel::ProjectedKernel(kernels::KernelKind kind) : kind_(kind) {
     double* d = yq2d_.data() + 4 * std::size_t(k);
     d[0] = t[0], d[1] = t[2] - t[0], d[2] = t[1], d[3] = t[3] - t[1];
   }
+}
 
-  // G (near) and D (far) by cumulative quadrature along each line.
+// G (near) and D (far) by cumulative quadrature along each line.
+void ProjectedKernel::tabulate_g() {
   nd_ = kGRows;
   nu_ = kGCols;
   row_scale_ = (nd_ - 1) / (0.5 * R_);

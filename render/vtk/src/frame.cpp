@@ -256,6 +256,47 @@ vtkSmartPointer<vtkVolume> volume_actor(const FrameScene& s) {
   return volume;
 }
 
+// Trails (polylines, in 3D at their depths when `in3d`) and bodies (dots) of the point masses.
+void add_orbits(vtkRenderer* ren, const FrameScene& s, bool in3d) {
+  for (std::size_t b = 0; b < s.trails.size(); ++b)
+    if (s.trails[b].size() > 1)
+      ren->AddActor(polyline_actor(s.trails[b], kBodyColours[b % 8], 0.0, 1.5f, 0.75,
+                                   in3d && b < s.trails_w.size() ? &s.trails_w[b] : nullptr));
+  for (std::size_t b = 0; b < s.bodies.size(); ++b) {
+    const std::vector<double> bw{b < s.bodies_w.size() ? s.bodies_w[b] : 0.5};
+    auto a =
+        polyline_actor({s.bodies[b]}, kBodyColours[b % 8], 0.5, 1.0f, 1.0, in3d ? &bw : nullptr);
+    a->GetProperty()->SetPointSize(b == 0 ? 9.0f : 6.0f);
+    a->GetProperty()->SetRepresentationToPoints();
+    a->GetProperty()->RenderPointsAsSpheresOn();
+    ren->AddActor(a);
+  }
+}
+
+// Orthographic, fitting [x0, x1] x [y0, y1] exactly; for 3D views perspective, orbiting the
+// centre of the extent at depth w0.
+void set_camera(vtkRenderer* ren, const FrameScene& s, bool in3d) {
+  vtkCamera* cam = ren->GetActiveCamera();
+  cam->ParallelProjectionOn();
+  const double cx = 0.5 * (s.x0 + s.x1), cy = 0.5 * (s.y0 + s.y1);
+  cam->SetFocalPoint(cx, cy, 0);
+  cam->SetPosition(cx, cy, 10);
+  cam->SetViewUp(0, 1, 0);
+  cam->SetParallelScale(0.5 * (s.y1 - s.y0));
+  cam->SetClippingRange(1, 20);
+  if (in3d) {  // perspective, orbiting the centre
+    const double size = s.x1 - s.x0;
+    cam->ParallelProjectionOff();
+    cam->SetFocalPoint(cx, cy, s.w0);
+    cam->SetPosition(cx, cy, s.w0 + 1.9 * size);
+    cam->SetViewAngle(30);
+    cam->Elevation(s.elevation);
+    cam->Azimuth(s.azimuth);
+    cam->OrthogonalizeViewUp();
+    ren->ResetCameraClippingRange();
+  }
+}
+
 }  // namespace
 
 std::pair<double, std::string> nice_scale_bar(double width, double length_per_code,
@@ -286,21 +327,7 @@ maps::RgbImage draw_frame(OffscreenContext& ctx, const FrameScene& s) {
   if (s.cloud) ren->AddActor(cloud_actor(s, H));
   if (s.volume) ren->AddVolume(volume_actor(s));
   const bool in3d = s.three_d();
-  for (std::size_t b = 0; b < s.trails.size(); ++b)
-    if (s.trails[b].size() > 1)
-      ren->AddActor(polyline_actor(s.trails[b], kBodyColours[b % 8], 0.0, 1.5f, 0.75,
-                                   in3d && b < s.trails_w.size() ? &s.trails_w[b] : nullptr));
-  if (!s.bodies.empty()) {
-    for (std::size_t b = 0; b < s.bodies.size(); ++b) {
-      const std::vector<double> bw{b < s.bodies_w.size() ? s.bodies_w[b] : 0.5};
-      auto a =
-          polyline_actor({s.bodies[b]}, kBodyColours[b % 8], 0.5, 1.0f, 1.0, in3d ? &bw : nullptr);
-      a->GetProperty()->SetPointSize(b == 0 ? 9.0f : 6.0f);
-      a->GetProperty()->SetRepresentationToPoints();
-      a->GetProperty()->RenderPointsAsSpheresOn();
-      ren->AddActor(a);
-    }
-  }
+  add_orbits(ren, s, in3d);
   if (!s.time_label.empty())
     ren->AddActor2D(text(s.time_label, font(H, 10), H - font(H, 26), font(H, 16), false));
   if (s.scale_bar > 0 && !in3d) {
@@ -329,25 +356,7 @@ maps::RgbImage draw_frame(OffscreenContext& ctx, const FrameScene& s) {
     ren->AddActor2D(colour_bar(s, H, false));
   }
 
-  vtkCamera* cam = ren->GetActiveCamera();
-  cam->ParallelProjectionOn();
-  const double cx = 0.5 * (s.x0 + s.x1), cy = 0.5 * (s.y0 + s.y1);
-  cam->SetFocalPoint(cx, cy, 0);
-  cam->SetPosition(cx, cy, 10);
-  cam->SetViewUp(0, 1, 0);
-  cam->SetParallelScale(0.5 * (s.y1 - s.y0));
-  cam->SetClippingRange(1, 20);
-  if (in3d) {  // perspective, orbiting the centre
-    const double size = s.x1 - s.x0;
-    cam->ParallelProjectionOff();
-    cam->SetFocalPoint(cx, cy, s.w0);
-    cam->SetPosition(cx, cy, s.w0 + 1.9 * size);
-    cam->SetViewAngle(30);
-    cam->Elevation(s.elevation);
-    cam->Azimuth(s.azimuth);
-    cam->OrthogonalizeViewUp();
-    ren->ResetCameraClippingRange();
-  }
+  set_camera(ren, s, in3d);
   maps::RgbImage img = ctx.capture();
   win->RemoveRenderer(ren);
   if (panel) win->RemoveRenderer(side);

@@ -1,4 +1,6 @@
-// `orbita render RUN_DIR`: the orchestration (see render_run.hpp for the files written).
+// `orbita render RUN_DIR`: the orchestration (see render_run.hpp for the files written). A first
+// pass over the snapshots writes the VTK files, N-body frames and profiles and computes the gas
+// maps with their common colour range; a second pass draws the gas frames in that range.
 #include "orbita/render/render_run.hpp"
 
 #include <array>
@@ -87,163 +89,222 @@ std::string frame_prefix(const RenderOptions& o, bool gas) {
   return f + "_" + maps::to_string(o.mode) + "_";
 }
 
+// One `orbita render`: the run's inputs and view, the renderers, and what the first pass hands
+// to the second (cached maps, point masses, colour range and title).
+class RunRenderer {
+ public:
+  // Checks the options and the run, creates the output directories, scans the run and makes the
+  // off-screen context.
+  RunRenderer(const fs::path& run_dir, const RenderOptions& o);
+  RenderSummary run();
+
+ private:
+  void first_pass(std::size_t k);
+  void first_pass_gas(const io::Snapshot& s, const std::string& label);
+  void frames_3d();
+  void frames_2d();
+  void finish();
+  void save(const maps::RgbImage& img, const std::string& name);
+  void tick(std::size_t k, const std::string& what) {
+    if (progress_) progress_->update(k + 1, double(k + 1), what);
+  }
+
+  const RenderOptions& o_;
+  fs::path ts_path_;
+  std::vector<fs::path> snapshots_;
+  io::Timeseries ts_;
+  Outputs out_;
+  maps::RunScan scan0_;  // as scanned
+  maps::RunScan scan_;   // as drawn: no gas with --mode profile
+  bool profile_only_ = false;
+  std::string prefix_;
+  std::size_t n_ = 0, passes_ = 1;
+  std::optional<FrameRenderer> frames_;
+  std::optional<detail::ProfilePlotter> profiles_;
+  std::optional<Progress> progress_;
+  std::optional<maps::ProjectedKernel> kernel_;
+  bool keep_ = false;                      // maps cached between the passes
+  std::vector<maps::Map2D> cache_;         // the maps of pass 1, when kept
+  std::vector<io::ParticleGroup> points_;  // small: kept for the overlays of pass 2
+  std::string title_;
+  maps::ColourScale range_{};
+  bool any_ = false;  // range_ holds a map's values
+};
+
+RunRenderer::RunRenderer(const fs::path& run_dir, const RenderOptions& o) : o_(o) {
+  validate(o);
+  if (!fs::is_directory(run_dir)) throw InputError("render: no run directory " + run_dir.string());
+  snapshots_ = io::list_snapshots(run_dir);
+  if (snapshots_.empty()) throw InputError("render: no snapshot_NNNN.h5 in " + run_dir.string());
+  ts_path_ = run_dir / "timeseries.h5";
+  if (fs::exists(ts_path_)) ts_ = io::read_timeseries(ts_path_);
+
+  out_.dir = run_dir / "render";
+  out_.vtk_dir = out_.dir / "vtk";
+  make_dir(out_.dir);
+  if (o.vtk || o.mode == maps::Mode::grid || o.mode == maps::Mode::volume) make_dir(out_.vtk_dir);
+  out_.summary.snapshots = snapshots_.size();
+
+  scan0_ = maps::scan_run(snapshots_, ts_, o.axis);
+  // --mode profile draws only the profiles: the gas maps are skipped as if there were no gas
+  // (N-body frames of the point masses are still drawn).
+  profile_only_ = o.mode == maps::Mode::profile;
+  scan_ = scan0_;
+  if (profile_only_) scan_.has_gas = false;
+  prefix_ = frame_prefix(o, scan_.has_gas);
+  // Gas frames get a side panel for the colour bar.
+  const int panel = scan_.has_gas ? 2 * std::max(48, o.resolution / 8) : 0;
+  frames_.emplace(o.resolution + panel, o.resolution);
+  n_ = snapshots_.size();
+  passes_ = scan_.has_gas ? 2 : 1;
+  if (!o.quiet) progress_.emplace(Progress::counting("render", "frame", passes_ * n_, stderr, 2.0));
+  if (scan_.has_gas) kernel_.emplace(scan_.kernel);
+  keep_ = n_ * std::size_t(o.resolution) * o.resolution * sizeof(double) <= kMapCacheBytes;
+}
+
+void RunRenderer::save(const maps::RgbImage& img, const std::string& name) {
+  const fs::path p = out_.dir / name;
+  write_png(p, img);
+  out_.summary.pictures.push_back(p);
+}
+
+RenderSummary RunRenderer::run() {
+  // Pass 1: VTK files, N-body frames, gas maps and their common colour range.
+  for (std::size_t k = 0; k < n_; ++k) first_pass(k);
+  if (o_.range) range_ = {o_.range->first, o_.range->second, o_.log};
+  // Pass 2: gas frames with one colour range for the whole run.
+  if (scan_.has_gas) {
+    if (o_.mode == maps::Mode::view3d || o_.mode == maps::Mode::volume)
+      frames_3d();
+    else
+      frames_2d();
+  }
+  finish();
+  return out_.summary;
+}
+
+void RunRenderer::first_pass(std::size_t k) {
+  const io::Snapshot s = io::read_snapshot(snapshots_[k]);
+  const std::string& label = scan_.labels[k];
+  if (o_.vtk) write_particles(s, label, out_);
+  // Profiles: always for shock tubes (their maps say little), on request for any gas run.
+  if (s.gas.count > 0 && (profile_only_ || maps::is_shock_tube(s))) {
+    if (!profiles_) profiles_.emplace(kPanelWidth, kPanelHeight);
+    save(profiles_->draw(s), "profile_" + label + ".png");
+  }
+  if (profile_only_ && scan0_.has_gas) {
+    // no maps and no orbit frames over gas
+  } else if (!scan_.has_gas) {
+    if (s.points.count > 0)
+      save(frames_->orbits(maps::group_view(s.points, "point_masses"), ts_,
+                           frame_info(s, scan_, o_.axis)),
+           prefix_ + label + ".png");
+  } else if (s.gas.count > 0) {
+    first_pass_gas(s, label);
+  }
+  if (scan_.has_gas) points_.push_back(s.points);
+  tick(k, label);
+}
+
+// The colour range and title of a gas snapshot; its map (kept when small) and grid file.
+void RunRenderer::first_pass_gas(const io::Snapshot& s, const std::string& label) {
+  if (o_.mode == maps::Mode::view3d) {
+    std::vector<std::array<double, 3>> uvw;
+    widen(range_, any_, maps::particle_values(s, o_, uvw), o_.log);
+    title_ = maps::field_title(s, o_);
+    return;
+  }
+  maps::GasMap g = maps::gas_map(s, o_, scan_, *kernel_);
+  if (g.grid) {
+    const fs::path p = out_.vtk_dir / (prefix_ + label + ".vti");
+    write_vti(p, *g.grid, o_.field);
+    out_.summary.vtk_files.push_back(p);
+  }
+  const bool volume = o_.mode == maps::Mode::volume;
+  widen(range_, any_, volume ? g.grid->v : g.map.v, o_.log);
+  title_ = volume ? maps::field_title(s, o_) : g.title;
+  if (keep_ && !volume) cache_.push_back(std::move(g.map));
+}
+
+// 3D views: the camera turns by camera_orbit_deg over the run.
+void RunRenderer::frames_3d() {
+  for (std::size_t k = 0; k < n_; ++k) {
+    const io::Snapshot s = io::read_snapshot(snapshots_[k]);
+    if (s.gas.count == 0) continue;
+    const Camera3D camera{scan_.w0, o_.camera_orbit_deg * double(k) / double(n_),
+                          o_.camera_elevation_deg};
+    const ParticleGroupView pv = maps::group_view(points_[k], "point_masses");
+    const ParticleGroupView* pts = points_[k].count ? &pv : nullptr;
+    const FrameInfo info = frame_info(s, scan_, o_.axis);
+    if (o_.mode == maps::Mode::volume) {
+      const maps::GasMap g = maps::gas_map(s, o_, scan_, *kernel_);
+      save(frames_->volume(*g.grid, range_, o_.cmap, title_, info, camera, pts, ts_),
+           prefix_ + scan_.labels[k] + ".png");
+    } else {
+      std::vector<std::array<double, 3>> uvw;
+      const std::vector<double> values = maps::particle_values(s, o_, uvw);
+      save(frames_->particles3d(uvw, values, range_, o_.cmap, title_, info, camera, pts, ts_),
+           prefix_ + scan_.labels[k] + ".png");
+    }
+    tick(n_ + k, scan_.labels[k]);
+  }
+}
+
+// Maps: from the cache of pass 1, or computed again when they were too large to keep.
+void RunRenderer::frames_2d() {
+  std::size_t c = 0;
+  for (std::size_t k = 0; k < n_; ++k) {
+    maps::Map2D map;
+    if (keep_) {
+      if (c >= cache_.size()) break;
+      map = std::move(cache_[c++]);
+    } else {
+      const io::Snapshot s = io::read_snapshot(snapshots_[k]);
+      if (s.gas.count == 0) continue;
+      map = maps::gas_map(s, o_, scan_, *kernel_).map;
+    }
+    io::Snapshot meta;  // time and units for the labels
+    meta.time = scan_.times[k];
+    meta.units = scan_.units;
+    const ParticleGroupView pv = maps::group_view(points_[k], "point_masses");
+    save(frames_->map(map, range_, o_.cmap, title_, points_[k].count ? &pv : nullptr, ts_,
+                      frame_info(meta, scan_, o_.axis)),
+         prefix_ + scan_.labels[k] + ".png");
+    tick(n_ + k, scan_.labels[k]);
+  }
+}
+
+// The run's files: .pvd and orbits .vtp, time-series charts, movie.
+void RunRenderer::finish() {
+  if (o_.vtk) {
+    write_pvd(out_.dir / "snapshots.pvd", out_.pvd);
+    out_.summary.vtk_files.push_back(out_.dir / "snapshots.pvd");
+    if (!ts_.body_names.empty() && !ts_.position.empty()) {
+      write_orbits_vtp(out_.dir / "orbits.vtp", ts_);
+      out_.summary.vtk_files.push_back(out_.dir / "orbits.vtp");
+    }
+  }
+  if (fs::exists(ts_path_)) {
+    FrameRenderer charts(kPlotWidth, kPlotHeight);
+    detail::write_run_plots(charts, ts_, scan_.units, out_.dir, out_.summary.pictures);
+  }
+  if (o_.movie) {
+    const fs::path movie = out_.dir / "movie.mp4";
+    if (auto why = detail::encode_movie(out_.dir, prefix_, movie, 10)) {
+      out_.summary.notes.push_back(*why);
+      std::fprintf(stderr, "render: %s\n", why->c_str());
+    } else {
+      out_.summary.movie = movie;
+    }
+  }
+  if (progress_) progress_->finish(passes_ * n_, double(passes_ * n_));
+}
+
 }  // namespace
 
 RenderSummary render_run(const fs::path& run_dir, const RenderOptions& o) {
-  validate(o);
-  if (!fs::is_directory(run_dir)) throw InputError("render: no run directory " + run_dir.string());
-  const auto snapshots = io::list_snapshots(run_dir);
-  if (snapshots.empty()) throw InputError("render: no snapshot_NNNN.h5 in " + run_dir.string());
-  io::Timeseries ts;
-  const fs::path ts_path = run_dir / "timeseries.h5";
-  if (fs::exists(ts_path)) ts = io::read_timeseries(ts_path);
-
-  Outputs out;
-  out.dir = run_dir / "render";
-  out.vtk_dir = out.dir / "vtk";
-  make_dir(out.dir);
-  if (o.vtk || o.mode == maps::Mode::grid || o.mode == maps::Mode::volume) make_dir(out.vtk_dir);
-  out.summary.snapshots = snapshots.size();
-
-  const maps::RunScan scan0 = maps::scan_run(snapshots, ts, o.axis);
-  // --mode profile draws only the profiles: the gas maps are skipped as if there were no gas
-  // (N-body frames of the point masses are still drawn).
-  const bool profile_only = o.mode == maps::Mode::profile;
-  maps::RunScan scan = scan0;
-  if (profile_only) scan.has_gas = false;
-  std::optional<detail::ProfilePlotter> profiles;
-  const std::string prefix = frame_prefix(o, scan.has_gas);
-  // Gas frames get a side panel for the colour bar.
-  const int panel = scan.has_gas ? 2 * std::max(48, o.resolution / 8) : 0;
-  FrameRenderer frames(o.resolution + panel, o.resolution);
-  const std::size_t n = snapshots.size();
-  const std::size_t passes = scan.has_gas ? 2 : 1;
-  std::optional<Progress> progress;
-  if (!o.quiet) progress.emplace(Progress::counting("render", "frame", passes * n, stderr, 2.0));
-  auto tick = [&](std::size_t k, const std::string& what) {
-    if (progress) progress->update(k + 1, double(k + 1), what);
-  };
-  auto save = [&](const maps::RgbImage& img, const std::string& name) {
-    const fs::path p = out.dir / name;
-    write_png(p, img);
-    out.summary.pictures.push_back(p);
-  };
-
-  // Pass 1: VTK files, N-body frames, gas maps and their common colour range.
-  std::optional<maps::ProjectedKernel> kernel;
-  if (scan.has_gas) kernel.emplace(scan.kernel);
-  std::vector<maps::Map2D> cache;
-  std::vector<io::ParticleGroup> points;  // small: kept for the overlays of pass 2
-  std::string title;
-  maps::ColourScale range{};
-  bool any = false;
-  const bool keep = n * std::size_t(o.resolution) * o.resolution * sizeof(double) <= kMapCacheBytes;
-  for (std::size_t k = 0; k < n; ++k) {
-    const io::Snapshot s = io::read_snapshot(snapshots[k]);
-    const std::string& label = scan.labels[k];
-    if (o.vtk) write_particles(s, label, out);
-    // Profiles: always for shock tubes (their maps say little), on request for any gas run.
-    if (s.gas.count > 0 && (profile_only || maps::is_shock_tube(s))) {
-      if (!profiles) profiles.emplace(kPanelWidth, kPanelHeight);
-      save(profiles->draw(s), "profile_" + label + ".png");
-    }
-    if (profile_only && scan0.has_gas) {
-      // no maps and no orbit frames over gas
-    } else if (!scan.has_gas) {
-      if (s.points.count > 0)
-        save(frames.orbits(maps::group_view(s.points, "point_masses"), ts,
-                           frame_info(s, scan, o.axis)),
-             prefix + label + ".png");
-    } else if (s.gas.count > 0 && o.mode == maps::Mode::view3d) {
-      std::vector<std::array<double, 3>> uvw;
-      widen(range, any, maps::particle_values(s, o, uvw), o.log);
-      title = maps::field_title(s, o);
-    } else if (s.gas.count > 0) {
-      maps::GasMap g = maps::gas_map(s, o, scan, *kernel);
-      if (g.grid) {
-        const fs::path p = out.vtk_dir / (prefix + label + ".vti");
-        write_vti(p, *g.grid, o.field);
-        out.summary.vtk_files.push_back(p);
-      }
-      const bool volume = o.mode == maps::Mode::volume;
-      widen(range, any, volume ? g.grid->v : g.map.v, o.log);
-      title = volume ? maps::field_title(s, o) : g.title;
-      if (keep && !volume) cache.push_back(std::move(g.map));
-    }
-    if (scan.has_gas) points.push_back(s.points);
-    tick(k, label);
-  }
-  if (o.range) range = {o.range->first, o.range->second, o.log};
-
-  // Pass 2: gas frames with one colour range for the whole run.
-  if (scan.has_gas) {
-    std::size_t c = 0;
-    const bool in3d = o.mode == maps::Mode::view3d || o.mode == maps::Mode::volume;
-    for (std::size_t k = 0; k < n && in3d; ++k) {
-      // 3D views: the camera turns by camera_orbit_deg over the run.
-      const io::Snapshot s = io::read_snapshot(snapshots[k]);
-      if (s.gas.count == 0) continue;
-      const Camera3D camera{scan.w0, o.camera_orbit_deg * double(k) / double(n),
-                            o.camera_elevation_deg};
-      const ParticleGroupView pv = maps::group_view(points[k], "point_masses");
-      const ParticleGroupView* pts = points[k].count ? &pv : nullptr;
-      const FrameInfo info = frame_info(s, scan, o.axis);
-      if (o.mode == maps::Mode::volume) {
-        const maps::GasMap g = maps::gas_map(s, o, scan, *kernel);
-        save(frames.volume(*g.grid, range, o.cmap, title, info, camera, pts, ts),
-             prefix + scan.labels[k] + ".png");
-      } else {
-        std::vector<std::array<double, 3>> uvw;
-        const std::vector<double> values = maps::particle_values(s, o, uvw);
-        save(frames.particles3d(uvw, values, range, o.cmap, title, info, camera, pts, ts),
-             prefix + scan.labels[k] + ".png");
-      }
-      tick(n + k, scan.labels[k]);
-    }
-    for (std::size_t k = 0; k < n && !in3d; ++k) {
-      maps::Map2D map;
-      if (keep) {
-        if (c >= cache.size()) break;
-        map = std::move(cache[c++]);
-      } else {
-        const io::Snapshot s = io::read_snapshot(snapshots[k]);
-        if (s.gas.count == 0) continue;
-        map = maps::gas_map(s, o, scan, *kernel).map;
-      }
-      io::Snapshot meta;  // time and units for the labels
-      meta.time = scan.times[k];
-      meta.units = scan.units;
-      const ParticleGroupView pv = maps::group_view(points[k], "point_masses");
-      save(frames.map(map, range, o.cmap, title, points[k].count ? &pv : nullptr, ts,
-                      frame_info(meta, scan, o.axis)),
-           prefix + scan.labels[k] + ".png");
-      tick(n + k, scan.labels[k]);
-    }
-  }
-
-  if (o.vtk) {
-    write_pvd(out.dir / "snapshots.pvd", out.pvd);
-    out.summary.vtk_files.push_back(out.dir / "snapshots.pvd");
-    if (!ts.body_names.empty() && !ts.position.empty()) {
-      write_orbits_vtp(out.dir / "orbits.vtp", ts);
-      out.summary.vtk_files.push_back(out.dir / "orbits.vtp");
-    }
-  }
-  if (fs::exists(ts_path)) {
-    FrameRenderer charts(kPlotWidth, kPlotHeight);
-    detail::write_run_plots(charts, ts, scan.units, out.dir, out.summary.pictures);
-  }
-  if (o.movie) {
-    const fs::path movie = out.dir / "movie.mp4";
-    if (auto why = detail::encode_movie(out.dir, prefix, movie, 10)) {
-      out.summary.notes.push_back(*why);
-      std::fprintf(stderr, "render: %s\n", why->c_str());
-    } else {
-      out.summary.movie = movie;
-    }
-  }
-  if (progress) progress->finish(passes * n, double(passes * n));
-  return out.summary;
+  RunRenderer r(run_dir, o);
+  return r.run();
 }
 
 }  // namespace orbita::render

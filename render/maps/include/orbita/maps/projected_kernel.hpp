@@ -19,6 +19,7 @@
 // fraction inside the image to rounding error.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <vector>
 
 #include "orbita/kernels/kind.hpp"
@@ -159,6 +160,11 @@ class ProjectedKernel {
   double G_quadrature(double d, double t) const;
 
  private:
+  // Construction (projected_kernel.cpp): the q^2 tables of Y and its Laplacian from the quadrature
+  // `Y_exact` times `norm`, and the G and D tables from F.
+  void tabulate_q2(const std::function<double(double)>& Y_exact, double norm);
+  void tabulate_g();
+
   // Bilinear interpolation in a table at fractional row r and column c.
   double table(const std::vector<double>& g, double r, double c) const {
     int i = int(r), k = int(c);
