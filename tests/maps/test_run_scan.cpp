@@ -50,20 +50,24 @@ TEST(RunScan, BoxAxesFollowTheLineOfSight) {
   EXPECT_DOUBLE_EQ(along_z.extent.x1 - along_z.extent.x0, along_z.extent.y1 - along_z.extent.y0);
 }
 
-// Open boundaries in the header mean no box: a uniform-box scene without a periodic domain gets
-// no periodic images.
-TEST(RunScan, OpenDomainHasNoBox) {
+// An open domain in the header means no box, whatever the scene's setup says: a uniform-box
+// scene without a periodic domain gets no periodic images, also when the header's bounds are
+// unset (lo = hi = 0: the box is never guessed from the setup's parameters).
+TEST(RunScan, OpenDomainHasNoBoxWhateverTheSetup) {
   const Lattice l;
   Domain open;
   open.lo = l.lo, open.hi = l.hi();
-  const auto path = testing::write_lattice_run(
-      "scan_open", l, open, {{"sph.kernel", "\"cubic\""}, {"setup.type", "\"uniform\""}});
-  const RunScan scan = scan_run({path}, io::Timeseries{}, Axis::z);
-  EXPECT_TRUE(scan.has_gas);
-  EXPECT_FALSE(scan.box.has_value());
-  // The view: the 0.5 %..99.5 % quantiles of the gas padded by 10 % on each side.
-  EXPECT_GT(scan.extent.x1, 0.5);
-  EXPECT_LT(scan.extent.x0, -0.5);
+  for (const Domain& d : {open, Domain{}}) {
+    const auto path = testing::write_lattice_run(
+        "scan_open", l, d,
+        {{"sph.kernel", "\"cubic\""}, {"setup.type", "\"uniform\""}, {"setup.dim", "3"}});
+    const RunScan scan = scan_run({path}, io::Timeseries{}, Axis::z);
+    EXPECT_TRUE(scan.has_gas);
+    EXPECT_FALSE(scan.box.has_value()) << "domain hi " << d.hi[0];
+    // The view: the 0.5 %..99.5 % quantiles of the gas padded by 10 % on each side.
+    EXPECT_GT(scan.extent.x1, 0.5);
+    EXPECT_LT(scan.extent.x0, -0.5);
+  }
 }
 
 TEST(RunScan, KernelFromTheScene) {

@@ -11,7 +11,7 @@ namespace orbita::render::testing {
 namespace {
 
 // lattice^3 particles on a cubic lattice filling [-0.5, 0.5)^3, rho = 1, h = 1.5 spacing, in
-// snapshots whose scene is the uniform periodic box.
+// snapshots whose /Header domain is that periodic box.
 void write_lattice_snapshots(const std::filesystem::path& dir, const RunSpec& spec,
                              const UnitSystem& units) {
   const int n = spec.lattice;
@@ -37,6 +37,8 @@ void write_lattice_snapshots(const std::filesystem::path& dir, const RunSpec& sp
     s.index = std::size_t(k);
     s.units = units;
     s.parameters = {{"sph.kernel", "\"cubic\""}, {"setup.type", "\"uniform\""}};
+    s.domain.lo = {-0.5, -0.5, -0.5}, s.domain.hi = {0.5, 0.5, 0.5};
+    s.domain.periodic = {true, true, true};
     s.gas = gas.view();
     io::write_snapshot(io::snapshot_path(dir, std::size_t(k)), s);
   }

@@ -11,8 +11,8 @@ struct RunSpec {
   int gas = 0;          // gas particles (a uniform ball of radius 0.5 around the star)
   int orbit_rows = 60;  // time-series rows
   // > 0: instead of the star, planet and ball, a uniform periodic box [-0.5, 0.5)^3 of
-  // lattice^3 gas particles on a cubic lattice (rho = 1, h = 1.5 spacing; the scene parameters
-  // say setup.type = "uniform", so the renderer knows the box) and no time series.
+  // lattice^3 gas particles on a cubic lattice (rho = 1, h = 1.5 spacing; the snapshots' /Header
+  // domain is the periodic box, so the renderer knows it) and no time series.
   int lattice = 0;
 };
 

@@ -210,9 +210,9 @@ TEST(Options, RangeAndPictureOptionsAreChecked) {
   EXPECT_THROW(validate(o), InputError);
 }
 
-// End to end: a run whose scene says setup.type = "uniform" (the periodic box [-0.5, 0.5)^3);
-// grid mode's .vti must be the box itself and uniform to its faces (the same 2e-3 summation
-// error; the grid's cell centres are points like the slice's pixels).
+// End to end: a run of the periodic box [-0.5, 0.5)^3 (its snapshots' /Header domain); grid
+// mode's .vti must be the box itself and uniform to its faces (the same 2e-3 summation error;
+// the grid's cell centres are points like the slice's pixels).
 TEST(Periodic, RenderRunUsesTheBoxOfAPeriodicScene) {
   const auto run = testing::make_run("periodic", {1, 0, 0, 16});
   RenderOptions o;

@@ -8,12 +8,9 @@
 
 namespace orbita::maps::detail {
 
-// The periodic box of the run in (u, v, w) of `axis`, or nullopt for open boundaries.
-// Snapshots record the domain in /Header (BoxLo, BoxHi, Periodic: io::Snapshot::domain). Older
-// snapshots without it: reconstructed from the resolved scene the snapshot carries, the way the
-// SPH setups build it (src/sph/setups): "uniform" and "sedov" use setup.box_lo/box_hi (default
-// [-0.5, 0.5]^3), periodic on their setup.dim axes; the 3D "sod" tube is [-1, 1] x [0, w]^2 with
-// w = setup.width. Other setups and runs with point masses or self-gravity are open.
+// The periodic box of the run in (u, v, w) of `axis`, from the domain the snapshot records in
+// /Header (BoxLo, BoxHi, Periodic: io::Snapshot::domain); nullopt for open boundaries, and for
+// runs with point masses (their coupled model needs open boxes).
 std::optional<PeriodicBox> snapshot_box(const io::Snapshot& s, Axis axis);
 
 }  // namespace orbita::maps::detail
