@@ -36,13 +36,14 @@ void print_group(const char* title, const io::ParticleGroup& g) {
 int info_command(const std::filesystem::path& file) {
   if (file.filename() == "timeseries.h5") {
     const io::Timeseries t = io::read_timeseries(file);
-    fmt::print("{}: time series, {} rows", file.string(), t.time.size());
-    if (!t.time.empty()) fmt::print(" from t = {:.6g} to {:.6g}", t.time.front(), t.time.back());
+    fmt::print("{}: time series, {} rows", file.string(), t.rows.size());
+    if (!t.rows.empty())
+      fmt::print(" from t = {:.6g} to {:.6g}", t.rows.front().time, t.rows.back().time);
     fmt::print("\n");
-    if (!t.energy_total.empty() && t.energy_total.front() != 0) {
+    if (!t.rows.empty() && t.rows.front().total() != 0) {
+      const double e0 = t.rows.front().total();
       double worst = 0;
-      for (double e : t.energy_total)
-        worst = std::max(worst, std::abs((e - t.energy_total.front()) / t.energy_total.front()));
+      for (const Conserved& r : t.rows) worst = std::max(worst, std::abs((r.total() - e0) / e0));
       fmt::print("  max |dE/E0| = {:.3e}\n", worst);
     }
     if (!t.body_names.empty()) {

@@ -56,10 +56,10 @@ TEST(EndToEnd, TwoBodyOrbitClosesAndConservesEnergy) {
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(p1->values[3 + k], p0->values[3 + k], 1e-10);
 
   const auto ts = orbita::io::read_timeseries(two_body_run() / "timeseries.h5");
-  ASSERT_EQ(ts.time.size(), 1001u);  // a row per step plus t = 0
+  ASSERT_EQ(ts.rows.size(), 1001u);  // a row per step plus t = 0
   double worst = 0;
-  for (double e : ts.energy_total)
-    worst = std::max(worst, std::abs(e / ts.energy_total.front() - 1));
+  for (const auto& row : ts.rows)
+    worst = std::max(worst, std::abs(row.total() / ts.rows.front().total() - 1));
   EXPECT_LT(worst, 1e-12);  // exact to round-off
   // Elements stay those of the scene: a = 1, e = 0.6 (heliocentric osculating elements).
   EXPECT_NEAR(ts.semi_major_axis.back()[1], 1.0, 1e-11);
@@ -103,8 +103,11 @@ TEST(EndToEnd, ResumeIsBitIdentical) {
   EXPECT_EQ(a.points.find("Velocities")->values, b.points.find("Velocities")->values);
   const auto ta = orbita::io::read_timeseries(dir / "full" / "timeseries.h5");
   const auto tb = orbita::io::read_timeseries(dir / "split" / "timeseries.h5");
-  EXPECT_EQ(ta.time, tb.time);
-  EXPECT_EQ(ta.energy_total, tb.energy_total);
+  ASSERT_EQ(ta.rows.size(), tb.rows.size());
+  for (std::size_t r = 0; r < ta.rows.size(); ++r) {
+    EXPECT_EQ(ta.rows[r].time, tb.rows[r].time);
+    EXPECT_EQ(ta.rows[r].total(), tb.rows[r].total());
+  }
 }
 
 TEST(EndToEnd, ResumeWithoutCheckpointIsBadInput) {

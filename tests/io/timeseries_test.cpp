@@ -53,12 +53,12 @@ TEST(Timeseries, RowsRoundTripAndResumeTruncates) {
     w.flush();
     // Flushed rows are readable while the writer is still open (a killed run keeps them).
     const auto t = io::read_timeseries(p);
-    EXPECT_EQ(t.time.size(), 10u);
+    EXPECT_EQ(t.rows.size(), 10u);
   }
   auto t = io::read_timeseries(p);
-  ASSERT_EQ(t.time.size(), 10u);
-  EXPECT_EQ(t.energy_kinetic[3], 4.0);
-  EXPECT_EQ(t.momentum[4], Vec3(4, 0, 1e-15));
+  ASSERT_EQ(t.rows.size(), 10u);
+  EXPECT_EQ(t.rows[3].kinetic, 4.0);
+  EXPECT_EQ(t.rows[4].momentum, Vec3(4, 0, 1e-15));
   EXPECT_EQ(t.body_names, (std::vector<std::string>{"Sun", "Earth"}));
   ASSERT_EQ(t.position.size(), 10u);
   EXPECT_EQ(t.position[5][1], Vec3(6, 2, 3));
@@ -70,8 +70,8 @@ TEST(Timeseries, RowsRoundTripAndResumeTruncates) {
     w.append(orbit(5.5));
   }
   t = io::read_timeseries(p);
-  ASSERT_EQ(t.time.size(), 6u);  // rows 0..4 kept, then the new one
-  EXPECT_EQ(t.time.back(), 5.5);
+  ASSERT_EQ(t.rows.size(), 6u);  // rows 0..4 kept, then the new one
+  EXPECT_EQ(t.rows.back().time, 5.5);
   EXPECT_EQ(t.orbit_time.size(), 6u);
   EXPECT_EQ(t.semi_major_axis.back()[1], 6.5);
   fs::remove_all(dir);

@@ -12,13 +12,14 @@ void write_run_plots(FrameRenderer& frames, const io::Timeseries& ts, const Unit
                      const std::filesystem::path& dir,
                      std::vector<std::filesystem::path>& written) {
   const std::string t_label = "time [" + units.display_time_label + "]";
-  if (ts.time.size() >= 2 && ts.energy_total.size() == ts.time.size()) {
-    const double e0 = ts.energy_total[0];
+  const std::vector<Conserved>& rows = ts.rows;
+  if (rows.size() >= 2) {
+    const double e0 = rows[0].total();
     Series s{"|dE/E0|", {}, {}};
-    for (std::size_t i = 1; i < ts.time.size(); ++i) {
-      s.x.push_back(units.display_time(ts.time[i]));
-      s.y.push_back(e0 != 0 ? std::abs((ts.energy_total[i] - e0) / e0)
-                            : std::abs(ts.energy_total[i] - e0));
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+      s.x.push_back(units.display_time(rows[i].time));
+      s.y.push_back(e0 != 0 ? std::abs((rows[i].total() - e0) / e0)
+                            : std::abs(rows[i].total() - e0));
     }
     PlotSpec spec{
         "Relative energy error", t_label, e0 != 0 ? "|E - E0| / |E0|" : "|E - E0|", true, {s}};
@@ -26,14 +27,14 @@ void write_run_plots(FrameRenderer& frames, const io::Timeseries& ts, const Unit
     write_png(p, frames.plot(spec));
     written.push_back(p);
   }
-  if (ts.time.size() >= 2 && ts.angular_momentum.size() == ts.time.size()) {
+  if (rows.size() >= 2) {
     // |L - L0| / |L0| of the total angular momentum vector (|L - L0| when L0 = 0).
-    const Vec3 L0 = ts.angular_momentum[0];
+    const Vec3 L0 = rows[0].angular_momentum;
     const double n0 = L0.norm();
     Series s{"|dL|/|L0|", {}, {}};
-    for (std::size_t i = 1; i < ts.time.size(); ++i) {
-      const double d = (ts.angular_momentum[i] - L0).norm();
-      s.x.push_back(units.display_time(ts.time[i]));
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+      const double d = (rows[i].angular_momentum - L0).norm();
+      s.x.push_back(units.display_time(rows[i].time));
       s.y.push_back(n0 > 0 ? d / n0 : d);
     }
     // Exactly conserved (every row equal to the first): nothing to show on a log axis.

@@ -4,27 +4,20 @@
 
 namespace orbita::io {
 
-namespace {
-std::vector<Vec3> as_vec3(const std::vector<double>& v) {
-  std::vector<Vec3> out(v.size() / 3);
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] = Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
-  return out;
-}
-}  // namespace
 
 Timeseries read_timeseries(const std::filesystem::path& path) {
   h5::File f = h5::File::open_read(path);
   h5::Group root(f);
   Timeseries t;
   h5::Group d = root.open_group("diagnostics");
-  t.time = d.read_doubles("time");
-  t.dt = d.read_doubles("dt");
-  t.energy_kinetic = d.read_doubles("energy_kinetic");
-  t.energy_potential = d.read_doubles("energy_potential");
-  t.energy_thermal = d.read_doubles("energy_thermal");
-  t.energy_total = d.read_doubles("energy_total");
-  t.momentum = as_vec3(d.read_doubles("momentum"));
-  t.angular_momentum = as_vec3(d.read_doubles("angular_momentum"));
+  t.rows.resize(d.read_doubles("time").size());
+  for (const ConservedField& c : conserved_fields()) {
+    if (!c.set) continue;
+    const std::vector<double> v = d.read_doubles(c.name);
+    if (v.size() != t.rows.size() * static_cast<std::size_t>(c.components))
+      throw FileError(path.string() + ": /diagnostics/" + c.name + " has the wrong shape");
+    for (std::size_t r = 0; r < t.rows.size(); ++r) c.set(t.rows[r], &v[r * c.components]);
+  }
   if (!root.has("orbits")) return t;
   h5::Group o = root.open_group("orbits");
   t.body_names = o.read_strings("names");

@@ -45,8 +45,7 @@ class TimeseriesWriter {
 };
 
 struct Timeseries {
-  std::vector<double> time, dt, energy_kinetic, energy_potential, energy_thermal, energy_total;
-  std::vector<Vec3> momentum, angular_momentum;
+  std::vector<Conserved> rows;  // /diagnostics
   std::vector<std::string> body_names;
   std::vector<double> orbit_time;
   // [row][body]
