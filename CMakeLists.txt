@@ -32,6 +32,10 @@ if(ORBITA_WITH_RENDER)
 endif()
 add_subdirectory(src/app)
 
+# Header-only helpers shared by the tests and the benchmarks.
+if(ORBITA_BUILD_TESTS OR ORBITA_BUILD_BENCH)
+  add_subdirectory(tests/support)
+endif()
 if(ORBITA_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -10,22 +10,35 @@ function(orbita_compile_options target)
   endif()
 endfunction()
 
-# orbita_component(NAME DEPS dep...) : library orbita_NAME from src/NAME/*.cpp, public headers in
-# src/NAME/include. Header-only components (no .cpp yet) become INTERFACE libraries.
+# orbita_component(NAME DEPS dep... PRIVATE_DEPS dep...) : library orbita_NAME from src/NAME/*.cpp.
+# Public headers live in src/NAME/include/orbita/NAME/ and are included as "orbita/NAME/x.hpp".
+# Private headers live beside the sources and are included by their path from the component root,
+# e.g. "common/parallel.hpp" for src/nbody/common/parallel.hpp, whatever folder includes them.
+# PRIVATE_DEPS are needed by the sources and private headers only (e.g. HDF5 for io): a static
+# library still links them into its users, but their headers stay out of the users' include path.
+# Header-only components (no .cpp yet) become INTERFACE libraries.
+# orbita::NAME_internal (INTERFACE) adds the private headers and PRIVATE_DEPS to orbita::NAME, for
+# the tests and benchmarks that check or time internals; nothing in src/ links it.
 function(orbita_component name)
-  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
-  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  cmake_parse_arguments(ARG "" "" "DEPS;PRIVATE_DEPS" ${ARGN})
+  set(root ${CMAKE_CURRENT_SOURCE_DIR}/${name})
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${root}/*.cpp)
   if(sources)
     add_library(orbita_${name} STATIC ${sources})
-    target_include_directories(orbita_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${name}/include)
-    target_link_libraries(orbita_${name} PUBLIC ${ARG_DEPS})
+    target_include_directories(orbita_${name} PUBLIC ${root}/include PRIVATE ${root})
+    target_link_libraries(orbita_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
     orbita_compile_options(orbita_${name})
   else()
     add_library(orbita_${name} INTERFACE)
-    target_include_directories(orbita_${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/${name}/include)
-    target_link_libraries(orbita_${name} INTERFACE ${ARG_DEPS})
+    target_include_directories(orbita_${name} INTERFACE ${root}/include)
+    target_link_libraries(orbita_${name} INTERFACE ${ARG_DEPS} ${ARG_PRIVATE_DEPS})
   endif()
   add_library(orbita::${name} ALIAS orbita_${name})
+
+  add_library(orbita_${name}_internal INTERFACE)
+  target_include_directories(orbita_${name}_internal INTERFACE ${root})
+  target_link_libraries(orbita_${name}_internal INTERFACE orbita::${name} ${ARG_PRIVATE_DEPS})
+  add_library(orbita::${name}_internal ALIAS orbita_${name}_internal)
 endfunction()
 
 # orbita_test_suite(NAME DEPS dep...) : one GoogleTest executable test_NAME from tests/NAME/*.cpp.

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "../../tests/gravity/samples.hpp"
 #include "orbita/gravity/gravity.hpp"
+#include "orbita/test_support/gravity_samples.hpp"
 
 using namespace orbita::gravity;
 

@@ -8,7 +8,7 @@
 #include <ctime>
 #include <filesystem>
 
-#include "../../src/nbody/hybrid/hybrid.hpp"
+#include "hybrid/hybrid.hpp"
 #include "orbita/core/config.hpp"
 #include "orbita/nbody/options.hpp"
 

@@ -10,7 +10,7 @@
 
 #include "orbita/gravity/gravity.hpp"
 #include "orbita/kernels/kernels.hpp"
-#include "samples.hpp"
+#include "orbita/test_support/gravity_samples.hpp"
 
 namespace orbita::gravity {
 namespace {

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "orbita/gravity/gravity.hpp"
-#include "samples.hpp"
+#include "orbita/test_support/gravity_samples.hpp"
 
 namespace orbita::gravity {
 namespace {

@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "orbita/gravity/gravity.hpp"
-#include "samples.hpp"
+#include "orbita/test_support/gravity_samples.hpp"
 
 namespace orbita::gravity {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "orbita/core/errors.hpp"
 #include "orbita/gravity/gravity.hpp"
-#include "samples.hpp"
+#include "orbita/test_support/gravity_samples.hpp"
 
 namespace orbita::gravity {
 namespace {

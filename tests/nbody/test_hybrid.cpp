@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "../../src/nbody/hybrid/hybrid.hpp"
+#include "hybrid/hybrid.hpp"
 #include "orbita/nbody/elements.hpp"
 #include "scene_fixture.hpp"
 

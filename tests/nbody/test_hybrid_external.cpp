@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "../../src/nbody/hybrid/hybrid.hpp"
+#include "hybrid/hybrid.hpp"
 #include "scene_fixture.hpp"
 
 namespace orbita::nbody {

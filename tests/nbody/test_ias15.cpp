@@ -5,7 +5,7 @@
 #include <cstring>
 #include <numbers>
 
-#include "../../src/nbody/ias15/gauss_radau.hpp"
+#include "ias15/gauss_radau.hpp"
 #include "orbita/nbody/kepler.hpp"
 #include "scene_fixture.hpp"
 

@@ -8,7 +8,7 @@
 #include <random>
 #include <vector>
 
-#include "../../src/nbody/kepler/kepler_batch.hpp"
+#include "kepler/kepler_batch.hpp"
 #include "orbita/analysis/kepler.hpp"
 #include "orbita/nbody/elements.hpp"
 #include "orbita/nbody/kepler.hpp"
@@ -135,8 +135,8 @@ TEST(KeplerBatch, HardCasesMeetTheScalarSolversTolerance) {
       const double d = std::max((r[l] - rs).norm() / rs.norm(), (v[l] - vs).norm() / vs.norm());
       if (d <= 4e-15) continue;
       ++checked;
-      const analysis::StateL ref = analysis::kepler_propagate(1.0L, {r0[l].x(), r0[l].y(), r0[l].z()},
-                                                     {v0[l].x(), v0[l].y(), v0[l].z()}, dt);
+      const analysis::StateL ref = analysis::kepler_propagate(
+          1.0L, {r0[l].x(), r0[l].y(), r0[l].z()}, {v0[l].x(), v0[l].y(), v0[l].z()}, dt);
       const double err = std::max(rel_err(r[l], ref.r), rel_err(v[l], ref.v));
       const double tol = std::max(1e-13, 8.0 * one_ulp_floor(r0[l], v0[l], dt, ref));
       ASSERT_LE(err, tol) << "chunk " << chunk << " lane " << l << " dt " << dt;
@@ -175,8 +175,8 @@ TEST(KeplerBatch, ShortDriftsAgainstLongDoubleReference) {
     // dt in units of the innermost period scale (a = 0.5: P = 2.2): up to P/5.
     ASSERT_EQ(detail::kepler_drift_batch(8, mu.data(), r.data(), v.data(), dt).failed, 0u);
     for (int l = 0; l < 8; ++l) {
-      const analysis::StateL ref = analysis::kepler_propagate(mu[l], {r0[l].x(), r0[l].y(), r0[l].z()},
-                                                     {v0[l].x(), v0[l].y(), v0[l].z()}, dt);
+      const analysis::StateL ref = analysis::kepler_propagate(
+          mu[l], {r0[l].x(), r0[l].y(), r0[l].z()}, {v0[l].x(), v0[l].y(), v0[l].z()}, dt);
       worst = std::max({worst, rel_err(r[l], ref.r), rel_err(v[l], ref.v)});
     }
   }

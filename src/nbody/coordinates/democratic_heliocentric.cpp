@@ -5,7 +5,7 @@
 //   H_Kepler = sum_i [P_i^2 / (2 m_i) - G m_0 m_i / Q_i],
 //   H_interaction = - sum_{0<i<j} G m_i m_j / |Q_i - Q_j|,
 //   H_jump = |sum_i P_i|^2 / (2 m_0)   (the star's kinetic energy: the "jump" drift of every Q_i).
-#include "../common/parallel.hpp"
+#include "common/parallel.hpp"
 #include "orbita/nbody/coordinates.hpp"
 
 namespace orbita::nbody {

@@ -3,7 +3,7 @@
 //   x'_i = x_i - R_{i-1},   R_i = R_{i-1} + (m_i / eta_i) x'_i,   x'_0 = R_{n-1}.
 // Massless bodies do not move R, so test particles after the massive ones are independent (and
 // the loops over them are parallel).
-#include "../common/parallel.hpp"
+#include "common/parallel.hpp"
 #include "orbita/nbody/coordinates.hpp"
 
 namespace orbita::nbody {

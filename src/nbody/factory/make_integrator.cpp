@@ -1,10 +1,10 @@
 // Integrator selection by [nbody] integrator.
-#include "../hybrid/hybrid.hpp"
-#include "../ias15/ias15.hpp"
-#include "../leapfrog/leapfrog.hpp"
-#include "../wh/wisdom_holman.hpp"
+#include "hybrid/hybrid.hpp"
+#include "ias15/ias15.hpp"
+#include "leapfrog/leapfrog.hpp"
 #include "orbita/core/errors.hpp"
 #include "orbita/nbody/integrator.hpp"
+#include "wh/wisdom_holman.hpp"
 
 namespace orbita::nbody {
 

@@ -2,7 +2,7 @@
 // third law applied exactly, so momentum is conserved to round-off).
 #include <cmath>
 
-#include "../common/parallel.hpp"
+#include "common/parallel.hpp"
 #include "orbita/nbody/gravity.hpp"
 
 namespace orbita::nbody {

@@ -6,8 +6,8 @@
 #include <atomic>
 #include <cmath>
 
-#include "../common/parallel.hpp"
-#include "../kepler/kepler_batch.hpp"
+#include "common/parallel.hpp"
+#include "kepler/kepler_batch.hpp"
 #include "orbita/core/errors.hpp"
 #include "orbita/nbody/coordinates.hpp"
 #include "orbita/nbody/gravity.hpp"

@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "../common/flat_system.hpp"
+#include "common/flat_system.hpp"
 #include "orbita/nbody/integrator.hpp"
 
 namespace orbita::nbody::detail {

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "../ias15/ias15.hpp"
 #include "collisions.hpp"
+#include "ias15/ias15.hpp"
 
 namespace orbita::nbody::detail {
 

@@ -3,9 +3,9 @@
 
 #include <algorithm>
 
-#include "../ias15/ias15.hpp"
 #include "collisions.hpp"
 #include "encounter_drift.hpp"
+#include "ias15/ias15.hpp"
 #include "orbita/core/errors.hpp"
 
 namespace orbita::nbody::detail {

@@ -9,7 +9,7 @@
 #include <array>
 #include <vector>
 
-#include "../common/flat_system.hpp"
+#include "common/flat_system.hpp"
 #include "orbita/nbody/integrator.hpp"
 
 namespace orbita::nbody::detail {

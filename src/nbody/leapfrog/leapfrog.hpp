@@ -5,7 +5,7 @@
 // line instead of a Kepler orbit.
 #include <vector>
 
-#include "../common/flat_system.hpp"
+#include "common/flat_system.hpp"
 #include "orbita/nbody/integrator.hpp"
 
 namespace orbita::nbody::detail {

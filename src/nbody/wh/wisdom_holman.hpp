@@ -11,7 +11,7 @@
 // (and the inverse symplectic corrector) to a copy of the state.
 #include <vector>
 
-#include "../common/flat_system.hpp"
+#include "common/flat_system.hpp"
 #include "orbita/nbody/integrator.hpp"
 
 namespace orbita::nbody::detail {

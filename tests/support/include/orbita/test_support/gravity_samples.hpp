@@ -1,7 +1,8 @@
 #pragma once
-// Particle samples for the gravity tests: Plummer and uniform spheres with smoothing lengths from
-// the analytic density, h = eta (m / rho)^(1/3) with eta = 1.2 (about 58 neighbours for the cubic
-// spline), so kernel softening matters at the scale of the inter-particle spacing.
+// Particle samples for the gravity tests and bench_gravity: Plummer and uniform spheres with
+// smoothing lengths from the analytic density, h = eta (m / rho)^(1/3) with eta = 1.2 (about 58
+// neighbours for the cubic spline), so kernel softening matters at the scale of the inter-particle
+// spacing.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
