@@ -1,7 +1,7 @@
 include(GoogleTest)
 orbita_test_suite(core DEPS orbita::core)
 orbita_test_suite(analysis DEPS orbita::analysis)
-orbita_test_suite(io DEPS orbita::io)
+orbita_test_suite(io DEPS orbita::io_internal)
 orbita_test_suite(nbody DEPS orbita::nbody_internal orbita::analysis)
 orbita_test_suite(sph DEPS orbita::sph orbita::analysis)
 orbita_test_suite(gravity DEPS orbita::gravity orbita::test_support)

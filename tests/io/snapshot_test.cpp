@@ -9,9 +9,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "h5/h5.hpp"
 #include "orbita/core/errors.hpp"
 #include "orbita/io/atomic_file.hpp"
-#include "orbita/io/h5.hpp"
 
 namespace fs = std::filesystem;
 using namespace orbita;

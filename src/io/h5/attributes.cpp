@@ -1,6 +1,6 @@
 // HDF5 attributes on groups and datasets.
+#include "h5/h5.hpp"
 #include "orbita/core/errors.hpp"
-#include "orbita/io/h5.hpp"
 
 namespace orbita::io::h5 {
 

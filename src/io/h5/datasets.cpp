@@ -1,8 +1,8 @@
 // HDF5 datasets: fixed-size numeric arrays (chunked + compressed when large) and string lists.
 #include <numeric>
 
+#include "h5/h5.hpp"
 #include "orbita/core/errors.hpp"
-#include "orbita/io/h5.hpp"
 
 namespace orbita::io::h5 {
 

@@ -4,10 +4,10 @@
 #include <algorithm>
 #include <regex>
 
+#include "h5/h5.hpp"
 #include "orbita/core/errors.hpp"
-#include "orbita/io/h5.hpp"
 #include "orbita/io/snapshot.hpp"
-#include "orbita/io/units_group.hpp"
+#include "snapshot/units_group.hpp"
 
 namespace orbita::io {
 

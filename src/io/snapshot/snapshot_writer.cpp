@@ -2,10 +2,10 @@
 // SPLASH's gadget_hdf5 reader).
 #include <fmt/format.h>
 
+#include "h5/h5.hpp"
 #include "orbita/io/atomic_file.hpp"
-#include "orbita/io/h5.hpp"
 #include "orbita/io/snapshot.hpp"
-#include "orbita/io/units_group.hpp"
+#include "snapshot/units_group.hpp"
 
 namespace orbita::io {
 

@@ -1,4 +1,4 @@
-#include "orbita/io/units_group.hpp"
+#include "snapshot/units_group.hpp"
 
 namespace orbita::io {
 

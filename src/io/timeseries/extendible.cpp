@@ -1,4 +1,4 @@
-#include "orbita/io/extendible.hpp"
+#include "timeseries/extendible.hpp"
 
 #include "orbita/core/errors.hpp"
 

@@ -1,5 +1,5 @@
+#include "h5/h5.hpp"
 #include "orbita/core/errors.hpp"
-#include "orbita/io/h5.hpp"
 #include "orbita/io/timeseries.hpp"
 
 namespace orbita::io {

@@ -6,9 +6,9 @@
 
 #include "orbita/core/errors.hpp"
 #include "orbita/io/atomic_file.hpp"
-#include "orbita/io/extendible.hpp"
 #include "orbita/io/timeseries.hpp"
-#include "orbita/io/units_group.hpp"
+#include "snapshot/units_group.hpp"
+#include "timeseries/extendible.hpp"
 
 namespace orbita::io {
 

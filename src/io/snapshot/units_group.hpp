@@ -2,8 +2,8 @@
 // The /Units group (SWIFT names, cgs factors) and the per-dataset units attributes.
 #include <string>
 
+#include "h5/h5.hpp"
 #include "orbita/core/units.hpp"
-#include "orbita/io/h5.hpp"
 
 namespace orbita::io {
 

@@ -1,7 +1,8 @@
 #pragma once
-// Small RAII wrappers over the HDF5 C API. Every failing call throws FileError naming the file and
-// the object. The wrappers take a file-access property list so the same code can later open files
-// with the MPI-IO driver (parallel HDF5) without changes to callers.
+// Small RAII wrappers over the HDF5 C API, private to orbita_io (the public headers never include
+// hdf5.h; tests reach these through orbita::io_internal). Every failing call throws FileError
+// naming the file and the object. The wrappers take a file-access property list so the same code
+// can later open files with the MPI-IO driver (parallel HDF5) without changes to callers.
 #include <hdf5.h>
 
 #include <cstdint>

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "orbita/io/h5.hpp"
+#include "h5/h5.hpp"
 
 namespace orbita::io {
 
