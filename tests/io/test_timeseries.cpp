@@ -1,6 +1,4 @@
 // timeseries.h5: rows round-trip, are on disk after flush(), and resume truncates later rows.
-#include "orbita/io/timeseries.hpp"
-
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -8,6 +6,7 @@
 #include <filesystem>
 
 #include "orbita/core/errors.hpp"
+#include "orbita/io/timeseries.hpp"
 
 namespace fs = std::filesystem;
 using namespace orbita;

@@ -1,11 +1,11 @@
 // Progress lines: to a file (not a terminal) they are plain lines, with step, time, rate and a
 // final "done in"; counting mode names its items.
-#include "orbita/core/progress.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <string>
+
+#include "orbita/core/progress.hpp"
 
 namespace {
 std::string read_all(std::FILE* f) {

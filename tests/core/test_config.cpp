@@ -1,7 +1,7 @@
 // Scene configuration: typed reads, defaults, overrides, and every error path.
-#include "orbita/core/config.hpp"
-
 #include <gtest/gtest.h>
+
+#include "orbita/core/config.hpp"
 
 using orbita::Bounds;
 using orbita::Config;

@@ -1,7 +1,5 @@
 // Snapshot files: every dataset and attribute survives a write/read round trip, and writes are
 // atomic (temporary name, then rename).
-#include "orbita/io/snapshot.hpp"
-
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -12,6 +10,7 @@
 #include "h5/h5.hpp"
 #include "orbita/core/errors.hpp"
 #include "orbita/io/atomic_file.hpp"
+#include "orbita/io/snapshot.hpp"
 
 namespace fs = std::filesystem;
 using namespace orbita;

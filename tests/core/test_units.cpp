@@ -1,11 +1,10 @@
 // Code units with G = 1.
-#include "orbita/core/units.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "orbita/core/config.hpp"
+#include "orbita/core/units.hpp"
 
 TEST(Units, SolarTimeUnitIsYearOver2Pi) {
   const auto u = orbita::UnitSystem::solar();

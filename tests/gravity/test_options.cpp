@@ -1,10 +1,9 @@
 // Scene-file reading of the gravity options.
-#include "orbita/gravity/options.hpp"
-
 #include <gtest/gtest.h>
 
 #include "orbita/core/config.hpp"
 #include "orbita/core/errors.hpp"
+#include "orbita/gravity/options.hpp"
 
 namespace orbita::gravity {
 namespace {
