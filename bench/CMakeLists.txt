@@ -1,4 +1,5 @@
-# One benchmark executable per component: bench/<name>/*.cpp -> bench_<name>.
+# One benchmark executable per component: bench/<name>/*.cpp -> bench_<name>. Each is a timed
+# driver with its own main() that prints its figures (no benchmark framework).
 function(orbita_bench name)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
@@ -6,7 +7,7 @@ function(orbita_bench name)
     return()
   endif()
   add_executable(bench_${name} ${sources})
-  target_link_libraries(bench_${name} PRIVATE ${ARG_DEPS} benchmark::benchmark)
+  target_link_libraries(bench_${name} PRIVATE ${ARG_DEPS})
   orbita_compile_options(bench_${name})
 endfunction()
 orbita_bench(nbody DEPS orbita::nbody_internal)

@@ -8,7 +8,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libhdf5-dev hdf5-tools
   libvtk9-dev libosmesa6-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev
   libtoml11-dev libcli11-dev libfmt-dev
   ffmpeg python3-h5py python3-numpy
 )
