@@ -126,8 +126,8 @@ std::optional<analysis::ExactRiemann> shock_tube_exact(const io::Snapshot& s) {
   return analysis::ExactRiemann(L, R, gamma);
 }
 
-analysis::Primitive tube_exact(const analysis::ExactRiemann& ex, const analysis::ExactRiemann& mirror, double x,
-                          double t) {
+analysis::Primitive tube_exact(const analysis::ExactRiemann& ex,
+                               const analysis::ExactRiemann& mirror, double x, double t) {
   // At t = 0 the similarity variable is +-infinity on either side of each interface.
   auto xi = [t](double d) { return t > 0 ? d / t : (d < 0 ? -1e300 : 1e300); };
   if (x > 0.5) return mirror.sample(xi(x - 1.0));

@@ -3,9 +3,9 @@
 // particles as dots, with the exact Riemann solution as a line when the run is a Sod shock tube.
 #include <optional>
 
+#include "orbita/analysis/riemann.hpp"
 #include "orbita/io/snapshot.hpp"
 #include "orbita/render/image.hpp"
-#include "orbita/analysis/riemann.hpp"
 #include "osmesa_context.hpp"
 
 namespace orbita::render::detail {
@@ -19,8 +19,8 @@ std::optional<analysis::ExactRiemann> shock_tube_exact(const io::Snapshot& s);
 
 // Exact state at x and time t of the periodic Sod tube [-1, 1): the interface at x = 0 and its
 // mirror at x = +-1 (right state on its left), valid until the two wave systems meet.
-analysis::Primitive tube_exact(const analysis::ExactRiemann& ex, const analysis::ExactRiemann& mirror, double x,
-                          double t);
+analysis::Primitive tube_exact(const analysis::ExactRiemann& ex,
+                               const analysis::ExactRiemann& mirror, double x, double t);
 
 // Draws the four panels (2 x 2, each panel_width x panel_height) into its own off-screen context.
 class ProfilePlotter {

@@ -1,10 +1,11 @@
 // Linear Kelvin-Helmholtz analysis: growth rate of a shear layer, sharp or smooth.
+#include "orbita/analysis/shear_layer.hpp"
+
 #include <cmath>
 #include <complex>
 #include <numbers>
 
 #include "orbita/core/errors.hpp"
-#include "orbita/analysis/shear_layer.hpp"
 
 namespace orbita::analysis {
 

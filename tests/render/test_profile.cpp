@@ -6,11 +6,11 @@
 #include <cstdlib>
 #include <vector>
 
+#include "orbita/analysis/riemann.hpp"
 #include "orbita/core/particles.hpp"
 #include "orbita/io/snapshot.hpp"
 #include "orbita/render/image.hpp"
 #include "orbita/render/render_run.hpp"
-#include "orbita/analysis/riemann.hpp"
 
 namespace orbita::render {
 namespace {

@@ -11,7 +11,6 @@
 namespace orbita::sph {
 namespace {
 
-
 TEST(ToyStar, BreathingModeFrequency) {
   // 200 particles, cubic kernel, no viscosity (the flow is smooth), P = rho^2/4, nu = 1,
   // A0 = 0.05. The SPH period is measured from the times at which the fitted A = sum m x v /

@@ -113,7 +113,6 @@ InitialConditions gresho_setup(const GreshoParams& p, const SphOptions& o) {
   return ic;
 }
 
-
 double kh_mode_amplitude(const GasState& g, double k, double y_lower, double y_upper) {
   // McNally, Lyra & Passy (2012, ApJS 201, 18, eqs. 10-13) with particle volumes m/rho: the
   // sin and cos projections of v_y weighted by exp(-k |y - y_interface|) (the linear

@@ -1,7 +1,7 @@
 #pragma once
-// Two-body (Kepler) motion, independent of the N-body code (the reference of its tests): the classical f and g functions in terms of the
-// change of eccentric (hyperbolic) anomaly, in long double (64-bit mantissa, ~2000 times finer
-// than double). This is the lecture's form
+// Two-body (Kepler) motion, independent of the N-body code (the reference of its tests): the
+// classical f and g functions in terms of the change of eccentric (hyperbolic) anomaly, in long
+// double (64-bit mantissa, ~2000 times finer than double). This is the lecture's form
 //   f = 1 + (a/r0)(cos dE - 1),  g = dt + (sin dE - dE)/n,
 // with Kepler's equation in difference form (Danby 1992, sec. 6.8)
 //   n dt = dE - (e cos E0) sin dE + (e sin E0)(1 - cos dE),

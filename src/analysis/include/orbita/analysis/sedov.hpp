@@ -1,8 +1,9 @@
 #pragma once
 // The Sedov-Taylor point explosion (Sedov 1959; Taylor 1950): energy E released at the origin at
 // t = 0 in a cold uniform gas of density rho0 and adiabatic index gamma, in dim = 1 (planar),
-// 2 (cylindrical) or 3 (spherical) dimensions. The shock is at R(t) = xi0 (E t^2 / rho0)^(1/(dim+2)),
-// moving at U = dR/dt = 2 R / ((dim + 2) t), and behind it the flow is self-similar in eta = r / R:
+// 2 (cylindrical) or 3 (spherical) dimensions. The shock is at R(t) = xi0 (E t^2 /
+// rho0)^(1/(dim+2)), moving at U = dR/dt = 2 R / ((dim + 2) t), and behind it the flow is
+// self-similar in eta = r / R:
 //   u = (2 U / (gamma + 1)) phi(eta),  rho = rho0 (gamma + 1)/(gamma - 1) psi(eta),
 //   P = (2 rho0 U^2 / (gamma + 1)) pi(eta),
 // phi = psi = pi = 1 at the shock (strong-shock jump conditions). The Euler equations become three
