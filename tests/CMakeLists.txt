@@ -27,3 +27,7 @@ if(TARGET test_nbody)
   set_tests_properties(KeplerDrift.MillionRandomCases PROPERTIES
     LABELS "nbody;long" ENVIRONMENT "ORBITA_KEPLER_CASES=1000000;OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive")
 endif()
+
+# The reduced sanitizer test set (label `sanitize`): read by ctest after the discovered tests, so it
+# can label them by name. Listed, with the reasons for the choice, in sanitize_tests.cmake.
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/sanitize_tests.cmake)
