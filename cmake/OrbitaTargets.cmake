@@ -3,6 +3,9 @@
 # Common warnings and optimisation flags for every Orbita target.
 function(orbita_compile_options target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+  if(ORBITA_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
   # No code reads errno after maths calls; without this flag GCC cannot vectorise std::sqrt.
   target_compile_options(${target} PRIVATE -fno-math-errno)
   if(ORBITA_NATIVE)

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# README command 2: install what is missing, build, and run the whole test suite (ctest).
-# Exits non-zero on any failure.
+# README command 2: install what is missing, build with warnings as errors, and run the whole test
+# suite (ctest). Exits non-zero on any failure.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-bash "$root/scripts/build.sh"
+bash "$root/scripts/build.sh" -DORBITA_WERROR=ON
 cd "$root/build"
 # The image and CLI tests must pass without a display, as on a fresh server.
 unset DISPLAY
