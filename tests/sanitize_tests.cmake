@@ -2,9 +2,10 @@
 # label), run by the `sanitize` test preset (scripts/sanitize.sh, CI). The sanitizer build runs
 # ten to a hundred times slower than the release one, so the whole suite takes far longer than CI
 # can spend; this set keeps every component (every test of core, io and analysis; of nbody, sph,
-# gravity, sim and cli the tests that take well under a second in the release build: parsers,
-# error paths, checkpoints and restarts, neighbour and gravity trees, one SPH step of every kind,
-# the CLI runs) in about 3-4 minutes on 2 cores. scripts/golden.sh, run by CI with the sanitizer
+# gravity, sim and cli the quicker ones: parsers and error paths, every integrator with its
+# checkpoint and restart, neighbour and gravity trees with their threaded runs, SPH steps of
+# every kind, global and individual time steps, the coupled gas-gravity restarts, the CLI runs)
+# in about 3 minutes on 2 cores. scripts/golden.sh, run by CI with the sanitizer
 # build's orbita, adds every shipped scene at a small size.
 # Included by ctest after the discovered tests (tests/CMakeLists.txt); a name listed here that no
 # longer exists makes scripts/sanitize.sh fail, so the set cannot shrink unnoticed.
@@ -93,6 +94,11 @@ orbita_sanitize_set(nbody
   [=[WisdomHolman.DemocraticHeliocentricConservesEnergy]=]
   [=[WisdomHolman.CheckpointRestartIsBitIdentical]=]
   [=[Leapfrog.SecondOrderConvergence]=]
+  [=[KeplerBatch.HardCasesMeetTheScalarSolversTolerance]=]
+  [=[Scenes.SolarSystemEnergyWithCorrector]=]
+  [=[Ias15.OuterSolarSystemEnergyAndCheckpoint]=]
+  [=[KeplerDrift.RandomCasesAgainstLongDoubleReference]=]
+  [=[TestParticles.ThreadedJacobiKickMatchesTheGeneralOne]=]
 )
 
 orbita_sanitize_set(sph
@@ -156,6 +162,13 @@ orbita_sanitize_set(sph
   [=[NeighbourTree.RefitAfterDriftMatchesBruteForcePeriodic]=]
   [=[NeighbourTree.RefitKeepsOrderAndGivesTightLeafBoxes]=]
   [=[NeighbourTree.PointQueryFindsEveryKernelReachingThePoint]=]
+  [=[Threads.ParallelRunIsBitIdenticalToSerial]=]
+  [=[Sod.MatchesExactSolutionAtTimePointTwo]=]
+  [=[Conservation.AngularMomentumInCentralPotential]=]
+  [=[IndividualTimesteps.SedovEnergyAtSmallCourant]=]
+  [=[Conservation.ViscosityAndConductivityConserveEnergy]=]
+  [=[Modes.LectureForceAndEulerSod]=]
+  [=[Modes.CullenDehnenSwitchStaysOffInSmoothFlow]=]
 )
 
 orbita_sanitize_set(gravity
@@ -180,6 +193,10 @@ orbita_sanitize_set(gravity
   [=[Validation.BadInputsThrowTypedErrors]=]
   [=[UniformSphere.LatticePotentialWithinOnePercent]=]
   [=[UniformSphere.RandomPositionsPotentialWithinOnePercentOnAverage]=]
+  [=[GravityThreads.TreeAndDirectAreBitIdenticalAcrossThreadCounts]=]
+  [=[GradH.TreeWithZetaMatchesDirectWithZeta]=]
+  [=[GradH.ForceIsMinusEnergyGradientWithAdaptiveH]=]
+  [=[TreeAccuracy.DefaultThetaMeetsMedianTolerance]=]
 )
 
 orbita_sanitize_set(sim
@@ -187,6 +204,8 @@ orbita_sanitize_set(sim
   [=[Sinks.AccretionConservesMassMomentumAngularMomentum]=]
   [=[Sinks.UnboundParticlesAreNotAccreted]=]
   [=[Sinks.CreationNeedsDensityConvergenceAndBoundGroup]=]
+  [=[CoupledCheckpoint.SelfGravitatingGasRestartsBitIdentically]=]
+  [=[CoupledBlocks.RestartIsBitIdentical]=]
 )
 
 orbita_sanitize_set(cli
