@@ -1,4 +1,5 @@
-# One benchmark executable per component: bench/<name>/*.cpp -> bench_<name>.
+# One benchmark executable per component: bench/<name>/*.cpp -> bench_<name>. Each is a timed
+# driver with its own main() that prints its figures (no benchmark framework).
 function(orbita_bench name)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
@@ -6,12 +7,12 @@ function(orbita_bench name)
     return()
   endif()
   add_executable(bench_${name} ${sources})
-  target_link_libraries(bench_${name} PRIVATE ${ARG_DEPS} benchmark::benchmark)
+  target_link_libraries(bench_${name} PRIVATE ${ARG_DEPS})
   orbita_compile_options(bench_${name})
 endfunction()
-orbita_bench(nbody DEPS orbita::nbody)
+orbita_bench(nbody DEPS orbita::nbody_internal)
 orbita_bench(sph DEPS orbita::sim)
-orbita_bench(gravity DEPS orbita::gravity)
+orbita_bench(gravity DEPS orbita::gravity orbita::test_support)
 orbita_bench(sim DEPS orbita::sim)
 # The column, slice and grid maps: VTK-free, so built with or without ORBITA_WITH_RENDER.
 orbita_bench(render DEPS orbita::maps)

@@ -1,15 +1,10 @@
-# Components, dependencies pointing one way: core <- io, nbody, sph <- gravity <- sim <- app.
+# Components, dependencies pointing one way: core <- kernels, analysis, io, nbody <- sph, gravity
+# <- sim <- app.
 orbita_component(core DEPS Eigen3::Eigen fmt::fmt toml11::toml11)
-orbita_component(io DEPS orbita::core hdf5::hdf5)
+orbita_component(io DEPS orbita::core PRIVATE_DEPS hdf5::hdf5)
 orbita_component(nbody DEPS orbita::core OpenMP::OpenMP_CXX)
 orbita_component(kernels DEPS orbita::core)
 orbita_component(analysis DEPS orbita::core)
 orbita_component(sph DEPS orbita::core orbita::kernels OpenMP::OpenMP_CXX)
 orbita_component(gravity DEPS orbita::core orbita::kernels OpenMP::OpenMP_CXX)
 orbita_component(sim DEPS orbita::io orbita::nbody orbita::sph orbita::gravity)
-target_include_directories(orbita_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sim)
-target_include_directories(orbita_sph PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sph)
-add_library(orbita_sph_internal INTERFACE)
-target_include_directories(orbita_sph_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/sph)
-target_link_libraries(orbita_sph_internal INTERFACE orbita::sph)
-add_library(orbita::sph_internal ALIAS orbita_sph_internal)

@@ -1,10 +1,10 @@
 include(GoogleTest)
 orbita_test_suite(core DEPS orbita::core)
 orbita_test_suite(analysis DEPS orbita::analysis)
-orbita_test_suite(io DEPS orbita::io)
-orbita_test_suite(nbody DEPS orbita::nbody orbita::analysis)
+orbita_test_suite(io DEPS orbita::io_internal)
+orbita_test_suite(nbody DEPS orbita::nbody_internal orbita::analysis)
 orbita_test_suite(sph DEPS orbita::sim orbita::sph_internal orbita::analysis)
-orbita_test_suite(gravity DEPS orbita::gravity)
+orbita_test_suite(gravity DEPS orbita::gravity orbita::test_support)
 orbita_test_suite(sim DEPS orbita::sim)
 orbita_test_suite(cli DEPS orbita::sim)
 orbita_test_suite(maps DEPS orbita::maps)
@@ -28,3 +28,7 @@ if(TARGET test_nbody)
   set_tests_properties(KeplerDrift.MillionRandomCases PROPERTIES
     LABELS "nbody;long" ENVIRONMENT "ORBITA_KEPLER_CASES=1000000;OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive")
 endif()
+
+# The reduced sanitizer test set (label `sanitize`): read by ctest after the discovered tests, so it
+# can label them by name. Listed, with the reasons for the choice, in sanitize_tests.cmake.
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/sanitize_tests.cmake)

@@ -8,7 +8,7 @@
 #include <random>
 #include <vector>
 
-#include "../../src/nbody/kepler/kepler_batch.hpp"
+#include "kepler/kepler_batch.hpp"
 #include "orbita/analysis/kepler.hpp"
 #include "orbita/nbody/elements.hpp"
 #include "orbita/nbody/kepler.hpp"
