@@ -4,7 +4,6 @@
 
 namespace orbita::io {
 
-
 Timeseries read_timeseries(const std::filesystem::path& path) {
   h5::File f = h5::File::open_read(path);
   h5::Group root(f);
