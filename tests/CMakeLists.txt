@@ -21,7 +21,7 @@ if(TARGET test_cli)
   endif()
 endif()
 
-# Issue 3's full Kepler-solver check: a million random cases (the discovered test runs 1e5).
+# The full Kepler-solver check: a million random cases (the discovered test runs 1e5).
 if(TARGET test_nbody)
   add_test(NAME KeplerDrift.MillionRandomCases
            COMMAND test_nbody --gtest_filter=KeplerDrift.RandomCasesAgainstLongDoubleReference)

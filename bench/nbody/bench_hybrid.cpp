@@ -2,7 +2,7 @@
 // steps per second overall, for the steps without any flag (pure Wisdom-Holman map) and for the
 // steps with an encounter (IAS15 in the drift) or a close approach to the star (full IAS15), with
 // plain WH on the same scene for comparison. A timed driver: bench_nbody's main calls
-// bench_hybrid(sink) (the call is one line in bench_nbody.cpp, owned by another helper).
+// bench_hybrid(sink) (the call is one line in bench_nbody.cpp).
 #include <cmath>
 #include <cstdio>
 #include <ctime>

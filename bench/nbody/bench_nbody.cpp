@@ -1,7 +1,7 @@
 // N-body timings (a timed driver, not a unit test): Wisdom-Holman on the outer solar system, and
 // scaling with the number of planets and of test particles. Prints ns per step and per body-step.
 //   bench_nbody [steps]     (default 1e6 steps for the outer solar system)
-// Reference figures on the development machine (issue): targets 0.45 s (output every 1000 steps)
+// Reference figures on the development machine: targets 0.45 s (output every 1000 steps)
 // and 0.75 s (output every step) for 1e6 steps; REBOUND WHFast 0.54 s and 0.90 s.
 #include <omp.h>
 

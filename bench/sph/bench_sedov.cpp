@@ -10,7 +10,7 @@
 // (default: 1e7 / N steps clamped to 3..20, i.e. 20 steps up to 64^3 and 5 at 128^3) and reports
 // particle-steps/s, force-loop pair interactions/s, both also per CPU-second, time per phase
 // (orbita::PhaseTimers) and bytes per particle (sedov_throughput.hpp). --big adds 128^3. Reference
-// (this machine): Phantom, 44,928 particles, cubic kernel, 2 threads: 1.56e5 particle-steps/s.
+// (same machine kind): Phantom, 44,928 particles, cubic kernel, 2 threads: 1.56e5 particle-steps/s.
 // --timesteps instead runs the blast from t = 0 with global and with individual time steps and
 // reports particle updates per second and the work saved (timestep_comparison.hpp).
 #include <cstdio>

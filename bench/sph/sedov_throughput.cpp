@@ -119,7 +119,7 @@ void timed_run(const ThroughputParams& p, const InitialConditions& warm, int thr
       p.n, sim.gas().size(), std::string(kernels::kernel_name(p.kernel)).c_str(), threads, steps,
       ps / wall, pairs / wall, pairs / ps, p.t_warm + sim.time());
   // On a shared machine wall time includes waiting for a core; CPU time does not. The
-  // per-CPU-second rate x threads is what an idle machine would give with perfect scaling.
+  // per-CPU-second rate x threads is what free cores would give with perfect scaling.
   std::printf(
       "    CPU %.2f s for %.2f s wall (%.2f cores busy): %.3e particle-steps per "
       "CPU-second, %.3e pairs per CPU-second\n",

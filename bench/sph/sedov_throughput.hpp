@@ -10,7 +10,7 @@ namespace orbita::sph::bench {
 //   individual: block (power-of-two) steps, so only the hot centre takes the tiny early steps
 //               (the step of the injected particles scales as N^(-5/6): at 128^3 the global-step
 //               warm-up alone costs ~90 full steps, ~1000 CPU-seconds);
-//   global:     the same global steps as the timed ones (the original benchmark).
+//   global:     the same global steps as the timed ones.
 enum class Warmup { individual, global };
 
 struct ThroughputParams {

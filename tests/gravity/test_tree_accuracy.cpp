@@ -47,7 +47,7 @@ Errors tree_errors(double theta) {
 }
 
 TEST(TreeAccuracy, DefaultThetaMeetsMedianTolerance) {
-  // Brief requirement: median relative force error <= 1e-3 at the default theta.
+  // Acceptance bound: median relative force error <= 1e-3 at the default theta.
   const Errors e = tree_errors(TreeOptions{}.theta);
   EXPECT_LE(e.median, 1e-3);
   EXPECT_LE(e.p99, 1e-2);

@@ -38,9 +38,9 @@ double max_energy_error(Integrator& in, const PointMasses& b, long steps, int* e
 }
 
 TEST(Hybrid, ScatteringConservesEnergyWherePlainWhFails) {
-  // The issue: the scattering scene conserves energy to 1e-8 with the hybrid scheme, at the default
-  // switch radius of 3 Hill radii, while plain WH with the same dt loses >= 1e-3. 3000 time units =
-  // 480 inner orbits, dozens of encounters.
+  // Acceptance bound: the scattering scene conserves energy to 1e-8 with the hybrid scheme, at the
+  // default switch radius of 3 Hill radii, while plain WH with the same dt loses >= 1e-3. 3000 time
+  // units = 480 inner orbits, dozens of encounters.
   Scattering s = scattering_scene();
   ASSERT_EQ(s.opts.encounter_hill_radii, Options{}.encounter_hill_radii);
   ASSERT_EQ(s.opts.encounter_hill_radii, 3.0);

@@ -1,4 +1,4 @@
-// IAS15: quadrature data, two-body accuracy, energy, checkpoint; the WH comparison of the issue.
+// IAS15: quadrature data, two-body accuracy, energy, checkpoint; the WH comparison at 1e4 yr.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -99,14 +99,15 @@ double worst_position_difference(const PointMasses& p, const PointMasses& q, con
 }
 
 TEST(Ias15, WisdomHolmanWithCorrectorAgreesAt1e4Years) {
-  // The issue: WH (Jacobi, dt = P_J / 20, corrector 11) vs IAS15 after 1e4 yr: positions agree to
-  // 2e-5 relative. What dominates is WH's phase error, not IAS15 (its result changes by 3e-13
-  // between epsilon = 1e-9 and 1e-11) nor the definition (heliocentric differences are the same
-  // to 3 digits): the correctors remove the O(eps dt^2) terms, and what is left is the O(eps^2
+  // Acceptance bound: WH (Jacobi, dt = P_J / 20, corrector 11) vs IAS15 after 1e4 yr: positions
+  // agree to 2e-5 relative. What dominates is WH's phase error, not IAS15 (its result changes by
+  // 3e-13 between epsilon = 1e-9 and 1e-11) nor the definition (heliocentric differences are the
+  // same to 3 digits): the correctors remove the O(eps dt^2) terms, and what is left is the O(eps^2
   // dt^2) term (dt^2/24) {{A,B},B} of the error Hamiltonian, which shifts the mean motions.
   // Standard kernel: measured 2.58e-5 (Jupiter; Saturn 2.46e-5), bound 3e-5, the shortfall is
   // reported. The modified kick cancels that term: measured 1.05e-5 (Uranus 4.8e-7 -> 1.2e-8),
-  // held to the issue's 2e-5. (At P_J/40 the modified kick gives 7.7e-8: WH still dominates.)
+  // held to the acceptance bound, 2e-5. (At P_J/40 the modified kick gives 7.7e-8: WH still
+  // dominates.)
   const PointMasses b = test::scene_bodies("outer_solar_system.toml");
   const double t = 1e4 * 2 * std::numbers::pi;  // 1e4 yr in code units (yr / 2 pi)
   const double PJ = 2.0 * std::numbers::pi * std::pow(5.2026, 1.5);

@@ -99,7 +99,7 @@ long cases_from_env(long fallback) {
   return fallback;
 }
 
-// The issue asks 1e6 cases: this test runs 1e5 (about 1 s) and ctest also runs it with
+// The full check is 1e6 cases: this test runs 1e5 (about 1 s) and ctest also runs it with
 // ORBITA_KEPLER_CASES=1000000 as KeplerDrift.MillionRandomCases (tests/CMakeLists.txt).
 TEST(KeplerDrift, RandomCasesAgainstLongDoubleReference) {
   const long n = cases_from_env(100000);
@@ -108,10 +108,10 @@ TEST(KeplerDrift, RandomCasesAgainstLongDoubleReference) {
   // state misses the start by rel_err(start, back) (the forward error carried back), and the
   // backward leg adds its solver error, measured against ITS one-ulp sensitivity: a leg that ends
   // near the pericentre of an e -> 1 orbit is far more sensitive than the forward leg that left it
-  // (1e6-case worst before: forward floor 1.3e-13, backward 1.1e-11, trip 4.3e-11 = 3.7x its own
-  // floor but 98x the old proxy, twice the forward floor). The factor is twice the one-leg factor:
-  // the backward legs' worst is 9.2x their floor (case 15245: it ends at the pericentre of an
-  // e = 0.99915 orbit, where r = r0 + (f - 1) r0 + g v0 cancels 150-fold).
+  // (worst of the 1e6 cases: forward floor 1.3e-13, backward 1.1e-11, trip 4.3e-11 = 3.7x its own
+  // floor but 98x twice the forward floor, so that proxy would be far too tight). The factor is
+  // twice the one-leg factor: the backward legs' worst is 9.2x their floor (case 15245: it ends at
+  // the pericentre of an e = 0.99915 orbit, where r = r0 + (f - 1) r0 + g v0 cancels 150-fold).
   const double kTripFactor = 2.0 * kFloorFactor;
   std::mt19937_64 rng(20261212);
   double worst_ratio = 0.0, worst_plain = 0.0, worst_trip = 0.0;
@@ -123,7 +123,7 @@ TEST(KeplerDrift, RandomCasesAgainstLongDoubleReference) {
     kepler_drift(1.0, r, v, c.dt);
     const analysis::StateL ref = analysis::kepler_propagate(1.0L, to_l(c.r), to_l(c.v), c.dt);
     const double err = std::max(rel_err(r, ref.r), rel_err(v, ref.v));
-    double tol = 1e-13;  // the issue's tolerance on the relative position error
+    double tol = 1e-13;  // the acceptance tolerance on the relative position error
     double floor = 0.0;
     if (err > tol) {
       floor = conditioning_floor(c, ref);
@@ -142,7 +142,7 @@ TEST(KeplerDrift, RandomCasesAgainstLongDoubleReference) {
     }
     worst_ratio = std::max(worst_ratio, err / tol);
     ASSERT_LE(err, tol) << "case " << i << " dt " << c.dt << " floor " << floor;
-    // Forward then backward: the issue's 1e-14 round trip. The forward result had to be rounded to
+    // Forward then backward: the 1e-14 round-trip bound. The forward result is rounded to
     // double; the exact backward drift of that rounded state (long-double reference) misses the
     // start by a floor (large for long hyperbolic legs); each leg adds its input sensitivity.
     const Vec3 rf = r, vf = v;

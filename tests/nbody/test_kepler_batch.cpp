@@ -110,7 +110,7 @@ TEST(KeplerBatch, HardCasesMeetTheScalarSolversTolerance) {
   // different first guess ends on a different last iterate), they are checked against the
   // long-double reference with that tolerance. 20000 chunks of 8 drawn from the scalar test's
   // distribution (test::random_orbit; 54 % vectorised here). Measured over 1.6e6 lanes of the
-  // same distribution (an earlier draw order): 53 % vectorised, worst batch-scalar difference
+  // same distribution (a different draw order): 53 % vectorised, worst batch-scalar difference
   // 9.8e-14, no lane beyond the tolerance.
   std::mt19937_64 rng(99);
   std::uniform_real_distribution<double> U(0.0, 1.0);
@@ -150,7 +150,7 @@ TEST(KeplerBatch, HardCasesMeetTheScalarSolversTolerance) {
 
 TEST(KeplerBatch, ShortDriftsAgainstLongDoubleReference) {
   // The drifts the vectorised path exists for (Wisdom-Holman steps of P/20 .. P/1e4 of bound
-  // orbits, e <= 0.3): 1e-13 relative, the Kepler tolerance (these cases are well
+  // orbits, e <= 0.3): 1e-13 relative, the scalar solver's tolerance (these cases are well
   // conditioned: the one-ulp floor of the scalar test is ~1e-16 here).
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> U(0.0, 1.0);

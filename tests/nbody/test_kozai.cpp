@@ -50,7 +50,7 @@ TEST(Kozai, EccentricityMaximaMatchIas15AndQuadrupoleTheory) {
   for (std::size_t k = 0; k < m_ref.size(); ++k) {
     std::printf("Kozai maximum %zu: WH %.5f IAS15 %.5f quadrupole theory %.3f\n", k, m_wh[k],
                 m_ref[k], theory);
-    EXPECT_LE(std::fabs(m_wh[k] - m_ref[k]) / m_ref[k], 0.01);  // the 1 %
+    EXPECT_LE(std::fabs(m_wh[k] - m_ref[k]) / m_ref[k], 0.01);  // bound 1 %
     // Test-particle quadrupole theory neglects the planet's mass, the octupole of the inner orbit
     // and short-period terms (a_out / a_in = 10 only): 5 %.
     EXPECT_LE(std::fabs(m_ref[k] - theory) / theory, 0.05);

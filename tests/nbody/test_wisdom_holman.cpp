@@ -68,22 +68,22 @@ TEST(WisdomHolman, OuterSolarSystemEnergyWithAndWithoutCorrector) {
   Options o;
   const PointMasses b = test::scene_bodies("outer_solar_system.toml", &o);
   const double PJ = 2.0 * std::numbers::pi * std::pow(5.2026, 1.5);  // Jupiter's period, code units
-  // The issue: dt = P_J / 20, 1e6 steps (~6e5 yr), |dE/E| <= 3e-6 plain and <= 3e-9 with the
-  // 11th-order corrector, and no secular trend. Sampled every step (the plain runs) and every
+  // Acceptance bounds: dt = P_J / 20, 1e6 steps (~6e5 yr), |dE/E| <= 3e-6 plain and <= 3e-9 with
+  // the 11th-order corrector, and no secular trend. Sampled every step (the plain runs) and every
   // 10 steps (corrected): 3.31e-6 plain DKD; with corrector 11, 3.06e-9 for the standard kernel
   // (at step 519541; 2.7e-9 if sampled every 1000 steps) and 1.37e-9 with the modified kick
   // (Wisdom, Holman & Touma 1996). So the corrected bound is held with the modified kick, which
   // the scene uses.
   // The plain figure is the WH map's own truncation error, not a defect. An independent
   // implementation of WHFast's Jacobi DKD map (Rein & Tamayo 2015; written from the paper
-  // without this code; a one-off check on 2026-12-12, not kept in the repository) agrees with
+  // without this code; a one-off check, not kept in the repository) agrees with
   // Orbita's to 3e-13 in the energy error after 1e5 steps, and the series matches the first-order
   // splitting error (dt^2/24) d{{B,A},A} - (dt^2/12) d{{A,B},B} to 3.5 %. The error scales as dt^2
   // (checked below: P_J/40 gives 4.07x less), KDK gives 1.98x DKD's (theory: 2), and no kernel
   // changes it (they remove only the second-order-in-mass
   // {{A,B},B} term; the modified kick gives 3.31e-6, Wisdom & Holman's 1991 Kepler masses
   // 3.30e-6). Meeting 3e-6 plain needs dt <= P_J / 20.9, so the bound here is 3.5e-6 and the
-  // 10 % shortfall of the issue's figure is reported, not hidden.
+  // 10 % shortfall against 3e-6 is reported, not hidden.
   const long steps = 1000000;
   auto plain = make_integrator(wh(PJ / 20.0, 0));
   const test::EnergyTrace e0 = test::run_energy(*plain, b, steps, 1);

@@ -58,8 +58,8 @@ TEST(CoupledBlocks, RestartIsBitIdentical) {
   EXPECT_EQ(a->conserved().total(), b->conserved().total());
 }
 
-// N ~ 1000 to t = 3, energies every 0.1. Bound: the 1 % (Phantom: 5.1e-3 at N = 10^4;
-// we measure ~1e-3 here). Individual steps must cut the work: the mean active fraction per
+// N ~ 1000 to t = 3, energies every 0.1. Bound: 1 % (Phantom: 5.1e-3 at N = 10^4;
+// measured ~1e-3 here). Individual steps must cut the work: the mean active fraction per
 // substep below 3/4 (measured ~0.4; the dense core steps ~10x more often than the outskirts).
 TEST(CoupledBlocks, EvrardEnergyConservedWithFewerUpdates) {
   Config cfg = Config::parse(evrard(1000), "evrard");

@@ -54,10 +54,10 @@ TEST(Evrard, SetupHasTheAnalyticProfile) {
 }
 
 // N ~ 1000, to t = 3 with energies sampled every 0.1. Tolerances: at this resolution the energy
-// error of the adaptive-h, no-grad-h-gravity scheme is dominated by the bounce (t ~ 1.1); 1 % is
-// the bound and Phantom reaches 5e-3 at N = 10^4. The thermal peak / potential minimum lie
-// at t ~ 1.0-1.2 (Evrard 1988, fig. 2; Springel 2005): checked in [0.85, 1.35] given the
-// sampling interval of 0.1 and low-resolution softening of the central density peak.
+// error of the adaptive-h, no-grad-h-gravity scheme is dominated by the bounce (t ~ 1.1); the bound
+// is 1 %; Phantom reaches 5e-3 at N = 10^4. The thermal peak / potential minimum lie at t ~ 1.0-1.2
+// (Evrard 1988, fig. 2; Springel 2005): checked in [0.85, 1.35] given the sampling interval of 0.1
+// and low-resolution softening of the central density peak.
 TEST(Evrard, EnergyConservedAndBounceNearUnitTime) {
   auto sys = make_evrard(1000);
   const double E0 = sys->conserved().total();

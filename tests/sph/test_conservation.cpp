@@ -23,7 +23,7 @@ MomentumCheck net_force(ForceForm form) {
 
 TEST(Conservation, SymmetricFormConservesMomentumToRoundOff) {
   // Pairwise antisymmetric forces cancel exactly up to summation round-off: 2000 particles
-  // x ~60 neighbours, each term O(eps) relative, gives ~1e-16 * sqrt(N) << 1e-13 (the brief).
+  // x ~60 neighbours, each term O(eps) relative, gives ~1e-16 * sqrt(N) << 1e-13 (the bound).
   EXPECT_LE(net_force(ForceForm::symmetric).relative, 1e-13);
 }
 

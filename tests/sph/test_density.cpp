@@ -30,7 +30,7 @@ double max_relative_density_error(const GasState& g, double rho0) {
 TEST(AdaptiveH, ConvergesOnAPerturbedLattice) {
   // Random displacements of 20 % of the spacing give density contrasts of tens of per cent;
   // after the Newton-Raphson solve every particle must satisfy rho = m (eta/h)^3 to 1e-4
-  // (the brief; the iteration tolerance is 1e-6 in h, i.e. ~3e-6 in rho).
+  // (the bound; the iteration tolerance is 1e-6 in h, i.e. ~3e-6 in rho).
   SphOptions o = base(kernels::KernelKind::cubic, HMode::adaptive);
   UniformParams p;
   p.n = 3000;

@@ -55,7 +55,7 @@ TEST(Glass, DensityScatterBelowOnePercentAndFarBelowRandom) {
   // A Poisson start has a density scatter of order 1/sqrt(N_neigh) and worse (measured: 3D
   // 58 neighbours 29 %, 2D 18 neighbours 72 %, the adaptive h chasing clumps); the relaxed
   // glass is limited by its residual disorder (measured 0.54 % in 2D, 0.46 % in 3D). Bounds:
-  // < 1 % (the brief) and at least 20x better than the random start (measured 134x and 63x).
+  // < 1 % and at least 20x better than the random start (measured 134x and 63x).
   for (int dim : {2, 3}) {
     const double n = dim == 2 ? 1600 : 3000;
     const double random =

@@ -82,7 +82,7 @@ TEST(IndividualTimesteps, SedovMatchesGlobalStepsAndSelfSimilarSolution) {
   // The blast's stable steps span > 10^3 (hot centre vs cold ambient gas): several bins must
   // really be used (measured: 3), or the test exercises nothing.
   EXPECT_GE(ind.bins, 3);
-  // Shock radius within 2 % of the self-similar solution (the brief; test_sedov.cpp) and within
+  // Shock radius within 2 % of the self-similar solution (the bound of test_sedov.cpp) and within
   // one density bin (1.4 %) of the global-step run: 2 %.
   EXPECT_NEAR(ind.r_shock / kExact, 1.0, 0.02);
   EXPECT_NEAR(ind.r_shock / glob.r_shock, 1.0, 0.02);
@@ -100,9 +100,9 @@ TEST(IndividualTimesteps, SedovMatchesGlobalStepsAndSelfSimilarSolution) {
 }
 
 TEST(IndividualTimesteps, SedovEnergyAtSmallCourant) {
-  // The Sedov energy bound 2e-4 is stated for global steps (test_sedov: 1.4e-4 at
-  // courant 0.06). With individual steps at courant 0.1 we measure 1.2e-4; the error falls
-  // roughly as courant^2 (1.3e-3 at 0.3), the order of the leapfrog. Bound 2e-4, the issue's.
+  // The Sedov energy bound 2e-4 is stated for global steps (test_sedov: 1.4e-4 at
+  // courant 0.06). With individual steps at courant 0.1 the measured error is 1.2e-4; the error
+  // falls roughly as courant^2 (1.3e-3 at 0.3), the order of the leapfrog. Bound 2e-4 here too.
   const SedovRun ind = sedov(true, 0.1);
   EXPECT_GE(ind.bins, 3);
   EXPECT_NEAR(ind.r_shock / kExact, 1.0, 0.02);

@@ -49,7 +49,7 @@ int panels(double R) {
 TYPED_TEST(KernelTest, NormalisedInOneTwoThreeDimensions) {
   using K = TypeParam;
   constexpr double R = K::radius;
-  // The brief asks 1e-6; with exact sigma the error is round-off, so 1e-6 catches any wrong
+  // Bound 1e-6; with exact sigma the error is round-off, so 1e-6 catches any wrong
   // constant (they differ by factors of order unity).
   const double i1 =
       2.0 * integrate([](double q) { return kernels::Kernel<K, 1>::W(q, 1.0); }, 0, R, panels(R));

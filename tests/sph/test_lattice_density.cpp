@@ -93,7 +93,7 @@ TEST(LatticeDensity, SolverMatchesInfiniteLatticeSum) {
 }
 
 TEST(LatticeDensity, TenthOfAPercentAtPhantomDefaults) {
-  // The bound, 0.1 %, at each kernel's Phantom default eta, on every lattice where the
+  // The bound, 0.1 %, at each kernel's Phantom default eta, on every lattice where the
   // kernel's discreteness error allows it (infinite-lattice values, relative rho error):
   //   gaussian 1.2:  <= 2.3e-4 everywhere         quartic 1.1:  <= 8.1e-4 everywhere
   //   quintic 1.0:   <= 1.7e-4 everywhere         cubic 1.2: square -2.4e-4, triangular -8.8e-4,

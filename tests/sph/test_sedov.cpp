@@ -16,10 +16,10 @@ TEST(Sedov, ShockRadiusAndEnergyConservation) {
   // t = 0.05: R = xi0 (E t^2/rho)^(1/5) = 0.3475 with xi0 = 1.15167 (analysis::SedovTaylor, the
   // similarity solution; Kamm & Timmes 2007 tabulate 1.15167 for gamma = 5/3 in 3D).
   // The shock is located as the peak of the radially binned density (bins of 0.005 = 1.4 % of
-  // R): SPH smears the jump over ~2 h but the peak sits at the shock, within 2 % (the brief).
+  // R): SPH smears the jump over ~2 h but the peak sits at the shock, within 2 % (the bound).
   // Energy: the blast starts from a discontinuous state and the leapfrog error is dominated by
   // the first steps, ~ dt^2; with courant = 0.06 the worst relative error over the run is
-  // measured at 1.4e-4 (1.9e-4 at 0.07), bound 2e-4 (the brief). With the default 0.3 it is
+  // measured at 1.4e-4 (1.9e-4 at 0.07), bound 2e-4. With the default 0.3 it is
   // about 1e-3 (Courant steps use Phantom's signal speed max(c_i, c_j) - beta w).
   SphOptions o;
   o.courant = 0.06;

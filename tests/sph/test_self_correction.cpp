@@ -239,7 +239,7 @@ TEST(SelfCorrection, MomentumAndEnergyConserved) {
 TEST(SelfCorrection, RemovesTheWendlandBiasOnAGlass) {
   // Dehnen & Aly fitted eps on glasses: on a 1000-point C2 glass at eta 1.3 (relaxed with C2,
   // seed 1) the mean density error falls from +7.7e-3 to +3.8e-5 (2744 points: +7.7e-3 ->
-  // +3.9e-6; C4 +2.5e-3 -> +6.3e-4, C6 +1.7e-3 -> +5.0e-4). Bounds: the 0.1 % corrected,
+  // +3.9e-6; C4 +2.5e-3 -> +6.3e-4, C6 +1.7e-3 -> +5.0e-4). Bounds: 0.1 % corrected,
   // and the uncorrected bias above 0.5 % (so the test fails if the correction is not applied).
   const SphOptions on = wendland_c2(kernels::SelfCorrection::automatic);
   UniformParams p;

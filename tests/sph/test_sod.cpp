@@ -54,7 +54,7 @@ SodResult run_sod(SphOptions o, double n) {
 TEST(Sod, MatchesExactSolutionAtTimePointTwo) {
   // 1D, 900 equal-mass particles (800 left, 100 right), cubic kernel, alpha = 1 viscosity and
   // conductivity. Price (2008, 2012) shows L1(rho) ~ 5e-3 at this resolution, set mostly by the
-  // viscous smearing of shock and contact over ~3 h; the brief's 0.01 bound is the standard
+  // viscous smearing of shock and contact over ~3 h; the 0.01 bound is the standard
   // acceptance level. Interface positions (midpoint crossings) within 2 local h.
   SphOptions o;
   const SodResult r = run_sod(o, 900);

@@ -80,7 +80,7 @@ TEST(Sod3D, MatchesExactSolutionAtTimePointTwo) {
   // |x| < 0.5. Measured L1(rho) = 0.0079 (the same as with the 0.125-wide, 19008-particle tube:
   // the lattice keeps the flow planar, so the cross-section only has to exceed twice the kernel
   // support). The error is the smearing of contact and shock over ~3 h and scales ~ h, so 0.01
-  // (the acceptance level) leaves ~25% margin, while a wrong shock speed or missing
+  // (the acceptance level) leaves ~25% margin, while a wrong shock speed or missing
   // viscosity gives several times more. Interfaces (rightmost bin above each jump's midpoint
   // density) within 2 local h, as the 1D test; the 0.02 bins add at most 0.01 to that error.
   SphOptions o;

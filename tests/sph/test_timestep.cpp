@@ -50,7 +50,7 @@ TEST(Timestep, CourantFloorAlphaFactorAndForceLimit) {
 TEST(Timestep, StaticLatticeStepIsCourantOverSoundSpeed) {
   // A uniform periodic fcc lattice at rest: every pair has w = 0 and equal c, so the force
   // loop's v_sig is c and the step C h / c (the net forces are round-off, so the force limit
-  // sqrt(h/|a|) is far longer). The old c_i + c_j form gave half this step.
+  // sqrt(h/|a|) is far longer). The viscosity's c_i + c_j form would give half this step.
   SphOptions o;
   o.eos.type = EosType::adiabatic;
   UniformParams p;

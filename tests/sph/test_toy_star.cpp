@@ -17,7 +17,7 @@ TEST(ToyStar, BreathingModeFrequency) {
   // A0 = 0.05. The SPH period is measured from the times at which the fitted A = sum m x v /
   // sum m x^2 crosses zero upwards, averaged over two periods (crossings of A0, the
   // maximum, would hinge on the run's amplitude error). Monaghan & Price (2004) find the
-  // breathing mode within ~0.5 % at this resolution; the brief asks 1 % (measured: 3e-6).
+  // breathing mode within ~0.5 % at this resolution; the bound is 1 % (measured: 3e-6).
   SphOptions o;
   o.viscosity = false;
   o.eos.type = EosType::polytropic;

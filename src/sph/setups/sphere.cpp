@@ -9,7 +9,8 @@
 // r_k = R ((k + 1/2)/n)^(1/(3-a)): for Evrard's rho = M / (2 pi R^2 r), a = 1, r = R q^(1/2),
 // which equals his r -> R (r_u/R)^(3/2) for the uniform radius r_u = R q^(1/3).
 // The uniform arrangement is a periodic glass by default: isotropic, so the sphere's surface and
-// inner shells carry no lattice planes (a cut fcc lattice gives the faceted edge of issue 5).
+// inner shells carry no lattice planes (a cut fcc lattice gives a faceted edge, which collapses
+// into a rounded cube in the column maps).
 #include <algorithm>
 #include <cmath>
 #include <numbers>

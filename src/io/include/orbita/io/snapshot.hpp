@@ -62,7 +62,7 @@ struct Snapshot {
   std::map<std::string, std::string> parameters;  // "sph.kernel" -> "\"cubic\""
   std::string scene_toml;
   double box_size = 0;
-  // From /Header BoxLo, BoxHi, Periodic, Dimension (snapshots before they existed: dim 3, open).
+  // From /Header BoxLo, BoxHi, Periodic, Dimension (snapshots without them: dim 3, open).
   Domain domain;
   ParticleGroup gas, points;
   std::map<std::string, std::vector<double>> checkpoint;

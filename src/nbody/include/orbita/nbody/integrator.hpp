@@ -24,8 +24,9 @@ struct Event {
   std::string description;  // e.g. "Saturn merged into Jupiter", "Uranus ejected (r = 1e3)"
 };
 
-// Extra acceleration on the bodies, e.g. the gas disc's gravity (issue: disc coupling). Called
-// with barycentric positions; must fill `acc` (size = number of bodies). Applied as a kick.
+// Extra acceleration on the bodies, e.g. the gas disc's gravity (disc coupling,
+// docs/collapse_and_discs.md). Called with barycentric positions; must fill `acc` (size = number of
+// bodies). Applied as a kick.
 using ExternalForce = std::function<void(const PointMasses& bodies, std::vector<Vec3>& acc)>;
 
 class Integrator {
