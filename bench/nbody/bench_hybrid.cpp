@@ -42,7 +42,7 @@ double time_steps(Integrator& in, const PointMasses& b, long steps, long* flagge
     if (flagged && h) *flagged += h->last_flags().any();
   }
   const double t = cpu_now() - t0;
-  sink += in.synchronized().pos[1].norm();
+  sink += in.synchronised().pos[1].norm();
   return t;
 }
 

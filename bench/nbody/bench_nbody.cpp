@@ -44,8 +44,8 @@ PointMasses outer_solar_system() {
 }
 
 // Runs `steps` steps, synchronising every `every` steps; returns CPU seconds. `into`: the output
-// row goes through synchronized_into (a reused buffer, as a driver writing rows would), else
-// through synchronized() (a new PointMasses per row). A coordinate of each output is accumulated
+// row goes through synchronised_into (a reused buffer, as a driver writing rows would), else
+// through synchronised() (a new PointMasses per row). A coordinate of each output is accumulated
 // into `sink` so that nothing is optimised away.
 double time_run(const Options& o, const PointMasses& b, long steps, long every, double& sink,
                 bool into = true) {
@@ -57,10 +57,10 @@ double time_run(const Options& o, const PointMasses& b, long steps, long every, 
     in->step();
     if (s % every != 0) continue;
     if (into) {
-      in->synchronized_into(row);
+      in->synchronised_into(row);
       sink += row.pos[1].x();
     } else {
-      sink += in->synchronized().pos[1].x();
+      sink += in->synchronised().pos[1].x();
     }
   }
   return cpu_seconds() - t0;

@@ -55,9 +55,9 @@ InitialConditions warm_state(const ThroughputParams& p, int threads) {
   omp_set_num_threads(threads);
   SphOptions o;
   o.kernel = p.kernel;
-  o.individual_timesteps = p.warmup == Warmup::individual;
+  o.integrator.individual_timesteps = p.warmup == Warmup::individual;
   SedovParams sp;
-  sp.n = static_cast<double>(p.n) * p.n * p.n;
+  sp.n_particles = static_cast<double>(p.n) * p.n * p.n;
   const auto w0 = Clock::now();
   const double c0 = cpu_seconds();
   InitialConditions ic = sedov_setup(sp, o);

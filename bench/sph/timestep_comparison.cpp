@@ -23,9 +23,9 @@ double cpu_seconds() {
 
 void run_one(int n, bool individual, double t_end, int outputs) {
   SphOptions o;
-  o.individual_timesteps = individual;
+  o.integrator.individual_timesteps = individual;
   SedovParams p;
-  p.n = static_cast<double>(n) * n * n;
+  p.n_particles = static_cast<double>(n) * n * n;
   const auto w0 = std::chrono::steady_clock::now();
   const double c0 = cpu_seconds();
   sim::GasSystem sim({o}, sedov_setup(p, o));

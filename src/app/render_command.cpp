@@ -52,7 +52,7 @@ int render_command(const RenderArgs& a) {
   // Densities span decades (collapse cores, disc gaps): log scale unless asked otherwise, as in
   // SPLASH.
   o.log = a.log || (!a.linear && o.field == "Density");
-  if (!a.cmap.empty()) o.cmap = maps::parse_colormap(a.cmap);
+  if (!a.cmap.empty()) o.cmap = maps::parse_colour_map(a.cmap);
   o.movie = a.movie;
   o.vtk = a.vtk;
   o.shepard = a.shepard;

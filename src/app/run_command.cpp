@@ -10,7 +10,7 @@ namespace orbita::app {
 int run_command(const RunArgs& a) {
   if (a.threads > 0) omp_set_num_threads(a.threads);
   sim::Scene scene = sim::load_scene(a.scene, a.sets);
-  const auto dir = a.out.empty() ? scene.run.out_dir : a.out;
+  const auto dir = a.out.empty() ? scene.output.dir : a.out;
   fmt::print(stderr, "orbita: running {} to t = {} ({} threads) -> {}\n", a.scene.string(),
              scene.run.t_end, omp_get_max_threads(), dir.string());
   sim::RunControl control;
@@ -32,7 +32,7 @@ int run_command(const RunArgs& a) {
 int check_command(const CheckArgs& a) {
   sim::Scene scene = sim::load_scene(a.scene, a.sets);
   fmt::print("{}: OK ({} units, t_end = {}, output in {})\n", a.scene.string(), scene.units.name,
-             scene.run.t_end, scene.run.out_dir.string());
+             scene.run.t_end, scene.output.dir.string());
   fmt::print("{}", scene.config.resolved_toml());
   return 0;
 }

@@ -4,7 +4,6 @@
 #include "orbita/core/errors.hpp"
 #include "orbita/nbody/integrator.hpp"
 #include "orbita/sim/diagnostics.hpp"
-#include "orbita/sim/gas_system.hpp"
 #include "orbita/sim/model.hpp"
 
 namespace orbita::sim {
@@ -27,9 +26,9 @@ class NBodyModel final : public Model {
     dt_last_ = integrator_->time() - t0;
     ++steps_;
   }
-  PointMasses bodies() const override { return synchronized(); }
+  PointMasses bodies() const override { return synchronised(); }
   Conserved diagnostics() const override {
-    Conserved d = point_mass_diagnostics(synchronized());
+    Conserved d = point_mass_diagnostics(synchronised());
     d.time = time();
     d.dt = dt_last_;
     return d;
@@ -49,9 +48,9 @@ class NBodyModel final : public Model {
  private:
   // Synchronising (and applying correctors) costs a few Kepler drifts; a time-series row and a
   // snapshot at the same step share one.
-  const PointMasses& synchronized() const {
+  const PointMasses& synchronised() const {
     if (cache_step_ != steps_) {
-      integrator_->synchronized_into(cache_);
+      integrator_->synchronised_into(cache_);
       cache_step_ = steps_;
     }
     return cache_;
@@ -75,11 +74,6 @@ std::unique_ptr<Model> make_nbody_model(Section root) {
   if (bodies.size() == 0)
     root.fail("bodies", "an N-body scene needs at least one [[bodies]] table");
   return std::make_unique<NBodyModel>(opts, std::move(bodies));
-}
-
-std::unique_ptr<Model> make_model(Section root, const UnitSystem& /*units*/) {
-  if (root.has("sph") || root.has("setup")) return make_gas_model(make_gas_system(root));
-  return make_nbody_model(root);
 }
 
 }  // namespace orbita::sim

@@ -43,7 +43,7 @@ class Output {
     c.points = bodies.view();
     c.point_names = bodies.name;
     c.domain = scene_.model->domain();
-    if (scene_.run.checkpoint) {
+    if (scene_.output.checkpoint) {
       c.checkpoint = scene_.model->save();
       c.checkpoint["orbita_step"] = {static_cast<double>(step)};
     }
@@ -102,8 +102,9 @@ std::uint64_t resume_from(Scene& s, const std::filesystem::path& dir, std::size_
 RunSummary run(Scene& scene, const RunControl& control) {
   const auto wall0 = std::chrono::steady_clock::now();
   const RunOptions& opt = scene.run;
+  const OutputOptions& output = scene.output;
   Model& model = *scene.model;
-  const auto dir = control.out_override.empty() ? opt.out_dir : control.out_override;
+  const auto dir = control.out_override.empty() ? output.dir : control.out_override;
 
   std::uint64_t step = 0;
   std::size_t next_index = 0;
@@ -119,8 +120,8 @@ RunSummary run(Scene& scene, const RunControl& control) {
   // snapshot does not shift the schedule. The tolerance absorbs round-off in the time sum.
   const double eps = 1e-12 * std::max(1.0, opt.t_end);
   auto due_after = [&](double t) {
-    const double k = std::floor(t / opt.snapshot_every + 1e-9) + 1;
-    return std::min(opt.t_end, k * opt.snapshot_every);
+    const double k = std::floor(t / output.snapshot_every + 1e-9) + 1;
+    return std::min(opt.t_end, k * output.snapshot_every);
   };
   double t_next = due_after(model.time());
   double t_last_snapshot = model.time();
@@ -135,7 +136,7 @@ RunSummary run(Scene& scene, const RunControl& control) {
   while (model.time() < opt.t_end - eps && (max_steps == 0 || step < max_steps)) {
     model.step(t_next);
     ++step;
-    if (step % static_cast<std::uint64_t>(opt.timeseries_every) == 0) out.row();
+    if (step % static_cast<std::uint64_t>(output.timeseries_every) == 0) out.row();
     if (model.time() >= t_next - eps) snapshot();
     for (const auto& m : model.take_messages())
       std::fprintf(control.log, "%s[t = %.6g] %s\n", progress.is_terminal() ? "\r\033[K" : "",

@@ -16,7 +16,7 @@ TEST(Options, ParsersNameTheValidChoices) {
   EXPECT_EQ(parse_mode("volume"), Mode::volume);
   EXPECT_EQ(parse_mode("profile"), Mode::profile);
   EXPECT_EQ(parse_axis("x"), Axis::x);
-  EXPECT_EQ(parse_colormap("magma"), Colormap::magma);
+  EXPECT_EQ(parse_colour_map("magma"), ColourMap::magma);
   EXPECT_EQ(parse_weight("density"), ProjectionWeight::density);
   try {
     parse_mode("surface");
@@ -25,13 +25,14 @@ TEST(Options, ParsersNameTheValidChoices) {
     EXPECT_NE(std::string(e.what()).find("slice, column, grid, 3d, volume"), std::string::npos);
   }
   EXPECT_THROW(parse_axis("w"), InputError);
-  EXPECT_THROW(parse_colormap("jet"), InputError);
+  EXPECT_THROW(parse_colour_map("jet"), InputError);
   EXPECT_THROW(parse_weight("volume"), InputError);
   // to_string gives the names the parsers take.
   for (Mode m : {Mode::slice, Mode::column, Mode::grid, Mode::view3d, Mode::volume, Mode::profile})
     EXPECT_EQ(parse_mode(to_string(m)), m);
-  for (Colormap c : {Colormap::viridis, Colormap::inferno, Colormap::magma, Colormap::diverging})
-    EXPECT_EQ(parse_colormap(to_string(c)), c);
+  for (ColourMap c :
+       {ColourMap::viridis, ColourMap::inferno, ColourMap::magma, ColourMap::diverging})
+    EXPECT_EQ(parse_colour_map(to_string(c)), c);
   EXPECT_EQ(to_string(Axis::y), "y");
 }
 

@@ -48,7 +48,7 @@ inline EnergyTrace run_energy(Integrator& in, const PointMasses& b0, long steps,
     in.step();
     if (s % every == 0) {
       tr.t.push_back(in.time());
-      tr.rel.push_back((total_energy(in.synchronized()) - E0) / std::fabs(E0));
+      tr.rel.push_back((total_energy(in.synchronised()) - E0) / std::fabs(E0));
     }
   }
   return tr;

@@ -31,7 +31,7 @@ double max_energy_error(Integrator& in, const PointMasses& b, long steps, int* e
   for (long s = 1; s <= steps; ++s) {
     in.step();
     if (s % 10 == 0)
-      worst = std::max(worst, std::fabs(total_energy(in.synchronized()) - E0) / std::fabs(E0));
+      worst = std::max(worst, std::fabs(total_energy(in.synchronised()) - E0) / std::fabs(E0));
     for (const Event& e : in.take_events()) *encounters += e.kind == Event::Kind::encounter_start;
   }
   return worst;
@@ -118,7 +118,7 @@ TEST(Hybrid, BodiesOutsideEncountersStayOnTheWisdomHolmanMap) {
   auto ref = make_integrator(r);
   ref->init(giants(false), 0.0);
   ref->integrate_to(b->time());
-  const PointMasses pa = a->synchronized(), pb = b->synchronized(), pr = ref->synchronized();
+  const PointMasses pa = a->synchronised(), pb = b->synchronised(), pr = ref->synchronised();
   double map_vs_map = 0.0, map_vs_ias = 0.0;
   for (std::size_t k = 1; k <= 3; ++k) {
     ASSERT_EQ(pa.name[k], pb.name[k]);
@@ -145,12 +145,12 @@ double return_error(const Options& fwd, const Options& back, const PointMasses& 
     in->step();
     *flagged += hy.last_flags().any();
   }
-  PointMasses turn = in->synchronized();
+  PointMasses turn = in->synchronised();
   for (auto& v : turn.vel) v = -v;
   auto rev = make_integrator(back);
   rev->init(turn, 0.0);
   for (int i = 0; i < n; ++i) rev->step();
-  const PointMasses end = rev->synchronized();
+  const PointMasses end = rev->synchronised();
   double err = 0.0;
   for (std::size_t k = 0; k < end.size(); ++k)
     err = std::max(err, (end.pos[k] - start.pos[k]).norm() / std::max(start.pos[k].norm(), 1.0));
@@ -171,7 +171,7 @@ TEST(Hybrid, StepsThroughAnEncounterAreTimeReversible) {
   auto& hy = dynamic_cast<detail::Hybrid&>(*pre);
   pre->init(s.bodies, 0.0);
   while (!hy.in_encounter()) pre->step();  // start at the first encounter
-  const PointMasses start = pre->synchronized();
+  const PointMasses start = pre->synchronised();
   const int n = 600;
   int flagged = 0, unused = 0;
   const double err = return_error(s.opts, s.opts, start, n, &flagged);
@@ -209,7 +209,7 @@ TEST(Hybrid, CheckpointRestartIsBitIdentical) {
     auto fresh = make_integrator(s.opts);
     fresh->restore(half->save(), s.bodies);
     for (int i = 0; i < 1500; ++i) fresh->step();
-    expect_same_positions(full->synchronized(), fresh->synchronized());
+    expect_same_positions(full->synchronised(), fresh->synchronised());
     EXPECT_EQ(full->time(), fresh->time());
   }
 }

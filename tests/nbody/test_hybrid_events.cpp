@@ -40,7 +40,7 @@ TEST(HybridEvents, PlanetsMergeConservingMassAndMomentum) {
   auto in = make_integrator(hybrid_options(0.01));
   in->init(b, 0.0);
   EXPECT_EQ(run_until(*in, Event::Kind::collision, 10), "q merged into p");
-  const PointMasses s = in->synchronized();
+  const PointMasses s = in->synchronised();
   ASSERT_EQ(s.size(), 2u);
   EXPECT_DOUBLE_EQ(s.mass[0] + s.mass[1], 1.0015);
   EXPECT_NEAR(s.radius[1], std::cbrt(2e-9), 1e-15);  // volumes add
@@ -56,7 +56,7 @@ TEST(HybridEvents, PlanetsMergeConservingMassAndMomentum) {
     in->step();
     fresh->step();
   }
-  const PointMasses p = in->synchronized(), q = fresh->synchronized();
+  const PointMasses p = in->synchronised(), q = fresh->synchronised();
   ASSERT_EQ(q.size(), 2u);
   EXPECT_EQ(q.mass[1], p.mass[1]);
   for (std::size_t k = 0; k < 2; ++k)
@@ -75,7 +75,7 @@ TEST(HybridEvents, PlanetFallingIntoTheStarMerges) {
   auto in = make_integrator(hybrid_options(0.02));
   in->init(b, 0.0);
   EXPECT_EQ(run_until(*in, Event::Kind::collision, 2000), "doomed merged into star");
-  const PointMasses s = in->synchronized();
+  const PointMasses s = in->synchronised();
   ASSERT_EQ(s.size(), 2u);
   EXPECT_DOUBLE_EQ(s.mass[0], 1.00001);
   EXPECT_LT((total_momentum(s) - P0).norm(), 1e-15);
@@ -109,13 +109,13 @@ TEST(HybridEvents, CloseApproachToTheStarIsIntegratedAccurately) {
     in->step();
     peri_steps += !hy.last_flags().peri.empty();
   }
-  const double e_hybrid = std::fabs(total_energy(in->synchronized()) - E0) / std::fabs(E0);
+  const double e_hybrid = std::fabs(total_energy(in->synchronised()) - E0) / std::fabs(E0);
   o.integrator = IntegratorKind::wh;
   o.coordinates = Coordinates::democratic_heliocentric;
   auto wh = make_integrator(o);
   wh->init(b, 0.0);
   wh->integrate_to(t_end);
-  const double e_wh = std::fabs(total_energy(wh->synchronized()) - E0) / std::fabs(E0);
+  const double e_wh = std::fabs(total_energy(wh->synchronised()) - E0) / std::fabs(E0);
   std::printf("pericentre passage: %d full-IAS15 steps, |dE/E| hybrid %.2e, plain WH %.2e\n",
               peri_steps, e_hybrid, e_wh);
   EXPECT_GT(peri_steps, 0);
@@ -134,7 +134,7 @@ TEST(HybridEvents, EjectedBodyIsRemovedAndReported) {
   auto in = make_integrator(o);
   in->init(b, 0.0);
   EXPECT_EQ(run_until(*in, Event::Kind::ejection, 1000).rfind("comet ejected (r = ", 0), 0u);
-  const PointMasses s = in->synchronized();
+  const PointMasses s = in->synchronised();
   ASSERT_EQ(s.size(), 2u);
   EXPECT_EQ(s.name[1], "jupiter");
 }

@@ -31,7 +31,7 @@ TEST(HybridExternal, UniformFieldMovesOnlyTheCentreOfMass) {
     without->step();
     flagged += dynamic_cast<detail::Hybrid&>(*with).last_flags().any();
   }
-  const PointMasses p = with->synchronized(), q = without->synchronized();
+  const PointMasses p = with->synchronised(), q = without->synchronised();
   double rel = 0.0;
   for (std::size_t k = 1; k < p.size(); ++k) {
     const Vec3 dp = p.pos[k] - p.pos[0], dq = q.pos[k] - q.pos[0];

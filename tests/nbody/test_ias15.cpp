@@ -59,7 +59,7 @@ TEST(Ias15, EccentricTwoBodyToMachinePrecision) {
   const double P = 2 * std::numbers::pi / std::sqrt(1 + m1);
   in->integrate_to(100 * P + 0.3);
   EXPECT_DOUBLE_EQ(in->time(), 100 * P + 0.3);
-  const PointMasses s = in->synchronized();
+  const PointMasses s = in->synchronised();
   Vec3 rr = r, vv = v;
   kepler_drift(1 + m1, rr, vv, in->time());
   EXPECT_LT(((s.pos[1] - s.pos[0]) - rr).norm() / rr.norm(), 1e-10);
@@ -82,7 +82,7 @@ TEST(Ias15, OuterSolarSystemEnergyAndCheckpoint) {
     half->step();
     fresh->step();
   }
-  const PointMasses p = half->synchronized(), q = fresh->synchronized();
+  const PointMasses p = half->synchronised(), q = fresh->synchronised();
   for (std::size_t i = 0; i < p.size(); ++i)
     EXPECT_EQ(std::memcmp(p.pos[i].data(), q.pos[i].data(), 3 * sizeof(double)), 0);
 }
@@ -126,9 +126,9 @@ TEST(Ias15, WisdomHolmanWithCorrectorAgreesAt1e4Years) {
   auto ref = make_integrator(ias15());
   ref->init(b, 0.0);
   ref->integrate_to(whi->time());  // compare at WH's last step boundary
-  const PointMasses q = ref->synchronized();
-  const double standard = worst_position_difference(whi->synchronized(), q, "standard");
-  const double modified = worst_position_difference(whm->synchronized(), q, "modified kick");
+  const PointMasses q = ref->synchronised();
+  const double standard = worst_position_difference(whi->synchronised(), q, "standard");
+  const double modified = worst_position_difference(whm->synchronised(), q, "modified kick");
   std::printf(
       "WH+corrector 11 vs IAS15 at 1e4 yr: worst relative position difference %.2e "
       "(standard kernel), %.2e (modified kick)\n",

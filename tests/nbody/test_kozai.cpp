@@ -20,7 +20,7 @@ std::vector<double> eccentricity_maxima(Integrator& in, const PointMasses& b, do
   double current = 0.0;
   for (double t = sample_dt; t <= t_end; t += sample_dt) {
     in.integrate_to(t);
-    const PointMasses s = in.synchronized();
+    const PointMasses s = in.synchronised();
     const double e =
         cartesian_to_elements(s.mass[0] + s.mass[1], s.pos[1] - s.pos[0], s.vel[1] - s.vel[0]).e;
     if (e > 0.4) {

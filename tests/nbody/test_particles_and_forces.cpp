@@ -34,7 +34,7 @@ TEST(TestParticles, ManyMasslessBodiesFollowKeplerOrbits) {
     auto in = make_integrator(o);
     in->init(b, 0.0);
     for (int i = 0; i < 100; ++i) in->step();
-    const PointMasses s = in->synchronized();
+    const PointMasses s = in->synchronised();
     double worst = 0;
     for (std::size_t k = 1; k < b.size(); ++k) {
       Vec3 r = b.pos[k], v = b.vel[k];
@@ -87,7 +87,7 @@ TEST(TestParticles, ThreadedJacobiKickMatchesTheGeneralOne) {
       fused->step();
       general->step();
     }
-    const PointMasses p = fused->synchronized(), q = general->synchronized();
+    const PointMasses p = fused->synchronised(), q = general->synchronised();
     double worst = 0;
     for (std::size_t i = 0; i < p.size(); ++i)
       worst = std::max(worst, (p.pos[i] - q.pos[i]).norm() / q.pos[i].norm());
@@ -115,7 +115,7 @@ TEST(ExternalForce, UniformFieldAcceleratesTheCentreOfMass) {
       });
       in->init(b, 0.0);
       in->integrate_to(200.0);
-      const PointMasses s = in->synchronized();
+      const PointMasses s = in->synchronised();
       Vec3 com = Vec3::Zero();
       double M = 0;
       for (std::size_t i = 0; i < s.size(); ++i) {

@@ -30,7 +30,7 @@ void check_uniform_field(Coordinates c) {
     with->step();
     without->step();
   }
-  const PointMasses p = with->synchronized(), q = without->synchronized();
+  const PointMasses p = with->synchronised(), q = without->synchronised();
   double rel = 0.0;
   for (std::size_t k = 1; k < p.size(); ++k) {
     const Vec3 dp = p.pos[k] - p.pos[0], dq = q.pos[k] - q.pos[0];

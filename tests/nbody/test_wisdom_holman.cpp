@@ -53,7 +53,7 @@ TEST(WisdomHolman, TwoBodyIsExactToRoundOff) {
       auto in = make_integrator(o);
       in->init(b, 0.0);
       for (int i = 0; i < 1000; ++i) in->step();
-      const PointMasses s = in->synchronized();
+      const PointMasses s = in->synchronised();
       Vec3 r = b.pos[1] - b.pos[0], v = b.vel[1] - b.vel[0];
       kepler_drift(1.0 + 1e-3, r, v, in->time());
       EXPECT_LT(((s.pos[1] - s.pos[0]) - r).norm() / r.norm(), 2e-11)
@@ -112,7 +112,7 @@ TEST(WisdomHolman, OuterSolarSystemEnergyWithAndWithoutCorrector) {
 }
 
 TEST(WisdomHolman, OutputsDoNotDisturbTheStateAndMatchEachOther) {
-  // synchronized_into (reused buffer) and synchronized() give the same bits; an output every step
+  // synchronised_into (reused buffer) and synchronised() give the same bits; an output every step
   // (which for KDK computes the next kick's accelerations early and keeps them) leaves the
   // trajectory bit-identical to a run without outputs. Exact equality: same operations, same
   // order.
@@ -128,10 +128,10 @@ TEST(WisdomHolman, OutputsDoNotDisturbTheStateAndMatchEachOther) {
       for (int i = 0; i < 50; ++i) {
         quiet->step();
         loud->step();
-        loud->synchronized_into(row);
-        ASSERT_TRUE(same_bits(row, loud->synchronized())) << loud->name();
+        loud->synchronised_into(row);
+        ASSERT_TRUE(same_bits(row, loud->synchronised())) << loud->name();
       }
-      EXPECT_TRUE(same_bits(quiet->synchronized(), loud->synchronized())) << loud->name();
+      EXPECT_TRUE(same_bits(quiet->synchronised(), loud->synchronised())) << loud->name();
       for (std::size_t i = 0; i < b.size(); ++i) EXPECT_EQ(row.name[i], b.name[i]);
     }
   }
@@ -158,13 +158,13 @@ TEST(WisdomHolman, CheckpointRestartIsBitIdentical) {
       auto half = make_integrator(o);
       half->init(b, 0.0);
       for (int i = 0; i < 100; ++i) half->step();
-      (void)half->synchronized();  // output must not disturb the state
+      (void)half->synchronised();  // output must not disturb the state
       const auto state = half->save();
       auto fresh = make_integrator(o);
       fresh->restore(state, b);
       for (int i = 0; i < 100; ++i) fresh->step();
       EXPECT_EQ(fresh->time(), full->time());
-      EXPECT_TRUE(same_bits(fresh->synchronized(), full->synchronized())) << full->name();
+      EXPECT_TRUE(same_bits(fresh->synchronised(), full->synchronised())) << full->name();
     }
   }
 }

@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "orbita/maps/colormap.hpp"
+#include "orbita/maps/colour_map.hpp"
 #include "orbita/maps/colour_scale.hpp"
 #include "orbita/maps/map2d.hpp"
 #include "orbita/maps/rgb_image.hpp"
@@ -19,7 +19,7 @@ namespace orbita::render {
 namespace {
 
 namespace fs = std::filesystem;
-using maps::Colormap;
+using maps::ColourMap;
 using maps::ColourScale;
 using maps::Map2D;
 using maps::RgbImage;
@@ -72,7 +72,7 @@ FrameInfo info() {
   return f;
 }
 
-RgbImage render_map(Colormap cmap, bool log) {
+RgbImage render_map(ColourMap cmap, bool log) {
   Scene sc;
   const Map2D m = blobs(160);
   const ParticleGroupView pv = sc.points();
@@ -102,11 +102,11 @@ void check(const RgbImage& img, const std::string& name) {
 
 TEST(Regression, GasMapLogViridis) {
   unsetenv("DISPLAY");
-  check(render_map(Colormap::viridis, true), "map_log_viridis");
+  check(render_map(ColourMap::viridis, true), "map_log_viridis");
 }
 TEST(Regression, GasMapLinearDiverging) {
   unsetenv("DISPLAY");
-  check(render_map(Colormap::diverging, false), "map_linear_diverging");
+  check(render_map(ColourMap::diverging, false), "map_linear_diverging");
 }
 TEST(Regression, Orbits) {
   unsetenv("DISPLAY");
@@ -118,8 +118,8 @@ TEST(Regression, NegativeControlDiffersFromTheBaseline) {
   unsetenv("DISPLAY");
   const fs::path p = kBaselines / "map_log_viridis.png";
   if (!fs::exists(p)) GTEST_SKIP() << "no baseline yet";
-  EXPECT_GT(rms_difference(render_map(Colormap::magma, true), read_png(p)), 4 * kMaxRms);
-  EXPECT_GT(rms_difference(render_map(Colormap::viridis, false), read_png(p)), 4 * kMaxRms);
+  EXPECT_GT(rms_difference(render_map(ColourMap::magma, true), read_png(p)), 4 * kMaxRms);
+  EXPECT_GT(rms_difference(render_map(ColourMap::viridis, false), read_png(p)), 4 * kMaxRms);
 }
 
 }  // namespace

@@ -17,7 +17,7 @@ const char* kEvrard = R"(
 type = "evrard"
 n_particles = 300
 [sph]
-switch = "cullen_dehnen"
+av_switch = "cullen_dehnen"
 [gravity]
 enabled = true
 theta = 0.5

@@ -27,7 +27,7 @@ beta_rotation = 0.16
 amplitude = 0.1
 [sph]
 alpha_min = 0.1
-switch = "cullen_dehnen"
+av_switch = "cullen_dehnen"
 [eos]
 type = "barotropic"
 rho_crit = 2000.0

@@ -22,7 +22,7 @@ type = "evrard"
 n_particles = )" +
          std::to_string(n) + R"(
 [sph]
-switch = "cullen_dehnen"
+av_switch = "cullen_dehnen"
 alpha_min = 0.0
 conductivity = true
 [integrator]

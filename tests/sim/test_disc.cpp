@@ -33,7 +33,7 @@ alpha_ss = 0.005
 type = "locally_isothermal"
 q = 0.25
 [sph]
-switch = "none"
+av_switch = "none"
 [gravity]
 enabled = true
 theta = 0.5
@@ -79,7 +79,7 @@ TEST(Disc, PassiveGasLeavesThePureNBodyOrbit) {
     model->step(1e9);
     wh->step();
   }
-  const PointMasses a = model->bodies(), b = wh->synchronized();
+  const PointMasses a = model->bodies(), b = wh->synchronised();
   ASSERT_EQ(a.size(), 2u);
   EXPECT_DOUBLE_EQ(model->time(), wh->time());
   for (std::size_t i = 0; i < 2; ++i) {

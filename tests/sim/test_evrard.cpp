@@ -21,11 +21,13 @@ std::unique_ptr<orbita::sim::GasSystem> make_evrard(double n) {
   o.alpha_min = 0.0;
   o.alpha_max = 1.0;
   EvrardParams p;
-  p.n = n;
+  p.n_particles = n;
   orbita::sim::GasPhysics physics{o};
-  physics.gravity.self_gravity = true;
-  physics.gravity.tree.theta = 0.5;
-  physics.gravity.tree.kernel = o.kernel;
+  orbita::sim::GravityOptions g;
+  g.enabled = true;
+  g.tree.theta = 0.5;
+  g.tree.kernel = o.kernel;
+  physics.gravity = g;
   return std::make_unique<orbita::sim::GasSystem>(physics, evrard_setup(p, o));
 }
 
@@ -36,7 +38,7 @@ TEST(Evrard, SetupHasTheAnalyticProfile) {
   for (auto lattice : {orbita::sph::LatticeType::glass, orbita::sph::LatticeType::close_packed}) {
     orbita::sph::SphOptions o;
     EvrardParams p;
-    p.n = 4000;
+    p.n_particles = 4000;
     p.lattice = lattice;
     const auto ic = evrard_setup(p, o);
     ASSERT_EQ(ic.gas.size(), 4000u);

@@ -42,7 +42,7 @@ TEST(Operator, ExternalForceThroughAnOperatorMatchesTheBuiltInPotential) {
   o.eos.gamma = 2.0;
   o.eos.K = 0.25;
   sph::ToyStarParams p;
-  p.n = 100;
+  p.n_particles = 100;
   GasPhysics builtin{o};
   builtin.external = {gravity::ExternalType::harmonic, 1.0, 0.0, 1.0};
   GasSystem a(builtin, sph::toy_star_setup(p, o));

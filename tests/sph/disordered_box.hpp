@@ -13,7 +13,7 @@ namespace orbita::sph::test {
 
 inline InitialConditions disordered_box(const SphOptions& o, double n, unsigned seed) {
   UniformParams p;
-  p.n = n;
+  p.n_particles = n;
   InitialConditions ic = uniform_setup(p, o);
   std::mt19937 rng(seed);
   const double dx = std::cbrt(1.0 / static_cast<double>(ic.gas.size()));

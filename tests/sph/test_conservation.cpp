@@ -46,7 +46,7 @@ TEST(Conservation, LeapfrogConservesEnergyBetterThanEuler) {
     SphOptions o;
     o.viscosity = false;
     o.conductivity = false;
-    o.integrator = it;
+    o.integrator.type = it;
     sim::GasSystem sim({o}, test::disordered_box(o, 2000, 5));
     const double E0 = sim.conserved().total();
     double worst = 0;
@@ -88,7 +88,7 @@ TEST(Conservation, AngularMomentumInCentralPotential) {
   sim::GasPhysics physics{o};
   physics.external = {gravity::ExternalType::point_mass, 10.0, 0.0, 1.0};
   UniformParams p;
-  p.n = 1000;
+  p.n_particles = 1000;
   p.u = 0.1;
   p.box = Box{{0.8, -0.2, -0.2}, {1.2, 0.2, 0.2}, {false, false, false}};
   InitialConditions ic = uniform_setup(p, o);

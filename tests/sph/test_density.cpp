@@ -33,7 +33,7 @@ TEST(AdaptiveH, ConvergesOnAPerturbedLattice) {
   // (the bound; the iteration tolerance is 1e-6 in h, i.e. ~3e-6 in rho).
   SphOptions o = base(kernels::KernelKind::cubic, HMode::adaptive);
   UniformParams p;
-  p.n = 3000;
+  p.n_particles = 3000;
   InitialConditions ic = uniform_setup(p, o);
   std::mt19937 rng(7);
   const double dx = std::cbrt(1.0 / ic.gas.size());
@@ -64,7 +64,7 @@ TEST(GlobalH, LectureHFollowsMeanDensity) {
   // is within 1e-3 of eta (m/rho0)^(1/3).
   SphOptions o = base(kernels::KernelKind::cubic, HMode::global);
   UniformParams p;
-  p.n = 2000;
+  p.n_particles = 2000;
   p.rho = 3.0;
   sim::GasSystem sim({o}, uniform_setup(p, o));
   const GasState& g = sim.gas();

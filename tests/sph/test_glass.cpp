@@ -21,7 +21,7 @@ double density_rms(int dim, LatticeType type, double n, int iterations, kernels:
   o.eta = eta;
   UniformParams p;
   p.dim = dim;
-  p.n = n;
+  p.n_particles = n;
   p.rho = 1.0;
   // With an explicit iteration count the glass is made here; the setup only sizes the state.
   p.lattice = iterations >= 0 ? LatticeType::cubic : type;

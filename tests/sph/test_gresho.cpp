@@ -57,7 +57,7 @@ TEST(Gresho, VortexStaysCloseToTheSteadyStateAtTimeOne) {
   o.eos.type = EosType::adiabatic;
   o.eos.gamma = 5.0 / 3.0;
   GreshoParams p;
-  p.n = 4096;
+  p.n_particles = 4096;
   sim::GasSystem sim({o}, gresho_setup(p, o));
   const L1 l1_0 = l1_vphi(sim.gas());
   sim.run_to(1.0);

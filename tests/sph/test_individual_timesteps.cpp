@@ -45,10 +45,10 @@ struct SedovRun {
 // steps every output ends a block, as in a run writing snapshots.
 SedovRun sedov(bool individual, double courant) {
   SphOptions o;
-  o.courant = courant;
-  o.individual_timesteps = individual;
+  o.integrator.courant = courant;
+  o.integrator.individual_timesteps = individual;
   SedovParams p;
-  p.n = 16 * 16 * 16;
+  p.n_particles = 16 * 16 * 16;
   sim::GasSystem sim({o}, sedov_setup(p, o));
   const double E0 = sim.conserved().total();
   SedovRun r;

@@ -14,7 +14,7 @@ namespace {
 // ambient): every force term is active and the stable steps span a factor ~20 (5 bins).
 InitialConditions hot_spot_box(const SphOptions& o) {
   UniformParams p;
-  p.n = 2000;
+  p.n_particles = 2000;
   InitialConditions ic = uniform_setup(p, o);
   std::mt19937 rng(3);
   const double dx = std::cbrt(1.0 / ic.gas.size());
@@ -36,8 +36,8 @@ struct MomentumRun {
 
 MomentumRun momentum_drift(bool individual, double courant) {
   SphOptions o;
-  o.individual_timesteps = individual;
-  o.courant = courant;
+  o.integrator.individual_timesteps = individual;
+  o.integrator.courant = courant;
   sim::GasSystem sim({o}, hot_spot_box(o));
   const Conserved c0 = sim.conserved();
   double scale = 0;
@@ -81,7 +81,7 @@ TEST(IndividualTimesteps, SingleBinBlockIsTheGlobalLeapfrogBitForBit) {
   // A block no longer than every particle's stable step puts everyone in bin 0: the block must
   // then be exactly one global KDK step (same operations in the same order).
   SphOptions og, oi;
-  oi.individual_timesteps = true;
+  oi.integrator.individual_timesteps = true;
   sim::GasSystem glob({og}, hot_spot_box(og));
   sim::GasSystem ind({oi}, hot_spot_box(oi));
   // Steps of half the first stable step: below every particle's stable step for these few

@@ -14,10 +14,10 @@ TEST(IndividualTimesteps, RestartFromCheckpointIsBitIdentical) {
   // (dt_stable included) and the clock. Bins and the integer clock are rebuilt at each block
   // start, so nothing else may be needed to continue bit for bit.
   SphOptions o;
-  o.individual_timesteps = true;
+  o.integrator.individual_timesteps = true;
   o.av_switch = ViscositySwitch::cullen_dehnen;  // per-particle alpha with per-particle dt
   SedovParams p;
-  p.n = 12 * 12 * 12;
+  p.n_particles = 12 * 12 * 12;
   sim::GasSystem a({o}, sedov_setup(p, o));
   auto advance = [](sim::GasSystem& s, int blocks) {
     for (int k = 0; k < blocks; ++k) s.step(s.time() + 0.005);
@@ -50,11 +50,11 @@ SphOptions options_from(const std::string& integrator_table, const std::string& 
 TEST(IndividualTimesteps, SceneKeys) {
   const SphOptions on =
       options_from("individual_timesteps = true\nmax_bins = 12\nbin_difference = 1");
-  EXPECT_TRUE(on.individual_timesteps);
-  EXPECT_EQ(on.max_bins, 12);
-  EXPECT_EQ(on.bin_difference, 1);
+  EXPECT_TRUE(on.integrator.individual_timesteps);
+  EXPECT_EQ(on.integrator.max_bins, 12);
+  EXPECT_EQ(on.integrator.bin_difference, 1);
   const SphOptions off = options_from("");
-  EXPECT_FALSE(off.individual_timesteps);
+  EXPECT_FALSE(off.integrator.individual_timesteps);
   EXPECT_THROW(options_from("individual_timesteps = true\ntype = \"euler\""), ConfigError);
   EXPECT_THROW(options_from("individual_timesteps = true", "h_mode = \"global\""), ConfigError);
   EXPECT_THROW(options_from("individual_timesteps = true\nmax_bins = 0"), ConfigError);

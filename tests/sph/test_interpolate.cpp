@@ -19,7 +19,7 @@ TEST(Interpolation, ReproducesConstantAndLinearFieldsInsideALattice) {
   // lattice error times the distance to the point / h). Bounds: 5e-3, 5e-3, 3e-2.
   SphOptions o;
   UniformParams p;
-  p.n = 4000;
+  p.n_particles = 4000;
   sim::GasSystem sim({o}, uniform_setup(p, o));
   const GasState& g = sim.gas();
   const std::size_t n = g.size();

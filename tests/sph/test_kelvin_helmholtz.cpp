@@ -35,7 +35,7 @@ TEST(KelvinHelmholtz, LinearGrowthRateOfTheSmoothLayer) {
   o.eos.type = EosType::adiabatic;
   o.eos.gamma = 5.0 / 3.0;
   KelvinHelmholtzParams p;
-  p.n = 4096;
+  p.n_particles = 4096;
   p.amplitude = 0.01;
   p.smoothing = 0.025;
   analysis::ShearLayer theory;

@@ -22,9 +22,9 @@ UniformParams periodic_lattice(int dim, LatticeType type) {
   p.dim = dim;
   p.lattice = type;
   p.rho = 2.5;
-  p.n = dim == 1   ? 60
-        : dim == 2 ? (type == LatticeType::cubic ? 900 : 780)
-                   : (type == LatticeType::cubic ? 4096 : 4000);
+  p.n_particles = dim == 1   ? 60
+                  : dim == 2 ? (type == LatticeType::cubic ? 900 : 780)
+                             : (type == LatticeType::cubic ? 4096 : 4000);
   for (int a = dim; a < 3; ++a) {
     p.box.lo[a] = p.box.hi[a] = 0;
     p.box.periodic[a] = false;

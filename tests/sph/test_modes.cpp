@@ -15,7 +15,7 @@ namespace {
 double sod_l1(SphOptions o, double n = 900) {
   o.eos.gamma = 1.4;
   SodParams p;
-  p.n = n;
+  p.n_particles = n;
   sim::GasSystem sim({o}, sod_setup(p, o));
   sim.run_to(0.2);
   const analysis::ExactRiemann ex({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4);
@@ -57,7 +57,7 @@ TEST(Modes, LectureForceAndEulerSod) {
   // with courant 0.3; the step is small enough for Euler's O(dt) error); bound 0.01.
   SphOptions o;
   o.force = ForceForm::lecture;
-  o.integrator = IntegratorType::euler;
+  o.integrator.type = IntegratorType::euler;
   const double l1 = sod_l1(o);
   std::printf("Sod, lecture force + Euler: L1 = %.4f\n", l1);
   EXPECT_LT(l1, 0.01);
@@ -87,7 +87,7 @@ TEST(Modes, CullenDehnenSwitchStaysOffInSmoothFlow) {
   o.av_switch = ViscositySwitch::cullen_dehnen;
   o.conductivity = false;
   GreshoParams p;
-  p.n = 1600;
+  p.n_particles = 1600;
   sim::GasSystem sim({o}, gresho_setup(p, o));
   sim.run_to(0.1);
   double mean = 0;
@@ -109,7 +109,7 @@ TEST(Modes, IsothermalSoundSpeed) {
   o.eos.cs = 1.0;
   UniformParams p;
   p.dim = 1;
-  p.n = 200;
+  p.n_particles = 200;
   p.box = Box{{0, 0, 0}, {1, 0, 0}, {true, false, false}};
   InitialConditions ic = uniform_setup(p, o);
   for (std::size_t i = 0; i < ic.gas.size(); ++i)
@@ -141,7 +141,7 @@ double gresho_vphi_l1(ViscositySwitch sw, double t_end) {
   o.av_switch = sw;
   o.conductivity = false;
   GreshoParams p;
-  p.n = 1600;
+  p.n_particles = 1600;
   sim::GasSystem sim({o}, gresho_setup(p, o));
   sim.run_to(t_end);
   double l1 = 0;

@@ -11,7 +11,7 @@ TEST(Restart, ContinuesBitIdentically) {
   SphOptions o;
   o.av_switch = ViscositySwitch::cullen_dehnen;  // exercises alpha and divv_prev state
   SodParams p;
-  p.n = 450;
+  p.n_particles = 450;
   o.eos.gamma = 1.4;
   sim::GasSystem a({o}, sod_setup(p, o));
   for (int k = 0; k < 30; ++k) a.step(1.0);
@@ -50,7 +50,7 @@ TEST(Threads, ParallelRunIsBitIdenticalToSerial) {
     SphOptions o;
     o.av_switch = ViscositySwitch::cullen_dehnen;
     SedovParams p;
-    p.n = 18 * 18 * 18;
+    p.n_particles = 18 * 18 * 18;
     sim::GasSystem sim({o}, sedov_setup(p, o));
     for (int k = 0; k < 5; ++k) sim.step(1.0);
     omp_set_num_threads(saved);

@@ -22,9 +22,9 @@ TEST(Sedov, ShockRadiusAndEnergyConservation) {
   // measured at 1.4e-4 (1.9e-4 at 0.07), bound 2e-4. With the default 0.3 it is
   // about 1e-3 (Courant steps use Phantom's signal speed max(c_i, c_j) - beta w).
   SphOptions o;
-  o.courant = 0.06;
+  o.integrator.courant = 0.06;
   SedovParams p;
-  p.n = 16 * 16 * 16;
+  p.n_particles = 16 * 16 * 16;
   sim::GasSystem sim({o}, sedov_setup(p, o));
   const double E0 = sim.conserved().total();
   double worst = 0;

@@ -206,7 +206,7 @@ Budget conservation(kernels::SelfCorrection mode, double courant, int steps) {
   SphOptions o = wendland_c2(mode);
   o.viscosity = false;
   o.conductivity = false;
-  o.courant = courant;
+  o.integrator.courant = courant;
   sim::GasSystem sim({o}, test::disordered_box(o, 864, 5));
   const double net = test::net_force_fraction(sim.gas());
   const double E0 = sim.conserved().total();
@@ -243,7 +243,7 @@ TEST(SelfCorrection, RemovesTheWendlandBiasOnAGlass) {
   // and the uncorrected bias above 0.5 % (so the test fails if the correction is not applied).
   const SphOptions on = wendland_c2(kernels::SelfCorrection::automatic);
   UniformParams p;
-  p.n = 1000;
+  p.n_particles = 1000;
   p.lattice = LatticeType::glass;
   const InitialConditions glass = uniform_setup(p, on);
   auto mean_error = [&](const SphOptions& o) {
@@ -270,7 +270,7 @@ TEST(SelfCorrection, NoneAndAutoWithoutFitAreBitForBit) {
       a.h_mode = b.h_mode = hm;
       UniformParams p;
       p.dim = dim;
-      p.n = dim == 2 ? 400 : 500;
+      p.n_particles = dim == 2 ? 400 : 500;
       if (dim == 2) {
         p.box.lo[2] = p.box.hi[2] = 0;
         p.box.periodic[2] = false;

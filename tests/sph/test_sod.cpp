@@ -20,7 +20,7 @@ struct SodResult {
 SodResult run_sod(SphOptions o, double n) {
   o.eos.gamma = 1.4;
   SodParams p;
-  p.n = n;
+  p.n_particles = n;
   sim::GasSystem sim({o}, sod_setup(p, o));
   sim.run_to(0.2);
   const ExactRiemann ex({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4);

@@ -57,7 +57,7 @@ TEST(Sod3D, TubeSetupHasEqualMassesAndTheRequestedStates) {
   o.eos.gamma = kGamma;
   SodParams p;
   p.dim = 3;
-  p.n = 20000;
+  p.n_particles = 20000;
   const InitialConditions ic = sod_setup(p, o);
   EXPECT_EQ(ic.dim, 3);
   EXPECT_TRUE(ic.box.periodic[1] && ic.box.periodic[2]);
@@ -88,7 +88,7 @@ TEST(Sod3D, MatchesExactSolutionAtTimePointTwo) {
   SodParams p;
   p.dim = 3;
   p.width = 0.09375;  // 6 left / 3 right fcc cells across: wider than 2 x the kernel support
-  p.n = 11250;
+  p.n_particles = 11250;
   sim::GasSystem sim({o}, sod_setup(p, o));
   sim.run_to(kTime);
   const ExactRiemann ex({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, kGamma);

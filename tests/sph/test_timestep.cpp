@@ -34,8 +34,8 @@ GasState one_particle(double h, double c, double vsig, double alpha, double a) {
 
 TEST(Timestep, CourantFloorAlphaFactorAndForceLimit) {
   SphOptions o;
-  o.courant = 0.3;
-  o.force_factor = 0.25;
+  o.integrator.courant = 0.3;
+  o.integrator.force_factor = 0.25;
   // Receding neighbours only (v_sig below c): the step is C h / c.
   EXPECT_DOUBLE_EQ(stable_timestep(o, one_particle(0.1, 2.0, 0.5, 0.0, 0.0)), 0.3 * 0.1 / 2.0);
   EXPECT_DOUBLE_EQ(stable_timestep(o, one_particle(0.1, 2.0, 5.0, 0.0, 0.0)), 0.3 * 0.1 / 5.0);
@@ -54,10 +54,10 @@ TEST(Timestep, StaticLatticeStepIsCourantOverSoundSpeed) {
   SphOptions o;
   o.eos.type = EosType::adiabatic;
   UniformParams p;
-  p.n = 4000;
+  p.n_particles = 4000;
   sim::GasSystem sim({o}, uniform_setup(p, o));
   const GasState& g = sim.gas();
-  const double want = o.courant * g.h[0] / g.cs[0];
+  const double want = o.integrator.courant * g.h[0] / g.cs[0];
   EXPECT_NEAR(sim.next_dt() / want, 1.0, 1e-6);  // h and c equal across sites to the h tolerance
   for (std::size_t i = 0; i < g.size(); ++i) ASSERT_DOUBLE_EQ(g.vsig[i], g.cs[i]);
 }

@@ -26,7 +26,7 @@ TEST(ToyStar, BreathingModeFrequency) {
   sim::GasPhysics physics{o};
   physics.external = {gravity::ExternalType::harmonic, 1.0, 0.0, 1.0};
   ToyStarParams p;
-  p.n = 200;
+  p.n_particles = 200;
   p.amplitude = 0.05;
   p.nu = 1.0;
   sim::GasSystem sim(physics, toy_star_setup(p, o));

@@ -34,7 +34,7 @@ ColourScale auto_scale(const std::vector<double>& v, bool log) {
   return {lo, hi, false};
 }
 
-RgbImage colourise(const Map2D& m, const ColourScale& s, Colormap map) {
+RgbImage colourise(const Map2D& m, const ColourScale& s, ColourMap map) {
   RgbImage img{m.nx, m.ny, {}};
   img.rgb.resize(std::size_t(3) * m.nx * m.ny);
   for (int j = 0; j < m.ny; ++j)

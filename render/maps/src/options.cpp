@@ -28,11 +28,11 @@ constexpr std::array<std::pair<const char*, Mode>, 6> kModes{{{"slice", Mode::sl
                                                               {"profile", Mode::profile}}};
 constexpr std::array<std::pair<const char*, Axis>, 3> kAxes{
     {{"x", Axis::x}, {"y", Axis::y}, {"z", Axis::z}}};
-constexpr std::array<std::pair<const char*, Colormap>, 4> kMaps{
-    {{"viridis", Colormap::viridis},
-     {"inferno", Colormap::inferno},
-     {"magma", Colormap::magma},
-     {"diverging", Colormap::diverging}}};
+constexpr std::array<std::pair<const char*, ColourMap>, 4> kMaps{
+    {{"viridis", ColourMap::viridis},
+     {"inferno", ColourMap::inferno},
+     {"magma", ColourMap::magma},
+     {"diverging", ColourMap::diverging}}};
 
 constexpr std::array<std::pair<const char*, ProjectionWeight>, 2> kWeights{
     {{"mass", ProjectionWeight::mass}, {"density", ProjectionWeight::density}}};
@@ -52,7 +52,7 @@ Mode parse_mode(const std::string& s) {
 Axis parse_axis(const std::string& s) {
   return choose("axis", s, kAxes);
 }
-Colormap parse_colormap(const std::string& s) {
+ColourMap parse_colour_map(const std::string& s) {
   return choose("colour map", s, kMaps);
 }
 ProjectionWeight parse_weight(const std::string& s) {
@@ -64,7 +64,7 @@ std::string to_string(Mode m) {
 std::string to_string(Axis a) {
   return name_of(a, kAxes);
 }
-std::string to_string(Colormap c) {
+std::string to_string(ColourMap c) {
   return name_of(c, kMaps);
 }
 

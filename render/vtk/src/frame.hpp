@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "orbita/maps/colormap.hpp"
+#include "orbita/maps/colour_map.hpp"
 #include "orbita/maps/colour_scale.hpp"
 #include "orbita/maps/grid3d.hpp"
 #include "orbita/maps/rgb_image.hpp"
@@ -29,7 +29,7 @@ struct FrameScene {
   std::string scale_label;
   bool colour_bar = false;
   maps::ColourScale scale;
-  maps::Colormap cmap = maps::Colormap::viridis;
+  maps::ColourMap cmap = maps::ColourMap::viridis;
   std::string colour_title;
   // 3D view instead of the image plane: particles (u, v, w) coloured by `cloud_values` seen by a
   // perspective camera at `azimuth`/`elevation` degrees around the extent's centre at depth w0.

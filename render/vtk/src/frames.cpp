@@ -64,7 +64,7 @@ maps::RgbImage FrameRenderer::orbits(const ParticleGroupView& points, const io::
 }
 
 maps::RgbImage FrameRenderer::map(const maps::Map2D& m, const maps::ColourScale& scale,
-                                  maps::Colormap cmap, const std::string& title,
+                                  maps::ColourMap cmap, const std::string& title,
                                   const ParticleGroupView* points, const io::Timeseries& ts,
                                   const FrameInfo& info) {
   FrameInfo fi = info;
@@ -82,7 +82,7 @@ maps::RgbImage FrameRenderer::map(const maps::Map2D& m, const maps::ColourScale&
 namespace {
 // Camera and colour bar of the 3D views (point sprites and volume).
 void set_3d_view(detail::FrameScene& s, const Camera3D& camera, const maps::ColourScale& scale,
-                 maps::Colormap cmap, const std::string& title) {
+                 maps::ColourMap cmap, const std::string& title) {
   s.w0 = camera.w0;
   s.azimuth = camera.azimuth_deg;
   s.elevation = camera.elevation_deg;
@@ -95,7 +95,7 @@ void set_3d_view(detail::FrameScene& s, const Camera3D& camera, const maps::Colo
 
 maps::RgbImage FrameRenderer::particles3d(const std::vector<std::array<double, 3>>& uvw,
                                           const std::vector<double>& values,
-                                          const maps::ColourScale& scale, maps::Colormap cmap,
+                                          const maps::ColourScale& scale, maps::ColourMap cmap,
                                           const std::string& title, const FrameInfo& info,
                                           const Camera3D& camera, const ParticleGroupView* points,
                                           const io::Timeseries& ts) {
@@ -108,7 +108,7 @@ maps::RgbImage FrameRenderer::particles3d(const std::vector<std::array<double, 3
 }
 
 maps::RgbImage FrameRenderer::volume(const maps::Grid3D& grid, const maps::ColourScale& scale,
-                                     maps::Colormap cmap, const std::string& title,
+                                     maps::ColourMap cmap, const std::string& title,
                                      const FrameInfo& info, const Camera3D& camera,
                                      const ParticleGroupView* points, const io::Timeseries& ts) {
   if (grid.v.size() != std::size_t(grid.n[0]) * grid.n[1] * grid.n[2] || grid.v.empty())

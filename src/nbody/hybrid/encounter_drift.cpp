@@ -89,7 +89,7 @@ std::vector<DriftMerge> drift_encounters(DemocraticState& s, const std::vector<B
   std::vector<DriftMerge> merges;
   while (ias.time() < h) {
     ias.step_toward(h);
-    PointMasses now = ias.synchronized();
+    PointMasses now = ias.synchronised();
     bool merged = false;
     for (std::size_t k = 0; k < sub.pairs.size() && !merged; ++k) {
       const auto [i, j] = sub.pairs[k];
@@ -112,7 +112,7 @@ std::vector<DriftMerge> drift_encounters(DemocraticState& s, const std::vector<B
   *dt_hint = ias.next_dt();
   // Write back the survivors (the merged-away bodies keep their last state; the caller removes
   // them).
-  const PointMasses end = ias.synchronized();
+  const PointMasses end = ias.synchronised();
   for (std::size_t k = 1; k < end.size(); ++k) {
     s.Q[sub.of[k]] = end.pos[k];
     s.V[sub.of[k]] = end.vel[k];

@@ -41,7 +41,7 @@ bool Hybrid::full_ias15(double t, std::vector<Event>& ev) {
   bool changed = false;
   while (ias.time() < h) {
     ias.step_toward(h);
-    PointMasses now = ias.synchronized();
+    PointMasses now = ias.synchronised();
     auto e = collide_and_eject(now, t + ias.time(), opts_.G, opts_.ejection_distance);
     if (e.empty()) continue;
     changed = true;
@@ -49,7 +49,7 @@ bool Hybrid::full_ias15(double t, std::vector<Event>& ev) {
     ias.init(now, ias.time());
   }
   ias_dt_ = ias.next_dt();
-  s_.from_bodies(ias.synchronized());
+  s_.from_bodies(ias.synchronised());
   return changed;
 }
 
@@ -174,7 +174,7 @@ void Hybrid::report(const EncounterFlags& f, double t) {
   events_.push_back({Event::Kind::encounter_start, t, d});
 }
 
-PointMasses Hybrid::synchronized() const {
+PointMasses Hybrid::synchronised() const {
   return s_.to_bodies(opts_.G);
 }
 

@@ -44,7 +44,7 @@ class Hybrid final : public Integrator {
   void init(const PointMasses& bodies, double t0) override;
   void step() override;
   double time() const override { return t0_ + static_cast<double>(steps_) * opts_.dt; }
-  PointMasses synchronized() const override;
+  PointMasses synchronised() const override;
   std::vector<Event> take_events() override;
   std::map<std::string, std::vector<double>> save() const override;
   void restore(const std::map<std::string, std::vector<double>>& state,

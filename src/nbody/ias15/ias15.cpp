@@ -256,7 +256,7 @@ void Ias15::integrate_to(double t) {
   while (t_ < t) step_toward(t);
 }
 
-PointMasses Ias15::synchronized() const {
+PointMasses Ias15::synchronised() const {
   return sys_.scatter(x0_.data(), v0_.data(), a0_.data());
 }
 

@@ -23,7 +23,7 @@ class Ias15 final : public Integrator {
   void integrate_to(double t) override;
   void step_toward(double t_max) override;
   double time() const override { return t_; }
-  PointMasses synchronized() const override;
+  PointMasses synchronised() const override;
   std::map<std::string, std::vector<double>> save() const override;
   void restore(const std::map<std::string, std::vector<double>>& state,
                const PointMasses& bodies) override;

@@ -37,7 +37,7 @@ void Leapfrog::step() {
   ++steps_;
 }
 
-PointMasses Leapfrog::synchronized() const {
+PointMasses Leapfrog::synchronised() const {
   return sys_.scatter(x_.data(), v_.data(), a_.data());
 }
 

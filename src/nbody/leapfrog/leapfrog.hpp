@@ -17,7 +17,7 @@ class Leapfrog final : public Integrator {
   void init(const PointMasses& bodies, double t0) override;
   void step() override;
   double time() const override { return t0_ + static_cast<double>(steps_) * dt_; }
-  PointMasses synchronized() const override;
+  PointMasses synchronised() const override;
   std::map<std::string, std::vector<double>> save() const override;
   void restore(const std::map<std::string, std::vector<double>>& state,
                const PointMasses& bodies) override;

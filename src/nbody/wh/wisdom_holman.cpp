@@ -145,14 +145,14 @@ void WisdomHolman::current_inertial(std::vector<Vec3>& x, std::vector<Vec3>& v) 
   to_inertial(x_.data(), v_.data(), x.data(), v.data());
 }
 
-void WisdomHolman::synchronized_into(PointMasses& out) const {
+void WisdomHolman::synchronised_into(PointMasses& out) const {
   synchronize_work();
   sys_.scatter_into(out, oxi_.data(), ovi_.data(), oai_.data());
 }
 
-PointMasses WisdomHolman::synchronized() const {
+PointMasses WisdomHolman::synchronised() const {
   PointMasses out;
-  synchronized_into(out);
+  synchronised_into(out);
   return out;
 }
 

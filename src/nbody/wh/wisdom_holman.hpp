@@ -7,7 +7,7 @@
 // heliocentric coordinates the star's kinetic energy is a third operator, the Jump (Duncan et al.
 // 1998):
 //   step(h) = Kick(h/2) o Jump(h/2) o Drift(h) o Jump(h/2) o Kick(h/2).
-// Consecutive outer half operators are merged; synchronized() applies the pending half operator
+// Consecutive outer half operators are merged; synchronised() applies the pending half operator
 // (and the inverse symplectic corrector) to a copy of the state.
 #include <vector>
 
@@ -23,8 +23,8 @@ class WisdomHolman final : public Integrator {
   void init(const PointMasses& bodies, double t0) override;
   void step() override;
   double time() const override { return t0_ + static_cast<double>(steps_) * dt_; }
-  PointMasses synchronized() const override;
-  void synchronized_into(PointMasses& out) const override;
+  PointMasses synchronised() const override;
+  void synchronised_into(PointMasses& out) const override;
   std::map<std::string, std::vector<double>> save() const override;
   void restore(const std::map<std::string, std::vector<double>>& state,
                const PointMasses& bodies) override;
@@ -65,7 +65,7 @@ class WisdomHolman final : public Integrator {
   FlatSystem sys_;
   std::vector<double> mu_;   // Kepler gravitational parameter of each canonical body
   std::vector<Vec3> x_, v_;  // canonical state
-  // Work arrays (mutable: synchronized() is const but needs scratch; no allocation per step).
+  // Work arrays (mutable: synchronised() is const but needs scratch; no allocation per step).
   mutable std::vector<Vec3> xi_, vi_, ai_, aj_, sx_, sv_, acc_, oxi_, ovi_, oai_, xt_;
   // KDK: acc_ holds the interaction accelerations of the current x_ (computed by an output's
   // synchronising half kick; the next step's first kick is at the same positions and reuses them).

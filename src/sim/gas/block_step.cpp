@@ -38,7 +38,7 @@ void GasSystem::start_particle_step(std::size_t i, int b, std::uint64_t t, std::
 
 void GasSystem::block(double T) {
   const sph::SphOptions& o = hydro_->options();
-  const int top = o.max_bins - 1;
+  const int top = o.integrator.max_bins - 1;
   // A block longer than 2^top times the smallest stable step is split into equal blocks.
   double lo = INFINITY;
   for (double d : gas_.dt_stable) lo = std::min(lo, d);
@@ -54,7 +54,7 @@ void GasSystem::block(double T) {
   gas_.bin.assign(n, 0);
   gas_.tick_begin.assign(n, 0);
   gas_.tick_end.assign(n, 0);
-  histogram_.assign(static_cast<std::size_t>(o.max_bins), 0);
+  histogram_.assign(static_cast<std::size_t>(o.integrator.max_bins), 0);
   for (std::size_t i = 0; i < n; ++i)
     start_particle_step(i, bin_for(gas_.dt_stable[i], T, 0, top), 0, N, tick);
   std::uint64_t t = 0;

@@ -31,10 +31,10 @@ gravity::ExternalPotential read_external(Section root) {
   return p;
 }
 
-GravityOptions read_gravity(Section root, const sph::SphOptions& o) {
+GravityOptions read_gravity(Section root, const sph::SphOptions& o, bool has_bodies) {
   GravityOptions g;
   Section s = root.section("gravity");
-  g.self_gravity = s.boolean("enabled", root.has("gravity"));
+  g.enabled = s.boolean("enabled", root.has("gravity"));
   g.method = s.choice<GravityMethod>(
       "method", "tree", {{"tree", GravityMethod::tree}, {"direct", GravityMethod::direct}});
   g.tree = gravity::read_tree_options(s);
@@ -42,37 +42,26 @@ GravityOptions read_gravity(Section root, const sph::SphOptions& o) {
   g.tree.kernel = o.kernel;
   g.tree.validate();
   g.point_softening = s.number("point_softening", 0.0, Bounds::non_negative());
+  g.gas_on_points = s.boolean("gas_on_points", true);
+  g.bodies = s.choice<BodyMotion>(
+      "bodies", has_bodies ? "wisdom_holman" : "leapfrog",
+      {{"wisdom_holman", BodyMotion::wisdom_holman}, {"leapfrog", BodyMotion::leapfrog}});
   return g;
 }
 
-// How the bodies move, and their accretion radii: the star's (body 0) and every other body's.
-BodyOptions read_body_options(Section root, bool has_bodies) {
-  BodyOptions b;
-  Section gs = root.section("gravity");
-  b.gas_on_bodies = gs.boolean("gas_on_points", true);
-  b.motion = gs.choice<BodyMotion>(
-      "bodies", has_bodies ? "wisdom_holman" : "leapfrog",
-      {{"wisdom_holman", BodyMotion::wisdom_holman}, {"leapfrog", BodyMotion::leapfrog}});
-  if (!has_bodies) return b;
-  b.nbody = nbody::parse_options(root.section("nbody"));
-  return b;
+void read_accretion_radii(Section root, GravityOptions& g) {
+  Section s = root.section("gravity");
+  g.star_accretion_radius = s.number("star_accretion_radius", 0.0, Bounds::non_negative());
+  g.planet_accretion_radius = s.number("planet_accretion_radius", 0.0, Bounds::non_negative());
 }
 
-void read_accretion_radii(Section root, BodyOptions& b, std::size_t n_bodies) {
-  Section gs = root.section("gravity");
-  const double rs = gs.number("star_accretion_radius", 0.0, Bounds::non_negative());
-  const double rp = gs.number("planet_accretion_radius", 0.0, Bounds::non_negative());
-  b.accretion_radius.assign(n_bodies, rp);
-  if (!b.accretion_radius.empty()) b.accretion_radius[0] = rs;
-}
-
-std::optional<SinkParams> read_sinks(Section root, const BodyOptions& b, std::size_t n_bodies) {
+std::optional<SinkParams> read_sinks(Section root, const GravityOptions& g, std::size_t n_bodies) {
   Section sk = root.section("sinks");
   const bool enabled = sk.boolean("enabled", root.has("sinks"));
   SinkParams p;
   p.rho_threshold = sk.number("rho_threshold", p.rho_threshold, Bounds::positive());
   p.radius = sk.number("radius", p.radius, Bounds::positive());
-  if (enabled && b.motion == BodyMotion::wisdom_holman && n_bodies > 0)
+  if (enabled && g.bodies == BodyMotion::wisdom_holman && n_bodies > 0)
     sk.fail("enabled", "sink creation needs [gravity] bodies = \"leapfrog\"");
   if (!enabled) return std::nullopt;
   return p;
@@ -91,14 +80,14 @@ std::unique_ptr<GasSystem> make_gas_system(Section root) {
   physics.external = read_external(root);
   PointMasses bodies;
   if (gravity_tables || (type && sph::is_gravity_setup(*type))) {
-    physics.gravity = read_gravity(root, physics.sph);
-    BodyOptions b = read_body_options(root, has_bodies);
+    GravityOptions g = read_gravity(root, physics.sph, has_bodies);
     if (has_bodies) {
-      bodies = nbody::read_bodies(root, b.nbody);
-      read_accretion_radii(root, b, bodies.size());
+      physics.nbody = nbody::parse_options(root.section("nbody"));
+      bodies = nbody::read_bodies(root, *physics.nbody);
+      read_accretion_radii(root, g);
     }
-    physics.sinks = read_sinks(root, b, bodies.size());
-    if (has_bodies) physics.bodies = std::move(b);
+    physics.sinks = read_sinks(root, g, bodies.size());
+    physics.gravity = g;
   }
   sph::SetupContext ctx;
   if (bodies.size() > 0) ctx.star_mass = bodies.mass[0];

@@ -30,8 +30,8 @@ void GasSystem::drift_operators(double dt) {
 
 void GasSystem::advance(double dt) {
   const sph::SphOptions& o = hydro_->options();
-  if (o.integrator == sph::IntegratorType::euler) return euler_step(dt);
-  if (o.individual_timesteps) return block(dt);
+  if (o.integrator.type == sph::IntegratorType::euler) return euler_step(dt);
+  if (o.integrator.individual_timesteps) return block(dt);
   leapfrog_step(dt);
 }
 

@@ -25,11 +25,21 @@ sph::SphOptions with_dim(sph::SphOptions o, int dim) {
 
 // Self-gravity and point masses need an open 3D box.
 void check_box(const GasPhysics& p, const sph::InitialConditions& ic, std::size_t n_bodies) {
-  const bool gravitating = p.gravity.self_gravity || n_bodies > 0;
+  const bool gravitating = (p.gravity && p.gravity->enabled) || n_bodies > 0;
   if (!gravitating) return;
   if (ic.dim != 3) throw InputError("self-gravity and point masses need a 3D setup");
   if (ic.box.any_periodic())
     throw InputError("self-gravity and point masses need an open (non-periodic) box");
+}
+
+// The bodies with their spins (none yet) and accretion radii: body 0's, then every other's.
+BodySet make_bodies(PointMasses points, const std::optional<GravityOptions>& g) {
+  BodySet b;
+  b.points = std::move(points);
+  b.spin.assign(b.size(), Vec3::Zero());
+  b.accretion_radius.assign(b.size(), g ? g->planet_accretion_radius : 0.0);
+  if (g && b.size() > 0) b.accretion_radius[0] = g->star_accretion_radius;
+  return b;
 }
 
 }  // namespace
@@ -39,33 +49,33 @@ GasSystem::GasSystem(const GasPhysics& physics, sph::InitialConditions ic, Point
     : hydro_(sph::make_hydro(with_dim(physics.sph, ic.dim), ic.box)), gas_(std::move(ic.gas)) {
   if (gas_.size() == 0) throw InputError("SPH setup produced no particles");
   check_box(physics, ic, bodies.size());
-  bodies_.points = std::move(bodies);
-  bodies_.spin.assign(bodies_.size(), Vec3::Zero());
-  if (physics.bodies) bodies_.accretion_radius = physics.bodies->accretion_radius;
-  bodies_.accretion_radius.resize(bodies_.size(), 0.0);
-  PhaseTimers& timers = hydro_->timers();
+  bodies_ = make_bodies(std::move(bodies), physics.gravity);
   if (physics.external.type != gravity::ExternalType::none)
     operators_.push_back(std::make_unique<ExternalOperator>(physics.external));
-  if (physics.gravity.self_gravity)
-    operators_.push_back(
-        std::make_unique<SelfGravity>(physics.gravity, hydro_->options(), gas_, timers));
-  const bool wh = physics.bodies && physics.bodies->motion == BodyMotion::wisdom_holman;
-  if (wh) {
-    auto op = std::make_unique<WisdomHolmanBodies>(physics.gravity, *physics.bodies, bodies_, gas_,
-                                                   timers, time_);
+  if (physics.gravity) add_gravity_operators(physics);
+  for (auto& op : extra) operators_.push_back(std::move(op));
+  initialise();  // density, forces, operators, viscosity parameters, stable steps
+}
+
+// Self-gravity, the bodies' motion and accretion, in this order of evaluation.
+void GasSystem::add_gravity_operators(const GasPhysics& physics) {
+  const GravityOptions& g = *physics.gravity;
+  PhaseTimers& timers = hydro_->timers();
+  if (g.enabled)
+    operators_.push_back(std::make_unique<SelfGravity>(g, hydro_->options(), gas_, timers));
+  if (g.bodies == BodyMotion::wisdom_holman) {
+    auto op = std::make_unique<WisdomHolmanBodies>(g, physics.nbody, bodies_, gas_, timers, time_);
     split_ = op.get();
     operators_.push_back(std::move(op));
   } else if (bodies_.size() > 0 || physics.sinks) {
     operators_.push_back(std::make_unique<LeapfrogBodies>(
-        physics.gravity, hydro_->options().force_factor, bodies_, timers));
+        g, hydro_->options().integrator.force_factor, bodies_, timers));
   }
   if (bodies_.size() > 0 || physics.sinks) {
-    auto op = std::make_unique<Accretion>(physics.gravity.tree.G, physics.sinks, bodies_);
+    auto op = std::make_unique<Accretion>(g.tree.G, physics.sinks, bodies_);
     ledger_ = &op->ledger();
     operators_.push_back(std::move(op));
   }
-  for (auto& op : extra) operators_.push_back(std::move(op));
-  initialise();  // density, forces, operators, viscosity parameters, stable steps
 }
 
 GasSystem::~GasSystem() = default;

@@ -33,13 +33,13 @@ void GasSystem::stable_steps(bool separate_pass) {
   if (gas_.dt_stable.size() != n) gas_.dt_stable.assign(n, INFINITY);
   for (std::size_t i = 0; i < n; ++i)
     if (gas_.active[i]) gas_.dt_stable[i] = work_[i];
-  if (!o.individual_timesteps) return;
+  if (!o.integrator.individual_timesteps) return;
   // Saitoh & Makino (2009): dt_i <= 2^bin_difference dt_j for all neighbours j. cap_ keeps the
   // caps of the inactive neighbours, which the block uses to wake them. Within a block the caps
   // come from the force loop (one step late for the operators' forces); at the start
   // (initialise, refresh) from a separate pass over the fresh steps.
   if (separate_pass || hydro_->limiter_caps().size() != n)
-    hydro_->limit_timesteps(gas_, std::ldexp(1.0, o.bin_difference), cap_);
+    hydro_->limit_timesteps(gas_, std::ldexp(1.0, o.integrator.bin_difference), cap_);
   else
     cap_ = hydro_->limiter_caps();
   for (std::size_t i = 0; i < n; ++i)
@@ -54,10 +54,11 @@ double GasSystem::operator_timestep() const {
 
 double GasSystem::block_dt() const {
   const sph::SphOptions& o = hydro_->options();
-  if (!o.individual_timesteps) return std::min(hydro_->timestep(gas_), operator_timestep());
+  if (!o.integrator.individual_timesteps)
+    return std::min(hydro_->timestep(gas_), operator_timestep());
   double lo = INFINITY, hi = 0;
   for (double d : gas_.dt_stable) lo = std::min(lo, d), hi = std::max(hi, d);
-  return std::min(hi, std::ldexp(lo, o.max_bins - 1));
+  return std::min(hi, std::ldexp(lo, o.integrator.max_bins - 1));
 }
 
 double GasSystem::next_dt() const {

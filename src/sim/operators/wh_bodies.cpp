@@ -8,12 +8,11 @@
 
 namespace orbita::sim {
 
-WisdomHolmanBodies::WisdomHolmanBodies(const GravityOptions& g, const BodyOptions& b,
-                                       BodySet& bodies, sph::GasState& gas, PhaseTimers& timers,
-                                       double t0)
+WisdomHolmanBodies::WisdomHolmanBodies(const GravityOptions& g,
+                                       const std::optional<nbody::Options>& nbody, BodySet& bodies,
+                                       sph::GasState& gas, PhaseTimers& timers, double t0)
     : opt_(g),
-      nbody_(b.nbody),
-      gas_on_bodies_(b.gas_on_bodies),
+      nbody_(nbody.value_or(nbody::Options{})),
       bodies_(bodies),
       gas_(gas),
       timers_(timers) {
@@ -38,7 +37,7 @@ void WisdomHolmanBodies::restart(double t) {
     const gravity::GasOutput go{pgx_.data(), pgy_.data(), pgz_.data(), nullptr};
     gravity::point_mass_gas_forces(gv, gravity::PointView::of(b.pos, b.mass, &eps), opt_.tree, go,
                                    gravity::PointOutput{acc.data(), nullptr});
-    if (!gas_on_bodies_) acc.assign(b.size(), Vec3::Zero());  // passive disc: exact zeros
+    if (!opt_.gas_on_points) acc.assign(b.size(), Vec3::Zero());  // passive disc: exact zeros
   });
 }
 
@@ -54,7 +53,7 @@ void WisdomHolmanBodies::split_step(sph::GasState& gas) {
     gas.vy[i] += dt * pgy_[i];
     gas.vz[i] += dt * pgz_[i];
   }
-  bodies_.points = wh_->synchronized();
+  bodies_.points = wh_->synchronised();
 }
 
 void WisdomHolmanBodies::add_potential(const sph::GasState& g, Conserved& c) const {

@@ -10,6 +10,7 @@
 // integrates the 1/r Hamiltonian); gas-body pairs use max(h_i, point_softening).
 //   W = sum_{i,k} G m_i m_k phi(r_ik, max(h_i, eps)) - sum_{k<l} G m_k m_l / r_kl
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "orbita/core/timer.hpp"
@@ -24,8 +25,8 @@ class WisdomHolmanBodies final : public Operator {
  public:
   // Throws InputError unless [nbody] is the WH map with DKD splitting and dt > 0, and there are
   // bodies. `gas` is the driver's: the mid-step forces read it.
-  WisdomHolmanBodies(const GravityOptions& g, const BodyOptions& b, BodySet& bodies,
-                     sph::GasState& gas, PhaseTimers& timers, double t0);
+  WisdomHolmanBodies(const GravityOptions& g, const std::optional<nbody::Options>& nbody,
+                     BodySet& bodies, sph::GasState& gas, PhaseTimers& timers, double t0);
   const char* name() const override { return "bodies (WH)"; }
   double fixed_step() const override { return nbody_.dt; }
   void split_step(sph::GasState& gas) override;
@@ -40,7 +41,6 @@ class WisdomHolmanBodies final : public Operator {
 
   GravityOptions opt_;
   nbody::Options nbody_;
-  bool gas_on_bodies_;
   BodySet& bodies_;
   sph::GasState& gas_;
   PhaseTimers& timers_;

@@ -17,7 +17,7 @@ void HydroImpl<K, Dim>::forces(GasState& s) {
   const std::size_t n = s.size();
   pterm_.resize(n);
   // Limiter caps gathered in the force loop (individual time steps only).
-  const bool limit = opt_.individual_timesteps && s.dt_stable.size() == n;
+  const bool limit = opt_.integrator.individual_timesteps && s.dt_stable.size() == n;
   if (limit)
     caps_.assign(n, INFINITY);
   else

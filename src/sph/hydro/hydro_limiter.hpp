@@ -69,7 +69,7 @@ void HydroImpl<K, Dim>::limiter_leaf(const GasState& s, std::size_t l, double fa
 template <class K, int Dim>
 void HydroImpl<K, Dim>::limit_pairs(const GasState& s, std::uint32_t i,
                                     const std::vector<std::uint32_t>& nb, double capi) {
-  const double factor = std::ldexp(1.0, opt_.bin_difference);
+  const double factor = std::ldexp(1.0, opt_.integrator.bin_difference);
   const double own = std::min(s.dt_stable[i], particle_timestep(opt_, s, i));
   const double capj = factor * own;
   for (const std::uint32_t j : nb)

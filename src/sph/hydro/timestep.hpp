@@ -34,9 +34,9 @@ inline double courant_signal_speed(const GasState& s, std::size_t i) {
 inline double particle_timestep(const SphOptions& o, const GasState& s, std::size_t i) {
   double dt = INFINITY;
   const double vs = courant_signal_speed(s, i);
-  if (vs > 0) dt = o.courant * s.h[i] / vs;
+  if (vs > 0) dt = o.integrator.courant * s.h[i] / vs;
   const double a = std::sqrt(s.ax[i] * s.ax[i] + s.ay[i] * s.ay[i] + s.az[i] * s.az[i]);
-  if (a > 0) dt = std::min(dt, o.force_factor * std::sqrt(s.h[i] / a));
+  if (a > 0) dt = std::min(dt, o.integrator.force_factor * std::sqrt(s.h[i] / a));
   return dt;
 }
 

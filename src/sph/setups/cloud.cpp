@@ -12,14 +12,14 @@ constexpr double kPi = 3.14159265358979323846;
 
 double cloud_sound_speed(const CloudParams& p) {
   // alpha = (3/2) M cs^2 / (3 M^2 / (5 R))  =>  cs^2 = (2/5) alpha M / R  (G = 1)
-  return std::sqrt(0.4 * p.alpha * p.mass / p.radius);
+  return std::sqrt(0.4 * p.alpha_thermal * p.mass / p.radius);
 }
 
 InitialConditions cloud_setup(const CloudParams& p, const SphOptions& o) {
   const double R = p.radius;
   // beta = (1/5) M R^2 Omega^2 / (3 M^2 / (5 R))  =>  Omega^2 = 3 beta M / R^3
-  const double omega = std::sqrt(3.0 * p.beta * p.mass / (R * R * R));
-  const LatticePoints pts = ball_lattice(R, p.n);
+  const double omega = std::sqrt(3.0 * p.beta_rotation * p.mass / (R * R * R));
+  const LatticePoints pts = ball_lattice(R, p.n_particles);
   InitialConditions ic;
   ic.dim = 3;
   ic.box = Box{{-100 * R, -100 * R, -100 * R}, {100 * R, 100 * R, 100 * R}, {false, false, false}};

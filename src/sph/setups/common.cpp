@@ -26,8 +26,8 @@ InitialConditions uniform_setup(const UniformParams& p, const SphOptions& o) {
   const LatticePoints pts =
       p.lattice == LatticeType::glass
           ? make_glass(p.dim, p.box.lo, p.box.hi,
-                       static_cast<std::size_t>(std::max(2.0, std::round(p.n))), gp)
-          : make_lattice(p.lattice, p.dim, p.box.lo, p.box.hi, p.n);
+                       static_cast<std::size_t>(std::max(2.0, std::round(p.n_particles))), gp)
+          : make_lattice(p.lattice, p.dim, p.box.lo, p.box.hi, p.n_particles);
   double V = 1;
   for (int a = 0; a < p.dim; ++a) V *= p.box.length(a);
   GasState& g = ic.gas;

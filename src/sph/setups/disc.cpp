@@ -25,7 +25,7 @@ InitialConditions disc_setup(const DiscParams& p, double Ms, SphOptions& o) {
   const double I = std::abs(e) < 1e-12 ? std::log(p.r_out / p.r_in)
                                        : (std::pow(p.r_out, e) - std::pow(p.r_in, e)) / e;
   const double sigma0 = p.disc_mass / (2.0 * kPi * std::pow(p.r0, p.p) * I);
-  const auto n = static_cast<std::size_t>(std::max(1.0, std::round(p.n)));
+  const auto n = static_cast<std::size_t>(std::max(1.0, std::round(p.n_particles)));
   InitialConditions ic;
   ic.dim = 3;
   const double L = 100.0 * p.r_out;

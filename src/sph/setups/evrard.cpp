@@ -17,7 +17,7 @@ InitialConditions evrard_setup(const EvrardParams& p, const SphOptions& o) {
   const double R = p.radius;
   SphereParams sp;
   sp.radius = R;
-  sp.n = p.n;
+  sp.n = p.n_particles;
   sp.lattice = p.lattice;
   sp.glass.kernel = o.kernel;
   sp.glass.eta = o.eta;

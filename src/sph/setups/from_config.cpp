@@ -38,11 +38,11 @@ double particle_count(Section& s, double fallback, double at_least = 1) {
 
 InitialConditions sod(Section& s, const SphOptions& o) {
   SodParams p;
-  p.n = particle_count(s, p.n);
-  p.rho_l = s.number("rho_left", p.rho_l, Bounds::positive());
-  p.P_l = s.number("P_left", p.P_l, Bounds::positive());
-  p.rho_r = s.number("rho_right", p.rho_r, Bounds::positive());
-  p.P_r = s.number("P_right", p.P_r, Bounds::positive());
+  p.n_particles = particle_count(s, p.n_particles);
+  p.rho_left = s.number("rho_left", p.rho_left, Bounds::positive());
+  p.P_left = s.number("P_left", p.P_left, Bounds::positive());
+  p.rho_right = s.number("rho_right", p.rho_right, Bounds::positive());
+  p.P_right = s.number("P_right", p.P_right, Bounds::positive());
   p.dim = static_cast<int>(s.integer("dim", p.dim, Bounds::between(1, 3)));
   if (p.dim == 2) s.fail("dim", "must be 1 (line) or 3 (tube)");
   if (p.dim == 3) {
@@ -54,7 +54,7 @@ InitialConditions sod(Section& s, const SphOptions& o) {
 
 InitialConditions sedov(Section& s, const SphOptions& o) {
   SedovParams p;
-  p.n = particle_count(s, p.n);
+  p.n_particles = particle_count(s, p.n_particles);
   p.energy = s.number("energy", p.energy, Bounds::positive());
   p.rho = s.number("rho", p.rho, Bounds::positive());
   p.pressure = s.number("pressure", p.pressure, Bounds::positive());
@@ -64,7 +64,7 @@ InitialConditions sedov(Section& s, const SphOptions& o) {
 
 InitialConditions toy_star(Section& s, const SphOptions& o, const SetupContext& ctx) {
   ToyStarParams p;
-  p.n = particle_count(s, p.n);
+  p.n_particles = particle_count(s, p.n_particles);
   p.radius = s.number("radius", p.radius, Bounds::positive());
   p.amplitude = s.number("amplitude", p.amplitude, Bounds::any());
   if (!ctx.harmonic_nu) s.fail("type", "the toy_star setup needs [external] type = \"harmonic\"");
@@ -74,7 +74,7 @@ InitialConditions toy_star(Section& s, const SphOptions& o, const SetupContext& 
 
 InitialConditions kelvin_helmholtz(Section& s, const SphOptions& o) {
   KelvinHelmholtzParams p;
-  p.n = particle_count(s, p.n);
+  p.n_particles = particle_count(s, p.n_particles);
   p.amplitude = s.number("amplitude", p.amplitude, Bounds::any());
   p.pressure = s.number("pressure", p.pressure, Bounds::positive());
   p.smoothing = s.number("smoothing", p.smoothing, Bounds::non_negative());
@@ -83,7 +83,7 @@ InitialConditions kelvin_helmholtz(Section& s, const SphOptions& o) {
 
 InitialConditions gresho(Section& s, const SphOptions& o) {
   GreshoParams p;
-  p.n = particle_count(s, p.n);
+  p.n_particles = particle_count(s, p.n_particles);
   p.lattice = read_lattice(s, "close_packed");
   return gresho_setup(p, o);
 }
@@ -91,7 +91,7 @@ InitialConditions gresho(Section& s, const SphOptions& o) {
 InitialConditions uniform(Section& s, const SphOptions& o) {
   UniformParams p;
   p.dim = static_cast<int>(s.integer("dim", 3, Bounds::between(1, 3)));
-  p.n = particle_count(s, p.n);
+  p.n_particles = particle_count(s, p.n_particles);
   p.rho = s.number("rho", p.rho, Bounds::positive());
   p.u = s.number("u", p.u, Bounds::positive());
   p.lattice = read_lattice(s, "close_packed");
@@ -110,7 +110,7 @@ InitialConditions evrard(Section& s, const SphOptions& o) {
   EvrardParams p;
   // Fewer particles than about one kernel's neighbours (~58 at eta 1.2) make no SPH sphere (the
   // glass cannot relax, the h iteration cannot converge): refused at the key.
-  p.n = particle_count(s, p.n, 64);
+  p.n_particles = particle_count(s, p.n_particles, 64);
   p.mass = s.number("mass", p.mass, Bounds::positive());
   p.radius = s.number("radius", p.radius, Bounds::positive());
   p.u0 = s.number("u0", p.u0, Bounds::positive());
@@ -120,11 +120,11 @@ InitialConditions evrard(Section& s, const SphOptions& o) {
 
 InitialConditions cloud(Section& s, SphOptions& o) {
   CloudParams p;
-  p.n = particle_count(s, p.n);
+  p.n_particles = particle_count(s, p.n_particles);
   p.mass = s.number("mass", p.mass, Bounds::positive());
   p.radius = s.number("radius", p.radius, Bounds::positive());
-  p.alpha = s.number("alpha_thermal", p.alpha, Bounds::positive());
-  p.beta = s.number("beta_rotation", p.beta, Bounds::non_negative());
+  p.alpha_thermal = s.number("alpha_thermal", p.alpha_thermal, Bounds::positive());
+  p.beta_rotation = s.number("beta_rotation", p.beta_rotation, Bounds::non_negative());
   p.amplitude = s.number("amplitude", p.amplitude, Bounds::between(0.0, 0.9));
   if (o.eos.type != EosType::isothermal && o.eos.type != EosType::barotropic)
     s.fail("type", "the cloud setup needs [eos] type = \"isothermal\" or \"barotropic\"");
@@ -134,7 +134,7 @@ InitialConditions cloud(Section& s, SphOptions& o) {
 
 InitialConditions disc(Section& s, SphOptions& o, const SetupContext& ctx) {
   DiscParams p;
-  p.n = particle_count(s, p.n);
+  p.n_particles = particle_count(s, p.n_particles);
   p.disc_mass = s.number("disc_mass", p.disc_mass, Bounds::non_negative());
   p.r_in = s.number("r_in", p.r_in, Bounds::positive());
   p.r_out = s.number("r_out", p.r_out, Bounds::positive());

@@ -10,7 +10,7 @@ InitialConditions sedov_setup(const SedovParams& p, const SphOptions& o) {
   if (o.eos.type != EosType::adiabatic) throw InputError("sedov setup needs an adiabatic EOS");
   UniformParams up;
   up.dim = 3;
-  up.n = p.n;
+  up.n_particles = p.n_particles;
   up.rho = p.rho;
   up.u = p.pressure / ((o.eos.gamma - 1.0) * p.rho);
   up.lattice = p.lattice;

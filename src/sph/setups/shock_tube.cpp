@@ -13,19 +13,20 @@ InitialConditions sod_setup(const SodParams& p, const SphOptions& o) {
   ic.dim = 1;
   ic.box = Box{{-1, 0, 0}, {1, 0, 0}, {true, false, false}};
   // Equal masses: spacing ratio rho_l/rho_r; n_l + n_r = n with n_l/n_r = rho_l/rho_r.
-  const double ratio = p.rho_l / p.rho_r;
-  const auto nr = static_cast<std::size_t>(std::max(1.0, std::round(p.n / (1.0 + ratio))));
+  const double ratio = p.rho_left / p.rho_right;
+  const auto nr =
+      static_cast<std::size_t>(std::max(1.0, std::round(p.n_particles / (1.0 + ratio))));
   const auto nl = static_cast<std::size_t>(std::round(nr * ratio));
-  const double m = p.rho_l / static_cast<double>(nl);
+  const double m = p.rho_left / static_cast<double>(nl);
   GasState& g = ic.gas;
   g.resize(nl + nr);
   std::vector<double> rho(nl + nr);
   for (std::size_t i = 0; i < nl + nr; ++i) {
     const bool left = i < nl;
     g.x[i] = left ? -1.0 + (i + 0.5) / nl : (i - nl + 0.5) / nr;
-    g.m[i] = left ? m : p.rho_r / static_cast<double>(nr);
-    rho[i] = left ? p.rho_l : p.rho_r;
-    g.u[i] = (left ? p.P_l / p.rho_l : p.P_r / p.rho_r) / (o.eos.gamma - 1.0);
+    g.m[i] = left ? m : p.rho_right / static_cast<double>(nr);
+    rho[i] = left ? p.rho_left : p.rho_right;
+    g.u[i] = (left ? p.P_left / p.rho_left : p.P_right / p.rho_right) / (o.eos.gamma - 1.0);
   }
   finish_particles(g, 1, o.eta, rho);
   return ic;

@@ -16,8 +16,8 @@ InitialConditions sod_tube_setup(const SodParams& p, const SphOptions& o) {
   InitialConditions ic;
   ic.dim = 3;
   ic.box = Box{{-1, 0, 0}, {1, p.width, p.width}, {true, true, true}};
-  const double ratio = p.rho_l / p.rho_r;
-  const double n_r = p.n / (1.0 + ratio), n_l = p.n - n_r;
+  const double ratio = p.rho_left / p.rho_right;
+  const double n_r = p.n_particles / (1.0 + ratio), n_l = p.n_particles - n_r;
   const LatticePoints L = make_lattice(p.lattice, 3, {-1, 0, 0}, {0, p.width, p.width}, n_l);
   const LatticePoints R = make_lattice(p.lattice, 3, {0, 0, 0}, {1, p.width, p.width}, n_r);
   const double V = p.width * p.width;  // volume of each half (length 1)
@@ -31,9 +31,9 @@ InitialConditions sod_tube_setup(const SodParams& p, const SphOptions& o) {
     g.x[i] = S.x[k];
     g.y[i] = S.y[k];
     g.z[i] = S.z[k];
-    rho[i] = left ? p.rho_l : p.rho_r;
+    rho[i] = left ? p.rho_left : p.rho_right;
     g.m[i] = rho[i] * V / static_cast<double>(S.size());
-    g.u[i] = (left ? p.P_l : p.P_r) / (rho[i] * (o.eos.gamma - 1.0));
+    g.u[i] = (left ? p.P_left : p.P_right) / (rho[i] * (o.eos.gamma - 1.0));
   }
   finish_particles(g, 3, o.eta, rho);
   return ic;

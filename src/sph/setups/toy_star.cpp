@@ -19,7 +19,7 @@ InitialConditions toy_star_setup(const ToyStarParams& p, const SphOptions& o) {
   for (int k = 0; k <= ng; ++k) xg[k] = -R + 2.0 * R * k / ng;
   for (int k = 1; k <= ng; ++k)
     mc[k] = mc[k - 1] + 0.5 * (density(xg[k - 1]) + density(xg[k])) * (xg[k] - xg[k - 1]);
-  const auto n = static_cast<std::size_t>(std::max(2.0, std::round(p.n)));
+  const auto n = static_cast<std::size_t>(std::max(2.0, std::round(p.n_particles)));
   const double M = mc[ng];
   InitialConditions ic;
   ic.dim = 1;

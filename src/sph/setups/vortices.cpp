@@ -33,7 +33,8 @@ namespace {
 // McNally et al. (2012): one hexagonal lattice over the box, masses following the ramp.
 void smooth_kelvin_helmholtz(const KelvinHelmholtzParams& p, GasState& g,
                              std::vector<double>& rho) {
-  const LatticePoints pts = make_lattice(LatticeType::close_packed, 2, {0, 0, 0}, {1, 1, 0}, p.n);
+  const LatticePoints pts =
+      make_lattice(LatticeType::close_packed, 2, {0, 0, 0}, {1, 1, 0}, p.n_particles);
   const double dA = 1.0 / static_cast<double>(pts.size());
   append(g, pts, 0.0);
   rho.resize(g.size());
@@ -57,7 +58,7 @@ InitialConditions kelvin_helmholtz_setup(const KelvinHelmholtzParams& p, const S
     smooth_kelvin_helmholtz(p, g, rho);
   } else {
     // Equal masses: the dense band (rho = 2, half the area) holds 2/3 of the particles.
-    const double n_band = p.n * 2.0 / 3.0, n_out = p.n / 3.0;
+    const double n_band = p.n_particles * 2.0 / 3.0, n_out = p.n_particles / 3.0;
     const LatticePoints band =
         make_lattice(LatticeType::close_packed, 2, {0, 0.25, 0}, {1, 0.75, 0}, n_band);
     append(g, band, 2.0 * 0.5 / static_cast<double>(band.size()));
@@ -86,7 +87,7 @@ InitialConditions gresho_setup(const GreshoParams& p, const SphOptions& o) {
   require_adiabatic(o, "gresho");
   UniformParams up;
   up.dim = 2;
-  up.n = p.n;
+  up.n_particles = p.n_particles;
   up.rho = 1.0;
   up.lattice = p.lattice;
   up.box = Box{{-0.5, -0.5, 0}, {0.5, 0.5, 0}, {true, true, false}};

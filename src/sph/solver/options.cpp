@@ -41,11 +41,11 @@ SphOptions read_options(Section root, int dim) {
   o.alpha_min = s.number("alpha_min", 0.0, Bounds::non_negative());
   o.alpha_max = s.number("alpha_max", o.alpha, Bounds::non_negative());
   o.beta = s.number("beta", 2.0, Bounds::non_negative());
-  o.av_switch = s.choice<ViscositySwitch>("switch", "none",
+  o.av_switch = s.choice<ViscositySwitch>("av_switch", "none",
                                           {{"none", ViscositySwitch::none},
                                            {"morris_monaghan", ViscositySwitch::morris_monaghan},
                                            {"cullen_dehnen", ViscositySwitch::cullen_dehnen}});
-  o.av_decay = s.number("switch_decay", 0.1, Bounds::positive());
+  o.av_decay = s.number("av_decay", 0.1, Bounds::positive());
   o.conductivity = s.boolean("conductivity", true);
   o.alpha_u = s.number("alpha_u", 1.0, Bounds::non_negative());
 
@@ -68,16 +68,17 @@ SphOptions read_options(Section root, int dim) {
   }
 
   Section in = root.section("integrator");
-  o.integrator = in.choice<IntegratorType>(
+  o.integrator.type = in.choice<IntegratorType>(
       "type", "leapfrog",
       {{"leapfrog", IntegratorType::leapfrog}, {"euler", IntegratorType::euler}});
-  o.courant = in.number("courant", 0.3, Bounds{0.0, 1.0, true, false});
-  o.force_factor = in.number("force_factor", 0.25, Bounds{0.0, 1.0, true, false});
-  o.individual_timesteps = in.boolean("individual_timesteps", false);
-  if (o.individual_timesteps) {
-    o.max_bins = static_cast<int>(in.integer("max_bins", 24, Bounds::between(1, 40)));
-    o.bin_difference = static_cast<int>(in.integer("bin_difference", 2, Bounds::between(1, 8)));
-    if (o.integrator != IntegratorType::leapfrog)
+  o.integrator.courant = in.number("courant", 0.3, Bounds{0.0, 1.0, true, false});
+  o.integrator.force_factor = in.number("force_factor", 0.25, Bounds{0.0, 1.0, true, false});
+  o.integrator.individual_timesteps = in.boolean("individual_timesteps", false);
+  if (o.integrator.individual_timesteps) {
+    o.integrator.max_bins = static_cast<int>(in.integer("max_bins", 24, Bounds::between(1, 40)));
+    o.integrator.bin_difference =
+        static_cast<int>(in.integer("bin_difference", 2, Bounds::between(1, 8)));
+    if (o.integrator.type != IntegratorType::leapfrog)
       in.fail("individual_timesteps", "individual time steps need type = \"leapfrog\"");
     if (o.h_mode == HMode::global)
       in.fail("individual_timesteps",

@@ -3,7 +3,7 @@
 // and maps coloured through a colour map.
 #include <vector>
 
-#include "orbita/maps/colormap.hpp"
+#include "orbita/maps/colour_map.hpp"
 #include "orbita/maps/map2d.hpp"
 #include "orbita/maps/rgb_image.hpp"
 
@@ -22,6 +22,6 @@ struct ColourScale {
 ColourScale auto_scale(const std::vector<double>& v, bool log);
 
 // Colours a map (row 0 at the bottom) into a picture (row 0 at the top).
-RgbImage colourise(const Map2D& m, const ColourScale& s, Colormap map);
+RgbImage colourise(const Map2D& m, const ColourScale& s, ColourMap map);
 
 }  // namespace orbita::maps

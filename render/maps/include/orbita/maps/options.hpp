@@ -7,7 +7,7 @@
 #include <string>
 
 #include "orbita/maps/axis.hpp"
-#include "orbita/maps/colormap.hpp"
+#include "orbita/maps/colour_map.hpp"
 
 namespace orbita::maps {
 
@@ -44,14 +44,14 @@ struct MapOptions {
 
 // "slice" | "column" | "grid" | "3d" | "volume" | "profile"
 Mode parse_mode(const std::string& s);
-Axis parse_axis(const std::string& s);          // "x" | "y" | "z"
-Colormap parse_colormap(const std::string& s);  // "viridis" | "inferno" | "magma" | "diverging"
+Axis parse_axis(const std::string& s);             // "x" | "y" | "z"
+ColourMap parse_colour_map(const std::string& s);  // "viridis" | "inferno" | "magma" | "diverging"
 ProjectionWeight parse_weight(const std::string& s);  // "mass" | "density"
 // Checks resolution 8..8192, a field name, grid side 0 or >= 2. Throws InputError.
 void validate(const MapOptions& o);
 
 std::string to_string(Mode m);
 std::string to_string(Axis a);
-std::string to_string(Colormap c);
+std::string to_string(ColourMap c);
 
 }  // namespace orbita::maps

@@ -10,7 +10,7 @@
 #include "orbita/core/units.hpp"
 #include "orbita/io/timeseries.hpp"
 #include "orbita/maps/axis.hpp"
-#include "orbita/maps/colormap.hpp"
+#include "orbita/maps/colour_map.hpp"
 #include "orbita/maps/colour_scale.hpp"
 #include "orbita/maps/grid3d.hpp"
 #include "orbita/maps/map2d.hpp"
@@ -48,7 +48,7 @@ class FrameRenderer {
 
   // A colour-mapped map (its own extent is the frame's) with colour bar titled `title`, and the
   // point masses and trails drawn over it when `points` is not null.
-  maps::RgbImage map(const maps::Map2D& m, const maps::ColourScale& scale, maps::Colormap cmap,
+  maps::RgbImage map(const maps::Map2D& m, const maps::ColourScale& scale, maps::ColourMap cmap,
                      const std::string& title, const ParticleGroupView* points,
                      const io::Timeseries& ts, const FrameInfo& info);
 
@@ -56,14 +56,14 @@ class FrameRenderer {
   // masses (when `points` is not null) as dots and their trails up to info.time in 3D.
   maps::RgbImage particles3d(const std::vector<std::array<double, 3>>& uvw,
                              const std::vector<double>& values, const maps::ColourScale& scale,
-                             maps::Colormap cmap, const std::string& title, const FrameInfo& info,
+                             maps::ColourMap cmap, const std::string& title, const FrameInfo& info,
                              const Camera3D& camera, const ParticleGroupView* points = nullptr,
                              const io::Timeseries& ts = {});
 
   // Volume rendering of a 3D grid in (u, v, w) (CPU ray casting, emission-absorption; colour and
   // opacity from the scaled cell values), point masses and trails as in particles3d.
   maps::RgbImage volume(const maps::Grid3D& grid, const maps::ColourScale& scale,
-                        maps::Colormap cmap, const std::string& title, const FrameInfo& info,
+                        maps::ColourMap cmap, const std::string& title, const FrameInfo& info,
                         const Camera3D& camera, const ParticleGroupView* points = nullptr,
                         const io::Timeseries& ts = {});
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <utility>
 
-#include "orbita/maps/colormap.hpp"
+#include "orbita/maps/colour_map.hpp"
 #include "orbita/maps/options.hpp"
 
 namespace orbita::render {
@@ -15,7 +15,7 @@ namespace orbita::render {
 struct RenderOptions : maps::MapOptions {
   std::optional<std::pair<double, double>> range;  // fixed colour range (code units); else auto
   bool log = false;                                // logarithmic colour scale
-  maps::Colormap cmap = maps::Colormap::viridis;
+  maps::ColourMap cmap = maps::ColourMap::viridis;
   bool movie = false;  // also encode RUN_DIR/render/movie.mp4 (needs the ffmpeg tool)
   bool vtk = true;     // also write .vtu per snapshot, .pvd, orbits .vtp (--no-vtk: off)
   bool quiet = false;  // no progress line

@@ -35,7 +35,7 @@ struct CubicSpec {
   static constexpr std::array<double, 3> sigma{2.0 / 3.0, 10.0 / (7.0 * std::numbers::pi),
                                                1.0 / std::numbers::pi};
   static constexpr auto shape =
-      finalize(detail::truncated_power_shape<3, 2>({-1.0, 0.25}, {1.0, 2.0}), sigma[2]);
+      finalise(detail::truncated_power_shape<3, 2>({-1.0, 0.25}, {1.0, 2.0}), sigma[2]);
 };
 using CubicKernel = PolynomialKernel<CubicSpec>;
 
@@ -47,7 +47,7 @@ struct QuarticSpec {
   static constexpr std::array<double, 3> sigma{1.0 / 24.0, 96.0 / (1199.0 * std::numbers::pi),
                                                1.0 / (20.0 * std::numbers::pi)};
   static constexpr auto shape =
-      finalize(detail::truncated_power_shape<4, 3>({10.0, -5.0, 1.0}, {0.5, 1.5, 2.5}), sigma[2]);
+      finalise(detail::truncated_power_shape<4, 3>({10.0, -5.0, 1.0}, {0.5, 1.5, 2.5}), sigma[2]);
 };
 using QuarticKernel = PolynomialKernel<QuarticSpec>;
 
@@ -59,7 +59,7 @@ struct QuinticSpec {
   static constexpr std::array<double, 3> sigma{1.0 / 120.0, 7.0 / (478.0 * std::numbers::pi),
                                                1.0 / (120.0 * std::numbers::pi)};
   static constexpr auto shape =
-      finalize(detail::truncated_power_shape<5, 3>({15.0, -6.0, 1.0}, {1.0, 2.0, 3.0}), sigma[2]);
+      finalise(detail::truncated_power_shape<5, 3>({15.0, -6.0, 1.0}, {1.0, 2.0, 3.0}), sigma[2]);
 };
 using QuinticKernel = PolynomialKernel<QuinticSpec>;
 

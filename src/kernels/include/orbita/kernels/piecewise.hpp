@@ -59,7 +59,7 @@ template <std::size_t Deg, std::size_t Pieces>
 struct PiecewiseShape {
   std::array<double, Pieces> upper{};    // upper break of each piece; upper.back() = R
   std::array<Poly<Deg>, Pieces> coef{};  // f on piece p
-  // Derived by finalize(): polynomials with the gravity integrals folded in, all already
+  // Derived by finalise(): polynomials with the gravity integrals folded in, all already
   // multiplied by 4 pi sigma_3.
   std::array<double, Pieces> mass_const{};  // M(q) = mass_const[p] + K sum c_k q^{k+3}/(k+3)
   std::array<double, Pieces>
@@ -104,7 +104,7 @@ struct PiecewiseShape {
   }
 
   // (df/dq)/q, finite at q = 0 because every kernel has c_1 = 0 on its first piece
-  // (checked in finalize).
+  // (checked in finalise).
   constexpr double df_over_q(double q) const {
     if (q >= radius()) return 0.0;
     const std::size_t p = piece(q);
@@ -168,7 +168,7 @@ constexpr double integral_poly(const std::array<double, N>& c, double q, std::si
 // Fills the gravity integration constants; sigma3 is the 3D normalisation of the shape.
 // A shape whose first piece has a linear term (cusp at q = 0) is rejected at compile time.
 template <std::size_t Deg, std::size_t Pieces>
-constexpr PiecewiseShape<Deg, Pieces> finalize(PiecewiseShape<Deg, Pieces> s, double sigma3) {
+constexpr PiecewiseShape<Deg, Pieces> finalise(PiecewiseShape<Deg, Pieces> s, double sigma3) {
   if (s.coef[0][1] != 0.0) throw "kernel shape must be smooth at q = 0";
   const double K = 4.0 * 3.14159265358979323846 * sigma3;
   s.k4pi_sigma3 = K;

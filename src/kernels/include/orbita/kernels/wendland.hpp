@@ -28,7 +28,7 @@ struct WendlandC2Spec {
   static constexpr double radius = 2.0;
   static constexpr std::array<double, 3> sigma{3.0 / 4.0, 7.0 / (4.0 * std::numbers::pi),
                                                21.0 / (16.0 * std::numbers::pi)};
-  static constexpr auto shape = finalize(detail::wendland_shape<4, 1>({1.0, 2.0}), sigma[2]);
+  static constexpr auto shape = finalise(detail::wendland_shape<4, 1>({1.0, 2.0}), sigma[2]);
 };
 using WendlandC2Kernel = PolynomialKernel<WendlandC2Spec>;
 
@@ -39,7 +39,7 @@ struct WendlandC4Spec {
   static constexpr std::array<double, 3> sigma{27.0 / 32.0, 9.0 / (4.0 * std::numbers::pi),
                                                495.0 / (256.0 * std::numbers::pi)};
   static constexpr auto shape =
-      finalize(detail::wendland_shape<6, 2>({1.0, 3.0, 35.0 / 12.0}), sigma[2]);
+      finalise(detail::wendland_shape<6, 2>({1.0, 3.0, 35.0 / 12.0}), sigma[2]);
 };
 using WendlandC4Kernel = PolynomialKernel<WendlandC4Spec>;
 
@@ -50,7 +50,7 @@ struct WendlandC6Spec {
   static constexpr std::array<double, 3> sigma{15.0 / 16.0, 39.0 / (14.0 * std::numbers::pi),
                                                1365.0 / (512.0 * std::numbers::pi)};
   static constexpr auto shape =
-      finalize(detail::wendland_shape<8, 3>({1.0, 4.0, 25.0 / 4.0, 4.0}), sigma[2]);
+      finalise(detail::wendland_shape<8, 3>({1.0, 4.0, 25.0 / 4.0, 4.0}), sigma[2]);
 };
 using WendlandC6Kernel = PolynomialKernel<WendlandC6Spec>;
 

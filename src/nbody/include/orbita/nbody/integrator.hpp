@@ -49,10 +49,10 @@ class Integrator {
   virtual double time() const = 0;
   // Barycentric state at time(), synchronised and with correctors applied, without disturbing
   // the (possibly unsynchronised) internal state.
-  virtual PointMasses synchronized() const = 0;
+  virtual PointMasses synchronised() const = 0;
   // The same into `out`, reusing its storage: for an output every step, an integrator that
-  // overrides this allocates nothing once `out` holds these bodies. Default: out = synchronized().
-  virtual void synchronized_into(PointMasses& out) const { out = synchronized(); }
+  // overrides this allocates nothing once `out` holds these bodies. Default: out = synchronised().
+  virtual void synchronised_into(PointMasses& out) const { out = synchronised(); }
   // Collisions, ejections and encounters since the last call.
   virtual std::vector<Event> take_events() { return {}; }
   virtual void set_external_force(ExternalForce f) { external_ = std::move(f); }

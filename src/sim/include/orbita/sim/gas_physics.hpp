@@ -1,7 +1,7 @@
 #pragma once
 // What a gas run is made of, as the scene chooses it: the SPH options (hydrodynamics, EOS, time
 // integration) and, each optional, the operators that act on the gas besides hydrodynamics.
-// read_gas_physics() is the one place where a scene's tables select them:
+// make_gas_system (src/sim/gas/gas_scene.cpp) is the one place where a scene's tables select them:
 //   [external]  type = "point_mass" | "harmonic"       an external potential
 //   [gravity]   enabled (default true when the table exists), method, theta, softening ...
 //               self-gravity of the gas through the tree or by direct summation
@@ -9,6 +9,7 @@
 //               "wisdom_holman" (default: the bodies' own WH map, composed with the gas by
 //               Strang splitting) or "leapfrog" (kicked and drifted with the gas's steps)
 //   [sinks]     enabled: sink particles created from collapsing gas (leapfrog bodies)
+// Each struct here has the keys of its table as fields.
 #include <optional>
 #include <vector>
 
@@ -22,38 +23,31 @@
 namespace orbita::sim {
 
 enum class GravityMethod { tree, direct };
-
-// [gravity]: self-gravity of the gas, and the softening of every gravitational pair.
-struct GravityOptions {
-  bool self_gravity = false;
-  GravityMethod method = GravityMethod::tree;
-  gravity::TreeOptions tree;     // G = 1, the SPH density kernel as the softening kernel
-  double point_softening = 0.0;  // of the point masses; a gas-point pair uses max(h_i, eps_k)
-};
-
 enum class BodyMotion { leapfrog, wisdom_holman };
 
-// [[bodies]] with gas, and how they move.
-struct BodyOptions {
-  BodyMotion motion = BodyMotion::wisdom_holman;
-  nbody::Options nbody;                  // wisdom_holman: integrator wh, splitting dkd, dt
-  std::vector<double> accretion_radius;  // per initial body (0: does not accrete)
-  bool gas_on_bodies = true;             // false: a passive disc, the bodies feel no gas
+// [gravity]: self-gravity of the gas, the softening of every gravitational pair, and how the
+// point masses move and accrete.
+struct GravityOptions {
+  bool enabled = false;  // self-gravity of the gas
+  GravityMethod method = GravityMethod::tree;
+  gravity::TreeOptions tree;     // theta, softening, grad_h, leaf_size, group_size; G = 1 and
+                                 // the SPH density kernel as the softening kernel
+  double point_softening = 0.0;  // of the point masses; a gas-point pair uses max(h_i, eps_k)
+  bool gas_on_points = true;     // false: a passive disc, the bodies feel no gas
+  BodyMotion bodies = BodyMotion::leapfrog;  // the scene's default is wisdom_holman with [[bodies]]
+  double star_accretion_radius = 0.0;        // body 0's (0: does not accrete)
+  double planet_accretion_radius = 0.0;      // every other initial body's
 };
 
 struct GasPhysics {
   // Hydrodynamics alone (with these options): what the test problems of SPH run.
   GasPhysics(sph::SphOptions o = {}) : sph(std::move(o)) {}  // NOLINT(google-explicit-constructor)
 
-  sph::SphOptions sph;
-  gravity::ExternalPotential external;
-  GravityOptions gravity;
-  std::optional<BodyOptions> bodies;
-  std::optional<SinkParams> sinks;
+  sph::SphOptions sph;                    // [sph], [eos], [integrator]
+  gravity::ExternalPotential external;    // [external]
+  std::optional<GravityOptions> gravity;  // [gravity], when the scene has gravity or bodies
+  std::optional<nbody::Options> nbody;    // [nbody], when the scene has [[bodies]]
+  std::optional<SinkParams> sinks;        // [sinks], when enabled
 };
-
-// Reads [sph], [eos], [integrator], [external], and [gravity], [nbody], [sinks] when the scene has
-// self-gravity, bodies or sinks (or a self-gravitating setup: evrard, cloud, disc).
-GasPhysics read_gas_physics(Section root, bool has_bodies, bool gravity_setup);
 
 }  // namespace orbita::sim

@@ -83,6 +83,7 @@ class GasSystem {
   void restore(const State& st);
 
  private:
+  void add_gravity_operators(const GasPhysics& physics);
   // Kick-drift-kick phases (gas_step.cpp, block_step.cpp).
   void evaluate();
   void advance(double dt);  // one synchronised step of the gas and the operators' bodies

@@ -16,14 +16,18 @@
 
 namespace orbita::sim {
 
-// [run] and [output] keys.
+// [run]
 struct RunOptions {
-  double t_end = 0;                   // run.t_end (required)
-  std::int64_t max_steps = 0;         // run.max_steps (0 = no limit)
-  std::filesystem::path out_dir;      // output.dir (default runs/<scene name>)
-  double snapshot_every = 0;          // output.snapshot_every (default t_end / 50)
-  std::int64_t timeseries_every = 1;  // output.timeseries_every (steps between rows)
-  bool checkpoint = true;             // output.checkpoint: integrator state in every snapshot
+  double t_end = 0;            // required
+  std::int64_t max_steps = 0;  // 0 = no limit
+};
+
+// [output]
+struct OutputOptions {
+  std::filesystem::path dir;          // default runs/<scene name>
+  double snapshot_every = 0;          // default t_end / 50
+  std::int64_t timeseries_every = 1;  // steps between rows
+  bool checkpoint = true;             // the integrator state in every snapshot
 };
 
 // A scene loaded and validated: nothing runs until run() is called.
@@ -33,6 +37,7 @@ struct Scene {
   Config config;
   UnitSystem units;
   RunOptions run;
+  OutputOptions output;
   std::unique_ptr<Model> model;
 };
 

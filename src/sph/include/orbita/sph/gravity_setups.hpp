@@ -8,7 +8,7 @@ namespace orbita::sph {
 // gamma = 5/3. Particles: a uniform arrangement (a glass by default) in the unit ball stretched
 // radially, r = R (r_u / R)^(3/2), which maps the uniform M(r_u) ∝ r_u^3 onto M(r) = M (r/R)^2.
 struct EvrardParams {
-  double n = 10000, mass = 1.0, radius = 1.0, u0 = 0.05;
+  double n_particles = 10000, mass = 1.0, radius = 1.0, u0 = 0.05;
   LatticeType lattice = LatticeType::glass;  // [setup] lattice: the uniform arrangement stretched
 };
 InitialConditions evrard_setup(const EvrardParams& p, const SphOptions& o);
@@ -20,7 +20,8 @@ InitialConditions evrard_setup(const EvrardParams& p, const SphOptions& o);
 // E_th = (3/2) M cs^2, E_rot = (1/5) M R^2 Omega^2); the model sets the isothermal or barotropic
 // [eos] cs from alpha.
 struct CloudParams {
-  double n = 10000, mass = 1.0, radius = 1.0, alpha = 0.26, beta = 0.16, amplitude = 0.1;
+  double n_particles = 10000, mass = 1.0, radius = 1.0, alpha_thermal = 0.26, beta_rotation = 0.16,
+         amplitude = 0.1;
 };
 double cloud_sound_speed(const CloudParams& p);
 InitialConditions cloud_setup(const CloudParams& p, const SphOptions& o);
@@ -32,8 +33,8 @@ InitialConditions cloud_setup(const CloudParams& p, const SphOptions& o);
 // alpha_ss sets the artificial viscosity through alpha_ss ≈ alpha_AV <h>/(10 H) (Lodato & Price
 // 2010, as documented by Phantom), with <h>/H measured at r0 on the initial particles.
 struct DiscParams {
-  double n = 20000, disc_mass = 1e-3, r_in = 0.4, r_out = 2.5, p = 1.0, aspect_ratio = 0.05,
-         r0 = 1.0, alpha_ss = 5e-3;
+  double n_particles = 20000, disc_mass = 1e-3, r_in = 0.4, r_out = 2.5, p = 1.0,
+         aspect_ratio = 0.05, r0 = 1.0, alpha_ss = 5e-3;
   std::uint64_t seed = 1;
 };
 // Returns the particles and sets o.eos (locally isothermal, cs, q, r0 from the params) and o.alpha.

@@ -16,6 +16,19 @@ enum class ForceForm { symmetric, lecture };
 enum class ViscositySwitch { none, morris_monaghan, cullen_dehnen };
 enum class IntegratorType { leapfrog, euler };
 
+// [integrator]: leapfrog or the lecture's Euler, the step criteria, individual time steps.
+struct IntegratorOptions {
+  IntegratorType type = IntegratorType::leapfrog;
+  double courant = 0.3, force_factor = 0.25;
+  // Individual power-of-two time steps (sim/gas_system.hpp): block of length T, particle steps
+  // T / 2^bin with bin < max_bins; the limiter keeps a particle's step within a factor
+  // 2^bin_difference of its neighbours' (Saitoh & Makino 2009; 2^2 = 4 as in Phantom).
+  bool individual_timesteps = false;
+  int max_bins = 24;
+  int bin_difference = 2;
+};
+
+// [sph]: kernel, smoothing length, forces and dissipation; with [eos] and [integrator].
 struct SphOptions {
   int dim = 3;
   kernels::KernelKind kernel = kernels::KernelKind::cubic;
@@ -33,15 +46,8 @@ struct SphOptions {
   double av_decay = 0.1;  // sigma in tau = h / (sigma c)
   bool conductivity = true;
   double alpha_u = 1.0;
-  Eos eos;
-  IntegratorType integrator = IntegratorType::leapfrog;
-  double courant = 0.3, force_factor = 0.25;
-  // Individual power-of-two time steps (integrator.hpp): block of length T, particle steps
-  // T / 2^bin with bin < max_bins; the limiter keeps a particle's step within a factor
-  // 2^bin_difference of its neighbours' (Saitoh & Makino 2009; 2^2 = 4 as in Phantom).
-  bool individual_timesteps = false;
-  int max_bins = 24;
-  int bin_difference = 2;
+  Eos eos;                       // [eos]
+  IntegratorOptions integrator;  // [integrator]
 };
 
 // Reads [sph], [eos] and [integrator] from the scene root.

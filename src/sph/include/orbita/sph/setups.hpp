@@ -21,7 +21,7 @@ struct InitialConditions {
 // Uniform periodic box of density rho and specific energy u.
 struct UniformParams {
   int dim = 3;
-  double n = 4096, rho = 1.0, u = 1.0;
+  double n_particles = 4096, rho = 1.0, u = 1.0;
   LatticeType lattice = LatticeType::close_packed;
   Box box{{-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}, {true, true, true}};
 };
@@ -33,8 +33,8 @@ InitialConditions uniform_setup(const UniformParams& p, const SphOptions& o);
 // every axis, each half filled with a lattice (close-packed by default) of about n rho_K /
 // (rho_l + rho_r) particles, i.e. equal masses; n picks the nearest lattice.
 struct SodParams {
-  double n = 900;
-  double rho_l = 1.0, P_l = 1.0, rho_r = 0.125, P_r = 0.1;
+  double n_particles = 900;
+  double rho_left = 1.0, P_left = 1.0, rho_right = 0.125, P_right = 0.1;
   int dim = 1;                                      // 1 (line) or 3 (tube)
   double width = 0.125;                             // tube cross-section side (dim = 3)
   LatticeType lattice = LatticeType::close_packed;  // dim = 3
@@ -45,7 +45,7 @@ InitialConditions sod_tube_setup(const SodParams& p, const SphOptions& o);
 // Sedov-Taylor blast: energy E injected kernel-weighted into the particles near the centre of a
 // periodic unit cube of density rho and pressure P (Rosswog & Price 2007 style).
 struct SedovParams {
-  double n = 32768, energy = 1.0, rho = 1.0, pressure = 1e-5;
+  double n_particles = 32768, energy = 1.0, rho = 1.0, pressure = 1e-5;
   LatticeType lattice = LatticeType::cubic;
 };
 InitialConditions sedov_setup(const SedovParams& p, const SphOptions& o);
@@ -53,7 +53,7 @@ InitialConditions sedov_setup(const SedovParams& p, const SphOptions& o);
 // Monaghan & Price (2004) toy star in 1D: polytrope P = K rho^gamma in the potential nu^2 x^2/2,
 // static profile rho^(gamma-1) = (gamma-1) nu^2 (R^2 - x^2) / (2 K gamma), perturbed by v = A x.
 struct ToyStarParams {
-  double n = 200, radius = 1.0, amplitude = 0.05;
+  double n_particles = 200, radius = 1.0, amplitude = 0.05;
   double nu = 1.0;  // of the harmonic potential the star sits in
 };
 InitialConditions toy_star_setup(const ToyStarParams& p, const SphOptions& o);
@@ -65,7 +65,7 @@ InitialConditions toy_star_setup(const ToyStarParams& p, const SphOptions& o);
 // eqs. 1-4) of width L, on one hexagonal lattice with masses m_i = rho(y_i) dA, for which the
 // linear growth rate is well defined (shear_layer_frequency).
 struct KelvinHelmholtzParams {
-  double n = 16384, amplitude = 0.01, pressure = 2.5, smoothing = 0.0;
+  double n_particles = 16384, amplitude = 0.01, pressure = 2.5, smoothing = 0.0;
 };
 // McNally et al. ramp between the outside value `out` (y < 0.25 or y > 0.75) and the band
 // value `in`, of width L: out - d e^{(y-1/4)/L} on [0, 1/4), in + d e^{(1/4-y)/L} on [1/4, 1/2),
@@ -79,7 +79,7 @@ double kh_mode_amplitude(const GasState& g, double k, double y_lower, double y_u
 // Gresho & Chan (1990) vortex in 2D: v_phi = 5r, 2 - 5r, 0 on r < 0.2, < 0.4, beyond, in
 // pressure balance P = 5 + 12.5 r^2, 9 + 12.5 r^2 - 20 r + 4 ln(5 r), 3 + 4 ln 2.
 struct GreshoParams {
-  double n = 4096;
+  double n_particles = 4096;
   LatticeType lattice = LatticeType::close_packed;
 };
 InitialConditions gresho_setup(const GreshoParams& p, const SphOptions& o);

@@ -1,5 +1,5 @@
-// Colour maps: anchor colours interpolated in CIELAB and tabulated (colormap.hpp).
-#include "orbita/maps/colormap.hpp"
+// Colour maps: anchor colours interpolated in CIELAB and tabulated (colour_map.hpp).
+#include "orbita/maps/colour_map.hpp"
 
 #include <algorithm>
 #include <array>
@@ -31,7 +31,7 @@ constexpr Rgb kDiverging[] = {{0x21, 0x66, 0xac}, {0x43, 0x93, 0xc3}, {0x92, 0xc
 // anchors in a perceptual space: the published maps were designed as smooth curves with
 // lightness rising linearly in CAM02-UCS, so chords in sRGB would bend the lightness between
 // anchors; Catmull-Rom curves through the anchors in L*a*b* follow them more closely
-// (tests/maps/test_colormap.cpp compares with published table values).
+// (tests/maps/test_colour_map.cpp compares with published table values).
 using Lab = std::array<double, 3>;
 
 double srgb_to_linear(double c) {
@@ -115,19 +115,19 @@ std::vector<Rgb> tabulate(const Rgb (&rgb)[N], bool smooth) {
   return v;
 }
 
-const std::vector<Rgb>& table(Colormap map) {
+const std::vector<Rgb>& table(ColourMap map) {
   // Built on first use, constant afterwards (thread-safe static initialisation).
   static const std::array<std::vector<Rgb>, 4> tables{
       tabulate(kViridis, true), tabulate(kInferno, true), tabulate(kMagma, true),
       tabulate(kDiverging, false)};
   switch (map) {
-    case Colormap::viridis:
+    case ColourMap::viridis:
       return tables[0];
-    case Colormap::inferno:
+    case ColourMap::inferno:
       return tables[1];
-    case Colormap::magma:
+    case ColourMap::magma:
       return tables[2];
-    case Colormap::diverging:
+    case ColourMap::diverging:
       return tables[3];
   }
   return tables[0];
@@ -135,7 +135,7 @@ const std::vector<Rgb>& table(Colormap map) {
 
 }  // namespace
 
-Rgb sample(Colormap map, double t) {
+Rgb sample(ColourMap map, double t) {
   t = std::clamp(std::isfinite(t) ? t : 0.0, 0.0, 1.0);
   return table(map)[std::size_t(std::lround(t * (kTable - 1)))];
 }

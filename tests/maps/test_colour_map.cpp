@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <string>
 
-#include "orbita/maps/colormap.hpp"
+#include "orbita/maps/colour_map.hpp"
 #include "orbita/maps/colour_scale.hpp"
 #include "orbita/maps/options.hpp"
 
@@ -27,8 +27,8 @@ double lightness(const Rgb& c) {
 // CAM02-UCS lightness J', which is close to but not exactly CIE L*. Bounds: every one of 64 steps
 // of t within 0.5..1.6 x the mean step (measured 0.76..1.23 viridis, 0.61..1.33 inferno and
 // magma; a reversed or flat segment, or a kink in lightness, fails).
-TEST(Colormap, SequentialMapsHaveMonotonicEvenLightness) {
-  for (const Colormap map : {Colormap::viridis, Colormap::inferno, Colormap::magma}) {
+TEST(ColourMap, SequentialMapsHaveMonotonicEvenLightness) {
+  for (const ColourMap map : {ColourMap::viridis, ColourMap::inferno, ColourMap::magma}) {
     const int n = 64;
     const double first = lightness(sample(map, 0.0)), last = lightness(sample(map, 1.0));
     const double mean = (last - first) / n;
@@ -48,18 +48,18 @@ TEST(Colormap, SequentialMapsHaveMonotonicEvenLightness) {
 
 // Diverging map: lightness rises to white at the middle and falls symmetrically (RdBu's two arms
 // have L* within a few units of each other at equal distance from the centre).
-TEST(Colormap, DivergingMapPeaksInTheMiddle) {
-  const double mid = lightness(sample(Colormap::diverging, 0.5));
+TEST(ColourMap, DivergingMapPeaksInTheMiddle) {
+  const double mid = lightness(sample(ColourMap::diverging, 0.5));
   EXPECT_GT(mid, 95.0);
   for (int k = 1; k <= 16; ++k) {
     const double d = k / 32.0;
-    const double lo = lightness(sample(Colormap::diverging, 0.5 - d));
-    const double hi = lightness(sample(Colormap::diverging, 0.5 + d));
+    const double lo = lightness(sample(ColourMap::diverging, 0.5 - d));
+    const double hi = lightness(sample(ColourMap::diverging, 0.5 + d));
     EXPECT_LT(lo, mid);
     EXPECT_LT(hi, mid);
     EXPECT_NEAR(lo, hi, 6.0) << "d = " << d;
     if (k > 1) {
-      EXPECT_LT(lo, lightness(sample(Colormap::diverging, 0.5 - d + 1 / 32.0)));
+      EXPECT_LT(lo, lightness(sample(ColourMap::diverging, 0.5 - d + 1 / 32.0)));
     }
   }
 }
@@ -68,7 +68,7 @@ TEST(Colormap, DivergingMapPeaksInTheMiddle) {
 // 8-bit sRGB) and two of the 13-step one (t = 7/12, 8/12), both samples of van der Walt &
 // Smith's 256-entry table (matplotlib's viridis). Tolerance 3 levels: the anchor palette's own
 // rounding (0.5) plus the spline's departure from the designed curve (measured below 2).
-TEST(Colormap, ViridisMatchesThePublishedPalette) {
+TEST(ColourMap, ViridisMatchesThePublishedPalette) {
   struct Entry {
     double t;
     int r, g, b;
@@ -78,7 +78,7 @@ TEST(Colormap, ViridisMatchesThePublishedPalette) {
         Entry{4 / 18.0, 62, 74, 137}, Entry{5 / 18.0, 55, 90, 140}, Entry{6 / 18.0, 49, 104, 142},
         Entry{7 / 18.0, 43, 117, 142}, Entry{8 / 18.0, 38, 130, 142}, Entry{7 / 12.0, 32, 164, 134},
         Entry{8 / 12.0, 53, 183, 121}}) {
-    const Rgb c = sample(Colormap::viridis, e.t);
+    const Rgb c = sample(ColourMap::viridis, e.t);
     EXPECT_NEAR(c[0], e.r, 3) << "t = " << e.t;
     EXPECT_NEAR(c[1], e.g, 3) << "t = " << e.t;
     EXPECT_NEAR(c[2], e.b, 3) << "t = " << e.t;
@@ -86,13 +86,13 @@ TEST(Colormap, ViridisMatchesThePublishedPalette) {
 }
 
 // Anchor colours at the ends and the white centre, luminance order, and the automatic log range.
-TEST(Colormap, AnchorsAndOrdering) {
-  EXPECT_EQ(sample(Colormap::viridis, 0.0), (Rgb{0x44, 0x01, 0x54}));
-  EXPECT_EQ(sample(Colormap::viridis, 1.0), (Rgb{0xfd, 0xe7, 0x25}));
-  EXPECT_EQ(sample(Colormap::inferno, -3.0), (Rgb{0x00, 0x00, 0x04}));   // clamped
-  EXPECT_EQ(sample(Colormap::diverging, 0.5), (Rgb{0xf7, 0xf7, 0xf7}));  // white centre
+TEST(ColourMap, AnchorsAndOrdering) {
+  EXPECT_EQ(sample(ColourMap::viridis, 0.0), (Rgb{0x44, 0x01, 0x54}));
+  EXPECT_EQ(sample(ColourMap::viridis, 1.0), (Rgb{0xfd, 0xe7, 0x25}));
+  EXPECT_EQ(sample(ColourMap::inferno, -3.0), (Rgb{0x00, 0x00, 0x04}));   // clamped
+  EXPECT_EQ(sample(ColourMap::diverging, 0.5), (Rgb{0xf7, 0xf7, 0xf7}));  // white centre
   // Perceptually ordered maps: luminance (Rec. 709 weights) increases monotonically.
-  for (Colormap c : {Colormap::viridis, Colormap::inferno, Colormap::magma}) {
+  for (ColourMap c : {ColourMap::viridis, ColourMap::inferno, ColourMap::magma}) {
     double last = -1;
     for (int k = 0; k <= 100; ++k) {
       const Rgb p = sample(c, k / 100.0);

@@ -5,7 +5,7 @@
 
 namespace orbita::maps {
 
-enum class Colormap { viridis, inferno, magma, diverging };
+enum class ColourMap { viridis, inferno, magma, diverging };
 
 using Rgb = std::array<std::uint8_t, 3>;
 
@@ -14,6 +14,6 @@ using Rgb = std::array<std::uint8_t, 3>;
 // palettes of their 9/10-step versions); `diverging`: ColorBrewer RdBu reversed, white at 0.5,
 // straight segments in CIELAB. Lightness rises monotonically (diverging: to the middle); the
 // tests compare with the published 256-entry tables.
-Rgb sample(Colormap map, double t);
+Rgb sample(ColourMap map, double t);
 
 }  // namespace orbita::maps
