@@ -109,16 +109,9 @@ PointMasses planets(int n, int test_particles) {
   return b;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  // bench_nbody [steps = 1e6]
-  const long steps = argc > 1 ? std::atol(argv[1]) : 1000000;
-  if (steps < 1) {
-    std::fprintf(stderr, "usage: bench_nbody [steps >= 1, default 1000000] (got '%s')\n", argv[1]);
-    return 2;
-  }
-  double sink = 0.0;
+// The outer solar system with every WH configuration: time per step with sparse and with
+// per-step synchronised output.
+void bench_outer_solar_system(long steps, double& sink) {
   const PointMasses oss = outer_solar_system();
   const double PJ = 2.0 * std::numbers::pi * std::pow(5.2026, 1.5);
   std::printf(
@@ -161,7 +154,9 @@ int main(int argc, char** argv) {
     std::printf("%-34s one synchronised output costs %.2f steps\n", "", (t1 - t1000) / t1000);
   }
   std::printf("targets: 0.45 s / 0.75 s; REBOUND WHFast on this machine: 0.54 s / 0.90 s\n\n");
+}
 
+void bench_planet_scaling(double& sink) {
   std::printf(
       "Scaling with the number of planets (WH Jacobi dkd, dt = P(1 AU)/30, output every 1000 "
       "steps)\n");
@@ -173,6 +168,10 @@ int main(int argc, char** argv) {
     const double t = time_run(o, planets(n, 0), st, 1000, sink);
     std::printf("%8d %12.1f %16.1f\n", n, 1e9 * t / st, 1e9 * t / st / n);
   }
+}
+
+// Test particles are stepped in parallel: wall time with one thread and with all.
+void bench_test_particles(double& sink) {
   const int threads = omp_get_max_threads();
   std::printf(
       "\nScaling with test particles (5 planets, WH Jacobi dkd; wall time, 1 and %d OpenMP "
@@ -194,6 +193,21 @@ int main(int argc, char** argv) {
     }
     std::printf("%10d %20.1f %20.1f\n", np, per[0], per[1]);
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // bench_nbody [steps = 1e6]
+  const long steps = argc > 1 ? std::atol(argv[1]) : 1000000;
+  if (steps < 1) {
+    std::fprintf(stderr, "usage: bench_nbody [steps >= 1, default 1000000] (got '%s')\n", argv[1]);
+    return 2;
+  }
+  double sink = 0.0;
+  bench_outer_solar_system(steps, sink);
+  bench_planet_scaling(sink);
+  bench_test_particles(sink);
   orbita::nbody::bench_hybrid(sink);
   std::printf("(checksum %g)\n", sink);
   return 0;

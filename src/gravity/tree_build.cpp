@@ -81,21 +81,10 @@ std::int32_t Tree::build(std::uint32_t begin, std::uint32_t end, int level,
   const bool leaf =
       end - begin <= static_cast<std::uint32_t>(opts_.leaf_size) || level == kMortonLevels;
   nodes_[idx].leaf = leaf;
-
-  double lo[3], hi[3];
-  for (int a = 0; a < 3; ++a) lo[a] = std::numeric_limits<double>::infinity(), hi[a] = -lo[a];
-  double mx[3] = {0, 0, 0}, mass = 0, hmax = 0;
   if (leaf) {
-    for (std::uint32_t k = begin; k < end; ++k) {
-      const double p[3] = {x_[k], y_[k], z_[k]};
-      for (int a = 0; a < 3; ++a) {
-        lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
-        mx[a] += m_[k] * p[a];
-      }
-      mass += m_[k];
-      hmax = std::max(hmax, h_[k]);
-    }
+    summarise_leaf(nodes_[idx]);
   } else {
+    // The children are built first (nodes_ may grow, so the parent is addressed by index).
     const int shift = 3 * (kMortonLevels - 1 - level);
     std::uint32_t first = begin;
     std::vector<std::int32_t> children;
@@ -107,55 +96,78 @@ std::int32_t Tree::build(std::uint32_t begin, std::uint32_t end, int level,
       if (stop > first) children.push_back(build(first, stop, level + 1, keys));
       first = stop;
     }
-    for (const std::int32_t c : children) {
-      const Node& ch = nodes_[c];
-      for (int a = 0; a < 3; ++a) {
-        lo[a] = std::min(lo[a], ch.lo[a]), hi[a] = std::max(hi[a], ch.hi[a]);
-        mx[a] += ch.mass * ch.com[a];
-      }
-      mass += ch.mass;
-      hmax = std::max(hmax, ch.hmax);
-    }
-    // Quadrupole about the parent's centre of mass (parallel-axis theorem), below.
-    Node& node = nodes_[idx];
-    for (int a = 0; a < 3; ++a) node.com[a] = mass > 0 ? mx[a] / mass : 0.5 * (lo[a] + hi[a]);
-    double q[6] = {0, 0, 0, 0, 0, 0};
-    for (const std::int32_t c : children) {
-      const Node& ch = nodes_[c];
-      const double d[3] = {ch.com[0] - node.com[0], ch.com[1] - node.com[1],
-                           ch.com[2] - node.com[2]};
-      const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-      q[0] += ch.quad[0] + ch.mass * (3 * d[0] * d[0] - d2);
-      q[1] += ch.quad[1] + ch.mass * 3 * d[0] * d[1];
-      q[2] += ch.quad[2] + ch.mass * 3 * d[0] * d[2];
-      q[3] += ch.quad[3] + ch.mass * (3 * d[1] * d[1] - d2);
-      q[4] += ch.quad[4] + ch.mass * 3 * d[1] * d[2];
-      q[5] += ch.quad[5] + ch.mass * (3 * d[2] * d[2] - d2);
-    }
-    std::copy(q, q + 6, node.quad);
+    summarise_parent(nodes_[idx], children);
   }
   Node& node = nodes_[idx];
-  node.mass = mass;
-  node.hmax = hmax;
-  for (int a = 0; a < 3; ++a) node.lo[a] = lo[a], node.hi[a] = hi[a];
-  if (leaf) {
-    for (int a = 0; a < 3; ++a) node.com[a] = mass > 0 ? mx[a] / mass : 0.5 * (lo[a] + hi[a]);
-    double q[6] = {0, 0, 0, 0, 0, 0};
-    for (std::uint32_t k = begin; k < end; ++k) {
-      const double d[3] = {x_[k] - node.com[0], y_[k] - node.com[1], z_[k] - node.com[2]};
-      const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-      q[0] += m_[k] * (3 * d[0] * d[0] - d2);
-      q[1] += m_[k] * 3 * d[0] * d[1];
-      q[2] += m_[k] * 3 * d[0] * d[2];
-      q[3] += m_[k] * (3 * d[1] * d[1] - d2);
-      q[4] += m_[k] * 3 * d[1] * d[2];
-      q[5] += m_[k] * (3 * d[2] * d[2] - d2);
-    }
-    std::copy(q, q + 6, node.quad);
-  }
   finish_node(node);
   node.next = static_cast<std::int32_t>(nodes_.size());
   return idx;
+}
+
+// A leaf's box, mass, centre of mass, largest h and quadrupole from its particles.
+void Tree::summarise_leaf(Node& node) const {
+  double lo[3], hi[3];
+  for (int a = 0; a < 3; ++a) lo[a] = std::numeric_limits<double>::infinity(), hi[a] = -lo[a];
+  double mx[3] = {0, 0, 0}, mass = 0, hmax = 0;
+  for (std::uint32_t k = node.begin; k < node.end; ++k) {
+    const double p[3] = {x_[k], y_[k], z_[k]};
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
+      mx[a] += m_[k] * p[a];
+    }
+    mass += m_[k];
+    hmax = std::max(hmax, h_[k]);
+  }
+  node.mass = mass;
+  node.hmax = hmax;
+  for (int a = 0; a < 3; ++a) node.lo[a] = lo[a], node.hi[a] = hi[a];
+  for (int a = 0; a < 3; ++a) node.com[a] = mass > 0 ? mx[a] / mass : 0.5 * (lo[a] + hi[a]);
+  double q[6] = {0, 0, 0, 0, 0, 0};
+  for (std::uint32_t k = node.begin; k < node.end; ++k) {
+    const double d[3] = {x_[k] - node.com[0], y_[k] - node.com[1], z_[k] - node.com[2]};
+    const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    q[0] += m_[k] * (3 * d[0] * d[0] - d2);
+    q[1] += m_[k] * 3 * d[0] * d[1];
+    q[2] += m_[k] * 3 * d[0] * d[2];
+    q[3] += m_[k] * (3 * d[1] * d[1] - d2);
+    q[4] += m_[k] * 3 * d[1] * d[2];
+    q[5] += m_[k] * (3 * d[2] * d[2] - d2);
+  }
+  std::copy(q, q + 6, node.quad);
+}
+
+// A parent's box, mass, centre of mass and largest h from its children, and its quadrupole about
+// its own centre of mass by the parallel-axis theorem.
+void Tree::summarise_parent(Node& node, const std::vector<std::int32_t>& children) const {
+  double lo[3], hi[3];
+  for (int a = 0; a < 3; ++a) lo[a] = std::numeric_limits<double>::infinity(), hi[a] = -lo[a];
+  double mx[3] = {0, 0, 0}, mass = 0, hmax = 0;
+  for (const std::int32_t c : children) {
+    const Node& ch = nodes_[c];
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], ch.lo[a]), hi[a] = std::max(hi[a], ch.hi[a]);
+      mx[a] += ch.mass * ch.com[a];
+    }
+    mass += ch.mass;
+    hmax = std::max(hmax, ch.hmax);
+  }
+  for (int a = 0; a < 3; ++a) node.com[a] = mass > 0 ? mx[a] / mass : 0.5 * (lo[a] + hi[a]);
+  double q[6] = {0, 0, 0, 0, 0, 0};
+  for (const std::int32_t c : children) {
+    const Node& ch = nodes_[c];
+    const double d[3] = {ch.com[0] - node.com[0], ch.com[1] - node.com[1], ch.com[2] - node.com[2]};
+    const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    q[0] += ch.quad[0] + ch.mass * (3 * d[0] * d[0] - d2);
+    q[1] += ch.quad[1] + ch.mass * 3 * d[0] * d[1];
+    q[2] += ch.quad[2] + ch.mass * 3 * d[0] * d[2];
+    q[3] += ch.quad[3] + ch.mass * (3 * d[1] * d[1] - d2);
+    q[4] += ch.quad[4] + ch.mass * 3 * d[1] * d[2];
+    q[5] += ch.quad[5] + ch.mass * (3 * d[2] * d[2] - d2);
+  }
+  std::copy(q, q + 6, node.quad);
+  node.mass = mass;
+  node.hmax = hmax;
+  for (int a = 0; a < 3; ++a) node.lo[a] = lo[a], node.hi[a] = hi[a];
 }
 
 // Opening radius r_crit = l / theta + delta, where l is the longest side of the node's tight box

@@ -3,6 +3,7 @@
 // keeps all but at most its last second, while a row per step stays cheap.
 #include <chrono>
 #include <map>
+#include <optional>
 
 #include "orbita/core/errors.hpp"
 #include "orbita/io/atomic_file.hpp"
@@ -26,6 +27,7 @@ struct TimeseriesWriter::Impl {
   std::size_t diag_rows = 0;
   std::chrono::steady_clock::time_point last_flush = std::chrono::steady_clock::now();
 
+  void open(const std::filesystem::path& path, std::optional<double> t_resume);
   void maybe_flush() {
     if (std::chrono::steady_clock::now() - last_flush > std::chrono::seconds(1)) flush();
   }
@@ -40,90 +42,95 @@ struct TimeseriesWriter::Impl {
   }
 };
 
+namespace {
+
+// How many leading rows have a time at or before t.
+hsize_t rows_up_to(const std::vector<double>& times, double t) {
+  hsize_t keep = 0;
+  while (keep < times.size() && times[keep] <= t) ++keep;
+  return keep;
+}
+
+// The /orbits datasets, one row per output time: the point masses' state and osculating elements.
+void create_orbit_columns(h5::Group& root, const UnitSystem& u,
+                          const std::vector<std::string>& body_names) {
+  const hsize_t nb = body_names.size();
+  h5::Group o = root.create_group("orbits");
+  o.write_strings("names", body_names);
+  o.dataset_attr("names", "units", "1");
+  o.dataset_attr("names", "description", "Name of each point mass (the column order)");
+  auto add = [&](const char* n, std::vector<hsize_t> inner, std::string units, const char* desc) {
+    ExtendibleDataset(o, n, std::move(inner), units, desc);
+  };
+  add("time", {}, u.label(dim::time), "Simulated time of the row");
+  add("position", {nb, 3}, u.label(dim::length), "Barycentric position of each point mass");
+  add("velocity", {nb, 3}, u.label(dim::velocity), "Barycentric velocity of each point mass");
+  add("semi_major_axis", {nb}, u.label(dim::length),
+      "Osculating semi-major axis about body 0 (negative: hyperbolic)");
+  add("eccentricity", {nb}, "1", "Osculating eccentricity about body 0");
+  add("inclination", {nb}, "rad", "Osculating inclination to the reference plane");
+  add("longitude_of_node", {nb}, "rad", "Longitude of the ascending node");
+  add("argument_of_pericentre", {nb}, "rad", "Argument of pericentre");
+  add("mean_anomaly", {nb}, "rad", "Mean anomaly (hyperbolic: hyperbolic mean anomaly)");
+}
+
+// Creates the file with its units, parameters and empty datasets under a temporary name and
+// renames it into place once its layout is complete; rows are then appended in place.
+void create_file(const std::filesystem::path& path, const UnitSystem& u,
+                 const std::vector<std::string>& body_names, const std::string& scene_toml) {
+  AtomicFile tmp(path);
+  {
+    h5::File f = h5::File::create(tmp.temp_path());
+    h5::Group root(f);
+    write_units_group(root, u);
+    root.create_group("Parameters").attr("resolved_scene_toml", scene_toml);
+    h5::Group d = root.create_group("diagnostics");
+    for (const ConservedField& c : conserved_fields()) {
+      std::vector<hsize_t> inner;
+      if (c.components > 1) inner.push_back(static_cast<hsize_t>(c.components));
+      ExtendibleDataset(d, c.name, std::move(inner), u.label(c.dim), c.description);
+    }
+    if (!body_names.empty()) create_orbit_columns(root, u, body_names);
+    f.flush();
+  }
+  tmp.commit();
+}
+
+}  // namespace
+
+// Opens an existing file's columns; when resuming, drops the rows after t_resume.
+void TimeseriesWriter::Impl::open(const std::filesystem::path& path,
+                                  std::optional<double> t_resume) {
+  file = h5::File::open_write(path);
+  h5::Group root(file);
+  h5::Group d = root.open_group("diagnostics");
+  for (const ConservedField& c : conserved_fields())
+    diag.emplace(c.name, Column{ExtendibleDataset(d, c.name), {}});
+  if (t_resume) {
+    diag_rows = rows_up_to(d.read_doubles("time"), *t_resume);
+    for (auto& [n, c] : diag) c.ds.truncate(diag_rows);
+  }
+  if (!root.has("orbits")) return;
+  h5::Group o = root.open_group("orbits");
+  for (const auto& n : o.children())
+    if (n != "names") orbits.emplace(n, Column{ExtendibleDataset(o, n), {}});
+  if (t_resume) {
+    const hsize_t keep = rows_up_to(o.read_doubles("time"), *t_resume);
+    for (auto& [n, c] : orbits) c.ds.truncate(keep);
+  }
+}
+
 TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& path, const UnitSystem& u,
                                    const std::vector<std::string>& body_names,
                                    const std::string& scene_toml, bool append, double t_resume)
     : impl_(std::make_unique<Impl>()) {
-  auto& m = *impl_;
-  m.n_bodies = body_names.size();
-  const hsize_t nb = m.n_bodies;
+  impl_->n_bodies = body_names.size();
   if (append && std::filesystem::exists(path)) {
-    m.file = h5::File::open_write(path);
-    h5::Group root(m.file);
-    h5::Group d = root.open_group("diagnostics");
-    for (const ConservedField& c : conserved_fields())
-      m.diag.emplace(c.name, Column{ExtendibleDataset(d, c.name), {}});
-    const auto times = d.read_doubles("time");
-    hsize_t keep = 0;
-    while (keep < times.size() && times[keep] <= t_resume) ++keep;
-    for (auto& [n, c] : m.diag) c.ds.truncate(keep);
-    m.diag_rows = keep;
-    if (root.has("orbits")) {
-      h5::Group o = root.open_group("orbits");
-      for (const auto& n : o.children())
-        if (n != "names") m.orbits.emplace(n, Column{ExtendibleDataset(o, n), {}});
-      const auto ot = o.read_doubles("time");
-      hsize_t okeep = 0;
-      while (okeep < ot.size() && ot[okeep] <= t_resume) ++okeep;
-      for (auto& [n, c] : m.orbits) c.ds.truncate(okeep);
-    }
+    impl_->open(path, t_resume);
     return;
   }
-  {
-    // Created under a temporary name and renamed once its layout is complete; rows are then
-    // appended in place.
-    AtomicFile tmp(path);
-    {
-      h5::File f = h5::File::create(tmp.temp_path());
-      h5::Group root(f);
-      write_units_group(root, u);
-      root.create_group("Parameters").attr("resolved_scene_toml", scene_toml);
-      h5::Group d = root.create_group("diagnostics");
-      for (const ConservedField& c : conserved_fields()) {
-        std::vector<hsize_t> inner;
-        if (c.components > 1) inner.push_back(static_cast<hsize_t>(c.components));
-        m.diag.emplace(c.name, Column{ExtendibleDataset(d, c.name, std::move(inner), u.label(c.dim),
-                                                        c.description),
-                                      {}});
-      }
-      const std::string tl = u.label(dim::time);
-      if (nb > 0) {
-        h5::Group o = root.create_group("orbits");
-        o.write_strings("names", body_names);
-        o.dataset_attr("names", "units", "1");
-        o.dataset_attr("names", "description", "Name of each point mass (the column order)");
-        auto addo = [&](const char* n, std::vector<hsize_t> inner, std::string units,
-                        const char* desc) {
-          m.orbits.emplace(n, Column{ExtendibleDataset(o, n, std::move(inner), units, desc), {}});
-        };
-        addo("time", {}, tl, "Simulated time of the row");
-        addo("position", {nb, 3}, u.label(dim::length), "Barycentric position of each point mass");
-        addo("velocity", {nb, 3}, u.label(dim::velocity),
-             "Barycentric velocity of each point mass");
-        addo("semi_major_axis", {nb}, u.label(dim::length),
-             "Osculating semi-major axis about body 0 (negative: hyperbolic)");
-        addo("eccentricity", {nb}, "1", "Osculating eccentricity about body 0");
-        addo("inclination", {nb}, "rad", "Osculating inclination to the reference plane");
-        addo("longitude_of_node", {nb}, "rad", "Longitude of the ascending node");
-        addo("argument_of_pericentre", {nb}, "rad", "Argument of pericentre");
-        addo("mean_anomaly", {nb}, "rad", "Mean anomaly (hyperbolic: hyperbolic mean anomaly)");
-      }
-      m.diag.clear();
-      m.orbits.clear();
-      f.flush();
-    }
-    tmp.commit();
-  }
-  // Re-open the renamed file for appending.
-  m.file = h5::File::open_write(path);
-  h5::Group root(m.file);
-  h5::Group d = root.open_group("diagnostics");
-  for (const auto& n : d.children()) m.diag.emplace(n, Column{ExtendibleDataset(d, n), {}});
-  if (nb > 0) {
-    h5::Group o = root.open_group("orbits");
-    for (const auto& n : o.children())
-      if (n != "names") m.orbits.emplace(n, Column{ExtendibleDataset(o, n), {}});
-  }
+  create_file(path, u, body_names, scene_toml);
+  impl_->open(path, std::nullopt);
 }
 
 TimeseriesWriter::~TimeseriesWriter() {

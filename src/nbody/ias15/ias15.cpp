@@ -94,60 +94,64 @@ void Ias15::predict(double ratio) {
   }
 }
 
-bool Ias15::try_step(double dt) {
-  // A trial step may be absurdly short right after a rejection (the substeps of a too-long step
-  // can pass through a near-singular configuration); only a step below round-off of t is fatal.
-  if (std::fabs(dt) < 1e-15 * std::max(1.0, std::fabs(t_)))
-    throw RunError("IAS15: step size underflow at t = " + std::to_string(t_) +
-                   " (bodies closer than round-off allows; give them radii to collide)");
+// g from the predicted b: invert b_j = sum_{k>=j} c[k][j] g_k (upper triangular, back
+// substitution).
+void Ias15::g_from_b() {
   const GaussRadau& gr = gauss_radau();
-  const auto& h = GaussRadau::h;
-  const std::size_t n = sys_.n;
-  // g from the predicted b: invert b_j = sum_{k>=j} c[k][j] g_k (upper triangular, back
-  // substitution).
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < sys_.n; ++i)
     for (int k = 6; k >= 0; --k) {
       Vec3 s = b_[k][i];
       for (int j = k + 1; j < 7; ++j) s -= gr.c[j][k] * g_[j][i];
       g_[k][i] = s / gr.c[k][k];
     }
+}
 
+// Position and velocity at substep s from the power series (integrated twice / once).
+void Ias15::substep_state(int s, double dt) {
+  const double hs = GaussRadau::h[s];
+  const auto& B = b_;
+  for (std::size_t i = 0; i < sys_.n; ++i) {
+    const Vec3 xs = ((((((B[6][i] * (7.0 * hs / 9.0) + B[5][i]) * (6.0 * hs / 8.0) + B[4][i]) *
+                            (5.0 * hs / 7.0) +
+                        B[3][i]) *
+                           (4.0 * hs / 6.0) +
+                       B[2][i]) *
+                          (3.0 * hs / 5.0) +
+                      B[1][i]) *
+                         (2.0 * hs / 4.0) +
+                     B[0][i]) *
+                        (hs / 3.0) +
+                    a0_[i];
+    x_[i] = x0_[i] + dt * hs * v0_[i] + (dt * dt * hs * hs / 2.0) * xs;
+    const Vec3 vs = ((((((B[6][i] * (7.0 * hs / 8.0) + B[5][i]) * (6.0 * hs / 7.0) + B[4][i]) *
+                            (5.0 * hs / 6.0) +
+                        B[3][i]) *
+                           (4.0 * hs / 5.0) +
+                       B[2][i]) *
+                          (3.0 * hs / 4.0) +
+                      B[1][i]) *
+                         (2.0 * hs / 3.0) +
+                     B[0][i]) *
+                        (hs / 2.0) +
+                    a0_[i];
+    v_[i] = v0_[i] + dt * hs * vs;
+  }
+}
+
+// Predictor-corrector iterations: at each substep the new acceleration gives g_s by Newton divided
+// differences, and the change of g_s goes into b (b_j += c[s-1][j] dg). Ends when b6 has converged
+// relative to the accelerations, or has reached its round-off floor.
+void Ias15::iterate(double dt) {
+  const GaussRadau& gr = gauss_radau();
+  const auto& h = GaussRadau::h;
   double prev_error = 1e300;
   for (int it = 0; it < kMaxIterations; ++it) {
     double max_db6 = 0.0, max_a = 0.0;
     for (int s = 1; s <= 7; ++s) {
       const double hs = h[s];
-      // Position and velocity at substep s from the power series (integrated twice / once).
-      for (std::size_t i = 0; i < n; ++i) {
-        const auto& B = b_;
-        const Vec3 xs = ((((((B[6][i] * (7.0 * hs / 9.0) + B[5][i]) * (6.0 * hs / 8.0) + B[4][i]) *
-                                (5.0 * hs / 7.0) +
-                            B[3][i]) *
-                               (4.0 * hs / 6.0) +
-                           B[2][i]) *
-                              (3.0 * hs / 5.0) +
-                          B[1][i]) *
-                             (2.0 * hs / 4.0) +
-                         B[0][i]) *
-                            (hs / 3.0) +
-                        a0_[i];
-        x_[i] = x0_[i] + dt * hs * v0_[i] + (dt * dt * hs * hs / 2.0) * xs;
-        const Vec3 vs = ((((((B[6][i] * (7.0 * hs / 8.0) + B[5][i]) * (6.0 * hs / 7.0) + B[4][i]) *
-                                (5.0 * hs / 6.0) +
-                            B[3][i]) *
-                               (4.0 * hs / 5.0) +
-                           B[2][i]) *
-                              (3.0 * hs / 4.0) +
-                          B[1][i]) *
-                             (2.0 * hs / 3.0) +
-                         B[0][i]) *
-                            (hs / 2.0) +
-                        a0_[i];
-        v_[i] = v0_[i] + dt * hs * vs;
-      }
+      substep_state(s, dt);
       accelerations(x_, v_, a_);
-      // Newton divided difference for g_s, then the change of g_s into b (b_j += c[s-1][j] dg).
-      for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t i = 0; i < sys_.n; ++i) {
         Vec3 gs = (a_[i] - a0_[i]) / hs;
         for (int j = 1; j < s; ++j) gs = (gs - g_[j - 1][i]) / (hs - h[j]);
         const Vec3 dg = gs - g_[s - 1][i];
@@ -164,15 +168,17 @@ bool Ias15::try_step(double dt) {
     if (it > 2 && error >= prev_error) break;  // round-off floor reached
     prev_error = error;
   }
+}
 
-  // Step-size control (Pham, Rein & Spiegel 2024, MNRAS 527, 11664): from the acceleration and its
-  // first two time derivatives at the end of the step, y2 = |a|^2, y3 = |da/dt|^2, y4 =
-  // |d2a/dt2|^2, each body has the time scale tau = sqrt(2 y2 / (y3 + sqrt(y2 y4))) and
-  //   dt_new = (7! eps)^(1/7) min tau.
-  // Unlike the original max|b6| / max|a| ratio this uses low derivatives, which are not swamped by
-  // round-off when a close pair sits far from the origin (b6 then stops shrinking with dt).
+// Step-size control (Pham, Rein & Spiegel 2024, MNRAS 527, 11664): from the acceleration and its
+// first two time derivatives at the end of the step, y2 = |a|^2, y3 = |da/dt|^2, y4 =
+// |d2a/dt2|^2, each body has the time scale tau = sqrt(2 y2 / (y3 + sqrt(y2 y4))) and
+//   dt_new = (7! eps)^(1/7) min tau.
+// Unlike the original max|b6| / max|a| ratio this uses low derivatives, which are not swamped by
+// round-off when a close pair sits far from the origin (b6 then stops shrinking with dt).
+double Ias15::proposed_step(double dt) const {
   double min_tau2 = 1e300;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < sys_.n; ++i) {
     Vec3 a1 = a0_[i], da = Vec3::Zero(), dda = Vec3::Zero();
     for (int k = 0; k < 7; ++k) {
       a1 += b_[k][i];
@@ -189,17 +195,13 @@ bool Ias15::try_step(double dt) {
   if (min_tau2 < 1e300)
     dt_new = std::copysign(std::pow(5040.0 * opts_.epsilon, 1.0 / 7.0) * std::sqrt(min_tau2), dt);
   if (!std::isfinite(dt_new)) throw RunError("IAS15: non-finite step size (state became NaN?)");
+  return dt_new;
+}
 
-  if (std::fabs(dt_new) < kSafety * std::fabs(dt)) {
-    dt_ = dt_new;  // reject: redo with the smaller step
-    predict(dt_done_ != 0.0 ? dt_ / dt_done_ : 0.0);
-    return false;
-  }
-  if (std::fabs(dt_new) > std::fabs(dt) / kSafety) dt_new = dt / kSafety;
-
-  // Accept: x1 = x0 + dt v0 + dt^2 (a0/2 + b0/6 + b1/12 + ... + b6/72), v1 = v0 + dt (a0 + b0/2 +
-  // ... + b6/8).
-  for (std::size_t i = 0; i < n; ++i) {
+// Accept: x1 = x0 + dt v0 + dt^2 (a0/2 + b0/6 + b1/12 + ... + b6/72), v1 = v0 + dt (a0 + b0/2 +
+// ... + b6/8), with compensated sums for x, v and t; the next step's b are predicted from these.
+void Ias15::accept(double dt, double dt_new) {
+  for (std::size_t i = 0; i < sys_.n; ++i) {
     Vec3 dx = a0_[i] / 2.0, dv = a0_[i];
     for (int k = 0; k < 7; ++k) {
       dx += b_[k][i] / ((k + 2.0) * (k + 3.0));
@@ -222,6 +224,24 @@ bool Ias15::try_step(double dt) {
   dt_ = dt_new;
   predict(dt_ / dt_done_);
   accelerations(x0_, v0_, a0_);
+}
+
+bool Ias15::try_step(double dt) {
+  // A trial step may be absurdly short right after a rejection (the substeps of a too-long step
+  // can pass through a near-singular configuration); only a step below round-off of t is fatal.
+  if (std::fabs(dt) < 1e-15 * std::max(1.0, std::fabs(t_)))
+    throw RunError("IAS15: step size underflow at t = " + std::to_string(t_) +
+                   " (bodies closer than round-off allows; give them radii to collide)");
+  g_from_b();
+  iterate(dt);
+  double dt_new = proposed_step(dt);
+  if (std::fabs(dt_new) < kSafety * std::fabs(dt)) {
+    dt_ = dt_new;  // reject: redo with the smaller step
+    predict(dt_done_ != 0.0 ? dt_ / dt_done_ : 0.0);
+    return false;
+  }
+  if (std::fabs(dt_new) > std::fabs(dt) / kSafety) dt_new = dt / kSafety;
+  accept(dt, dt_new);
   return true;
 }
 

@@ -34,7 +34,12 @@ class Ias15 final : public Integrator {
  private:
   using Coeffs = std::array<std::vector<Vec3>, 7>;
   void accelerations(const std::vector<Vec3>& x, const std::vector<Vec3>& v, std::vector<Vec3>& a);
-  bool try_step(double dt);
+  bool try_step(double dt);  // false: rejected, dt_ shortened
+  void g_from_b();
+  void substep_state(int s, double dt);  // x_, v_ at substep s
+  void iterate(double dt);               // predictor-corrector to convergence of b
+  double proposed_step(double dt) const;
+  void accept(double dt, double dt_new);
   void predict(double ratio);  // b, e from the last successful step's br, er
   void allocate();
 

@@ -6,10 +6,10 @@
 
 namespace orbita::sph {
 
-SphOptions read_options(Section root, int dim) {
-  SphOptions o;
-  o.dim = dim;
-  Section s = root.section("sph");
+namespace {
+
+// [sph]: kernel, smoothing length, force form, artificial viscosity and conductivity.
+void read_sph(Section s, SphOptions& o) {
   o.kernel = s.choice<kernels::KernelKind>("kernel", "cubic",
                                            {{"cubic", kernels::KernelKind::cubic},
                                             {"gaussian", kernels::KernelKind::gaussian},
@@ -48,43 +48,58 @@ SphOptions read_options(Section root, int dim) {
   o.av_decay = s.number("av_decay", 0.1, Bounds::positive());
   o.conductivity = s.boolean("conductivity", true);
   o.alpha_u = s.number("alpha_u", 1.0, Bounds::non_negative());
+}
 
-  Section e = root.section("eos");
-  o.eos.type = e.choice<EosType>("type", "adiabatic",
-                                 {{"adiabatic", EosType::adiabatic},
-                                  {"isothermal", EosType::isothermal},
-                                  {"polytropic", EosType::polytropic},
-                                  {"barotropic", EosType::barotropic},
-                                  {"locally_isothermal", EosType::locally_isothermal}});
-  o.eos.gamma = e.number("gamma", 5.0 / 3.0, Bounds{1.0, std::nullopt, true, false});
-  if (o.eos.type == EosType::polytropic) o.eos.K = e.number("K", 1.0, Bounds::positive());
-  if (o.eos.type != EosType::adiabatic && o.eos.type != EosType::polytropic)
-    o.eos.cs = e.number("cs", 1.0, Bounds::positive());
-  if (o.eos.type == EosType::barotropic)
-    o.eos.rho_crit = e.number("rho_crit", 1.0, Bounds::positive());
-  if (o.eos.type == EosType::locally_isothermal) {
-    o.eos.q = e.number("q", 0.5, Bounds::any());
-    o.eos.r0 = e.number("r0", 1.0, Bounds::positive());
+// [eos]: the equation of state and the constants its type uses.
+Eos read_eos(Section e) {
+  Eos eos;
+  eos.type = e.choice<EosType>("type", "adiabatic",
+                               {{"adiabatic", EosType::adiabatic},
+                                {"isothermal", EosType::isothermal},
+                                {"polytropic", EosType::polytropic},
+                                {"barotropic", EosType::barotropic},
+                                {"locally_isothermal", EosType::locally_isothermal}});
+  eos.gamma = e.number("gamma", 5.0 / 3.0, Bounds{1.0, std::nullopt, true, false});
+  if (eos.type == EosType::polytropic) eos.K = e.number("K", 1.0, Bounds::positive());
+  if (eos.type != EosType::adiabatic && eos.type != EosType::polytropic)
+    eos.cs = e.number("cs", 1.0, Bounds::positive());
+  if (eos.type == EosType::barotropic) eos.rho_crit = e.number("rho_crit", 1.0, Bounds::positive());
+  if (eos.type == EosType::locally_isothermal) {
+    eos.q = e.number("q", 0.5, Bounds::any());
+    eos.r0 = e.number("r0", 1.0, Bounds::positive());
   }
+  return eos;
+}
 
-  Section in = root.section("integrator");
-  o.integrator.type = in.choice<IntegratorType>(
+// [integrator]: the time integrator, its step criteria and the individual time-step bins.
+IntegratorOptions read_integrator(Section in, HMode h_mode) {
+  IntegratorOptions o;
+  o.type = in.choice<IntegratorType>(
       "type", "leapfrog",
       {{"leapfrog", IntegratorType::leapfrog}, {"euler", IntegratorType::euler}});
-  o.integrator.courant = in.number("courant", 0.3, Bounds{0.0, 1.0, true, false});
-  o.integrator.force_factor = in.number("force_factor", 0.25, Bounds{0.0, 1.0, true, false});
-  o.integrator.individual_timesteps = in.boolean("individual_timesteps", false);
-  if (o.integrator.individual_timesteps) {
-    o.integrator.max_bins = static_cast<int>(in.integer("max_bins", 24, Bounds::between(1, 40)));
-    o.integrator.bin_difference =
-        static_cast<int>(in.integer("bin_difference", 2, Bounds::between(1, 8)));
-    if (o.integrator.type != IntegratorType::leapfrog)
+  o.courant = in.number("courant", 0.3, Bounds{0.0, 1.0, true, false});
+  o.force_factor = in.number("force_factor", 0.25, Bounds{0.0, 1.0, true, false});
+  o.individual_timesteps = in.boolean("individual_timesteps", false);
+  if (o.individual_timesteps) {
+    o.max_bins = static_cast<int>(in.integer("max_bins", 24, Bounds::between(1, 40)));
+    o.bin_difference = static_cast<int>(in.integer("bin_difference", 2, Bounds::between(1, 8)));
+    if (o.type != IntegratorType::leapfrog)
       in.fail("individual_timesteps", "individual time steps need type = \"leapfrog\"");
-    if (o.h_mode == HMode::global)
+    if (h_mode == HMode::global)
       in.fail("individual_timesteps",
               "individual time steps need a per-particle h ([sph] h_mode adaptive or evolved)");
   }
+  return o;
+}
 
+}  // namespace
+
+SphOptions read_options(Section root, int dim) {
+  SphOptions o;
+  o.dim = dim;
+  read_sph(root.section("sph"), o);
+  o.eos = read_eos(root.section("eos"));
+  o.integrator = read_integrator(root.section("integrator"), o.h_mode);
   return o;
 }
 

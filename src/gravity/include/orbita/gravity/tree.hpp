@@ -66,6 +66,8 @@ class Tree {
  private:
   std::int32_t build(std::uint32_t begin, std::uint32_t end, int level,
                      const std::vector<std::uint64_t>& keys);
+  void summarise_leaf(Node& node) const;
+  void summarise_parent(Node& node, const std::vector<std::int32_t>& children) const;
   void finish_node(Node& node) const;
 
   TreeOptions opts_;
