@@ -14,6 +14,7 @@ option(ORBITA_WITH_RENDER "Build the VTK/OSMesa pictures, orbita::render (orbita
 option(ORBITA_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ORBITA_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(ORBITA_NATIVE "Compile with -march=native" ON)
+option(ORBITA_PCH "Precompile the headers of the test suites" ON)
 option(ORBITA_WERROR "Turn compiler warnings into errors (scripts/test.sh and CI set it)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

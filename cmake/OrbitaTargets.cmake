@@ -58,6 +58,13 @@ function(orbita_test_suite name)
     ORBITA_BINARY_DIR="${PROJECT_BINARY_DIR}"
     ORBITA_EXE="$<TARGET_FILE:orbita>")
   orbita_compile_options(test_${name})
+  # The headers every test file parses (GoogleTest, Eigen, the common standard headers),
+  # precompiled once per suite: a test file then compiles in about a third of the time.
+  if(ORBITA_PCH)
+    target_precompile_headers(test_${name} PRIVATE
+      <gtest/gtest.h> <Eigen/Dense> <algorithm> <cmath> <functional> <map> <memory> <string>
+      <vector>)
+  endif()
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS "${name};${ARG_LABELS}" ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive")
 endfunction()

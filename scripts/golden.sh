@@ -6,7 +6,8 @@
 #
 # Usage: scripts/golden.sh [--update] [--bin PATH/TO/orbita]
 #   --update  rewrite the recorded hashes (say in the commit why they changed)
-#   --bin     use this orbita instead of building one
+#   --bin     use this orbita instead of building one; it must come from a Release build
+#             configured with -DORBITA_NATIVE=OFF (CI passes the test stage's build/orbita)
 # The orbita used is built without -march=native (build-golden/), so the hashes are the same on
 # every x86-64 machine with Debian 12's compiler and libraries, whatever its vector units.
 set -euo pipefail
@@ -22,7 +23,17 @@ while [ $# -gt 0 ]; do
   shift
 done
 
-if [ -z "$bin" ]; then
+if [ -n "$bin" ]; then
+  # The recorded hashes are those of a portable optimised build; any other gives other bits.
+  cache="$(dirname "$bin")/CMakeCache.txt"
+  if [ ! -x "$bin" ] || [ ! -f "$cache" ] ||
+     ! grep -q '^ORBITA_NATIVE:BOOL=OFF$' "$cache" ||
+     ! grep -q '^CMAKE_BUILD_TYPE:STRING=Release$' "$cache"; then
+    echo "golden.sh: --bin $bin: not an orbita of a Release build with -DORBITA_NATIVE=OFF" \
+      "(its $cache says otherwise); the recorded hashes are that build's" >&2
+    exit 2
+  fi
+else
   bash "$root/scripts/install-deps.sh"
   cmake -S "$root" -B "$root/build-golden" -DCMAKE_BUILD_TYPE=Release -DORBITA_NATIVE=OFF \
     -DORBITA_WITH_RENDER=OFF -DORBITA_BUILD_TESTS=OFF -DORBITA_BUILD_BENCH=OFF \

@@ -2,11 +2,11 @@
 # label), run by the `sanitize` test preset (scripts/sanitize.sh, CI). The sanitizer build runs
 # ten to a hundred times slower than the release one, so the whole suite takes far longer than CI
 # can spend; this set keeps every component (every test of core, io and analysis; of nbody, sph,
-# gravity, sim and cli the quicker ones: parsers and error paths, every integrator with its
+# gravity, sim, cli and maps the quicker ones: parsers and error paths, every integrator with its
 # checkpoint and restart, neighbour and gravity trees with their threaded runs, SPH steps of
 # every kind, global and individual time steps, the coupled gas-gravity restarts, the CLI runs)
-# in about 3 minutes on 2 cores. scripts/golden.sh, run by CI with the sanitizer
-# build's orbita, adds every shipped scene at a small size.
+# in about 3 minutes on 2 cores; of maps, the quick slices, projections, grids, profiles and
+# option checks, threaded ones included.
 # Included by ctest after the discovered tests (tests/CMakeLists.txt); a name listed here that no
 # longer exists makes scripts/sanitize.sh fail, so the set cannot shrink unnoticed.
 function(orbita_sanitize_set suite)
@@ -224,4 +224,28 @@ orbita_sanitize_set(cli
   [=[Cli.BadSetAssignment]=]
   [=[Cli.CheckPrintsResolvedScene]=]
   [=[Cli.InfoOnBadFileExitsTwo]=]
+)
+
+orbita_sanitize_set(maps
+  [=[ColourMap.AnchorsAndOrdering]=]
+  [=[ColourMap.ViridisMatchesThePublishedPalette]=]
+  [=[Options.MapOptionsAreChecked]=]
+  [=[Options.ParsersNameTheValidChoices]=]
+  [=[GridShape.MemoryCheckNamesTheOption]=]
+  [=[GridShape.SidesAndDepth]=]
+  [=[Periodic.OnlyParticlesNearAFaceGetImages]=]
+  [=[Periodic.SliceOfAPeriodicLatticeIsUniformUpToTheFaces]=]
+  [=[Profile.PanelsHoldTheParticlesAndTheExactLine]=]
+  [=[Profile.TubeExactHasTheMirrorInterface]=]
+  [=[Grid.MiddleLayerEqualsTheSliceThroughIt]=]
+  [=[Slice.ShepardMakesAConstantFieldExact]=]
+  [=[Slice.UniformLatticeHasTheAnalyticDensity]=]
+  [=[RunScan.KernelFromTheScene]=]
+  [=[RunScan.PeriodicBoxComesFromTheSnapshotDomain]=]
+  [=[Column.WeightedMeansStayWithinTheFieldRange]=]
+  [=[Column.UniformLatticeProjectsToRhoTimesDepth]=]
+  [=[Column.ParticleOnTheEdgeOrCornerKeepsHalfOrQuarter]=]
+  [=[GasMap.GridOfAPeriodicLatticeIsTheUniformBox]=]
+  [=[GasMap.ColumnOfAPeriodicTubeIsEmptyOutsideTheBox]=]
+  [=[ProjectedKernel.NormalisedAndMatchesDirectIntegral]=]
 )

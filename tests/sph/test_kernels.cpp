@@ -77,8 +77,13 @@ TYPED_TEST(KernelTest, CompactSupportAndPositiveInside) {
   EXPECT_EQ(K::f(R * 1.01), 0.0);
   EXPECT_EQ(K::df(R * 1.5), 0.0);
   EXPECT_EQ((kernels::Kernel<K, 3>::W(R * 0.2 + 1e-12, 0.2)), 0.0);
+  // Positive inside the support; within 5 % of its edge to the round-off of the expanded
+  // polynomial only: there the true value (Wendland C6 at q = 1.99: ~1e-17 f(0)) is below the
+  // absolute error of evaluating a degree-11 polynomial in q, ~1e-13 f(0), and without FMA
+  // contraction (-O1, or no -march=native) the computed value can be -4e-14 f(0).
+  const double round_off = 1e-12 * K::f(0.0);
   for (double q = 0.0; q < R - 1e-3; q += 0.01) {
-    EXPECT_GT(K::f(q), 0.0) << "q = " << q;
+    EXPECT_GT(K::f(q), q < 0.95 * R ? 0.0 : -round_off) << "q = " << q;
     EXPECT_LE(K::df(q), 1e-14) << "shape must be monotonically decreasing, q = " << q;
   }
   EXPECT_DOUBLE_EQ(K::f(0.0), K::f(1e-9));  // smooth (no cusp) at the centre
