@@ -15,6 +15,8 @@ option(ORBITA_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ORBITA_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(ORBITA_NATIVE "Compile with -march=native" ON)
 option(ORBITA_PCH "Precompile the headers of the test suites" ON)
+set(ORBITA_SANITIZE "" CACHE STRING
+    "Sanitizers to instrument the libraries and executables with, e.g. address,undefined")
 option(ORBITA_WERROR "Turn compiler warnings into errors (scripts/test.sh and CI set it)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

@@ -1,8 +1,20 @@
 # Helpers that keep each component's CMakeLists.txt to a few lines.
 
-# Common warnings and optimisation flags for every Orbita target.
+# Common warnings and optimisation flags for every Orbita target. With ORBITA_SANITIZE (the
+# `sanitize` preset) the code is instrumented with those sanitizers; a test or benchmark DRIVER
+# is only linked with their runtimes: the code under test (every library, header-only code
+# instantiated in them, the orbita executable) is instrumented, the test files are not, which
+# halves the sanitizer build (a test file compiles in ~3 s instead of ~11 s).
 function(orbita_compile_options target)
+  cmake_parse_arguments(ARG "DRIVER" "" "" ${ARGN})
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+  if(ORBITA_SANITIZE)
+    if(NOT ARG_DRIVER)
+      target_compile_options(${target} PRIVATE -fsanitize=${ORBITA_SANITIZE}
+                             -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    endif()
+    target_link_options(${target} PUBLIC -fsanitize=${ORBITA_SANITIZE})
+  endif()
   if(ORBITA_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
@@ -57,14 +69,27 @@ function(orbita_test_suite name)
     ORBITA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ORBITA_BINARY_DIR="${PROJECT_BINARY_DIR}"
     ORBITA_EXE="$<TARGET_FILE:orbita>")
-  orbita_compile_options(test_${name})
-  # The headers every test file parses (GoogleTest, Eigen, the common standard headers),
-  # precompiled once per suite: a test file then compiles in about a third of the time.
-  if(ORBITA_PCH)
-    target_precompile_headers(test_${name} PRIVATE
-      <gtest/gtest.h> <Eigen/Dense> <algorithm> <cmath> <functional> <map> <memory> <string>
-      <vector>)
-  endif()
+  orbita_compile_options(test_${name} DRIVER)
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS "${name};${ARG_LABELS}" ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive")
+endfunction()
+
+# orbita_test_pch(OWNER REUSED_BY suite...) : the headers every test file parses (GoogleTest,
+# Eigen, the common standard headers) precompiled once, in test_OWNER, and reused by the other
+# suites named, which must be compiled with the same flags (all of them with OpenMP): a test file
+# then compiles in about half the time. The small suites without OpenMP (core, analysis, io) parse
+# the headers themselves: a precompiled header of their own would cost more than it saves.
+function(orbita_test_pch owner)
+  cmake_parse_arguments(ARG "" "" "REUSED_BY" ${ARGN})
+  if(NOT ORBITA_PCH OR NOT TARGET test_${owner})
+    return()
+  endif()
+  target_precompile_headers(test_${owner} PRIVATE
+    <gtest/gtest.h> <Eigen/Dense> <algorithm> <cmath> <functional> <map> <memory> <string>
+    <vector>)
+  foreach(suite IN LISTS ARG_REUSED_BY)
+    if(TARGET test_${suite})
+      target_precompile_headers(test_${suite} REUSE_FROM test_${owner})
+    endif()
+  endforeach()
 endfunction()

@@ -11,6 +11,7 @@ orbita_test_suite(maps DEPS orbita::maps)
 if(ORBITA_WITH_RENDER)
   orbita_test_suite(render DEPS orbita::render)
 endif()
+orbita_test_pch(sph REUSED_BY nbody gravity sim cli maps render)
 
 # The CLI tests run the orbita executable as a user would.
 if(TARGET test_cli)

@@ -7,6 +7,8 @@
 # every kind, global and individual time steps, the coupled gas-gravity restarts, the CLI runs)
 # in about 3 minutes on 2 cores; of maps, the quick slices, projections, grids, profiles and
 # option checks, threaded ones included.
+# The libraries and the orbita executable are instrumented, the test files themselves are not
+# (ORBITA_SANITIZE in cmake/OrbitaTargets.cmake).
 # Included by ctest after the discovered tests (tests/CMakeLists.txt); a name listed here that no
 # longer exists makes scripts/sanitize.sh fail, so the set cannot shrink unnoticed.
 function(orbita_sanitize_set suite)
