@@ -4,9 +4,9 @@
 # can spend; this set keeps every component (every test of core, io and analysis; of nbody, sph,
 # gravity, sim, cli and maps the quicker ones: parsers and error paths, every integrator with its
 # checkpoint and restart, neighbour and gravity trees with their threaded runs, SPH steps of
-# every kind, global and individual time steps, the coupled gas-gravity restarts, the CLI runs)
-# in about 3 minutes on 2 cores; of maps, the quick slices, projections, grids, profiles and
-# option checks, threaded ones included.
+# every kind, global and individual time steps, the coupled gas-gravity restarts, the CLI runs;
+# of maps the quick slices, projections, grids, profiles and option checks, threaded ones
+# included): 208 tests in under a minute on 2 cores (about 9 minutes with the build).
 # The libraries and the orbita executable are instrumented, the test files themselves are not
 # (ORBITA_SANITIZE in cmake/OrbitaTargets.cmake).
 # Included by ctest after the discovered tests (tests/CMakeLists.txt); a name listed here that no
