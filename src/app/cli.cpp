@@ -1,11 +1,14 @@
-// orbita: command-line entry point. The only place where exceptions become messages and exit
-// codes: 0 success, 2 bad input (scene, option or file), 1 failure during a run.
+// The orbita command line: the only place where exceptions become messages and exit codes:
+// 0 success, 2 bad input (scene, option or file), 1 failure during a run, 130 interrupted.
+#include "orbita/app/cli.hpp"
+
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
 #include <exception>
+#include <new>
 
 #include "commands.hpp"
 #include "orbita/core/errors.hpp"
@@ -28,8 +31,9 @@ extern "C" void request_stop(int) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  using namespace orbita::app;
+namespace orbita::app {
+
+int cli_main(int argc, char** argv) {
   CLI::App app{"Orbita: symplectic N-body, SPH with self-gravity, and SPH rendering"};
   app.set_version_flag("--version", std::string("orbita ") + ORBITA_VERSION);
   app.require_subcommand(1);
@@ -86,9 +90,17 @@ int main(int argc, char** argv) {
   } catch (const orbita::InputError& e) {
     fmt::print(stderr, "orbita: error: {}\n", e.what());
     return kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    fmt::print(stderr, "orbita: run failed: out of memory\n");
+    return kExitFailure;
   } catch (const std::exception& e) {
     fmt::print(stderr, "orbita: run failed: {}\n", e.what());
+    return kExitFailure;
+  } catch (...) {
+    fmt::print(stderr, "orbita: run failed: unknown exception\n");
     return kExitFailure;
   }
   return kExitOk;
 }
+
+}  // namespace orbita::app
