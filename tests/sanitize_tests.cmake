@@ -18,6 +18,8 @@ function(orbita_sanitize_set suite)
 endfunction()
 
 orbita_sanitize_set(core
+  [=[Config.BadReadsGiveTheDefaultAndEveryProblemIsReportedTogether]=]
+  [=[Config.OneProblemPerKeyAndAnEarlyStopNamesOnlyLikelyTypos]=]
   [=[Config.ReadsTypedValuesAndDefaults]=]
   [=[Config.UnknownKeyNamesFileLineAndSuggests]=]
   [=[Config.UnknownTableAndKeyInArrayOfTables]=]
@@ -201,6 +203,11 @@ orbita_sanitize_set(gravity
 )
 
 orbita_sanitize_set(sim
+  [=[SceneProblems.MisspelledKeyIsReportedBesideTheCheckItBreaks]=]
+  [=[SceneProblems.ThreeProblemsInThreeTablesInOneMessage]=]
+  [=[SceneProblems.GasSceneProblemsAcrossTables]=]
+  [=[SceneProblems.PhysicallyInvalidScenesAreRefused]=]
+  [=[SceneProblems.ParticleCountTheSetupCannotMake]=]
   [=[Operator.ExternalForceThroughAnOperatorMatchesTheBuiltInPotential]=]
   [=[CoupledCheckpoint.DiscWithBodiesRestartsBitIdentically]=]
   [=[Sinks.AccretionConservesMassMomentumAngularMomentum]=]

@@ -71,8 +71,10 @@ class NBodyModel final : public Model {
 std::unique_ptr<Model> make_nbody_model(Section root) {
   const nbody::Options opts = nbody::parse_options(root.section("nbody"));
   PointMasses bodies = nbody::read_bodies(root, opts);
-  if (bodies.size() == 0)
-    root.fail("bodies", "an N-body scene needs at least one [[bodies]] table");
+  if (bodies.size() == 0) {
+    root.report("bodies", "an N-body scene needs at least one [[bodies]] table");
+    return nullptr;  // the scene is refused at Config::finish
+  }
   return std::make_unique<NBodyModel>(opts, std::move(bodies));
 }
 

@@ -118,8 +118,9 @@ TEST(EndToEnd, ResumeWithoutCheckpointIsBadInput) {
 }
 
 TEST(EndToEnd, DivergingRunExitsOne) {
-  // Two bodies at the same point: the first force evaluation is infinite; the run must stop
-  // with a failure (exit 1) and a message, not crash or write garbage silently.
+  // Two bodies 1e-150 apart (coincident ones are refused as bad input): the first kick is 1e300,
+  // the energy overflows; the run must stop with a failure (exit 1) and a message, not
+  // crash or write garbage silently.
   const fs::path dir = scratch("diverge");
   const auto f = orbita_test::write_file(dir / "bad.toml", R"([run]
 t_end = 1.0
@@ -134,7 +135,7 @@ velocity = [0, 0, 0]
 [[bodies]]
 name = "B"
 mass = 1.0
-position = [0, 0, 0]
+position = [1e-150, 0, 0]
 velocity = [0, 0, 0]
 )");
   auto r = run_orbita("run " + f.string() + " --out " + (dir / "out").string());

@@ -92,27 +92,38 @@ TEST(Config, KeyInWrongTableSuggestsTheRightOne) {
 
 TEST(Config, WrongTypeIsAnError) {
   Config c = Config::parse("[run]\nt_end = \"ten\"\n", "s.toml");
-  const std::string msg = config_error([&] { c.root().section("run").number("t_end"); });
+  const std::string msg = config_error([&] {
+    c.root().section("run").number("t_end");
+    c.finish();
+  });
   EXPECT_NE(msg.find("s.toml:2"), std::string::npos) << msg;
   EXPECT_NE(msg.find("expected a number"), std::string::npos) << msg;
 }
 
 TEST(Config, IntegerRejectsFloat) {
   Config c = Config::parse("[run]\nmax_steps = 1.5\n", "s.toml");
-  const std::string msg = config_error([&] { c.root().section("run").integer("max_steps", 0); });
+  const std::string msg = config_error([&] {
+    c.root().section("run").integer("max_steps", 0);
+    c.finish();
+  });
   EXPECT_NE(msg.find("expected an integer"), std::string::npos) << msg;
 }
 
 TEST(Config, OutOfRangeIsAnError) {
   Config c = Config::parse("[run]\nt_end = -1\n", "s.toml");
-  const std::string msg =
-      config_error([&] { c.root().section("run").number("t_end", Bounds::positive()); });
+  const std::string msg = config_error([&] {
+    c.root().section("run").number("t_end", Bounds::positive());
+    c.finish();
+  });
   EXPECT_NE(msg.find("must be > 0"), std::string::npos) << msg;
 }
 
 TEST(Config, MissingRequiredKey) {
   Config c = Config::parse("[run]\n", "s.toml");
-  const std::string msg = config_error([&] { c.root().section("run").number("t_end"); });
+  const std::string msg = config_error([&] {
+    c.root().section("run").number("t_end");
+    c.finish();
+  });
   EXPECT_NE(msg.find("run.t_end"), std::string::npos) << msg;
   EXPECT_NE(msg.find("missing"), std::string::npos) << msg;
 }
@@ -122,8 +133,64 @@ TEST(Config, ChoiceValidatesAndSuggests) {
   Config c = Config::parse("[nbody]\nintegrator = \"ias51\"\n", "s.toml");
   const std::string msg = config_error([&] {
     c.root().section("nbody").choice<K>("integrator", "wh", {{"wh", K::wh}, {"ias15", K::ias15}});
+    c.finish();
   });
   EXPECT_NE(msg.find("did you mean \"ias15\""), std::string::npos) << msg;
+}
+
+TEST(Config, BadReadsGiveTheDefaultAndEveryProblemIsReportedTogether) {
+  Config c = Config::parse(
+      "[run]\nt_end = \"ten\"\nmax_steps = 1.5\n[nbody]\nd_t = 0.01\nkind = \"ias51\"\n", "s.toml");
+  enum class K { wh, ias15 };
+  auto run = c.root().section("run");
+  EXPECT_DOUBLE_EQ(run.number("t_end", Bounds::positive()), 1.0);  // a placeholder in range
+  EXPECT_EQ(run.integer("max_steps", 7), 7);                       // the default
+  auto nbody = c.root().section("nbody");
+  EXPECT_EQ(nbody.choice<K>("kind", "wh", {{"wh", K::wh}, {"ias15", K::ias15}}), K::wh);
+  EXPECT_DOUBLE_EQ(nbody.number("dt", 0.0), 0.0);
+  nbody.report("dt", "a fixed-step integrator needs dt > 0");  // a component's own check
+  EXPECT_TRUE(c.has_problems());
+  EXPECT_TRUE(nbody.has_problems());
+  try {
+    c.finish();
+    FAIL() << "expected ConfigErrors";
+  } catch (const orbita::ConfigErrors& e) {
+    const std::string msg = e.what();
+    ASSERT_EQ(e.problems().size(), 5u) << msg;
+    EXPECT_NE(msg.find("5 problems in s.toml"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("s.toml:2: key 'run.t_end': expected a number"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("s.toml:3: key 'run.max_steps': expected an integer"), std::string::npos)
+        << msg;
+    EXPECT_NE(msg.find("key 'nbody.kind': unknown choice \"ias51\""), std::string::npos) << msg;
+    EXPECT_NE(msg.find("key 'nbody.dt': a fixed-step integrator needs dt > 0"), std::string::npos)
+        << msg;
+    EXPECT_NE(msg.find("s.toml:5: key 'nbody.d_t': unknown key; did you mean 'nbody.dt'?"),
+              std::string::npos)
+        << msg;
+    EXPECT_EQ(e.key(), "run.t_end");  // as a ConfigError: the first problem
+  }
+}
+
+TEST(Config, OneProblemPerKeyAndAnEarlyStopNamesOnlyLikelyTypos) {
+  Config c = Config::parse("[a]\nx = \"s\"\ny = 2\ncooling_law = 1\nx_ = 3\n", "s.toml");
+  auto a = c.root().section("a");
+  a.number("x", 0.0);
+  a.report("x", "a second reason for the same key is not shown");
+  try {
+    a.fail("y", "reading cannot go on");
+  } catch (const ConfigError&) {
+  }
+  try {
+    c.finish(false);
+    FAIL() << "expected ConfigErrors";
+  } catch (const orbita::ConfigErrors& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.find("second reason"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("key 'a.y': reading cannot go on"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("key 'a.x_': unknown key; did you mean 'a.x'?"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find("a.cooling_law"), std::string::npos) << msg;  // maybe valid: never asked for
+    EXPECT_NE(msg.find("keys after it were not checked"), std::string::npos) << msg;
+  }
 }
 
 TEST(Config, OverridesReplaceAndAddKeys) {
@@ -150,7 +217,10 @@ TEST(Config, BadOverridesAreErrors) {
   EXPECT_THROW(c.set("run.t_end.x=1"), ConfigError);    // t_end is a value, not a table
   // A wrong-typed override is reported against --set when read.
   c.set("run.t_end=abc");
-  const std::string msg = config_error([&] { c.root().section("run").number("t_end"); });
+  const std::string msg = config_error([&] {
+    c.root().section("run").number("t_end");
+    c.finish();
+  });
   EXPECT_NE(msg.find("--set run.t_end=abc"), std::string::npos) << msg;
 }
 

@@ -24,5 +24,10 @@ TEST(Units, FromConfig) {
   const auto u = orbita::UnitSystem::from_config(c.root().section("units"));
   EXPECT_DOUBLE_EQ(u.time_cgs, std::sqrt(1e30 / (orbita::kGravityCgs * 1e30)));
   auto bad = orbita::Config::parse("[units]\nsystem = \"solr\"\n", "u");
-  EXPECT_THROW(orbita::UnitSystem::from_config(bad.root().section("units")), orbita::ConfigError);
+  EXPECT_THROW(
+      {
+        orbita::UnitSystem::from_config(bad.root().section("units"));
+        bad.finish();
+      },
+      orbita::ConfigError);
 }

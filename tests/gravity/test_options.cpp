@@ -25,7 +25,13 @@ TEST(GravityOptions, RejectsBadValues) {
     Config c = Config::parse(text, "scene.toml");
     Section root = c.root();
     Section g = root.section("gravity");
-    EXPECT_THROW(read_tree_options(g), ConfigError) << text;
+    EXPECT_THROW(
+        {
+          read_tree_options(g);
+          c.finish();  // problems are reported together, at the end
+        },
+        ConfigError)
+        << text;
   }
 }
 

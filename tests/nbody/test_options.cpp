@@ -13,7 +13,9 @@ namespace {
 
 Options opts_of(const std::string& toml) {
   Config c = Config::parse(toml, "scene.toml");
-  return parse_options(c.root().section("nbody"));
+  Options o = parse_options(c.root().section("nbody"));
+  c.finish();  // problems are reported together, at the end
+  return o;
 }
 
 TEST(Options, DefaultsAndChoices) {

@@ -44,7 +44,9 @@ TEST(IndividualTimesteps, RestartFromCheckpointIsBitIdentical) {
 
 SphOptions options_from(const std::string& integrator_table, const std::string& sph_table = "") {
   Config c = Config::parse("[sph]\n" + sph_table + "\n[integrator]\n" + integrator_table, "scene");
-  return read_options(c.root(), 3);
+  SphOptions o = read_options(c.root(), 3);
+  c.finish();  // problems are reported together, at the end
+  return o;
 }
 
 TEST(IndividualTimesteps, SceneKeys) {

@@ -20,7 +20,9 @@ namespace {
 
 kernels::SelfCorrection parse(const std::string& toml) {
   Config c = Config::parse(toml, "scene.toml");
-  return read_options(c.root(), 3).self_correction;
+  const auto s = read_options(c.root(), 3).self_correction;
+  c.finish();  // problems are reported together, at the end
+  return s;
 }
 
 TEST(SelfCorrection, SceneKey) {

@@ -162,14 +162,36 @@ std::vector<std::string> Config::unknown_keys() const {
   return msgs;
 }
 
-void Config::finish() const {
+bool Config::has_problems() const {
+  return !state_->problems.empty();
+}
+
+void Config::add_problem(const ConfigError& e) {
+  state_->report(e.where(), e.key(), e.message());
+}
+
+void Config::finish(bool complete) const {
+  std::vector<ConfigError> all = state_->problems;
   std::vector<std::pair<std::string, const toml::value*>> found;
   collect_unknown(*state_, state_->doc, "", found);
-  if (found.empty()) return;
-  const auto& [path, val] = found.front();
-  const std::string msg = unknown_message(*state_, path, *val);
-  const std::string where = state_->where(*val);
-  throw ConfigError(where, path, msg.substr(msg.find("': ") + 3));
+  bool left_out = false;
+  for (const auto& [path, val] : found) {
+    if (state_->problem_keys.count(path)) continue;
+    const std::string msg = unknown_message(*state_, path, *val);
+    // After an early stop a key that was never asked for may still be a valid one.
+    if (!complete && msg.find("did you mean") == std::string::npos) {
+      left_out = true;
+      continue;
+    }
+    all.emplace_back(state_->where(*val), path, msg.substr(msg.find("': ") + 3));
+  }
+  if (all.empty()) return;
+  std::string note;
+  if (!complete)
+    note = left_out ? "reading stopped at the first problem that it could not pass; keys after it "
+                      "were not checked"
+                    : "reading stopped at the first problem that it could not pass";
+  throw ConfigErrors(state_->file, std::move(all), note);
 }
 
 std::vector<std::pair<std::string, std::string>> Config::resolved_flat() const {

@@ -87,6 +87,11 @@ void ConfigState::record(const std::string& path, const toml::value& v) {
   resolved[path] = v;
 }
 
+void ConfigState::report(std::string where, std::string key, const std::string& message) {
+  if (!problem_keys.insert(key).second) return;
+  problems.emplace_back(std::move(where), std::move(key), message);
+}
+
 std::string ConfigState::where(const toml::value& v) const {
   const auto loc = v.location();
   const std::string& name = loc.file_name();

@@ -32,40 +32,65 @@ StateVector state_from_elements(Section& b, double mu) {
   el.inc = k * b.number("inc", 0.0);
   el.Omega = k * b.number("Omega", 0.0);
   el.omega = k * b.number("omega", 0.0);
-  if (b.has("M") && b.has("f")) b.fail("f", "give either the mean anomaly M or the true anomaly f");
-  if (el.e == 1.0) b.fail("e", "parabolic orbits (e = 1) need position and velocity");
-  if (el.e < 1.0 && !(el.a > 0.0)) b.fail("a", "a bound orbit (e < 1) needs a > 0");
-  if (el.e > 1.0 && !(el.a < 0.0)) b.fail("a", "a hyperbolic orbit (e > 1) needs a < 0");
+  if (b.has("M") && b.has("f"))
+    b.report("f", "give either the mean anomaly M or the true anomaly f");
+  if (el.e == 1.0) b.report("e", "parabolic orbits (e = 1) need position and velocity");
+  if (el.e < 1.0 && !(el.a > 0.0)) b.report("a", "a bound orbit (e < 1) needs a > 0");
+  if (el.e > 1.0 && !(el.a < 0.0)) b.report("a", "a hyperbolic orbit (e > 1) needs a < 0");
   if (b.has("f")) {
     el.f = k * b.number("f");
     if (el.e > 1.0 && !(std::cos(el.f) > -1.0 / el.e))
-      b.fail("f", "true anomaly beyond the asymptote of the hyperbola");
+      b.report("f", "true anomaly beyond the asymptote of the hyperbola");
   } else {
     el.f = mean_to_true_anomaly(k * b.number("M", 0.0), el.e);
   }
+  // Reading goes on without an orbit; the scene is refused at the end.
+  if (b.has_problems()) return {Vec3::Zero(), Vec3::Zero()};
   return elements_to_cartesian(mu, el);
+}
+
+// Bodies that touch (radii) or sit at the same point cannot be integrated: refused at the key.
+void check_separations(std::vector<Section>& tables, const PointMasses& b) {
+  for (std::size_t j = 1; j < b.size(); ++j)
+    for (std::size_t i = 0; i < j; ++i) {
+      const double d = (b.pos[j] - b.pos[i]).norm();
+      const std::string other = "body " + std::to_string(i) + " ('" + b.name[i] + "')";
+      if (d == 0.0)
+        tables[j].report("position", "at the same position as " + other);
+      else if (d <= b.radius[i] + b.radius[j])
+        tables[j].report("radius", "overlaps " + other + ": distance " + std::to_string(d) +
+                                       " <= sum of radii " +
+                                       std::to_string(b.radius[i] + b.radius[j]));
+    }
 }
 
 }  // namespace
 
 PointMasses read_bodies(Section root, const Options& opts) {
   auto tables = root.array_of_tables("bodies");
-  if (tables.empty()) root.fail("bodies", "at least one [[bodies]] table is required");
+  if (tables.empty()) {
+    root.report("bodies", "at least one [[bodies]] table is required");
+    return {};
+  }
   PointMasses out;
   std::set<std::string> names;
   for (std::size_t i = 0; i < tables.size(); ++i) {
     Section& b = tables[i];
     std::string name = b.string("name", "body" + std::to_string(i));
-    if (!names.insert(name).second) b.fail("name", "duplicate body name '" + name + "'");
-    const double m = b.number("mass", Bounds::non_negative());
+    if (!names.insert(name).second) b.report("name", "duplicate body name '" + name + "'");
+    double m = b.number("mass", Bounds::non_negative());
     const double radius = b.number("radius", 0.0, Bounds::non_negative());
-    if (i == 0 && !(m > 0.0)) b.fail("mass", "body 0 is the central body and needs mass > 0");
+    if (i == 0 && !(m > 0.0)) {
+      b.report("mass", "body 0 is the central body and needs mass > 0");
+      m = 1.0;  // reading goes on; the scene is refused at the end
+    }
     Vec3 x = Vec3::Zero(), v = Vec3::Zero();
     const bool cartesian = b.has("position") || b.has("velocity");
     if (cartesian && has_elements(b))
-      b.fail("position", "give either position + velocity or orbital elements, not both");
-    if (has_elements(b)) {
-      if (i == 0) b.fail("a", "body 0 is the centre of the elements and cannot have elements");
+      b.report("position", "give either position + velocity or orbital elements, not both");
+    if (has_elements(b) && i == 0) {
+      b.report("a", "body 0 is the centre of the elements and cannot have elements");
+    } else if (has_elements(b)) {
       const Frame frame =
           b.choice<Frame>("frame", "heliocentric", {{"heliocentric", Frame::heliocentric}});
       (void)frame;  // elements are always relative to body 0
@@ -85,6 +110,9 @@ PointMasses read_bodies(Section root, const Options& opts) {
     }
     out.add(std::move(name), m, radius, x, v);
   }
+  bool bad = false;
+  for (const auto& t : tables) bad = bad || t.has_problems();
+  if (!bad) check_separations(tables, out);
   // Move to the barycentre: subtract the centre-of-mass position and velocity.
   double mtot = 0.0;
   Vec3 xc = Vec3::Zero(), vc = Vec3::Zero();

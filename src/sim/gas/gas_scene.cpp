@@ -61,8 +61,10 @@ std::optional<SinkParams> read_sinks(Section root, const GravityOptions& g, std:
   SinkParams p;
   p.rho_threshold = sk.number("rho_threshold", p.rho_threshold, Bounds::positive());
   p.radius = sk.number("radius", p.radius, Bounds::positive());
-  if (enabled && g.bodies == BodyMotion::wisdom_holman && n_bodies > 0)
-    sk.fail("enabled", "sink creation needs [gravity] bodies = \"leapfrog\"");
+  if (enabled && g.bodies == BodyMotion::wisdom_holman && n_bodies > 0) {
+    sk.report("enabled", "sink creation needs [gravity] bodies = \"leapfrog\"");
+    return std::nullopt;
+  }
   if (!enabled) return std::nullopt;
   return p;
 }

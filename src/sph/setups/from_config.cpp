@@ -1,4 +1,7 @@
 // [setup]: the type and the parameters of each setup, read from the scene.
+#include <fmt/format.h>
+#include <unistd.h>
+
 #include "orbita/core/errors.hpp"
 #include "orbita/sph/gravity_setups.hpp"
 #include "orbita/sph/setups.hpp"
@@ -31,9 +34,26 @@ bool is_gravity_setup(SetupType t) {
 
 namespace {
 
+// Peak resident bytes per SPH particle of a run (measured at 2.1e6 particles with gravity: about
+// 650-700 B): a count whose run cannot fit in this machine's memory is refused at the key.
+constexpr double kPeakBytesPerParticle = 700.0;
+
+double physical_memory_bytes() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
+  return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
+}
+
 double particle_count(Section& s, double fallback, double at_least = 1) {
-  return static_cast<double>(s.integer("n_particles", static_cast<std::int64_t>(fallback),
-                                       Bounds{at_least, 1e9, false, false}));
+  const auto n = static_cast<double>(s.integer("n_particles", static_cast<std::int64_t>(fallback),
+                                               Bounds{at_least, 1e9, false, false}));
+  const double need = n * kPeakBytesPerParticle, have = physical_memory_bytes();
+  if (have > 0 && need > have) {
+    s.report("n_particles", fmt::format("{:.0f} particles need about {:.1f} GiB; this machine has "
+                                        "{:.1f} GiB",
+                                        n, need / 1073741824.0, have / 1073741824.0));
+    return fallback;
+  }
+  return n;
 }
 
 InitialConditions sod(Section& s, const SphOptions& o) {
@@ -44,7 +64,10 @@ InitialConditions sod(Section& s, const SphOptions& o) {
   p.rho_right = s.number("rho_right", p.rho_right, Bounds::positive());
   p.P_right = s.number("P_right", p.P_right, Bounds::positive());
   p.dim = static_cast<int>(s.integer("dim", p.dim, Bounds::between(1, 3)));
-  if (p.dim == 2) s.fail("dim", "must be 1 (line) or 3 (tube)");
+  if (p.dim == 2) {
+    s.report("dim", "must be 1 (line) or 3 (tube)");
+    p.dim = 1;
+  }
   if (p.dim == 3) {
     p.width = s.number("width", p.width, Bounds::positive());
     p.lattice = read_lattice(s, "close_packed");
@@ -67,8 +90,8 @@ InitialConditions toy_star(Section& s, const SphOptions& o, const SetupContext& 
   p.n_particles = particle_count(s, p.n_particles);
   p.radius = s.number("radius", p.radius, Bounds::positive());
   p.amplitude = s.number("amplitude", p.amplitude, Bounds::any());
-  if (!ctx.harmonic_nu) s.fail("type", "the toy_star setup needs [external] type = \"harmonic\"");
-  p.nu = *ctx.harmonic_nu;
+  if (!ctx.harmonic_nu) s.report("type", "the toy_star setup needs [external] type = \"harmonic\"");
+  p.nu = ctx.harmonic_nu.value_or(1.0);
   return toy_star_setup(p, o);
 }
 
@@ -101,7 +124,11 @@ InitialConditions uniform(Section& s, const SphOptions& o) {
     p.box.lo[a] = a < p.dim ? lo[a] : 0.0;
     p.box.hi[a] = a < p.dim ? hi[a] : 0.0;
     p.box.periodic[a] = a < p.dim;
-    if (a < p.dim && !(hi[a] > lo[a])) s.fail("box_hi", "must exceed box_lo on every axis");
+    if (a < p.dim && !(hi[a] > lo[a])) {
+      s.report("box_hi", "must exceed box_lo on every axis");
+      p.box.lo[a] = -0.5;
+      p.box.hi[a] = 0.5;
+    }
   }
   return uniform_setup(p, o);
 }
@@ -127,7 +154,7 @@ InitialConditions cloud(Section& s, SphOptions& o) {
   p.beta_rotation = s.number("beta_rotation", p.beta_rotation, Bounds::non_negative());
   p.amplitude = s.number("amplitude", p.amplitude, Bounds::between(0.0, 0.9));
   if (o.eos.type != EosType::isothermal && o.eos.type != EosType::barotropic)
-    s.fail("type", "the cloud setup needs [eos] type = \"isothermal\" or \"barotropic\"");
+    s.report("type", "the cloud setup needs [eos] type = \"isothermal\" or \"barotropic\"");
   o.eos.cs = cloud_sound_speed(p);
   return cloud_setup(p, o);
 }
@@ -138,17 +165,22 @@ InitialConditions disc(Section& s, SphOptions& o, const SetupContext& ctx) {
   p.disc_mass = s.number("disc_mass", p.disc_mass, Bounds::non_negative());
   p.r_in = s.number("r_in", p.r_in, Bounds::positive());
   p.r_out = s.number("r_out", p.r_out, Bounds::positive());
+  if (!(p.r_out > p.r_in)) {
+    s.report("r_out", fmt::format("must exceed r_in = {} (got {})", p.r_in, p.r_out));
+    p.r_out = 2.0 * p.r_in;
+  }
   p.p = s.number("p", p.p, Bounds::any());
   p.aspect_ratio = s.number("aspect_ratio", p.aspect_ratio, Bounds::positive());
   p.r0 = s.number("r0", p.r0, Bounds::positive());
   p.alpha_ss = s.number("alpha_ss", p.alpha_ss, Bounds::non_negative());
   p.seed = static_cast<std::uint64_t>(s.integer("seed", 1, Bounds::non_negative()));
   if (o.eos.type != EosType::locally_isothermal)
-    s.fail(
+    s.report(
         "type",
         "the disc setup needs [eos] type = \"locally_isothermal\" (cs is set from aspect_ratio)");
-  if (!ctx.star_mass) s.fail("type", "the disc setup needs the star as the first [[bodies]] entry");
-  return disc_setup(p, *ctx.star_mass, o);
+  if (!ctx.star_mass)
+    s.report("type", "the disc setup needs the star as the first [[bodies]] entry");
+  return disc_setup(p, ctx.star_mass.value_or(1.0), o);
 }
 
 }  // namespace

@@ -31,9 +31,9 @@ void read_sph(Section s, SphOptions& o) {
                                          {"none", kernels::SelfCorrection::none}});
   // The dimension is the setup's (checked again when the solver is built); the kernel is known.
   if (o.self_correction == kernels::SelfCorrection::dehnen_aly && !kernels::is_wendland(o.kernel))
-    s.fail("self_correction",
-           "\"dehnen_aly\" is fitted for the Wendland kernels only (kernel = \"" +
-               std::string(kernels::kernel_name(o.kernel)) + "\"); use \"auto\" or \"none\"");
+    s.report("self_correction",
+             "\"dehnen_aly\" is fitted for the Wendland kernels only (kernel = \"" +
+                 std::string(kernels::kernel_name(o.kernel)) + "\"); use \"auto\" or \"none\"");
   o.force = s.choice<ForceForm>(
       "force", "symmetric", {{"symmetric", ForceForm::symmetric}, {"lecture", ForceForm::lecture}});
   o.viscosity = s.boolean("viscosity", true);
@@ -84,10 +84,11 @@ IntegratorOptions read_integrator(Section in, HMode h_mode) {
     o.max_bins = static_cast<int>(in.integer("max_bins", 24, Bounds::between(1, 40)));
     o.bin_difference = static_cast<int>(in.integer("bin_difference", 2, Bounds::between(1, 8)));
     if (o.type != IntegratorType::leapfrog)
-      in.fail("individual_timesteps", "individual time steps need type = \"leapfrog\"");
-    if (h_mode == HMode::global)
-      in.fail("individual_timesteps",
-              "individual time steps need a per-particle h ([sph] h_mode adaptive or evolved)");
+      in.report("individual_timesteps", "individual time steps need type = \"leapfrog\"");
+    else if (h_mode == HMode::global)
+      in.report("individual_timesteps",
+                "individual time steps need a per-particle h ([sph] h_mode adaptive or evolved)");
+    if (in.has_problems()) o.individual_timesteps = false;
   }
   return o;
 }

@@ -3,8 +3,12 @@
 //
 // A `Config` owns the parsed document plus the `--set` overrides. Components read their options
 // through `Section` views; every read records the key as known and its resolved value (defaults
-// filled in). `Config::finish()` then reports any key nobody asked for as an error with a
-// "did you mean" suggestion, and `resolved_toml()` gives the configuration as it was used.
+// filled in). A read that finds a problem (wrong type, out of range, unknown choice, missing)
+// records it and returns the default (or, for a required key, a placeholder in range), so that
+// reading goes on and finds the other problems; a component's cross-key check does the same with
+// `report()`, or `fail()` where it cannot go on. `Config::finish()` then throws one ConfigErrors
+// with every problem and every key nobody asked for ("did you mean"); `resolved_toml()` gives the
+// configuration as it was used.
 #include <cstdint>
 #include <filesystem>
 #include <initializer_list>
@@ -51,8 +55,14 @@ class Config {
   void set(std::string_view assignment);
 
   Section root();
-  // Throws ConfigError for the first key in the document that no component read.
-  void finish() const;
+  // Whether any read or check has recorded a problem.
+  bool has_problems() const;
+  // Records a problem found outside a Section (e.g. a ConfigError thrown by a component).
+  void add_problem(const ConfigError& e);
+  // Throws ConfigErrors with every recorded problem and every unknown key, if there is any.
+  // `complete` = false when reading stopped early (a fatal problem): keys after that point were
+  // never asked for, so only the unknown keys that look like typos of read keys are named.
+  void finish(bool complete = true) const;
   // Every unknown key, as messages (for `orbita check`, which lists them all).
   std::vector<std::string> unknown_keys() const;
 
@@ -97,9 +107,13 @@ class Section {
 
   // "file:line" of a key (or of this table when key is empty) for messages of later checks.
   std::string where(std::string_view key = {}) const;
-  // Throws ConfigError for `key` with `message` (for cross-key checks done by components).
+  // Records a problem with `key` and goes on (for cross-key checks done by components; the
+  // caller continues with a value it can use, the load fails at Config::finish).
+  void report(std::string_view key, const std::string& message) const;
+  // Records a problem with `key` and throws it as ConfigError: reading cannot go on.
   [[noreturn]] void fail(std::string_view key, const std::string& message) const;
-  [[noreturn]] void fail_missing(std::string_view key, const std::string& what) const;
+  // Whether a problem has been recorded for a key of this table (or of its sub-tables).
+  bool has_problems() const;
 
  private:
   friend class Config;
@@ -107,6 +121,8 @@ class Section {
       : state_(std::move(s)), path_(std::move(path)) {}
   std::string choice_string(std::string_view key, std::string_view fallback,
                             const std::vector<std::string_view>& names);
+  std::optional<std::int64_t> optional_integer(std::string_view key, Bounds b);
+  void report_missing(std::string_view key, const std::string& what) const;
   std::shared_ptr<detail::ConfigState> state_;
   std::string path_;
 };
@@ -119,7 +135,7 @@ E Section::choice(std::string_view key, std::string_view fallback,
   const std::string picked = choice_string(key, fallback, names);
   for (const auto& o : options)
     if (o.first == picked) return o.second;
-  return options.begin()->second;  // unreachable: choice_string validated the name
+  return options.begin()->second;  // unreachable: choice_string returns a listed name
 }
 
 // Edit distance, for "did you mean" suggestions.

@@ -3,6 +3,7 @@
 // messages and exit codes (InputError -> 2, everything else -> 1).
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace orbita {
 
@@ -24,13 +25,53 @@ class ConfigError : public InputError {
   ConfigError(std::string where, std::string key, const std::string& message)
       : InputError(where + ": key '" + key + "': " + message),
         where_(std::move(where)),
-        key_(std::move(key)) {}
+        key_(std::move(key)),
+        message_(message) {}
   const std::string& where() const noexcept { return where_; }
   const std::string& key() const noexcept { return key_; }
+  const std::string& message() const noexcept { return message_; }
+
+ protected:
+  // For ConfigErrors: `text` is the whole message.
+  struct Preformatted {};
+  ConfigError(Preformatted, const std::string& text, std::string where, std::string key,
+              std::string message)
+      : InputError(text),
+        where_(std::move(where)),
+        key_(std::move(key)),
+        message_(std::move(message)) {}
 
  private:
   std::string where_;
   std::string key_;
+  std::string message_;
+};
+
+// Every problem of one scene, reported together (a scene with three problems names all three).
+// With one problem its message is that problem's; with more, a count line and one line each.
+// As a ConfigError it carries the first problem's place, key and reason. `problems` is not empty.
+class ConfigErrors : public ConfigError {
+ public:
+  ConfigErrors(const std::string& file, std::vector<ConfigError> problems, std::string note = {})
+      : ConfigError(Preformatted{}, format(file, problems, note), problems.front().where(),
+                    problems.front().key(), problems.front().message()),
+        problems_(std::move(problems)) {}
+  const std::vector<ConfigError>& problems() const noexcept { return problems_; }
+
+ private:
+  static std::string format(const std::string& file, const std::vector<ConfigError>& problems,
+                            const std::string& note) {
+    std::string s;
+    if (problems.size() == 1) {
+      s = problems.front().what();
+    } else {
+      s = std::to_string(problems.size()) + " problems in " + file + ":";
+      for (const auto& p : problems) s += "\n  " + std::string(p.what());
+    }
+    if (!note.empty()) s += "\n  (" + note + ")";
+    return s;
+  }
+  std::vector<ConfigError> problems_;
 };
 
 // An input or output file cannot be read, written or understood. Exit code 2 when reading input.
