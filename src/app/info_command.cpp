@@ -2,6 +2,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <new>
 
 #include "commands.hpp"
 #include "orbita/core/errors.hpp"
@@ -31,11 +33,31 @@ void print_group(const char* title, const io::ParticleGroup& g) {
   }
 }
 
+// Reads `file` with `read`; any failure (a damaged file) becomes a FileError naming the file and
+// the reason, whatever the reader threw.
+template <class Read>
+auto read_or_fail(const std::filesystem::path& file, Read read) {
+  const std::string name = file.string();
+  auto named = [&](const std::string& why) {
+    return why.find(name) == std::string::npos ? name + ": " + why : why;
+  };
+  if (!std::filesystem::exists(file)) throw FileError(name + ": no such file");
+  try {
+    return read(file);
+  } catch (const InputError& e) {
+    throw FileError(named(e.what()));
+  } catch (const std::bad_alloc&) {
+    throw FileError(name + ": cannot be read (a dataset's size is beyond memory: damaged file?)");
+  } catch (const std::exception& e) {
+    throw FileError(named(std::string("cannot be read: ") + e.what()));
+  }
+}
+
 }  // namespace
 
 int info_command(const std::filesystem::path& file) {
   if (file.filename() == "timeseries.h5") {
-    const io::Timeseries t = io::read_timeseries(file);
+    const io::Timeseries t = read_or_fail(file, io::read_timeseries);
     fmt::print("{}: time series, {} rows", file.string(), t.rows.size());
     if (!t.rows.empty())
       fmt::print(" from t = {:.6g} to {:.6g}", t.rows.front().time, t.rows.back().time);
@@ -54,7 +76,7 @@ int info_command(const std::filesystem::path& file) {
     }
     return 0;
   }
-  const io::Snapshot s = io::read_snapshot(file);
+  const io::Snapshot s = read_or_fail(file, io::read_snapshot);
   fmt::print("{}: snapshot at t = {:.6g} ({:.6g} {}), step {}\n", file.string(), s.time,
              s.units.display_time(s.time), s.units.display_time_label, s.step);
   fmt::print("units: {} (L = {:.6g} cm, M = {:.6g} g, T = {:.6g} s, G = 1)\n", s.units.name,

@@ -6,6 +6,7 @@
 #include "orbita/core/errors.hpp"
 
 #ifdef ORBITA_HAVE_RENDER
+#include "orbita/maps/field_names.hpp"
 #include "orbita/maps/options.hpp"
 #include "orbita/render/options.hpp"
 #include "orbita/render/render_run.hpp"
@@ -15,7 +16,9 @@ namespace orbita::app {
 
 void add_render_options(CLI::App& cmd, RenderArgs& a) {
   cmd.add_option("run_dir", a.run_dir, "Run directory written by `orbita run`")->required();
-  cmd.add_option("--field", a.field, "Gas field to map: Density, Pressure, InternalEnergy, ...");
+  cmd.add_option("--field", a.field,
+                 "Gas field to map, any case: Density (rho), Pressure (P), InternalEnergy (u), "
+                 "SmoothingLength (h), Velocities.x|y|z|norm (vx, v.norm), Masses (m), ...");
   cmd.add_option("--mode", a.mode, "slice | column | grid | 3d | volume | profile");
   cmd.add_option("--axis", a.axis, "Line of sight: x | y | z");
   cmd.add_option("--resolution", a.resolution, "Pixels along the longer image side");
@@ -28,6 +31,9 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
   cmd.add_flag("--movie", a.movie, "Also encode render/movie.mp4 with ffmpeg");
   cmd.add_flag("--vtk,!--no-vtk", a.vtk,
                "Write .vtu/.pvd/.vtp/.vti files for ParaView (default on)");
+  cmd.add_flag("--map-data,!--no-map-data", a.map_data,
+               "Slice and column maps: also write their values as render/maps/*.h5 (and .vti "
+               "with --vtk) (default on)");
   cmd.add_flag("--shepard", a.shepard, "Shepard-normalised interpolation for fields");
   cmd.add_option("--weight", a.weight,
                  "Column mode: mass (default: column density, mass-weighted fields) | density "
@@ -51,17 +57,21 @@ int render_command(const RenderArgs& a) {
   if (!a.range.empty()) o.range = render::parse_range(a.range);
   // Densities span decades (collapse cores, disc gaps): log scale unless asked otherwise, as in
   // SPLASH.
-  o.log = a.log || (!a.linear && o.field == "Density");
+  o.log = a.log || (!a.linear && maps::canonical_field(o.field) == "Density");
   if (!a.cmap.empty()) o.cmap = maps::parse_colour_map(a.cmap);
   o.movie = a.movie;
   o.vtk = a.vtk;
+  o.map_data = a.map_data;
   o.shepard = a.shepard;
   if (!a.weight.empty()) o.weight = maps::parse_weight(a.weight);
   o.grid_side = a.grid_side;
   o.camera_orbit_deg = a.orbit;
   o.camera_elevation_deg = a.elevation;
   render::validate(o);
-  render::render_run(a.run_dir, o);
+  const render::RenderSummary summary = render::render_run(a.run_dir, o);
+  // Every readable snapshot was rendered; the damaged ones were named as they were found.
+  if (const std::string damage = render::damage_summary(summary); !damage.empty())
+    throw InputError("render: " + damage);
   return 0;
 #else
   throw InputError("this orbita was built without the render module (ORBITA_WITH_RENDER=OFF)");

@@ -11,7 +11,7 @@ struct RenderArgs {
   int resolution = 0;
   int grid_side = 0;                   // 0 = automatic
   double orbit = 360, elevation = 25;  // 3D camera (degrees), RenderOptions' defaults
-  bool log = false, linear = false, movie = false, vtk = true, shepard = false;
+  bool log = false, linear = false, movie = false, vtk = true, map_data = true, shepard = false;
 };
 
 void add_render_options(CLI::App& cmd, RenderArgs& a);

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "orbita/core/errors.hpp"
 #include "orbita/kernels/kernels.hpp"
+#include "orbita/maps/group_view.hpp"
+#include "orbita/maps/snapshot_check.hpp"
 #include "snapshot_box.hpp"
 
 namespace orbita::maps {
@@ -16,6 +19,23 @@ double quantile(std::vector<double>& v, double q) {
   return v[k];
 }
 
+// The snapshot at `path`, or nullopt after telling `damaged` why it cannot be read or drawn.
+std::optional<io::Snapshot> read_checked(const std::filesystem::path& path,
+                                         const DamageReport& damaged) {
+  std::string why;
+  try {
+    io::Snapshot s = io::read_snapshot(path);
+    why = snapshot_damage(s);
+    if (why.empty()) return s;
+  } catch (const std::exception& e) {
+    if (!damaged) throw;
+    why = exception_reason(e);
+  }
+  if (!damaged) throw FileError(path.string() + ": " + why);
+  damaged(path, why);
+  return std::nullopt;
+}
+
 }  // namespace
 
 kernels::KernelKind snapshot_kernel(const io::Snapshot& s) {
@@ -26,17 +46,19 @@ kernels::KernelKind snapshot_kernel(const io::Snapshot& s) {
 }
 
 RunScan scan_run(const std::vector<std::filesystem::path>& snapshots, const io::Timeseries& ts,
-                 Axis axis) {
+                 Axis axis, const DamageReport& damaged) {
   RunScan r;
-  r.snapshots = snapshots;
   const PlaneAxes ax = plane_axes(axis);
   Extent points, gas;
   double wlo = 0, whi = 0;
   bool first_gas = true;
   for (const auto& path : snapshots) {
+    const std::optional<io::Snapshot> read = read_checked(path, damaged);
+    if (!read) continue;
+    const io::Snapshot& s = *read;
     const std::string stem = path.stem().string();  // snapshot_NNNN
+    r.snapshots.push_back(path);
     r.labels.push_back(stem.substr(stem.find('_') + 1));
-    const io::Snapshot s = io::read_snapshot(path);
     if (r.times.empty()) r.units = s.units;
     r.times.push_back(s.time);
     if (const io::Dataset* c = s.points.find("Coordinates"); c && c->components == 3)
@@ -53,6 +75,7 @@ RunScan scan_run(const std::vector<std::filesystem::path>& snapshots, const io::
       r.has_gas = true;
       r.kernel = snapshot_kernel(s);
       r.box = detail::snapshot_box(s, axis);
+      r.gas_fields = field_entries(group_view(s.gas, "gas"));
       const io::Dataset* m = s.gas.find("Masses");
       double mw = 0, ms = 0;
       for (std::size_t i = 0; i < s.gas.count; ++i) {

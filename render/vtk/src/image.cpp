@@ -10,6 +10,7 @@
 #include <cstring>
 
 #include "orbita/core/errors.hpp"
+#include "orbita/io/atomic_file.hpp"
 
 namespace orbita::render {
 
@@ -22,11 +23,13 @@ void write_png(const std::filesystem::path& path, const maps::RgbImage& img) {
   // VTK images start at the bottom row.
   for (int y = 0; y < img.height; ++y)
     std::memcpy(dst + row * y, img.rgb.data() + row * (img.height - 1 - y), row);
+  io::AtomicFile out(path);
   vtkNew<vtkPNGWriter> w;
-  w->SetFileName(path.string().c_str());
+  w->SetFileName(out.temp_path().string().c_str());
   w->SetInputData(data);
   w->Write();
   if (w->GetErrorCode() != 0) throw FileError("cannot write PNG " + path.string());
+  out.commit();
 }
 
 maps::RgbImage read_png(const std::filesystem::path& path) {

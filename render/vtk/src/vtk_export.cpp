@@ -17,10 +17,12 @@
 #include <vtkXMLPolyDataWriter.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
+#include <algorithm>
 #include <fstream>
 #include <iomanip>
 
 #include "orbita/core/errors.hpp"
+#include "orbita/io/atomic_file.hpp"
 
 namespace orbita::render {
 namespace {
@@ -28,12 +30,21 @@ namespace {
 // Binary appended data, zlib-compressed: the compact form ParaView reads fastest.
 template <class Writer>
 void configure_and_write(Writer* w, const std::filesystem::path& path) {
-  w->SetFileName(path.string().c_str());
+  io::AtomicFile out(path);
+  w->SetFileName(out.temp_path().string().c_str());
   w->SetDataModeToAppended();
   w->EncodeAppendedDataOff();
   w->SetCompressorTypeToZLib();
   if (w->Write() != 1 || w->GetErrorCode() != 0)
     throw FileError("cannot write VTK file " + path.string());
+  out.commit();
+}
+
+void add_string(vtkFieldData* fd, const char* name, const std::string& value) {
+  vtkNew<vtkStringArray> a;
+  a->SetName(name);
+  a->InsertNextValue(std::string(name) + "=" + value);
+  fd->AddArray(a);
 }
 
 }  // namespace
@@ -83,7 +94,8 @@ void write_vtu(const std::filesystem::path& path, const ParticleGroupView& group
 }
 
 void write_pvd(const std::filesystem::path& path, const std::vector<PvdEntry>& entries) {
-  std::ofstream out(path);
+  io::AtomicFile file(path);
+  std::ofstream out(file.temp_path());
   if (!out) throw FileError("cannot write " + path.string());
   out << "<?xml version=\"1.0\"?>\n"
       << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
@@ -93,7 +105,9 @@ void write_pvd(const std::filesystem::path& path, const std::vector<PvdEntry>& e
     out << "    <DataSet timestep=\"" << e.time << "\" group=\"\" part=\"" << e.part << "\" file=\""
         << e.file << "\"/>\n";
   out << "  </Collection>\n</VTKFile>\n";
+  out.close();
   if (!out) throw FileError("error writing " + path.string());
+  file.commit();
 }
 
 void write_orbits_vtp(const std::filesystem::path& path, const io::Timeseries& ts) {
@@ -144,6 +158,45 @@ void write_vti(const std::filesystem::path& path, const maps::Grid3D& g, const s
   vtkNew<vtkXMLImageDataWriter> w;
   w->SetInputData(img);
   configure_and_write(w.Get(), path);
+}
+
+void write_map_vti(const std::filesystem::path& path, const io::MapFile& m) {
+  if (m.nx <= 0 || m.ny <= 0 || m.values.size() != std::size_t(m.nx) * std::size_t(m.ny))
+    throw InputError("write_map_vti " + path.string() + ": values do not fill the pixels");
+  // Axis indices of the image plane (u, v) and the line of sight w.
+  auto index = [](const std::string& a) { return a == "x" ? 0 : a == "y" ? 1 : 2; };
+  const int u = index(m.plane_axes[0]), v = index(m.plane_axes[1]), w = 3 - u - v;
+  const double du = (m.extent[1] - m.extent[0]) / m.nx, dv = (m.extent[3] - m.extent[2]) / m.ny;
+  int dims[3];
+  double origin[3], spacing[3];
+  dims[u] = m.nx + 1, dims[v] = m.ny + 1, dims[w] = 1;
+  origin[u] = m.extent[0], origin[v] = m.extent[2], origin[w] = m.plane_position;
+  spacing[u] = du, spacing[v] = dv, spacing[w] = std::max(du, dv);
+  vtkNew<vtkImageData> img;
+  img->SetDimensions(dims);
+  img->SetOrigin(origin);
+  img->SetSpacing(spacing);
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(m.field.c_str());
+  a->SetNumberOfValues(vtkIdType(m.values.size()));
+  // VTK's cell order runs along the lowest axis first: u before v whatever the line of sight,
+  // which is the map's row order (value (i, j) at j nx + i).
+  for (std::size_t k = 0; k < m.values.size(); ++k) a->SetValue(vtkIdType(k), m.values[k]);
+  img->GetCellData()->SetScalars(a);
+  vtkFieldData* fd = img->GetFieldData();
+  vtkNew<vtkDoubleArray> time;
+  time->SetName("TimeValue");
+  time->InsertNextValue(m.time);
+  fd->AddArray(time);
+  add_string(fd, "Quantity", m.quantity);
+  add_string(fd, "Units", m.units.label(m.dim));
+  add_string(fd, "Kind", m.kind);
+  add_string(fd, "ProjectionAxis", m.projection_axis);
+  add_string(fd, "LengthUnit", m.units.label(dim::length));
+  add_string(fd, "TimeUnit", m.units.label(dim::time));
+  vtkNew<vtkXMLImageDataWriter> writer;
+  writer->SetInputData(img);
+  configure_and_write(writer.Get(), path);
 }
 
 }  // namespace orbita::render

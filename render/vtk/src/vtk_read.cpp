@@ -68,11 +68,15 @@ VtkContents read_vtk_xml(const std::filesystem::path& path) {
       c.coordinates.insert(c.coordinates.end(), x, x + 3);
     }
   } else {
-    vtkImageData::SafeDownCast(d)->GetDimensions(c.dimensions.data());
+    vtkImageData* img = vtkImageData::SafeDownCast(d);
+    img->GetDimensions(c.dimensions.data());
+    img->GetOrigin(c.origin.data());
+    img->GetSpacing(c.spacing.data());
   }
   c.point_arrays = arrays(d->GetPointData());
   c.cell_arrays = arrays(d->GetCellData());
   vtkFieldData* fd = d->GetFieldData();
+  c.field_arrays = arrays(fd);
   for (int a = 0; a < fd->GetNumberOfArrays(); ++a)
     if (auto* s = vtkStringArray::SafeDownCast(fd->GetAbstractArray(a)))
       for (vtkIdType k = 0; k < s->GetNumberOfValues(); ++k)

@@ -1,8 +1,8 @@
 #pragma once
 // What `orbita render RUN_DIR [--field ..] [--mode ..] [--axis ..] [--resolution N] [--range lo:hi]
-// [--log] [--cmap NAME] [--movie] [--vtk] [--orbit DEG] [--elevation DEG]` asks for: the map
-// (maps::MapOptions, orbita/maps/options.hpp, with the parsers of its choices) and how it becomes
-// pictures and files.
+// [--log] [--cmap NAME] [--movie] [--vtk] [--map-data] [--orbit DEG] [--elevation DEG]` asks for:
+// the map (maps::MapOptions, orbita/maps/options.hpp, with the parsers of its choices) and how it
+// becomes pictures and files.
 #include <optional>
 #include <string>
 #include <utility>
@@ -18,6 +18,9 @@ struct RenderOptions : maps::MapOptions {
   maps::ColourMap cmap = maps::ColourMap::viridis;
   bool movie = false;  // also encode RUN_DIR/render/movie.mp4 (needs the ffmpeg tool)
   bool vtk = true;     // also write .vtu per snapshot, .pvd, orbits .vtp (--no-vtk: off)
+  // Slice and column maps: also their numbers, maps/map_NNNN_FIELD_MODE.h5 and (with vtk) .vti
+  // (--no-map-data: off).
+  bool map_data = true;
   bool quiet = false;  // no progress line
   // 3D views (3d, volume): the camera turns by camera_orbit_deg around the view centre over the
   // frames of the run (frame k of n at camera_orbit_deg k / n; 0 = fixed camera; default one

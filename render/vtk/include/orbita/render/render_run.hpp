@@ -3,13 +3,18 @@
 // RUN_DIR/render/:
 //   N-body runs:  orbits_NNNN.png (trails, bodies, time stamp, scale bar)
 //   gas runs:     FIELD_MODE_NNNN.png (colour map with colour bar, point masses and trails over it;
-//                 one colour range for the whole run), grid mode also vtk/FIELD_grid_NNNN.vti
+//                 one colour range for the whole run), grid mode also vtk/FIELD_grid_NNNN.vti;
+//                 slice and column maps also maps/map_NNNN_FIELD_MODE.h5 and, with --vtk, .vti
+//                 and maps.pvd (map_outputs.hpp; --no-map-data: none)
 //   Sod runs (setup.type = "sod") and --mode profile: profile_NNNN.png (rho, P, v_x, u against x,
 //                 with the exact Riemann solution for Sod)
 //   --vtk:        vtk/gas_NNNN.vtu, vtk/points_NNNN.vtu, snapshots.pvd, orbits.vtp
-//   --movie:      movie.mp4 from the PNG frames (needs the ffmpeg program)
+//   --movie:      movie.mp4 from the PNG frames rendered (needs the ffmpeg program)
 //   timeseries.h5 present: energy_error.png and, with orbits, eccentricity.png
+// A snapshot that cannot be read or drawn (maps::snapshot_damage) is named with the reason on
+// stderr and skipped: the others are rendered, and the summary lists it.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,16 +22,30 @@
 
 namespace orbita::render {
 
-struct RenderSummary {
-  std::size_t snapshots = 0;
-  std::vector<std::filesystem::path> pictures;   // PNG frames and plots
-  std::vector<std::filesystem::path> vtk_files;  // .vtu/.vtp/.vti/.pvd
-  std::filesystem::path movie;                   // empty when none was made
-  std::vector<std::string> notes;                // e.g. "ffmpeg not found: no movie"
+struct DamagedFile {
+  std::filesystem::path path;
+  std::string reason;
 };
 
-// Throws InputError for bad options, a missing run directory or one without snapshots, FileError
-// for unreadable inputs or unwritable outputs, RunError when no OpenGL context can be created.
+struct RenderSummary {
+  std::size_t snapshots = 0;                      // snapshot files in the run directory
+  std::vector<std::filesystem::path> pictures;    // PNG frames and plots
+  std::vector<std::filesystem::path> vtk_files;   // .vtu/.vtp/.vti/.pvd
+  std::vector<std::filesystem::path> map_files;   // maps/*.h5 and *.vti, maps.pvd
+  std::filesystem::path movie;                    // empty when none was made
+  std::vector<std::string> notes;                 // e.g. "ffmpeg not found: no movie"
+  std::vector<DamagedFile> damaged;               // snapshots skipped, in index order
+  std::optional<DamagedFile> damaged_timeseries;  // timeseries.h5 present but unreadable
+};
+
+// "2 of 5 snapshots could not be read: snapshot_0001.h5, snapshot_0003.h5" (and the time series
+// when it could not be read); empty when nothing was damaged.
+std::string damage_summary(const RenderSummary& s);
+
+// Throws InputError for bad options, a missing run directory or one without a readable snapshot,
+// FileError for unwritable outputs, RunError when no OpenGL context can be created. Damaged
+// snapshots (and a damaged time series) do not throw: they are reported on stderr as they are
+// found and listed in the summary.
 RenderSummary render_run(const std::filesystem::path& run_dir, const RenderOptions& options);
 
 }  // namespace orbita::render

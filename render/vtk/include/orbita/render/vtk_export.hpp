@@ -1,13 +1,15 @@
 #pragma once
 // VTK XML files for ParaView/VisIt: particles as .vtu (binary, zlib-compressed, every field of the
 // group as a point array, vertex cells), a .pvd collection with snapshot times, orbits as a .vtp
-// of one polyline per body, and 3D grids as .vti.
+// of one polyline per body, 3D grids and 2D maps as .vti. Every file is written under a temporary
+// name and renamed into place (io::AtomicFile).
 #include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "orbita/core/field.hpp"
+#include "orbita/io/map_file.hpp"
 #include "orbita/io/timeseries.hpp"
 #include "orbita/maps/grid3d.hpp"
 
@@ -32,6 +34,13 @@ void write_orbits_vtp(const std::filesystem::path& path, const io::Timeseries& t
 // A cell-centred grid as .vti: `g.v` becomes the point array `name` on the cell centres.
 void write_vti(const std::filesystem::path& path, const maps::Grid3D& g, const std::string& name);
 
+// A 2D map as image data one cell thick along the line of sight, placed in 3D where it lies
+// (pixels in the image plane, at m.plane_position along the line of sight), so that it overlays
+// the particles of the .vtu files: the values are the cell array named m.field; field data
+// holds TimeValue (code units) and the strings Quantity, Units, Kind, ProjectionAxis, LengthUnit
+// and TimeUnit ("name=value").
+void write_map_vti(const std::filesystem::path& path, const io::MapFile& m);
+
 // What a VTK XML file holds, read back with VTK's readers (for tests and inspection).
 struct VtkArray {
   std::string name;
@@ -42,9 +51,10 @@ struct VtkContents {
   std::string type;  // "UnstructuredGrid", "PolyData" or "ImageData"
   std::size_t points = 0, cells = 0;
   std::vector<double> coordinates;  // points x 3
-  std::vector<VtkArray> point_arrays, cell_arrays;
+  std::vector<VtkArray> point_arrays, cell_arrays, field_arrays;
   std::vector<std::string> field_strings;  // string arrays of the field data, concatenated
   std::array<int, 3> dimensions{0, 0, 0};  // ImageData only
+  std::array<double, 3> origin{0, 0, 0}, spacing{0, 0, 0};
 };
 // Reads .vtu, .vtp or .vti. Throws FileError when VTK cannot read it.
 VtkContents read_vtk_xml(const std::filesystem::path& path);
