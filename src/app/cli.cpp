@@ -1,14 +1,17 @@
 // The orbita command line: the only place where exceptions become messages and exit codes:
-// 0 success, 2 bad input (scene, option or file), 1 failure during a run, 130 interrupted.
+// 0 success (a run stopped by SIGINT/SIGTERM after saving its state included), 2 bad input
+// (scene, option or file), 1 failure during a run.
 #include "orbita/app/cli.hpp"
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
 #include <exception>
 #include <new>
+#include <string>
 
 #include "commands.hpp"
 #include "orbita/core/errors.hpp"
@@ -20,13 +23,49 @@ namespace {
 constexpr int kExitOk = 0;
 constexpr int kExitFailure = 1;
 constexpr int kExitBadInput = 2;
-constexpr int kExitInterrupted = 130;
+constexpr int kExitSecondSignal = 130;  // the shell's code for a process ended by SIGINT
 
 // The one piece of process-wide state: set by SIGINT/SIGTERM so a run stops cleanly after the
-// current step (a signal handler can only reach a global). Libraries get it as a pointer.
+// current step (a signal handler can only reach a global). Libraries get it as a pointer. A second
+// signal while the first is being handled ends the process at once.
 std::atomic<bool> g_stop_requested{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs a lock-free flag");
 extern "C" void request_stop(int) {
-  g_stop_requested.store(true);
+  if (g_stop_requested.exchange(true)) ::_exit(kExitSecondSignal);
+}
+
+void install_run_signal_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = request_stop;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;  // a write under way when the signal comes must not fail with EINTR
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  // Past a file-size limit (ulimit -f) a write then fails with EFBIG and the run reports it,
+  // instead of the process being killed by SIGXFSZ.
+  struct sigaction ignore {};
+  ignore.sa_handler = SIG_IGN;
+  sigemptyset(&ignore.sa_mask);
+  sigaction(SIGXFSZ, &ignore, nullptr);
+}
+
+// A word as the shell reads it back: single-quoted unless it is plain.
+std::string shell_word(const std::string& w) {
+  if (!w.empty() && w.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                        "0123456789_-+=.,/:@%") == std::string::npos)
+    return w;
+  std::string q = "'";
+  for (char c : w) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// The command that continues an interrupted run: the same scene, overrides and --out.
+std::string resume_command(const orbita::app::RunArgs& a) {
+  std::string cmd = "orbita run " + shell_word(a.scene.string());
+  for (const auto& s : a.sets) cmd += " --set " + shell_word(s);
+  cmd += " --resume";
+  if (!a.out.empty()) cmd += " --out " + shell_word(a.out.string());
+  return cmd;
 }
 
 }  // namespace
@@ -76,8 +115,7 @@ int cli_main(int argc, char** argv) {
 
   try {
     if (*run_cmd) {
-      std::signal(SIGINT, request_stop);
-      std::signal(SIGTERM, request_stop);
+      install_run_signal_handlers();
       run.stop = &g_stop_requested;
       return run_command(run);
     }
@@ -85,8 +123,8 @@ int cli_main(int argc, char** argv) {
     if (*info_cmd) return info_command(info_file);
     if (*render_cmd) return render_command(render);
   } catch (const orbita::sim::Interrupted& e) {
-    fmt::print(stderr, "\norbita: {}\n", e.what());
-    return kExitInterrupted;
+    fmt::print(stderr, "\norbita: {}\norbita: continue with: {}\n", e.what(), resume_command(run));
+    return kExitOk;
   } catch (const orbita::InputError& e) {
     fmt::print(stderr, "orbita: error: {}\n", e.what());
     return kExitBadInput;

@@ -2,30 +2,9 @@
 #include "orbita/core/errors.hpp"
 #include "orbita/sim/gas_system.hpp"
 #include "orbita/sim/run.hpp"
+#include "orbita/sim/run_options.hpp"
 
 namespace orbita::sim {
-
-namespace {
-
-RunOptions read_run(Section root) {
-  RunOptions o;
-  Section run = root.section("run");
-  o.t_end = run.number("t_end", Bounds::positive());
-  o.max_steps = run.integer("max_steps", 0, Bounds::non_negative());
-  return o;
-}
-
-OutputOptions read_output(Section root, const std::string& scene_name, double t_end) {
-  OutputOptions o;
-  Section out = root.section("output");
-  o.dir = out.string("dir", "runs/" + scene_name);
-  o.snapshot_every = out.number("snapshot_every", t_end / 50.0, Bounds::positive());
-  o.timeseries_every = out.integer("timeseries_every", 1, Bounds::at_least(1));
-  o.checkpoint = out.boolean("checkpoint", true);
-  return o;
-}
-
-}  // namespace
 
 std::unique_ptr<Model> make_model(Section root, const UnitSystem& /*units*/) {
   if (root.has("sph") || root.has("setup")) return make_gas_model(make_gas_system(root));

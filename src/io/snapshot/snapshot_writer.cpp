@@ -2,6 +2,7 @@
 // SPLASH's gadget_hdf5 reader).
 #include <fmt/format.h>
 
+#include "checkpoint/checkpoint_group.hpp"
 #include "h5/h5.hpp"
 #include "orbita/io/atomic_file.hpp"
 #include "orbita/io/snapshot.hpp"
@@ -99,12 +100,7 @@ void write_snapshot(const std::filesystem::path& path, const SnapshotContent& s)
     write_group(root, kGasGroup, gas, {}, s.units);
     write_group(root, kPointMassGroup, points, s.point_names, s.units);
 
-    if (!s.checkpoint.empty()) {
-      h5::Group ck = root.create_group("Checkpoint");
-      ck.attr("description",
-              std::string("Integrator state for bit-identical restart (orbita run --resume)"));
-      for (const auto& [k, v] : s.checkpoint) ck.write(k, {v.size()}, v.data());
-    }
+    if (!s.checkpoint.empty()) write_checkpoint_group(root, s.checkpoint);
     f.flush();
   }
   out.commit();

@@ -1,6 +1,7 @@
 // DIR/timeseries.h5. Rows are buffered and written + flushed to disk at least once a second of
 // wall time (and at every explicit flush(): each snapshot, the end of the run), so a killed run
 // keeps all but at most its last second, while a row per step stays cheap.
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <optional>
@@ -9,11 +10,18 @@
 #include "orbita/io/atomic_file.hpp"
 #include "orbita/io/timeseries.hpp"
 #include "snapshot/units_group.hpp"
+#include "timeseries/disk_reserve.hpp"
 #include "timeseries/extendible.hpp"
 
 namespace orbita::io {
 
 namespace {
+
+// HDF5's clean-up at exit closes every file still open, and crashes on one whose writes failed
+// (see ~TimeseriesWriter). Every other file is closed by its owner, so the clean-up is not
+// installed: this runs before main, ahead of any other HDF5 call.
+[[maybe_unused]] const bool kNoHdf5CleanupAtExit = [] { return H5dont_atexit() >= 0; }();
+
 struct Column {
   ExtendibleDataset ds;
   std::vector<double> buffer;
@@ -31,13 +39,41 @@ struct TimeseriesWriter::Impl {
   void maybe_flush() {
     if (std::chrono::steady_clock::now() - last_flush > std::chrono::seconds(1)) flush();
   }
-  void flush() {
-    for (auto* cols : {&diag, &orbits})
-      for (auto& [name, c] : *cols) {
-        c.ds.append(c.buffer.data(), c.buffer.size() / c.ds.row_size());
-        c.buffer.clear();
+  // Set when a write failed (full disk, file-size limit): the file is then left as the last
+  // successful flush wrote it, and never touched again.
+  bool failed = false;
+
+  // An upper bound of what the next flush adds to the file: the chunks the buffered rows start
+  // (chunk shapes as in extendible.cpp) and room for the chunk index and object headers.
+  std::uint64_t bytes_to_flush() const {
+    constexpr std::uint64_t kMetadata = 128 * 1024;
+    std::uint64_t bytes = kMetadata;
+    for (const auto* cols : {&diag, &orbits})
+      for (const auto& [name, c] : *cols) {
+        const std::uint64_t row = std::max<std::size_t>(c.ds.row_size(), 1);
+        const std::uint64_t chunk_rows = std::max<std::uint64_t>(1, 8192 / row);
+        const std::uint64_t rows = c.ds.rows(), add = c.buffer.size() / row;
+        const std::uint64_t chunks =
+            (rows + add + chunk_rows - 1) / chunk_rows - (rows + chunk_rows - 1) / chunk_rows;
+        bytes += chunks * chunk_rows * row * sizeof(double);
       }
-    file.flush();
+    return bytes;
+  }
+
+  void flush() {
+    if (failed) throw FileError("cannot write " + file.name() + ": an earlier write failed");
+    try {
+      reserve_space(file, bytes_to_flush());
+      for (auto* cols : {&diag, &orbits})
+        for (auto& [name, c] : *cols) {
+          c.ds.append(c.buffer.data(), c.buffer.size() / c.ds.row_size());
+          c.buffer.clear();
+        }
+      file.flush();
+    } catch (...) {
+      failed = true;
+      throw;
+    }
     last_flush = std::chrono::steady_clock::now();
   }
 };
@@ -135,10 +171,14 @@ TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& path, const Unit
 
 TimeseriesWriter::~TimeseriesWriter() {
   try {
-    impl_->flush();
+    if (!impl_->failed) impl_->flush();
   } catch (...) {
     // A destructor must not throw; the last rows are lost only if the disk failed.
   }
+  // After a failed write HDF5 can neither flush nor close the file (H5Fclose fails, and the
+  // library's own clean-up at exit then crashes on the half-closed file): it is left open, as
+  // its last successful flush wrote it, and the process ends without closing it.
+  if (impl_->failed) static_cast<void>(impl_.release());
 }
 
 void TimeseriesWriter::append(const Conserved& r) {

@@ -18,16 +18,19 @@ namespace orbita::sim {
 
 // [run]
 struct RunOptions {
-  double t_end = 0;            // required
-  std::int64_t max_steps = 0;  // 0 = no limit
+  double t_end = 0;             // required
+  std::int64_t max_steps = 0;   // 0 = no limit
+  double max_energy_error = 0;  // stop when |dE/E0| exceeds it; 0 = off
 };
 
 // [output]
 struct OutputOptions {
   std::filesystem::path dir;          // default runs/<scene name>
+  std::string dir_where;              // "file:line" of [output] dir, empty when defaulted
   double snapshot_every = 0;          // default t_end / 50
   std::int64_t timeseries_every = 1;  // steps between rows
   bool checkpoint = true;             // the integrator state in every snapshot
+  double checkpoint_every_wall = 0;   // seconds of wall time between checkpoint files; 0 = off
 };
 
 // A scene loaded and validated: nothing runs until run() is called.
@@ -55,6 +58,7 @@ struct RunControl {
 };
 
 // The run was stopped on request after saving its state; `orbita run --resume` continues it.
+// what() says where it stopped and which file holds the state.
 class Interrupted : public RunError {
  public:
   using RunError::RunError;
