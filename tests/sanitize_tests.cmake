@@ -48,6 +48,12 @@ orbita_sanitize_set(io
   [=[Snapshot.ListsSnapshotsInOrder]=]
   [=[Timeseries.RowsRoundTripAndResumeTruncates]=]
   [=[Timeseries.OrbitRowOfWrongWidthIsRejected]=]
+  [=[CheckpointFile.ChecksumCoversNamesLengthsAndValues]=]
+  [=[CheckpointFile.RoundTripIsVerified]=]
+  [=[CheckpointFile.SnapshotCheckpointIsVerified]=]
+  [=[CheckpointFile.ChangedValuesAreAChecksumMismatch]=]
+  [=[CheckpointFile.TruncatedFileIsRefused]=]
+  [=[CheckpointFile.ListedInStepOrder]=]
 )
 
 orbita_sanitize_set(analysis
@@ -208,6 +214,13 @@ orbita_sanitize_set(sim
   [=[Sinks.CreationNeedsDensityConvergenceAndBoundGroup]=]
   [=[CoupledCheckpoint.SelfGravitatingGasRestartsBitIdentically]=]
   [=[CoupledBlocks.RestartIsBitIdentical]=]
+  [=[HealthCheck.HealthyStateHasNoFault]=]
+  [=[HealthCheck.NamesTheFirstBadGasParticleAndItsField]=]
+  [=[HealthCheck.EveryGasFieldIsChecked]=]
+  [=[HealthCheck.NamesABadBody]=]
+  [=[RunOptions.WallClockDurations]=]
+  [=[RunOptions.BadWallClockDurationNamesTheKey]=]
+  [=[RunOptions.OutputDirRecordsWhereItWasSet]=]
 )
 
 orbita_sanitize_set(cli
@@ -226,6 +239,16 @@ orbita_sanitize_set(cli
   [=[Cli.BadSetAssignment]=]
   [=[Cli.CheckPrintsResolvedScene]=]
   [=[Cli.InfoOnBadFileExitsTwo]=]
+  [=[ResumeFallback.CutShortNewestSnapshotIsSkipped]=]
+  [=[ResumeFallback.WallClockCheckpointFilesRestartBitIdentically]=]
+  [=[ResumeFallback.DamagedTimeseriesIsSetAsideAndStartedAfresh]=]
+  [=[ResumeFallback.BadWallClockDurationIsBadInput]=]
+  [=[Faults.NonFiniteBodyStopsTheRunNamingItAndTheLastCheckpoint]=]
+  [=[Faults.EnergyErrorPastTheBoundStopsTheRun]=]
+  [=[Faults.UncreatableOutputDirectoryIsBadInputNamingTheOption]=]
+  [=[Faults.ReadOnlyOutputDirectoryIsBadInput]=]
+  [=[Faults.FileSizeLimitFailsTheRunAndKeepsEarlierFilesWhole]=]
+  [=[Signals.SecondSignalEndsTheRunAtOnce]=]
 )
 
 orbita_sanitize_set(maps
