@@ -104,3 +104,23 @@ TEST(ResumeFallback, BadWallClockDurationIsBadInput) {
     EXPECT_TRUE(contains(r.output, "key 'output.checkpoint_every_wall'")) << r.output;
   }
 }
+
+TEST(ResumeFallback, GasRunRestartsBitIdenticallyFromACheckpointFile) {
+  // SPH (Sod, 1000 particles): the checkpoint file of the last step taken carries the whole gas
+  // state, like a snapshot's checkpoint.
+  const fs::path dir = scratch("resume_gas");
+  const std::string base = "run " + scene("sod.toml") + " --set setup.n_particles=1000";
+  auto full = run_orbita(base + " --set run.max_steps=12 --out " + (dir / "full").string());
+  ASSERT_EQ(full.code, 0) << full.output;
+  const std::string opts =
+      " --set output.checkpoint=false --set output.checkpoint_every_wall=1e-9s";
+  auto part = run_orbita(base + opts + " --set run.max_steps=7 --out " + (dir / "split").string());
+  ASSERT_EQ(part.code, 0) << part.output;
+  auto rest = run_orbita(base + opts + " --set run.max_steps=12 --resume --out " +
+                         (dir / "split").string());
+  ASSERT_EQ(rest.code, 0) << rest.output;
+  EXPECT_TRUE(
+      contains(rest.output, "continuing from " + (dir / "split").string() + "/checkpoint_0000000"))
+      << rest.output;
+  orbita_test::expect_same_final_state(dir / "full", dir / "split");
+}
