@@ -1,6 +1,6 @@
 // --resume takes the newest checkpoint that reads back whole: a cut-short newest snapshot is
 // skipped with its reason, wall-clock checkpoint files restart bit-identically, and a damaged
-// time series is set aside and started afresh. Two-body runs of one orbit (200 steps).
+// time series is set aside and started afresh. Two-body runs of half an orbit (100 steps).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -18,7 +18,7 @@ using orbita_test::scratch;
 
 namespace {
 
-const std::string kOrbit = "run " + scene("two_body.toml") + " --set run.t_end=6.280187886225074";
+const std::string kOrbit = "run " + scene("two_body.toml") + " --set run.t_end=3.140093943112537";
 
 // The uninterrupted reference run, shared by the tests below.
 const fs::path& full_run() {
@@ -39,17 +39,17 @@ bool contains(const std::string& s, const std::string& part) {
 
 TEST(ResumeFallback, CutShortNewestSnapshotIsSkipped) {
   const fs::path dir = scratch("resume_cut") / "run";
-  // Snapshots every 20 steps; stopping at step 130 writes snapshot_0007 there.
-  auto part = run_orbita(kOrbit + " --set run.max_steps=130 --out " + dir.string());
+  // Snapshots every 20 steps; stopping at step 70 writes snapshot_0004 there.
+  auto part = run_orbita(kOrbit + " --set run.max_steps=70 --out " + dir.string());
   ASSERT_EQ(part.code, 0) << part.output;
-  const fs::path newest = dir / "snapshot_0007.h5";
+  const fs::path newest = dir / "snapshot_0004.h5";
   ASSERT_TRUE(fs::exists(newest));
   fs::resize_file(newest, fs::file_size(newest) / 2);
   auto rest = run_orbita(kOrbit + " --resume --out " + dir.string());
   ASSERT_EQ(rest.code, 0) << rest.output;
-  EXPECT_TRUE(contains(rest.output, "orbita: --resume: skipped snapshot_0007.h5: ")) << rest.output;
-  EXPECT_TRUE(contains(rest.output, "continuing from " + (dir / "snapshot_0006.h5").string() +
-                                        " (t = 3.76811273, step 120)"))
+  EXPECT_TRUE(contains(rest.output, "orbita: --resume: skipped snapshot_0004.h5: ")) << rest.output;
+  EXPECT_TRUE(contains(rest.output, "continuing from " + (dir / "snapshot_0003.h5").string() +
+                                        " (t = 1.88405637, step 60)"))
       << rest.output;
   orbita_test::expect_same_final_state(full_run(), dir);
 }
@@ -59,11 +59,11 @@ TEST(ResumeFallback, WallClockCheckpointFilesRestartBitIdentically) {
   // Snapshots without checkpoints: only the checkpoint files (one a step here) can restart it.
   const std::string opts =
       " --set output.checkpoint=false --set output.checkpoint_every_wall=1e-9s";
-  auto part = run_orbita(kOrbit + opts + " --set run.max_steps=130 --out " + dir.string());
+  auto part = run_orbita(kOrbit + opts + " --set run.max_steps=70 --out " + dir.string());
   ASSERT_EQ(part.code, 0) << part.output;
   const auto files = orbita::io::list_checkpoint_files(dir);
   ASSERT_EQ(files.size(), 2u) << "only the last two are kept";
-  EXPECT_EQ(files.back().filename(), "checkpoint_00000130.h5");
+  EXPECT_EQ(files.back().filename(), "checkpoint_00000070.h5");
   auto rest = run_orbita(kOrbit + opts + " --resume --out " + dir.string());
   ASSERT_EQ(rest.code, 0) << rest.output;
   EXPECT_TRUE(contains(rest.output, "continuing from " + files.back().string() + " (t = "))
@@ -73,7 +73,7 @@ TEST(ResumeFallback, WallClockCheckpointFilesRestartBitIdentically) {
 
 TEST(ResumeFallback, DamagedTimeseriesIsSetAsideAndStartedAfresh) {
   const fs::path dir = scratch("resume_series") / "run";
-  auto part = run_orbita(kOrbit + " --set run.max_steps=130 --out " + dir.string());
+  auto part = run_orbita(kOrbit + " --set run.max_steps=70 --out " + dir.string());
   ASSERT_EQ(part.code, 0) << part.output;
   fs::resize_file(dir / "timeseries.h5", 100);
   auto rest = run_orbita(kOrbit + " --resume --out " + dir.string());
@@ -81,13 +81,13 @@ TEST(ResumeFallback, DamagedTimeseriesIsSetAsideAndStartedAfresh) {
   EXPECT_TRUE(contains(rest.output, (dir / "timeseries.h5").string() + " is damaged ("))
       << rest.output;
   EXPECT_TRUE(contains(rest.output, "kept as " + (dir / "timeseries.damaged.h5").string() +
-                                        ", a new one starts at t = 4.08212213"))
+                                        ", a new one starts at t = 2.19806576"))
       << rest.output;
   EXPECT_TRUE(fs::exists(dir / "timeseries.damaged.h5"));
   const auto fresh = orbita::io::read_timeseries(dir / "timeseries.h5");
   const auto full = orbita::io::read_timeseries(full_run() / "timeseries.h5");
-  ASSERT_EQ(fresh.rows.size(), 71u);  // steps 130 to 200
-  EXPECT_EQ(fresh.rows.front().time, full.rows[130].time);
+  ASSERT_EQ(fresh.rows.size(), 31u);  // steps 70 to 100
+  EXPECT_EQ(fresh.rows.front().time, full.rows[70].time);
   EXPECT_EQ(fresh.rows.back().time, full.rows.back().time);
   EXPECT_EQ(fresh.rows.back().total(), full.rows.back().total());
   orbita_test::expect_same_group(

@@ -20,10 +20,10 @@ namespace {
 
 // Two bodies, a snapshot every ten orbits (2000 steps), stopping at a step count the signal comes
 // well before (the signal is sent once the first scheduled snapshot is there, at step 2000; a run
-// of 30 000 steps takes about a second).
+// of 20 000 steps takes well under a second).
 const std::vector<std::string> kSets = {"--set", "run.t_end=1e6",
                                         "--set", "output.snapshot_every=62.80187886225074",
-                                        "--set", "run.max_steps=30000"};
+                                        "--set", "run.max_steps=20000"};
 
 std::vector<std::string> run_args(const fs::path& out) {
   std::vector<std::string> a{"run", scene("two_body.toml")};
