@@ -43,6 +43,11 @@ orbita_sanitize_set(core
 )
 
 orbita_sanitize_set(io
+  [=[Seal.SealedFileOpensAndCarriesItsChecksum]=]
+  [=[Seal.FlippedByteAnywhereAfterTheUserBlockIsRefused]=]
+  [=[Seal.TruncatedFileIsRefusedWithItsSizes]=]
+  [=[Seal.UnsealedFilesOpenUnchecked]=]
+  [=[Seal.ChecksumCoversEveryByteAndTheTail]=]
   [=[Snapshot.RoundTripsEveryDatasetAndAttribute]=]
   [=[Snapshot.EmptyGasStillHasEveryDataset]=]
   [=[Snapshot.WriteIsAtomic]=]

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "h5/h5.hpp"
+#include "h5/seal.hpp"
 #include "orbita/core/errors.hpp"
 #include "orbita/io/checkpoint.hpp"
 #include "orbita/io/snapshot.hpp"
@@ -104,6 +105,7 @@ TEST(CheckpointFile, ChangedValuesAreAChecksumMismatch) {
     const std::vector<double> clock{1.5, 0.02};
     ck.write("clock", {2}, clock.data());  // replaces the dataset, leaves the checksum
   }
+  io::h5::seal(path);  // a whole-file seal over the change: the group's own checksum still tells
   const std::string why = refusal(path);
   EXPECT_NE(why.find("checksum mismatch"), std::string::npos) << why;
   EXPECT_NE(why.find(path.string()), std::string::npos) << why;

@@ -6,6 +6,7 @@
 #include <regex>
 
 #include "checkpoint/checkpoint_group.hpp"
+#include "h5/seal.hpp"
 #include "orbita/core/errors.hpp"
 #include "orbita/io/atomic_file.hpp"
 
@@ -81,7 +82,7 @@ void write_checkpoint_file(const std::filesystem::path& path, double time, std::
                            const CheckpointState& state) {
   AtomicFile out(path);
   {
-    h5::File f = h5::File::create(out.temp_path());
+    h5::File f = h5::File::create(out.temp_path(), /*sealed=*/true);
     h5::Group root(f);
     h5::Group header = root.create_group("Header");
     header.attr("Time", time);
@@ -90,6 +91,7 @@ void write_checkpoint_file(const std::filesystem::path& path, double time, std::
     write_checkpoint_group(root, state);
     f.flush();
   }
+  h5::seal(out.temp_path());  // the file is closed: checksum it before it is renamed in place
   out.commit();
 }
 

@@ -1,5 +1,6 @@
 // HDF5 files and the root group.
 #include "h5/h5.hpp"
+#include "h5/seal.hpp"
 #include "orbita/core/errors.hpp"
 
 namespace orbita::io::h5 {
@@ -18,7 +19,16 @@ Handle fapl() {
 }
 }  // namespace
 
-File File::create(const std::filesystem::path& path) {
+File File::create(const std::filesystem::path& path, bool sealed) {
+  if (sealed)
+    return File::open_with(
+        path,
+        [](const char* name, hid_t fapl) {
+          Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
+          H5Pset_userblock(fcpl.id(), kSealBytes);
+          return H5Fcreate(name, H5F_ACC_TRUNC, fcpl.id(), fapl);
+        },
+        "cannot create HDF5 file ");
   return File::open_with(
       path,
       [](const char* name, hid_t fapl) {
@@ -29,6 +39,7 @@ File File::create(const std::filesystem::path& path) {
 
 File File::open_read(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) throw FileError("no such file: " + path.string());
+  verify_seal(path);  // before libhdf5 parses a byte of a damaged file
   if (H5Fis_hdf5(path.string().c_str()) <= 0) throw FileError("not an HDF5 file: " + path.string());
   return File::open_with(
       path, [](const char* name, hid_t fapl) { return H5Fopen(name, H5F_ACC_RDONLY, fapl); },

@@ -45,7 +45,8 @@ class Handle {
 
 class File {
  public:
-  static File create(const std::filesystem::path& path);  // truncates
+  // Truncates. `sealed`: with the user block that h5::seal fills once the file is closed.
+  static File create(const std::filesystem::path& path, bool sealed = false);
   static File open_read(const std::filesystem::path& path);
   static File open_write(const std::filesystem::path& path);  // existing file, read-write
   hid_t id() const { return h_.id(); }

@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "h5/h5.hpp"
+#include "h5/seal.hpp"
 #include "orbita/core/errors.hpp"
 #include "orbita/io/atomic_file.hpp"
 #include "snapshot/units_group.hpp"
@@ -41,7 +42,7 @@ void write_map(const std::filesystem::path& path, const MapFile& m) {
                                  m.values.size(), m.nx, m.ny));
   AtomicFile out(path);
   {
-    h5::File f = h5::File::create(out.temp_path());
+    h5::File f = h5::File::create(out.temp_path(), /*sealed=*/true);
     h5::Group root(f);
     root.write("map", {hsize_t(m.ny), hsize_t(m.nx)}, m.values.data());
     write_dataset_units(root, "map", m.dim, m.quantity, m.units);
@@ -67,6 +68,7 @@ void write_map(const std::filesystem::path& path, const MapFile& m) {
     root.attr("Code", std::string("Orbita"));
     f.flush();
   }
+  h5::seal(out.temp_path());  // the file is closed: checksum it before it is renamed in place
   out.commit();
 }
 

@@ -4,6 +4,7 @@
 
 #include "checkpoint/checkpoint_group.hpp"
 #include "h5/h5.hpp"
+#include "h5/seal.hpp"
 #include "orbita/io/atomic_file.hpp"
 #include "orbita/io/snapshot.hpp"
 #include "snapshot/units_group.hpp"
@@ -54,7 +55,7 @@ ParticleGroupView complete_gas(ParticleGroupView v) {
 void write_snapshot(const std::filesystem::path& path, const SnapshotContent& s) {
   AtomicFile out(path);
   {
-    h5::File f = h5::File::create(out.temp_path());
+    h5::File f = h5::File::create(out.temp_path(), /*sealed=*/true);
     h5::Group root(f);
     const ParticleGroupView gas = complete_gas(s.gas);
     ParticleGroupView points = s.points;
@@ -103,6 +104,7 @@ void write_snapshot(const std::filesystem::path& path, const SnapshotContent& s)
     if (!s.checkpoint.empty()) write_checkpoint_group(root, s.checkpoint);
     f.flush();
   }
+  h5::seal(out.temp_path());  // the file is closed: checksum it before it is renamed in place
   out.commit();
 }
 
