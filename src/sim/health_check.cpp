@@ -18,23 +18,23 @@ struct GasField {
   bool positive;  // must also be > 0
 };
 
-std::vector<GasField> gas_fields(const GasParticles& g) {
-  return {{"position", &g.x, false},        {"position", &g.y, false},
-          {"position", &g.z, false},        {"velocity", &g.vx, false},
-          {"velocity", &g.vy, false},       {"velocity", &g.vz, false},
-          {"acceleration", &g.ax, false},   {"acceleration", &g.ay, false},
-          {"acceleration", &g.az, false},   {"mass", &g.m, false},
-          {"internal energy", &g.u, false}, {"pressure", &g.P, false},
-          {"smoothing length", &g.h, true}, {"density", &g.rho, true}};
+std::vector<GasField> gas_fields(const GasFieldsView& g) {
+  return {{"position", g.x, false},        {"position", g.y, false},
+          {"position", g.z, false},        {"velocity", g.vx, false},
+          {"velocity", g.vy, false},       {"velocity", g.vz, false},
+          {"acceleration", g.ax, false},   {"acceleration", g.ay, false},
+          {"acceleration", g.az, false},   {"mass", g.m, false},
+          {"internal energy", g.u, false}, {"pressure", g.P, false},
+          {"smoothing length", g.h, true}, {"density", g.rho, true}};
 }
 
 bool bad(double v, bool positive) {
   return !std::isfinite(v) || (positive && !(v > 0));
 }
 
-std::optional<Fault> gas_fault(const GasParticles& g) {
+std::optional<Fault> gas_fault(const GasFieldsView& g) {
   const auto fields = gas_fields(g);
-  const std::size_t n = g.size();
+  const std::size_t n = g.m->size();
   for (const auto& f : fields)
     if (f.values->size() != n) return std::nullopt;  // a field the model does not output
   constexpr std::size_t kThreadedFrom = 4096;
@@ -53,7 +53,7 @@ std::optional<Fault> gas_fault(const GasParticles& g) {
     const double v = (*f.values)[first];
     if (bad(v, f.positive)) {
       Fault fault;
-      fault.id = first < g.id.size() ? g.id[first] : first;
+      fault.id = first < g.id->size() ? (*g.id)[first] : first;
       fault.field = f.name;
       fault.value = v;
       return fault;
@@ -97,7 +97,7 @@ std::string Fault::describe() const {
   return fmt::format("gas particle {}: {} = {}", id, field, value);
 }
 
-std::optional<Fault> find_fault(const GasParticles& gas, const PointMasses& bodies) {
+std::optional<Fault> find_fault(const GasFieldsView& gas, const PointMasses& bodies) {
   if (auto f = gas_fault(gas)) return f;
   return body_fault(bodies);
 }

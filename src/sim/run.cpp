@@ -40,7 +40,7 @@ class WallSchedule {
 
 // Stops the run (RunError from out.fail) when the state has gone bad.
 void check_state(const Model& model, RunOutput& out, std::uint64_t step) {
-  if (auto fault = find_fault(model.gas(), model.bodies())) out.fail(step, fault->describe());
+  if (auto fault = model.find_fault()) out.fail(step, fault->describe());
 }
 
 }  // namespace

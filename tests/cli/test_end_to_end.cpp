@@ -140,7 +140,10 @@ velocity = [0, 0, 0]
 )");
   auto r = run_orbita("run " + f.string() + " --out " + (dir / "out").string());
   EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find("run failed: non-finite energy"), std::string::npos) << r.output;
+  // The state check after the step names the body and the field (tests/cli/test_faults.cpp).
+  EXPECT_NE(r.output.find("run failed: body 1 (A): position = inf at t = 0.01, step 1"),
+            std::string::npos)
+      << r.output;
 }
 
 TEST(EndToEnd, SnapshotHeaderRecordsThePeriodicBox) {

@@ -89,7 +89,7 @@ TEST(HealthCheck, NamesABadBody) {
   EXPECT_EQ(f->describe(), "body " + std::to_string(b.id[1]) + " (planet): acceleration = inf");
   b = two_bodies();
   b.pos[0].x() = kNan;
-  f = find_fault({}, b);
+  f = find_fault(GasParticles{}, b);
   ASSERT_TRUE(f);
   EXPECT_EQ(f->field, "position");
   EXPECT_EQ(f->name, "star");

@@ -13,6 +13,7 @@
 #include "orbita/core/particles.hpp"
 #include "orbita/core/timer.hpp"
 #include "orbita/core/units.hpp"
+#include "orbita/sim/health_check.hpp"
 #include "orbita/sim/state.hpp"
 
 namespace orbita::sim {
@@ -34,6 +35,9 @@ class Model {
   virtual PointMasses bodies() const { return {}; }
   // The simulated region (bounds, periodic axes, dimension), written into every snapshot header.
   virtual Domain domain() const { return {}; }
+  // The first non-finite or non-positive value of the state (health_check.hpp), if any; checked
+  // after every step, so a model may override it to read its arrays without copying them.
+  virtual std::optional<Fault> find_fault() const { return sim::find_fault(gas(), bodies()); }
   // Conserved quantities of the whole system, synchronised to time().
   virtual Conserved diagnostics() const = 0;
   // Human-readable events since the last call (collisions, ejections, sinks formed...).
