@@ -33,3 +33,6 @@ endif()
 # The reduced sanitizer test set (label `sanitize`): read by ctest after the discovered tests, so it
 # can label them by name. Listed, with the reasons for the choice, in sanitize_tests.cmake.
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/sanitize_tests.cmake)
+
+# The fuzz corpora (issue 14): generated scenes and damaged snapshots through orbita::cli.
+add_subdirectory(fuzz)

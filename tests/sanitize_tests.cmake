@@ -251,3 +251,10 @@ orbita_sanitize_set(maps
   [=[GasMap.ColumnOfAPeriodicTubeIsEmptyOutsideTheBox]=]
   [=[ProjectedKernel.NormalisedAndMatchesDirectIntegral]=]
 )
+
+# The fuzz corpora (tests/fuzz): every generated scene and damaged snapshot through the
+# instrumented orbita::cli, once per CI run (render cases are left out: no render in this build).
+orbita_sanitize_set(fuzz
+  [=[Fuzz.Scenes]=]
+  [=[Fuzz.Snapshots]=]
+)

@@ -1,7 +1,9 @@
 // Reads snapshots written by write_snapshot.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
+#include <map>
 #include <regex>
 
 #include "h5/h5.hpp"
@@ -12,6 +14,20 @@
 namespace orbita::io {
 
 namespace {
+
+// Columns of the fields the writer knows (consumers index them up to these): name -> components.
+int expected_components(const std::string& field) {
+  static const std::map<std::string, int> known = [] {
+    std::map<std::string, int> m;
+    static const GasParticles gas;
+    static const PointMasses points;
+    for (const ParticleGroupView& v : {gas.view(), points.view()})
+      for (const FieldView& f : v.fields) m[f.info.name] = f.components;
+    return m;
+  }();
+  const auto it = known.find(field);
+  return it == known.end() ? 0 : it->second;
+}
 
 ParticleGroup read_group(const h5::Group& root, const char* name) {
   ParticleGroup out;
@@ -28,10 +44,17 @@ ParticleGroup read_group(const h5::Group& root, const char* name) {
     Dataset d;
     std::vector<hsize_t> dims;
     d.values = g.read_doubles(child, &dims);
-    d.components = dims.size() > 1 ? static_cast<int>(dims[1]) : 1;
     if (dims.empty() || dims[0] != out.count)
       g.fail(fmt::format("dataset {} has {} rows, expected {}", child, dims.empty() ? 0 : dims[0],
                          out.count));
+    // A field is a column or up to three (FieldView): anything else is not ours.
+    if (dims.size() > 2 || (dims.size() == 2 && (dims[1] < 1 || dims[1] > 3)))
+      g.fail(fmt::format("dataset {} has shape {}, expected {} x 1, 2 or 3", child,
+                         fmt::join(dims, " x "), out.count));
+    d.components = dims.size() > 1 ? static_cast<int>(dims[1]) : 1;
+    const int expected = expected_components(child);
+    if (expected != 0 && d.components != expected)
+      g.fail(fmt::format("dataset {} has {} columns, expected {}", child, d.components, expected));
     d.info.name = child;
     d.units = g.dataset_attr_string(child, "units");
     d.info.description = g.dataset_attr_string(child, "description");

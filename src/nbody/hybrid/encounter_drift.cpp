@@ -1,13 +1,25 @@
 // IAS15 drift of the flagged bodies (encounter_drift.hpp).
 #include "encounter_drift.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
 #include "collisions.hpp"
 #include "ias15/ias15.hpp"
+#include "orbita/core/errors.hpp"
 
 namespace orbita::nbody::detail {
+
+void count_ias15_step(long& steps, double t, double h) {
+  constexpr long kMaxSteps = 100000;
+  if (++steps > kMaxSteps)
+    throw RunError(
+        fmt::format("hybrid: the step at t = {:.6g} (dt = {:.3g}) needs more than {} "
+                    "IAS15 steps; masses or separations are unphysical",
+                    t, h, kMaxSteps));
+}
 
 namespace {
 
@@ -87,7 +99,9 @@ std::vector<DriftMerge> drift_encounters(DemocraticState& s, const std::vector<B
   ias.set_external_force(pair_forces(sub, o.G));
   ias.init(sub.b, 0.0);
   std::vector<DriftMerge> merges;
+  long substeps = 0;
   while (ias.time() < h) {
+    count_ias15_step(substeps, t_start, h);
     ias.step_toward(h);
     PointMasses now = ias.synchronised();
     bool merged = false;

@@ -28,4 +28,9 @@ std::vector<DriftMerge> drift_encounters(DemocraticState& s, const std::vector<B
                                          double h, double t_start, const Options& o,
                                          double* dt_hint);
 
+// Counts the IAS15 steps taken within one step h of the map (starting at t) and throws RunError
+// past a bound: an encounter that needs that many is not integrable at any useful cost (absurd
+// masses, near-collisions of bodies without radii), and would otherwise run for hours.
+void count_ias15_step(long& steps, double t, double h);
+
 }  // namespace orbita::nbody::detail

@@ -39,7 +39,9 @@ bool Hybrid::full_ias15(double t, std::vector<Event>& ev) {
   ias.set_external_force(external_);
   ias.init(s_.to_bodies(opts_.G), 0.0);
   bool changed = false;
+  long steps = 0;
   while (ias.time() < h) {
+    count_ias15_step(steps, t, h);
     ias.step_toward(h);
     PointMasses now = ias.synchronised();
     auto e = collide_and_eject(now, t + ias.time(), opts_.G, opts_.ejection_distance);

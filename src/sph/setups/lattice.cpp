@@ -18,9 +18,16 @@ LatticePoints make_lattice(LatticeType type, int dim, const std::array<double, 3
     const double spacing = std::pow(V * per_cell_points / n_target, 1.0 / dim);
     return std::max(1, static_cast<int>(std::lround((hi[a] - lo[a]) / spacing)));
   };
+  // Room for every point at once: a count beyond memory fails here with std::bad_alloc instead of
+  // after minutes of growing the arrays.
+  auto reserve = [&p](double points) {
+    const auto n = static_cast<std::size_t>(std::min(points, 1e19));
+    p.x.reserve(n), p.y.reserve(n), p.z.reserve(n);
+  };
   if (dim == 1 || type == LatticeType::cubic) {
     std::array<int, 3> n{1, 1, 1};
     for (int a = 0; a < dim; ++a) n[a] = cells(a, 1.0);
+    reserve(double(n[0]) * n[1] * n[2]);
     std::array<double, 3> d{};
     for (int a = 0; a < 3; ++a) d[a] = a < dim ? (hi[a] - lo[a]) / n[a] : 0.0;
     for (int k = 0; k < n[2]; ++k)
@@ -40,6 +47,7 @@ LatticePoints make_lattice(LatticeType type, int dim, const std::array<double, 3
     int ny =
         std::max(2, static_cast<int>(std::lround((hi[1] - lo[1]) / (dx0 * std::sqrt(3.0) / 2))));
     ny += ny % 2;
+    reserve(double(nx) * ny);
     const double dx = (hi[0] - lo[0]) / nx, dy = (hi[1] - lo[1]) / ny;
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
@@ -52,6 +60,7 @@ LatticePoints make_lattice(LatticeType type, int dim, const std::array<double, 3
   // Face-centred cubic: 4 points per cubic cell.
   std::array<int, 3> n{};
   for (int a = 0; a < 3; ++a) n[a] = cells(a, 4.0);
+  reserve(4.0 * n[0] * n[1] * n[2]);
   std::array<double, 3> d{};
   for (int a = 0; a < 3; ++a) d[a] = (hi[a] - lo[a]) / n[a];
   static constexpr double basis[4][3] = {
