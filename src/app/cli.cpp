@@ -96,6 +96,11 @@ int cli_main(int argc, char** argv) {
   auto* info_cmd = app.add_subcommand("info", "Describe a snapshot or timeseries.h5");
   info_cmd->add_option("file", info_file, "HDF5 file written by orbita run")->required();
 
+  std::vector<std::filesystem::path> seal_files;
+  auto* seal_cmd = app.add_subcommand(
+      "seal", "Accept snapshots edited on purpose (h5py...): re-seal them as they are now");
+  seal_cmd->add_option("files", seal_files, "Snapshot, checkpoint or map files")->required();
+
   RenderArgs render;
   auto* render_cmd = app.add_subcommand("render", "Render a run: PNGs, ParaView files, movies");
   add_render_options(*render_cmd, render);
@@ -121,6 +126,7 @@ int cli_main(int argc, char** argv) {
     }
     if (*check_cmd) return check_command(check);
     if (*info_cmd) return info_command(info_file);
+    if (*seal_cmd) return seal_command(seal_files);
     if (*render_cmd) return render_command(render);
   } catch (const orbita::sim::Interrupted& e) {
     fmt::print(stderr, "\norbita: {}\norbita: continue with: {}\n", e.what(), resume_command(run));

@@ -25,4 +25,7 @@ int check_command(const CheckArgs& a);
 
 int info_command(const std::filesystem::path& file);
 
+// `orbita seal FILE...`: re-seals Orbita files that were edited on purpose (io/seal.hpp).
+int seal_command(const std::vector<std::filesystem::path>& files);
+
 }  // namespace orbita::app

@@ -5,6 +5,8 @@
 #include <iostream>
 #include <sstream>
 
+#include "orbita/core/errors.hpp"
+#include "orbita/io/seal.hpp"
 #include "orbita_fuzz.hpp"
 #include "scene_corpus.hpp"
 #include "snapshot_corpus.hpp"
@@ -216,6 +218,17 @@ void run_snapshot_corpus(const Options& o, Runner& runner) {
     const int bytes = o.per_snapshot - static_cast<int>(structural);
     auto damages = byte_damages(fs::file_size(newest), bytes / 2, bytes - bytes / 2, rng);
     auto more = structural_damages(newest, structural, rng);
+    // Edited through libhdf5, the copy no longer matches its seal and would be refused before
+    // any of its structure is read: re-sealed, it reaches the reader's own checks (missing or
+    // misshapen datasets, bad values). Byte damage keeps the stale seal (tests/io/test_seal.cpp).
+    for (auto& d : more)
+      d.apply = [edit = d.apply](const fs::path& f) {
+        edit(f);
+        try {
+          orbita::io::reseal(f);
+        } catch (const orbita::FileError&) {  // the edit removed what made it an Orbita file
+        }
+      };
     damages.insert(damages.end(), more.begin(), more.end());
     int k = 0;
     for (const auto& d : damages) {

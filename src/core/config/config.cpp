@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "config_state.hpp"
+#include "limits.hpp"
 
 namespace orbita {
 
@@ -14,20 +15,25 @@ using detail::ConfigState;
 
 namespace {
 
-std::shared_ptr<ConfigState> parse_stream(std::istream& in, const std::string& name) {
+std::shared_ptr<ConfigState> parse_text(const std::string& text, const std::string& name) {
+  detail::check_scene_limits(text, name);
   auto s = std::make_shared<ConfigState>();
   s->file = name;
   try {
+    std::istringstream in(text);
     s->doc = toml::parse(in, name);
   } catch (const toml::syntax_error& e) {
     throw FileError(name + ":" + std::to_string(e.location().line()) + ": syntax error (line " +
                     std::to_string(e.location().line()) + "):\n" + e.what());
+  } catch (const toml::exception& e) {
+    throw FileError(name + ": cannot be read as TOML: " + e.what());
   }
   return s;
 }
 
 // Parses the right-hand side of a --set assignment as TOML; a bare word becomes a string.
 toml::value parse_override_value(const std::string& value, const std::string& origin) {
+  detail::check_scene_limits("v = " + value, origin);
   try {
     std::istringstream in("v = " + value);
     auto t = toml::parse(in, origin);
@@ -92,12 +98,18 @@ std::string unknown_message(const ConfigState& s, const std::string& full, const
 Config Config::load(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FileError("cannot open scene file " + path.string());
-  return Config(parse_stream(in, path.string()));
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > detail::kMaxSceneBytes)
+    throw FileError(path.string() + ": " + std::to_string(size) + " bytes; a scene file may hold " +
+                    std::to_string(detail::kMaxSceneBytes));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return Config(parse_text(text.str(), path.string()));
 }
 
 Config Config::parse(const std::string& text, const std::string& name) {
-  std::istringstream in(text);
-  return Config(parse_stream(in, name));
+  return Config(parse_text(text, name));
 }
 
 const std::string& Config::file_name() const {
@@ -252,7 +264,10 @@ std::optional<std::string> closest_match(std::string_view word,
   const std::size_t limit = std::max<std::size_t>(2, word.size() / 4);
   std::optional<std::string> best;
   std::size_t best_d = limit + 1;
+  if (word.size() > 256) return best;  // no key is that long: not a typo of one
   for (const auto& c : candidates) {
+    // The distance is at least the difference in length: skip the O(n m) table when it is over.
+    if (c.size() + limit < word.size() || word.size() + limit < c.size()) continue;
     const std::size_t d = edit_distance(word, c);
     if (d < best_d) {
       best_d = d;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "orbita/core/errors.hpp"
+#include "orbita/io/seal.hpp"
 
 namespace orbita::io::h5 {
 
@@ -65,6 +66,14 @@ void seal(const std::filesystem::path& path) {
   if (!f) throw FileError("cannot seal " + path.string() + ": write failed");
 }
 
+bool has_seal_block(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[sizeof kMagic - 1] = {};
+  in.read(head, sizeof head);
+  return in.gcount() == static_cast<std::streamsize>(sizeof head) &&
+         std::memcmp(head, kMagic, sizeof head) == 0;
+}
+
 void verify_seal(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return;  // the opener names a missing or unreadable file
@@ -84,8 +93,23 @@ void verify_seal(const std::filesystem::path& path) {
   const SealInfo s = measure(path);
   if (s.checksum != checksum)
     throw FileError(fmt::format(
-        "{}: damaged: contents changed after writing (checksum {:016x}, sealed as {:016x})",
-        path.string(), s.checksum, static_cast<std::uint64_t>(checksum)));
+        "{}: damaged: contents changed after writing (checksum {:016x}, sealed as {:016x}); "
+        "if it was edited on purpose, `orbita seal {}` accepts it as it is now",
+        path.string(), s.checksum, static_cast<std::uint64_t>(checksum), path.string()));
 }
 
 }  // namespace orbita::io::h5
+
+namespace orbita::io {
+
+void reseal(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) throw FileError("no such file: " + path.string());
+  if (!h5::has_seal_block(path))
+    throw FileError(path.string() + ": not a sealed Orbita file (no seal in its first " +
+                    std::to_string(h5::kSealBytes) + " bytes)");
+  h5::seal(path);
+}
+
+}  // namespace orbita::io
+
+namespace orbita::io::h5 {}  // namespace orbita::io::h5

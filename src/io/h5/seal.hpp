@@ -19,6 +19,9 @@ inline constexpr std::uint64_t kSealBytes = 512;
 // Writes the seal into the user block of a closed file that was created with one.
 void seal(const std::filesystem::path& path);
 
+// Whether `path` starts with a seal's user block (its contents not checked).
+bool has_seal_block(const std::filesystem::path& path);
+
 // Throws FileError if `path` carries a seal that does not match its contents (or its size).
 // Files without a seal pass unchecked.
 void verify_seal(const std::filesystem::path& path);
