@@ -6,7 +6,7 @@
 # checkpoint and restart, neighbour and gravity trees with their threaded runs, SPH steps of
 # every kind, global and individual time steps, the coupled gas-gravity restarts, the CLI runs;
 # of maps the quick slices, projections, grids, profiles and option checks, threaded ones
-# included): 219 tests in under a minute on 2 cores (about 9 minutes with the build).
+# included), and the two fuzz corpora (tests/fuzz): 257 tests.
 # The libraries and the orbita executable are instrumented, the test files themselves are not
 # (ORBITA_SANITIZE in cmake/OrbitaTargets.cmake).
 # Included by ctest after the discovered tests (tests/CMakeLists.txt); a name listed here that no
@@ -47,6 +47,7 @@ orbita_sanitize_set(io
   [=[Seal.FlippedByteAnywhereAfterTheUserBlockIsRefused]=]
   [=[Seal.TruncatedFileIsRefusedWithItsSizes]=]
   [=[Seal.UnsealedFilesOpenUnchecked]=]
+  [=[Seal.DamagedSealIsRefusedAndResealingAcceptsAnEdit]=]
   [=[Seal.ChecksumCoversEveryByteAndTheTail]=]
   [=[Snapshot.RoundTripsEveryDatasetAndAttribute]=]
   [=[Snapshot.EmptyGasStillHasEveryDataset]=]

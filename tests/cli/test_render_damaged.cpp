@@ -96,6 +96,9 @@ TEST(RenderDamaged, FlippedBytesAndAMissingDatasetAreNamed) {
                             (run / "snapshot_0003.h5").string() +
                             "', 'r+'); del f['PartType0/SmoothingLength']\"";
     ASSERT_EQ(std::system(cmd.c_str()), 0);
+    // Edited on purpose: accepted again by re-sealing, so the render reads it and names the gap.
+    const auto s = run_orbita("seal " + (run / "snapshot_0003.h5").string());
+    ASSERT_EQ(s.code, 0) << s.output;
   }
   const auto r = run_orbita(render(run));
   EXPECT_EQ(r.code, 2) << r.output;

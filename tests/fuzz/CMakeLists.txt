@@ -25,6 +25,7 @@ foreach(corpus IN ITEMS scenes snapshots)
   string(TOUPPER ${first} first)
   string(SUBSTRING ${corpus} 1 -1 rest)
   add_test(NAME Fuzz.${first}${rest} COMMAND fuzz_cli ${corpus})
+  # Two children at a time: ctest -j2 gives the pair of cores to it alone.
   set_tests_properties(Fuzz.${first}${rest} PROPERTIES LABELS "fuzz" ENVIRONMENT "${fuzz_env}"
-                       TIMEOUT 600)
+                       TIMEOUT 600 PROCESSORS 2)
 endforeach()

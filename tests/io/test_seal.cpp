@@ -11,6 +11,7 @@
 #include "h5/h5.hpp"
 #include "h5/seal.hpp"
 #include "orbita/core/errors.hpp"
+#include "orbita/io/seal.hpp"
 
 namespace fs = std::filesystem;
 using namespace orbita::io;
@@ -86,6 +87,26 @@ TEST(Seal, TruncatedFileIsRefusedWithItsSizes) {
   const std::string msg = refusal(p);
   EXPECT_NE(msg.find("(cut short)"), std::string::npos) << msg;
   EXPECT_NE(msg.find("written as " + std::to_string(size)), std::string::npos) << msg;
+}
+
+TEST(Seal, DamagedSealIsRefusedAndResealingAcceptsAnEdit) {
+  const fs::path p = scratch_file("magic.h5");
+  fs::copy_file(make_file("magic_src.h5", true), p, fs::copy_options::overwrite_existing);
+  {
+    std::fstream f(p, std::ios::binary | std::ios::in | std::ios::out);
+    f.write("XXXXXXXX", 8);  // the seal's first bytes; the HDF5 data at 512 is intact
+  }
+  EXPECT_NE(refusal(p).find("damaged: its seal (first 512 bytes) was changed"), std::string::npos);
+  EXPECT_THROW(orbita::io::reseal(p), orbita::FileError);  // no longer an Orbita seal
+  const fs::path q = make_file("edited.h5", true);
+  {
+    std::fstream f(q, std::ios::binary | std::ios::in | std::ios::out);
+    f.seekp(-1, std::ios::end);
+    f.put('\x5a');  // an edit after writing
+  }
+  EXPECT_NE(refusal(q).find("orbita seal " + q.string()), std::string::npos) << refusal(q);
+  orbita::io::reseal(q);
+  EXPECT_NO_THROW(h5::verify_seal(q));
 }
 
 TEST(Seal, UnsealedFilesOpenUnchecked) {

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <fstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "orbita/core/errors.hpp"
@@ -79,9 +80,13 @@ void verify_seal(const std::filesystem::path& path) {
   if (!in) return;  // the opener names a missing or unreadable file
   char head[kSealBytes] = {};
   in.read(head, sizeof head);
-  if (static_cast<std::uint64_t>(in.gcount()) < sizeof kMagic - 1 ||
-      std::memcmp(head, kMagic, sizeof kMagic - 1) != 0)
-    return;  // not sealed
+  const auto got = static_cast<std::size_t>(in.gcount());
+  const bool magic = got >= sizeof kMagic - 1 && std::memcmp(head, kMagic, sizeof kMagic - 1) == 0;
+  // A seal whose first bytes were damaged still shows its checksum line.
+  const bool remains = std::string_view(head, got).find("\nfnv1a64w ") != std::string_view::npos;
+  if (!magic && remains)
+    throw FileError(path.string() + ": damaged: its seal (first 512 bytes) was changed");
+  if (!magic) return;  // not sealed
   unsigned long long size = 0, checksum = 0;
   const std::string text(head + sizeof kMagic - 1, sizeof head - (sizeof kMagic - 1));
   if (std::sscanf(text.c_str(), "size %llu\nfnv1a64w %llx", &size, &checksum) != 2)
