@@ -42,6 +42,11 @@ std::string read_string_attr(const Group& g, hid_t obj, const std::string& name)
   Handle a = open_attr(g, obj, name);
   Handle ft(H5Aget_type(a.id()), H5Tclose);
   if (H5Tget_class(ft.id()) != H5T_STRING) g.fail("attribute " + name + " is not a string");
+  {
+    Handle sp(H5Aget_space(a.id()), H5Sclose);
+    if (H5Sget_simple_extent_npoints(sp.id()) != 1)
+      g.fail("attribute " + name + " is not a single string");
+  }
   if (H5Tis_variable_str(ft.id()) > 0) {
     Handle mt(H5Tcopy(H5T_C_S1), H5Tclose);
     H5Tset_size(mt.id(), H5T_VARIABLE);
@@ -117,6 +122,9 @@ double Group::attr_double(const std::string& name) const {
 
 std::int64_t Group::attr_int(const std::string& name) const {
   Handle a = open_attr(*this, id(), name);
+  Handle sp(H5Aget_space(a.id()), H5Sclose);
+  if (H5Sget_simple_extent_npoints(sp.id()) != 1)
+    fail("attribute " + name + " is not a single integer");
   std::int64_t v = 0;
   if (H5Aread(a.id(), H5T_NATIVE_INT64, &v) < 0) fail("cannot read attribute " + name);
   return v;

@@ -33,6 +33,19 @@ hid_t write_numeric(const Group& g, const std::string& name, const std::vector<h
   return 0;
 }
 
+// Refuses a dataset that claims more elements than its file could hold: a damaged or hostile
+// file can declare 2^40 rows of unwritten chunks in a few kilobytes. Deflate expands at most
+// ~1000:1, so anything past 1024 times the file's size (and past 1 GiB) is not real data.
+void check_claimed_size(const Group& g, const Handle& d, const std::string& name, hsize_t n) {
+  hsize_t file_bytes = 0;
+  Handle file(H5Iget_file_id(d.id()), H5Fclose);
+  if (file) H5Fget_filesize(file.id(), &file_bytes);
+  const double claimed = 8.0 * static_cast<double>(n);
+  if (claimed > std::max(1073741824.0, 1024.0 * static_cast<double>(file_bytes)))
+    g.fail("dataset " + name + " claims " + std::to_string(n) + " elements, more than a file of " +
+           std::to_string(file_bytes) + " bytes can hold");
+}
+
 Handle open_dataset(const Group& g, const std::string& name) {
   if (H5Lexists(g.id(), name.c_str(), H5P_DEFAULT) <= 0) g.fail("missing dataset " + name);
   Handle d(H5Dopen2(g.id(), name.c_str(), H5P_DEFAULT), H5Dclose);
@@ -81,6 +94,7 @@ std::vector<double> Group::read_doubles(const std::string& name, std::vector<hsi
   const auto s = shape(d);
   if (dims) *dims = s;
   const hsize_t n = std::accumulate(s.begin(), s.end(), hsize_t{1}, std::multiplies<>());
+  check_claimed_size(*this, d, name, n);
   std::vector<double> v(static_cast<std::size_t>(s.empty() ? 1 : n));
   if (!v.empty() && H5Dread(d.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
     fail("cannot read dataset " + name);
@@ -91,6 +105,7 @@ std::vector<std::uint64_t> Group::read_u64(const std::string& name) const {
   Handle d = open_dataset(*this, name);
   const auto s = shape(d);
   const hsize_t n = std::accumulate(s.begin(), s.end(), hsize_t{1}, std::multiplies<>());
+  check_claimed_size(*this, d, name, n);
   std::vector<std::uint64_t> v(static_cast<std::size_t>(n));
   if (!v.empty() && H5Dread(d.id(), H5T_NATIVE_UINT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
     fail("cannot read dataset " + name);

@@ -13,7 +13,7 @@
 namespace orbita::nbody::detail {
 
 void count_ias15_step(long& steps, double t, double h) {
-  constexpr long kMaxSteps = 100000;
+  constexpr long kMaxSteps = 10000;  // a real encounter takes tens to hundreds
   if (++steps > kMaxSteps)
     throw RunError(
         fmt::format("hybrid: the step at t = {:.6g} (dt = {:.3g}) needs more than {} "
