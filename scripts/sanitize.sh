@@ -15,6 +15,9 @@ jobs="$(nproc 2>/dev/null || echo 2)"
 cmake --build --preset sanitize -j "$jobs"
 # Every test named in tests/sanitize_tests.cmake must exist, or the set would shrink unnoticed.
 listed="$(grep -c '^  \[=\[' tests/sanitize_tests.cmake)"
+# ...and the fuzz corpora, labelled where they are registered (see sanitize_tests.cmake).
+fuzz="$(ctest --test-dir build-sanitize -N -L fuzz | sed -n 's/^Total Tests: //p')"
+listed=$((listed + fuzz))
 labelled="$(ctest --preset sanitize -N | sed -n 's/^Total Tests: //p')"
 if [ "$listed" != "$labelled" ]; then
   echo "sanitize: tests/sanitize_tests.cmake names $listed tests but only $labelled exist" >&2

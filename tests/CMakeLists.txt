@@ -54,6 +54,6 @@ foreach(corpus IN ITEMS scenes snapshots)
     add_test(NAME Fuzz.${first}${rest} COMMAND fuzz_cli ${corpus})
   endif()
   # Two children at a time: ctest -j2 gives the pair of cores to it alone.
-  set_tests_properties(Fuzz.${first}${rest} PROPERTIES LABELS "fuzz" ENVIRONMENT "${fuzz_env}"
+  set_tests_properties(Fuzz.${first}${rest} PROPERTIES LABELS "fuzz;sanitize" ENVIRONMENT "${fuzz_env}"
                        TIMEOUT 600 PROCESSORS 2)
 endforeach()

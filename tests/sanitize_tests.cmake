@@ -299,9 +299,8 @@ orbita_sanitize_set(maps
   [=[SnapshotCheck.ScanLeavesOutAndReportsADamagedSnapshot]=]
 )
 
-# The fuzz corpora (tests/fuzz): every generated scene and damaged snapshot through the
-# instrumented orbita::cli, once per CI run (render cases are left out: no render in this build).
-orbita_sanitize_set(fuzz
-  [=[Fuzz.Scenes]=]
-  [=[Fuzz.Snapshots]=]
-)
+# The fuzz corpora (tests/fuzz), Fuzz.Scenes and Fuzz.Snapshots, are in the set too: every
+# generated scene and damaged snapshot through the instrumented orbita::cli, once per CI run
+# (render cases left out: no render in this build). They are labelled `sanitize` where they are
+# registered (tests/CMakeLists.txt), since ctest reads this file before the add_test lines of
+# tests that are not discovered; scripts/sanitize.sh counts them with the names listed here.

@@ -33,6 +33,8 @@ class Handle {
   ~Handle() { reset(); }
   hid_t id() const { return id_; }
   explicit operator bool() const { return id_ >= 0; }
+  // Forgets the id without closing it (for objects of a file that libhdf5 cannot close).
+  void abandon() { id_ = H5I_INVALID_HID; }
   void reset() {
     if (id_ >= 0 && close_) close_(id_);
     id_ = H5I_INVALID_HID;
@@ -53,6 +55,7 @@ class File {
   const std::string& name() const { return name_; }
   void flush() const;
   void close() { h_.reset(); }
+  void abandon() { h_.abandon(); }  // leaves the file open: see Handle::abandon
 
  private:
   // Opens or creates with the shared file-access list (where an MPI-IO driver would be set).

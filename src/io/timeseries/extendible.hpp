@@ -21,6 +21,8 @@ class ExtendibleDataset {
   void append(const double* data, std::size_t n);
   void truncate(hsize_t rows);
 
+  void abandon() { d_.abandon(); }  // after a failed write: see h5::Handle::abandon
+
  private:
   h5::Handle d_;
   std::vector<hsize_t> inner_;

@@ -176,9 +176,14 @@ TimeseriesWriter::~TimeseriesWriter() {
     // A destructor must not throw; the last rows are lost only if the disk failed.
   }
   // After a failed write HDF5 can neither flush nor close the file (H5Fclose fails, and the
-  // library's own clean-up at exit then crashes on the half-closed file): it is left open, as
-  // its last successful flush wrote it, and the process ends without closing it.
-  if (impl_->failed) static_cast<void>(impl_.release());
+  // library's own clean-up at exit then crashes on the half-closed file): its HDF5 objects are
+  // left open, as its last successful flush wrote it, and the process ends without closing them;
+  // the writer's own memory is freed.
+  if (impl_->failed) {
+    for (auto* cols : {&impl_->diag, &impl_->orbits})
+      for (auto& [name, c] : *cols) c.ds.abandon();
+    impl_->file.abandon();
+  }
 }
 
 void TimeseriesWriter::append(const Conserved& r) {
