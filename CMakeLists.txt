@@ -17,6 +17,7 @@ option(ORBITA_NATIVE "Compile with -march=native" ON)
 option(ORBITA_PCH "Precompile the headers of the test suites" ON)
 set(ORBITA_SANITIZE "" CACHE STRING
     "Sanitizers to instrument the libraries and executables with, e.g. address,undefined")
+option(ORBITA_UNITY "Compile each simulator library in batches of 8 sources (unity build)" OFF)
 option(ORBITA_WERROR "Turn compiler warnings into errors (scripts/test.sh and CI set it)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

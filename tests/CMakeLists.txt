@@ -48,10 +48,13 @@ foreach(corpus IN ITEMS scenes snapshots)
   string(TOUPPER ${first} first)
   string(SUBSTRING ${corpus} 1 -1 rest)
   # Instrumented code runs several times slower: the bound that tells a hang is wider there.
+  # The whole corpus (1,050 scene mutants, 300 damaged snapshots) runs under the sanitizers, where a
+  # memory error shows; the plain build, which also renders (the sanitizer build has no render
+  # module), runs a third of it with the same seed, to stay inside CI's time.
   if(ORBITA_SANITIZE)
     add_test(NAME Fuzz.${first}${rest} COMMAND fuzz_cli ${corpus} --timeout 60)
   else()
-    add_test(NAME Fuzz.${first}${rest} COMMAND fuzz_cli ${corpus})
+    add_test(NAME Fuzz.${first}${rest} COMMAND fuzz_cli ${corpus} --per-scene 25 --per-snapshot 34)
   endif()
   # Two children at a time: ctest -j2 gives the pair of cores to it alone.
   set_tests_properties(Fuzz.${first}${rest} PROPERTIES LABELS "fuzz;sanitize" ENVIRONMENT "${fuzz_env}"

@@ -75,12 +75,6 @@ std::vector<double> read_double_attr(const Group& g, hid_t obj, const std::strin
   return v;
 }
 
-Handle open_dataset(const Group& g, const std::string& name) {
-  Handle d(H5Dopen2(g.id(), name.c_str(), H5P_DEFAULT), H5Dclose);
-  if (!d) g.fail("missing dataset " + name);
-  return d;
-}
-
 }  // namespace
 
 void Group::attr(const std::string& name, double v) const {

@@ -46,13 +46,6 @@ void check_claimed_size(const Group& g, const Handle& d, const std::string& name
            std::to_string(file_bytes) + " bytes can hold");
 }
 
-Handle open_dataset(const Group& g, const std::string& name) {
-  if (H5Lexists(g.id(), name.c_str(), H5P_DEFAULT) <= 0) g.fail("missing dataset " + name);
-  Handle d(H5Dopen2(g.id(), name.c_str(), H5P_DEFAULT), H5Dclose);
-  if (!d) g.fail("cannot open dataset " + name);
-  return d;
-}
-
 std::vector<hsize_t> shape(const Handle& d) {
   Handle sp(H5Dget_space(d.id()), H5Sclose);
   const int rank = H5Sget_simple_extent_ndims(sp.id());
@@ -62,6 +55,13 @@ std::vector<hsize_t> shape(const Handle& d) {
 }
 
 }  // namespace
+
+Handle open_dataset(const Group& g, const std::string& name) {
+  if (H5Lexists(g.id(), name.c_str(), H5P_DEFAULT) <= 0) g.fail("missing dataset " + name);
+  Handle d(H5Dopen2(g.id(), name.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!d) g.fail("cannot open dataset " + name);
+  return d;
+}
 
 hid_t Group::write(const std::string& name, const std::vector<hsize_t>& dims,
                    const double* data) const {

@@ -120,6 +120,9 @@ class Group {
   std::string path_;
 };
 
+// Opens g/name; throws FileError naming the file and path when it is missing or cannot be opened.
+Handle open_dataset(const Group& g, const std::string& name);
+
 // Disables HDF5's own error printing for the calling thread's error stack; errors become
 // exceptions instead. Called by File's constructors.
 void silence_errors();

@@ -1,14 +1,11 @@
 // Rotating isothermal cloud (Boss & Bodenheimer 1979 style) initial conditions.
 #include <cmath>
+#include <numbers>
 
 #include "ball_lattice.hpp"
 #include "orbita/sph/gravity_setups.hpp"
 
 namespace orbita::sph {
-
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
 
 double cloud_sound_speed(const CloudParams& p) {
   // alpha = (3/2) M cs^2 / (3 M^2 / (5 R))  =>  cs^2 = (2/5) alpha M / R  (G = 1)
@@ -28,7 +25,7 @@ InitialConditions cloud_setup(const CloudParams& p, const SphOptions& o) {
     if (pts.x[i] * pts.x[i] + pts.y[i] * pts.y[i] + pts.z[i] * pts.z[i] < R * R) in.push_back(i);
   GasState& g = ic.gas;
   g.resize(in.size());
-  const double rho0 = p.mass / (4.0 / 3.0 * kPi * R * R * R);
+  const double rho0 = p.mass / (4.0 / 3.0 * std::numbers::pi * R * R * R);
   const double cs = cloud_sound_speed(p);
   std::vector<double> rho(in.size());
   for (std::size_t k = 0; k < in.size(); ++k) {

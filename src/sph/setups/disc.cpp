@@ -1,15 +1,12 @@
 // Gas disc around a star: Sigma ∝ R^-p, locally isothermal (see setups.hpp).
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "orbita/core/errors.hpp"
 #include "orbita/sph/gravity_setups.hpp"
 
 namespace orbita::sph {
-
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
 
 InitialConditions disc_setup(const DiscParams& p, double Ms, SphOptions& o) {
   if (!(p.r_out > p.r_in && p.r_in > 0)) throw InputError("disc setup: need 0 < r_in < r_out");
@@ -24,7 +21,7 @@ InitialConditions disc_setup(const DiscParams& p, double Ms, SphOptions& o) {
   const double e = 2.0 - p.p;
   const double I = std::abs(e) < 1e-12 ? std::log(p.r_out / p.r_in)
                                        : (std::pow(p.r_out, e) - std::pow(p.r_in, e)) / e;
-  const double sigma0 = p.disc_mass / (2.0 * kPi * std::pow(p.r0, p.p) * I);
+  const double sigma0 = p.disc_mass / (2.0 * std::numbers::pi * std::pow(p.r0, p.p) * I);
   const auto n = static_cast<std::size_t>(std::max(1.0, std::round(p.n_particles)));
   InitialConditions ic;
   ic.dim = 3;
@@ -45,7 +42,7 @@ InitialConditions disc_setup(const DiscParams& p, double Ms, SphOptions& o) {
             ? p.r_in * std::pow(p.r_out / p.r_in, f)
             : std::pow(std::pow(p.r_in, e) + f * (std::pow(p.r_out, e) - std::pow(p.r_in, e)),
                        1.0 / e);
-    const double ph = 2.0 * kPi * uni(rng), H = H_at(R), z = H * gauss(rng);
+    const double ph = 2.0 * std::numbers::pi * uni(rng), H = H_at(R), z = H * gauss(rng);
     const double c = cs_at(R);
     const double vphi = std::sqrt(std::max(Ms / R - c * c * (p.p + q + 1.5), 0.0));
     g.x[i] = R * std::cos(ph);
@@ -56,7 +53,7 @@ InitialConditions disc_setup(const DiscParams& p, double Ms, SphOptions& o) {
     g.m[i] = p.disc_mass / static_cast<double>(n);
     g.u[i] = 1.5 * c * c;
     const double sigma = sigma0 * std::pow(R / p.r0, -p.p);
-    rho[i] = sigma / (std::sqrt(2.0 * kPi) * H) * std::exp(-0.5 * z * z / (H * H));
+    rho[i] = sigma / (std::sqrt(2.0 * std::numbers::pi) * H) * std::exp(-0.5 * z * z / (H * H));
   }
   finish_particles(g, 3, o.eta, rho);
   // alpha_AV from alpha_SS ≈ alpha_AV <h> / (10 H), <h> the mean h of the particles within
