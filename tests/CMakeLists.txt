@@ -9,7 +9,7 @@ orbita_test_suite(sim DEPS orbita::sim)
 orbita_test_suite(cli DEPS orbita::sim)
 orbita_test_suite(maps DEPS orbita::maps)
 if(ORBITA_WITH_RENDER)
-  orbita_test_suite(render DEPS orbita::render)
+  orbita_test_suite(render DEPS orbita::render orbita::sim)
 endif()
 orbita_test_pch(sph REUSED_BY nbody gravity sim cli maps render)
 

@@ -30,13 +30,26 @@ void write_lattice_snapshots(const std::filesystem::path& dir, const RunSpec& sp
         gas.h[q] = 1.5 * d;
         gas.u[q] = 1.0;
         gas.P[q] = 2.0 / 3.0;
+        if (spec.setup != "uniform") {
+          // Scattered (deterministically) about an outflow v = 0.2 r and about P = 2/3, so that
+          // the particles of a radial profile show around its binned mean; rho stays 1.
+          const double noise = std::sin(12.9898 * double(q) + 0.5);
+          const double f = 0.2 * (1 + 0.5 * noise);
+          gas.vx[q] = f * gas.x[q], gas.vy[q] = f * gas.y[q], gas.vz[q] = f * gas.z[q];
+          gas.P[q] = 2.0 / 3.0 * (1 + 0.2 * noise);
+        }
       }
   for (int k = 0; k < spec.snapshots; ++k) {
     io::SnapshotContent s;
     s.time = 0.1 * k;
     s.index = std::size_t(k);
     s.units = units;
-    s.parameters = {{"sph.kernel", "\"cubic\""}, {"setup.type", "\"uniform\""}};
+    s.parameters = {{"sph.kernel", "\"cubic\""},
+                    {"setup.type", "\"" + spec.setup + "\""},
+                    {"eos.gamma", "1.6666666666666667"},
+                    {"setup.energy", "1.0"},
+                    {"setup.rho", "1.0"},
+                    {"setup.pressure", "1e-5"}};
     s.domain.lo = {-0.5, -0.5, -0.5}, s.domain.hi = {0.5, 0.5, 0.5};
     s.domain.periodic = {true, true, true};
     s.gas = gas.view();
@@ -94,6 +107,16 @@ void write_timeseries(const std::filesystem::path& dir, const RunSpec& spec,
 
 }  // namespace
 
+Conserved lattice_energy_row(int r) {
+  Conserved d;
+  d.time = 0.01 * r;
+  d.kinetic = 0.5 * std::sin(0.1 * r) * std::sin(0.1 * r);
+  d.thermal = 1.0 + 0.3 * std::cos(0.1 * r);
+  d.potential = -1.2 - 0.2 * std::sin(0.05 * r);
+  d.mass = 1.0;
+  return d;
+}
+
 std::filesystem::path make_run(const std::string& name, const RunSpec& spec) {
   const auto dir = std::filesystem::path(ORBITA_BINARY_DIR) / "render_test_out" / name;
   std::filesystem::remove_all(dir);
@@ -101,6 +124,11 @@ std::filesystem::path make_run(const std::string& name, const RunSpec& spec) {
   const UnitSystem units = UnitSystem::solar();
   if (spec.lattice > 0) {
     write_lattice_snapshots(dir, spec, units);
+    if (spec.energies) {
+      io::TimeseriesWriter ts(dir / "timeseries.h5", units, {}, "");
+      for (int r = 0; r < 50; ++r) ts.append(lattice_energy_row(r));
+      ts.flush();
+    }
     return dir;
   }
   const GasParticles gas = spec.gas > 0 ? gas_ball(spec.gas) : GasParticles{};

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <string>
 
+#include "orbita/core/conserved.hpp"
+
 namespace orbita::render::testing {
 
 struct RunSpec {
@@ -14,7 +16,17 @@ struct RunSpec {
   // lattice^3 gas particles on a cubic lattice (rho = 1, h = 1.5 spacing; the snapshots' /Header
   // domain is the periodic box, so the renderer knows it) and no time series.
   int lattice = 0;
+  // Lattice runs: the scene's setup.type (a centred one, e.g. "sedov", gets radial profiles; its
+  // parameters are those of scenes/sedov.toml; other than "uniform", the particles move out at
+  // v = 0.2 r and P = 2/3, each scattered by a deterministic noise of +-50 % and +-20 %), and with
+  // `energies` a time series of gas energy rows (kinetic, thermal and potential energy all
+  // varying; no orbits).
+  std::string setup = "uniform";
+  bool energies = false;
 };
+
+// The energy rows `energies` writes: row r of `rows` at time 0.01 r.
+Conserved lattice_energy_row(int r);
 
 // Creates (replacing) ORBITA_BINARY_DIR/render_test_out/NAME and returns it.
 std::filesystem::path make_run(const std::string& name, const RunSpec& spec);

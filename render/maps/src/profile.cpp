@@ -41,14 +41,18 @@ std::array<ProfilePanel, 4> profile_panels(const io::Snapshot& s) {
   for (std::size_t i = 0; i < n; ++i) x[i] = pos.values[i * pos.components];
   const auto ex = shock_tube_exact(s);
 
-  std::array<ProfilePanel, 4> panels{{{"Density", "rho", {}, {}, {}, {}},
-                                      {"Pressure", "P", {}, {}, {}, {}},
-                                      {"Velocity", "v_x", {}, {}, {}, {}},
-                                      {"Internal energy", "u", {}, {}, {}, {}}}};
+  std::array<ProfilePanel, 4> panels;
+  const char* titles[4] = {"Density", "Pressure", "Velocity", "Internal energy"};
+  const char* symbols[4] = {"rho", "P", "v_x", "u"};
   const char* names[4] = {"Density", "Pressure", "Velocities", "InternalEnergy"};
+  const std::string length = " [" + s.units.label(pos.info.dim) + "]";
   for (int q = 0; q < 4; ++q) {
+    panels[q].title = titles[q];
+    panels[q].x_label = "x" + length;
     const io::Dataset* d = s.gas.find(names[q]);
+    panels[q].y_label = symbols[q];
     if (!d) continue;  // e.g. no pressure in an isothermal run: an empty panel
+    panels[q].y_label += " [" + s.units.label(d->info.dim) + "]";
     panels[q].x = x;
     panels[q].y.resize(n);
     for (std::size_t i = 0; i < n; ++i) panels[q].y[i] = d->values[i * d->components];

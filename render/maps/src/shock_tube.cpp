@@ -1,28 +1,11 @@
 #include "orbita/maps/shock_tube.hpp"
 
-#include <exception>
-#include <string>
-
-#include "orbita/core/errors.hpp"
+#include "orbita/maps/scene_parameter.hpp"
 
 namespace orbita::maps {
-namespace {
-
-// A number of the resolved scene stored in the snapshot (every key is there, defaults filled in).
-double number_parameter(const io::Snapshot& s, const std::string& key) {
-  const std::string v = s.parameter(key);
-  if (v.empty()) throw InputError("render: the snapshot's parameters lack " + key);
-  try {
-    return std::stod(v);
-  } catch (const std::exception&) {
-    throw InputError("render: parameter " + key + " = " + v + " is not a number");
-  }
-}
-
-}  // namespace
 
 bool is_shock_tube(const io::Snapshot& s) {
-  return s.parameter("setup.type") == "\"sod\"";
+  return setup_type(s) == "sod";
 }
 
 std::optional<analysis::ExactRiemann> shock_tube_exact(const io::Snapshot& s) {

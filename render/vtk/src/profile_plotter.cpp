@@ -1,5 +1,6 @@
 // Profile plots (profile_plotter.hpp) with VTK's 2D charts: one vtkChartXY per quantity, drawn one
-// after the other in the off-screen window and tiled 2 x 2.
+// after the other in the off-screen window and tiled 2 x 2. Particles as blue dots, the exact
+// solution as a vermillion line, the binned mean as a black line over both.
 #include "profile_plotter.hpp"
 
 #include <vtkAxis.h>
@@ -22,6 +23,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "orbita/maps/profile.hpp"
@@ -44,6 +46,14 @@ vtkSmartPointer<vtkTable> make_table(const std::vector<double>& x, const std::ve
   return table;
 }
 
+// Bounds of the values drawn in a panel (particles, mean and exact line).
+std::pair<double, double> value_range(const maps::ProfilePanel& p) {
+  double lo = 1e300, hi = -1e300;
+  for (const auto* v : {&p.y, &p.mean_y, &p.ex_y})
+    for (double y : *v) lo = std::min(lo, y), hi = std::max(hi, y);
+  return {lo, hi};
+}
+
 maps::RgbImage draw_panel(OffscreenContext& ctx, const maps::ProfilePanel& p,
                           const std::string& time_label) {
   vtkRenderWindow* win = ctx.window();
@@ -55,33 +65,40 @@ maps::RgbImage draw_panel(OffscreenContext& ctx, const maps::ProfilePanel& p,
   view->GetScene()->AddItem(chart);
   chart->SetTitle(p.title + "   " + time_label);
   chart->GetTitleProperties()->SetFontSize(14);
-  chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("x");
+  chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(p.x_label);
   chart->GetAxis(vtkAxis::LEFT)->SetTitle(p.y_label);
-  chart->SetShowLegend(!p.ex_x.empty());
+  const bool mean = p.mean_x.size() >= 2, exact = p.ex_x.size() >= 2;
+  chart->SetShowLegend(mean || exact);
   // Headroom above the data for the legend (top centre), so that it hides no particles.
-  double lo = 1e300, hi = -1e300;
-  for (const auto* v : {&p.y, &p.ex_y})
-    for (double y : *v) lo = std::min(lo, y), hi = std::max(hi, y);
+  const auto [lo, hi] = value_range(p);
   const double span = hi > lo ? hi - lo : std::max(1e-12, std::abs(hi));
   vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
   left->SetBehavior(vtkAxis::FIXED);
   left->SetRange(lo - 0.05 * span, hi + 0.3 * span);
   chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::CENTER);
   chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
-  const auto particles = make_table(p.x, p.y, "SPH particles");
+  const auto particles = make_table(p.x, p.y, maps::kParticlesLegend);
   vtkPlot* dots = chart->AddPlot(vtkChart::POINTS);
   dots->SetInputData(particles, 0, 1);
   dots->SetColor(0, 114, 178, 255);  // Okabe-Ito blue, as the time-series charts
   if (auto* pts = vtkPlotPoints::SafeDownCast(dots)) {
     pts->SetMarkerStyle(vtkPlotPoints::CIRCLE);
-    pts->SetMarkerSize(3.0);
+    // Thousands of particles: smaller marks, so that the lines over them stay readable.
+    pts->SetMarkerSize(p.x.size() > 4000 ? 2.0 : 3.0);
   }
-  vtkSmartPointer<vtkTable> exact;
-  if (p.ex_x.size() >= 2) {
-    exact = make_table(p.ex_x, p.ex_y, "exact Riemann");
+  vtkSmartPointer<vtkTable> binned, analytic;
+  if (exact) {
+    analytic = make_table(p.ex_x, p.ex_y, p.exact_name);
     vtkPlot* line = chart->AddPlot(vtkChart::LINE);
-    line->SetInputData(exact, 0, 1);
+    line->SetInputData(analytic, 0, 1);
     line->SetColor(213, 94, 0, 255);  // vermillion
+    line->SetWidth(2.0);
+  }
+  if (mean) {
+    binned = make_table(p.mean_x, p.mean_y, maps::kMeanLegend);
+    vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+    line->SetInputData(binned, 0, 1);
+    line->SetColor(0, 0, 0, 255);
     line->SetWidth(2.0);
   }
   maps::RgbImage img = ctx.capture();
@@ -94,11 +111,15 @@ maps::RgbImage draw_panel(OffscreenContext& ctx, const maps::ProfilePanel& p,
 ProfilePlotter::ProfilePlotter(int panel_width, int panel_height)
     : ctx_(panel_width, panel_height) {}
 
-maps::RgbImage ProfilePlotter::draw(const io::Snapshot& s) {
-  const std::array<maps::ProfilePanel, 4> panels = maps::profile_panels(s);
+std::string time_label(const io::Snapshot& s) {
   char label[64];
   std::snprintf(label, sizeof label, "t = %.4g %s", s.units.display_time(s.time),
                 s.units.display_time_label.c_str());
+  return label;
+}
+
+maps::RgbImage ProfilePlotter::draw(const std::array<maps::ProfilePanel, 4>& panels,
+                                    const std::string& label) {
   const int w = ctx_.width(), h = ctx_.height();
   maps::RgbImage out;
   out.width = 2 * w;
@@ -113,6 +134,10 @@ maps::RgbImage ProfilePlotter::draw(const io::Snapshot& s) {
         std::copy_n(img.pixel(i, j), 3, out.pixel(ox + i, oy + j));
   }
   return out;
+}
+
+maps::RgbImage ProfilePlotter::draw(const io::Snapshot& s) {
+  return draw(maps::profile_panels(s), time_label(s));
 }
 
 }  // namespace orbita::render::detail

@@ -21,6 +21,7 @@
 #include "orbita/maps/gas_map.hpp"
 #include "orbita/maps/group_view.hpp"
 #include "orbita/maps/projected_kernel.hpp"
+#include "orbita/maps/radial_profile.hpp"
 #include "orbita/maps/run_scan.hpp"
 #include "orbita/maps/shock_tube.hpp"
 #include "orbita/maps/snapshot_check.hpp"
@@ -260,6 +261,12 @@ void RunRenderer::first_pass(std::size_t k) {
   if (s.gas.count > 0 && (profile_only_ || maps::is_shock_tube(s))) {
     if (!profiles_) profiles_.emplace(kPanelWidth, kPanelHeight);
     save(profiles_->draw(s), "profile_" + label + ".png", profile_only_);
+  }
+  // Radial profiles of centred runs (Sedov, toy star, collapses), in every mode.
+  if (s.gas.count > 0 && maps::is_centred_run(s)) {
+    if (!profiles_) profiles_.emplace(kPanelWidth, kPanelHeight);
+    save(profiles_->draw(maps::radial_profile(s), detail::time_label(s)),
+         "radial_profile_" + label + ".png");
   }
   if (profile_only_ && scan0_.has_gas) {
     // no maps and no orbit frames over gas

@@ -3,10 +3,53 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "orbita/render/image.hpp"
 
 namespace orbita::render::detail {
+
+namespace {
+
+// energy_components.png: kinetic, thermal, potential (those non-zero in some row) and total
+// energy against time, on a linear axis.
+void write_energy_components(FrameRenderer& frames, const std::vector<Conserved>& rows,
+                             const UnitSystem& units, const std::string& t_label,
+                             const std::filesystem::path& dir,
+                             std::vector<std::filesystem::path>& written) {
+  struct Component {
+    const char* name;
+    double (*of)(const Conserved&);
+  };
+  const Component components[] = {{"kinetic", [](const Conserved& c) { return c.kinetic; }},
+                                  {"thermal", [](const Conserved& c) { return c.thermal; }},
+                                  {"potential", [](const Conserved& c) { return c.potential; }},
+                                  {"total", [](const Conserved& c) { return c.total(); }}};
+  PlotSpec spec{"Energy", t_label, "energy [" + units.label(dim::energy) + "]", false, {}};
+  spec.show_legend = true;
+  for (const Component& c : components) {
+    Series s{c.name, {}, {}};
+    bool nonzero = false;
+    for (const Conserved& r : rows) {
+      s.x.push_back(units.display_time(r.time));
+      s.y.push_back(c.of(r));
+      nonzero = nonzero || s.y.back() != 0;
+    }
+    if (nonzero || std::string(c.name) == "total") spec.series.push_back(std::move(s));
+  }
+  // The y range by hand: VTK's automatic one loses lines that vary by little against their size
+  // (a circular orbit's constant energies), and the legend (top right) gets headroom above.
+  double lo = 1e300, hi = -1e300;
+  for (const Series& s : spec.series)
+    for (double y : s.y) lo = std::min(lo, y), hi = std::max(hi, y);
+  const double span = std::max(hi - lo, 1e-3 * std::max(std::abs(lo), std::abs(hi)));
+  if (span > 0) spec.y_range = {lo - 0.05 * span, hi + 0.35 * span};
+  const auto p = dir / "energy_components.png";
+  write_png(p, frames.plot(spec));
+  written.push_back(p);
+}
+
+}  // namespace
 
 void write_run_plots(FrameRenderer& frames, const io::Timeseries& ts, const UnitSystem& units,
                      const std::filesystem::path& dir,
@@ -27,6 +70,7 @@ void write_run_plots(FrameRenderer& frames, const io::Timeseries& ts, const Unit
     write_png(p, frames.plot(spec));
     written.push_back(p);
   }
+  if (rows.size() >= 2) write_energy_components(frames, rows, units, t_label, dir, written);
   if (rows.size() >= 2) {
     // |L - L0| / |L0| of the total angular momentum vector (|L - L0| when L0 = 0).
     const Vec3 L0 = rows[0].angular_momentum;

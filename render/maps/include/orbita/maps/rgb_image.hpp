@@ -21,4 +21,18 @@ struct RgbImage {
 // Throws InputError when the sizes differ.
 double rms_difference(const RgbImage& a, const RgbImage& b);
 
+// How two equally sized images differ, in units of the full channel range (|a - b| / 255 per
+// channel, so 0..1). Throws InputError when the sizes differ.
+struct ImageDifference {
+  double mean = 0;           // mean over pixels and channels
+  double max = 0;            // largest channel difference
+  double fraction_over = 0;  // pixels whose largest channel difference exceeds `threshold`
+};
+ImageDifference image_difference(const RgbImage& a, const RgbImage& b, double threshold = 0.1);
+
+// A picture of |a - b|: each pixel grey at its largest channel difference, black where equal and
+// white at the full range (optionally amplified by `gain`, clamped). For looking at a failed
+// comparison. Throws InputError when the sizes differ.
+RgbImage difference_image(const RgbImage& a, const RgbImage& b, double gain = 1.0);
+
 }  // namespace orbita::maps

@@ -1,6 +1,8 @@
 #pragma once
 // Line plots of time series (VTK charts), drawn off-screen by FrameRenderer::plot.
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace orbita::render {
@@ -15,6 +17,8 @@ struct PlotSpec {
   bool log_y = false;  // non-positive values are dropped from log plots
   std::vector<Series> series;
   bool show_legend = false;  // the legend is also shown whenever there is more than one series
+  // Fixed y range (lo < hi, in plotted units: log10 for log_y); automatic when not set.
+  std::optional<std::pair<double, double>> y_range = std::nullopt;
 };
 
 }  // namespace orbita::render

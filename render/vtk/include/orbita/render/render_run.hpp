@@ -8,9 +8,16 @@
 //                 and maps.pvd (map_outputs.hpp; --no-map-data: none)
 //   Sod runs (setup.type = "sod") and --mode profile: profile_NNNN.png (rho, P, v_x, u against x,
 //                 with the exact Riemann solution for Sod)
+//   centred runs (setup.type = "sedov", "toy_star", "evrard", "cloud"), in every mode:
+//                 radial_profile_NNNN.png (density, radial velocity, pressure, entropy
+//                 P / rho^gamma against the distance from the centre: particles as points, their
+//                 binned mean as a line, and the Sedov-Taylor or toy star solution as a line;
+//                 maps/radial_profile.hpp)
 //   --vtk:        vtk/gas_NNNN.vtu, vtk/points_NNNN.vtu, snapshots.pvd, orbits.vtp
 //   --movie:      movie.mp4 from the PNG frames rendered (needs the ffmpeg program)
-//   timeseries.h5 present: energy_error.png and, with orbits, eccentricity.png
+//   timeseries.h5 present: energy_components.png (kinetic, thermal, potential, total energy
+//                 against time), energy_error.png, angular_momentum_error.png (unless L is
+//                 exactly conserved) and, with orbits, eccentricity.png
 // A snapshot that cannot be read or drawn (maps::snapshot_damage) is named with the reason on
 // stderr and skipped: the others are rendered, and the summary lists it.
 #include <filesystem>
