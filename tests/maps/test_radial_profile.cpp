@@ -113,10 +113,10 @@ TEST(RadialProfile, SedovLineIsTheSedovTaylorSolution) {
   // Beyond the shock the line is the undisturbed gas at the setup's pressure: log10 of
   // 1e-5 / 1^gamma for the entropy.
   EXPECT_NEAR(p[3].ex_y.back(), -5.0, 1e-12);
-  // The entropy diverges at the centre: on its log10 axis the line keeps to within a decade (or
-  // the particles' spread) above the particles.
-  const auto [lo, hi] = std::minmax_element(p[3].y.begin(), p[3].y.end());
-  for (double y : p[3].ex_y) EXPECT_LE(y, *hi + std::max(1.0, *hi - *lo));
+  // The entropy diverges at the centre: on its log10 axis the line keeps to within a decade
+  // above the particles.
+  const double hi = *std::max_element(p[3].y.begin(), p[3].y.end());
+  for (double y : p[3].ex_y) EXPECT_LE(y, hi + 1.0);
 }
 
 // A 1D toy star snapshot at time t: n particles carrying the self-similar solution (A0 = 0.05,

@@ -302,21 +302,30 @@ Compared compare(const Map2D& sph, const Map2D& analytic) {
   return c;
 }
 
-// The comparison passes (`over` below `tol`) or, for a negative control, fails it; otherwise the
-// pair is written for a look.
-void expect_match(const std::string& name, const Compared& c, double tol) {
-  EXPECT_LT(c.d.fraction_over, tol) << name;
-  if (!(c.d.fraction_over < tol)) keep_pair(name, c.sph, c.analytic);
+// Tolerances of a comparison: the fraction of pixels off by more than 0.1 (`over`) and, when
+// below 1, the mean difference.
+struct Tolerance {
+  double over, mean = 1.0;
+};
+
+// The comparison passes both tolerances or, for a negative control, fails every one given;
+// otherwise the pair is written for a look.
+void expect_match(const std::string& name, const Compared& c, const Tolerance& tol) {
+  EXPECT_LT(c.d.fraction_over, tol.over) << name;
+  EXPECT_LT(c.d.mean, tol.mean) << name;
+  if (!(c.d.fraction_over < tol.over && c.d.mean < tol.mean)) keep_pair(name, c.sph, c.analytic);
 }
-void expect_mismatch(const std::string& name, const Compared& c, double tol) {
-  EXPECT_GT(c.d.fraction_over, tol) << name << ": the negative control passes the comparison";
-  if (!(c.d.fraction_over > tol)) keep_pair(name, c.sph, c.analytic);
+void expect_mismatch(const std::string& name, const Compared& c, const Tolerance& tol) {
+  const bool fails = c.d.fraction_over > tol.over && (tol.mean >= 1 || c.d.mean > tol.mean);
+  EXPECT_TRUE(fails) << name << ": the negative control passes a tolerance (" << c.d.fraction_over
+                     << " of the pixels off by > 0.1, mean " << c.d.mean << ")";
+  if (!fails) keep_pair(name, c.sph, c.analytic);
 }
 
-// Image metric of both physics tests: the fraction of pixels whose largest channel differs by
-// more than 0.1 of the range (`over`: 25 grey levels, about a tenth of the colour scale in
-// viridis), compared with the tolerance; also printed, the mean over pixels and channels of
-// |RGB_sph - RGB_analytic| / 255 (`mean`).
+// Image metrics of both physics tests: the fraction of pixels whose largest channel differs by
+// more than 0.1 of the range (`over`: 25 levels, about a tenth of the colour scale in viridis),
+// sensitive to where the waves are, and the mean over pixels and channels of |RGB_sph -
+// RGB_analytic| / 255 (`mean`), sensitive to amplitudes too.
 void report(const char* what, const maps::ImageDifference& d) {
   std::printf("%s: mean |dRGB| / 255 = %.4f, max %.3f, %.3f of the pixels off by > 0.1\n", what,
               d.mean, d.max, d.fraction_over);
@@ -331,11 +340,11 @@ void report(const char* what, const maps::ImageDifference& d) {
 // the tube. The exact map is the periodic tube's exact Riemann solution (maps::tube_exact:
 // interface at x = 0 and its mirror at x = +-1) at each pixel centre. Both go through the linear
 // colour scale of the exact map's range (0.125..1) and viridis. Measured: 3.6 % of the pixels
-// off by more than 0.1 (mean 0.0099: the standard run's binned L1 of 0.008 is 0.009 of the
-// colour range; the pixels that differ are those of the shock and contact, smeared over ~3 h,
-// and of the rarefaction's ends). Tolerance 6 %. Negative controls: the exact solution at
-// t = 0.12 (shock at x = 0.22 instead of 0.37; measured 40 %) and with gamma = 1.4 (8.7 %) must
-// exceed it.
+// off by more than 0.1, those of the shock and contact (smeared over ~3 h) and of the
+// rarefaction's ends; mean difference 0.0099 (the standard run's binned L1 of 0.008 is 0.009 of
+// the colour range). Tolerances 6 % and 0.015. Negative controls: the exact solution at t = 0.12
+// (shock at x = 0.22 instead of 0.37; measured 40 %, 0.068) and with gamma = 1.4 (8.7 %, 0.022)
+// must exceed both.
 TEST(PhysicsImages, SodTubeSliceIsTheExactRiemannSolution) {
   const SceneRun r = run_scene("sod", "sod", {"setup.n_particles=4000"}, 0.2);
   ASSERT_NEAR(r.last.time, 0.2, 1e-12);
@@ -348,7 +357,7 @@ TEST(PhysicsImages, SodTubeSliceIsTheExactRiemannSolution) {
     const analysis::ExactRiemann mirror(R, L, e.gamma());
     return map_like(sph, [&](double x, double) { return maps::tube_exact(e, mirror, x, t).rho; });
   };
-  constexpr double kTol = 0.06;
+  const Tolerance kTol{0.06, 0.015};
   const Compared c = compare(sph, exact_map(ex, r.last.time));
   report("Sod t = 0.2", c.d);
   const Compared early = compare(sph, exact_map(ex, 0.12));
@@ -370,10 +379,10 @@ TEST(PhysicsImages, SodTubeSliceIsTheExactRiemannSolution) {
 // linear colour scale of the analytic map's range (0..4) and viridis. SPH cannot follow the thin
 // shell of the solution at this resolution: its density peak is about half the jump of 4,
 // spread over ~2-3 h on both sides of R, and the evacuated centre keeps ~0.1-0.2 of rho0 where
-// the solution goes to 0. Measured: 16 % of the pixels off by more than 0.1 (mean 0.041), about
-// the same at 20^3 and 24^3 (17 %; the thin peak stays unresolved). Tolerance 22 %. Negative
-// control: the analytic map at 0.7 t (shock at 0.87 R, 0.055 inwards; measured 28.5 %) must
-// exceed it.
+// the solution goes to 0. Measured: 16 % of the pixels off by more than 0.1, about the same at
+// 20^3 and 24^3 (17 %; the thin peak stays unresolved). Tolerance 22 %. Negative control: the
+// analytic map at 0.7 t (shock at 0.87 R, 0.055 inwards; measured 28.5 %) must exceed it. The
+// mean difference (0.041, 0.050 for the control) tells them apart too little to be a criterion.
 TEST(PhysicsImages, SedovSliceIsTheSedovTaylorSolution) {
   const double t_end = 0.08;
   const SceneRun r = run_scene("sedov", "sedov", {"setup.n_particles=4096"}, t_end);
@@ -390,7 +399,7 @@ TEST(PhysicsImages, SedovSliceIsTheSedovTaylorSolution) {
       return st.sample(std::sqrt(x * x + y * y + w0 * w0), t).rho;
     });
   };
-  constexpr double kTol = 0.22;
+  const Tolerance kTol{0.22};
   const Compared c = compare(sph, analytic(t_end));
   report("Sedov", c.d);
   const Compared early = compare(sph, analytic(0.7 * t_end));

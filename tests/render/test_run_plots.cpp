@@ -47,20 +47,20 @@ RenderOptions quiet(int resolution = 64) {
   return o;
 }
 
-// The series colours of the time-series charts (Okabe-Ito, in series order).
+// The colours of energy_components.png (Okabe-Ito): kinetic, thermal, potential; total black.
 struct Colour {
   const char* name;
   int r, g, b;
 };
-constexpr Colour kSeries[4] = {{"blue", 0, 114, 178},
-                               {"orange", 230, 159, 0},
-                               {"green", 0, 158, 115},
-                               {"pink", 204, 121, 167}};
+constexpr Colour kComponents[3] = {{"kinetic (blue)", 0, 114, 178},
+                                   {"thermal (orange)", 230, 159, 0},
+                                   {"potential (green)", 0, 158, 115}};
 
 TEST(RunPlots, EnergyComponentsOfAGasRun) {
-  // Kinetic, thermal and potential energy all vary: four lines (with the total), each a few
-  // hundred pixels of its colour in the 800 x 500 chart (line width 2 over ~700 px; measured
-  // 900-2300); the relative error chart is still written.
+  // Kinetic, thermal and potential energy all vary: four lines, each a few hundred pixels of its
+  // colour in the 800 x 500 chart (line width 2 over ~700 px; measured 700-2300), the total in
+  // black inside the plot area (away from the axis labels and the legend); the relative error
+  // chart is still written.
   unsetenv("DISPLAY");
   testing::RunSpec spec;
   spec.snapshots = 1;
@@ -75,26 +75,29 @@ TEST(RunPlots, EnergyComponentsOfAGasRun) {
   const RgbImage img = read_png(p);
   EXPECT_EQ(img.width, 800);
   EXPECT_EQ(img.height, 500);
-  for (const Colour& c : kSeries) {
+  for (const Colour& c : kComponents) {
     const std::size_t n = count_colour(img, c.r, c.g, c.b);
     std::printf("energy_components: %zu %s pixels\n", n, c.name);
     EXPECT_GT(n, 300u) << c.name;
   }
+  const std::size_t black = count_colour(img, 0, 0, 0, 30, 120, 40, 680, 440);
+  std::printf("energy_components: %zu black pixels in the plot area\n", black);
+  EXPECT_GT(black, 300u) << "total";
 }
 
 TEST(RunPlots, EnergyComponentsOnlyWhereNonZero) {
   // The N-body fixture's rows have only a kinetic energy, nearly constant (-5e-4, varying by
-  // 2e-8): the chart holds it and the total (blue under orange: the same values), no thermal or
-  // potential line (no green or pink beyond a few anti-aliased pixels). VTK draws no line that
+  // 2e-8): the chart holds it and the total (blue over black: the same values), no thermal or
+  // potential line (no orange or green beyond a few anti-aliased pixels). VTK draws no line that
   // varies by so little against its size: the chart shows E - offset (axis title), and the line
   // is there.
   unsetenv("DISPLAY");
   const fs::path run = testing::make_run("plots_kinetic_only", {});
   render_run(run, quiet());
   const RgbImage img = read_png(run / "render" / "energy_components.png");
-  EXPECT_GT(count_colour(img, 230, 159, 0), 300u);
+  EXPECT_GT(count_colour(img, 0, 114, 178), 300u);
+  EXPECT_LT(count_colour(img, 230, 159, 0, 25), 20u);
   EXPECT_LT(count_colour(img, 0, 158, 115, 25), 20u);
-  EXPECT_LT(count_colour(img, 204, 121, 167, 25), 20u);
 }
 
 TEST(RunPlots, CentredRunGetsRadialProfiles) {

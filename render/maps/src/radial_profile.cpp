@@ -289,16 +289,15 @@ std::array<ProfilePanel, 4> radial_profile(const io::Snapshot& s, const RadialPr
 
   if (const std::optional<Analytic> a = analytic(s, setup, gamma)) {
     // Drawn over the particles' radial range. On log10 axes the line keeps to within a decade
-    // (or the particles' own spread) above the particles: the Sedov entropy diverges at the
-    // centre, and would otherwise set the axis.
+    // above the particles: the Sedov entropy diverges at the centre, and would otherwise set the
+    // axis.
     constexpr int kSamples = 1000;
     double top[4];
     for (int q = 0; q < 4; ++q) {
       const auto& y = panels[q].y;
       top[q] = 1e300;
       if (y.empty() || !log_q[q]) continue;
-      const auto [mn, mx] = std::minmax_element(y.begin(), y.end());
-      top[q] = *mx + std::max(1.0, *mx - *mn);
+      top[q] = *std::max_element(y.begin(), y.end()) + 1.0;
     }
     std::vector<double> radii;
     for (int k = 0; k <= kSamples; ++k) radii.push_back(b.hi * k / kSamples);

@@ -87,7 +87,7 @@ maps::RgbImage draw_plot(OffscreenContext& ctx, const PlotSpec& spec) {
     table->AddColumn(y);
     vtkPlot* line = chart->AddPlot(vtkChart::LINE);
     line->SetInputData(table, 0, 1);
-    const auto* c = colours[k % 8];
+    const auto* c = colours[std::size_t(s.colour >= 0 ? s.colour : int(k)) % 8];
     line->SetColor(c[0], c[1], c[2], 255);
     line->SetWidth(2.0);
     tables.push_back(table);

@@ -10,6 +10,7 @@
 #include <vtkContextView.h>
 #include <vtkDoubleArray.h>
 #include <vtkNew.h>
+#include <vtkPen.h>
 #include <vtkPlot.h>
 #include <vtkPlotPoints.h>
 #include <vtkRenderWindow.h>
@@ -71,7 +72,10 @@ maps::RgbImage draw_panel(OffscreenContext& ctx, const maps::ProfilePanel& p,
   chart->SetShowLegend(mean || exact);
   // Headroom above the data for the legend (top centre), so that it hides no particles.
   const auto [lo, hi] = value_range(p);
-  const double span = hi > lo ? hi - lo : std::max(1e-12, std::abs(hi));
+  // A flat panel (the toy star's entropy K, to rounding; v_r = 0 at rest) gets a range of 20 % of
+  // its value (or 1 about 0), not one whose ticks all read the same.
+  const double size = std::max(std::abs(lo), std::abs(hi));
+  const double span = hi - lo > 1e-6 * size ? hi - lo : (size > 0 ? 0.2 * size : 1.0);
   vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
   left->SetBehavior(vtkAxis::FIXED);
   left->SetRange(lo - 0.05 * span, hi + 0.3 * span);
@@ -98,8 +102,10 @@ maps::RgbImage draw_panel(OffscreenContext& ctx, const maps::ProfilePanel& p,
     binned = make_table(p.mean_x, p.mean_y, maps::kMeanLegend);
     vtkPlot* line = chart->AddPlot(vtkChart::LINE);
     line->SetInputData(binned, 0, 1);
+    // Dashed, so that the particles under it still show.
     line->SetColor(0, 0, 0, 255);
     line->SetWidth(2.0);
+    line->GetPen()->SetLineType(vtkPen::DASH_LINE);
   }
   maps::RgbImage img = ctx.capture();
   win->GetRenderers()->RemoveAllItems();

@@ -17,18 +17,21 @@ void write_energy_components(FrameRenderer& frames, const std::vector<Conserved>
                              const UnitSystem& units, const std::string& t_label,
                              const std::filesystem::path& dir,
                              std::vector<std::filesystem::path>& written) {
+  // Each component keeps its colour whichever are drawn; the total (black) goes first, under
+  // the component it equals when there is only one.
   struct Component {
     const char* name;
+    int colour;
     double (*of)(const Conserved&);
   };
-  const Component components[] = {{"kinetic", [](const Conserved& c) { return c.kinetic; }},
-                                  {"thermal", [](const Conserved& c) { return c.thermal; }},
-                                  {"potential", [](const Conserved& c) { return c.potential; }},
-                                  {"total", [](const Conserved& c) { return c.total(); }}};
+  const Component components[] = {{"total", 7, [](const Conserved& c) { return c.total(); }},
+                                  {"kinetic", 0, [](const Conserved& c) { return c.kinetic; }},
+                                  {"thermal", 1, [](const Conserved& c) { return c.thermal; }},
+                                  {"potential", 2, [](const Conserved& c) { return c.potential; }}};
   PlotSpec spec{"Energy", t_label, "energy [" + units.label(dim::energy) + "]", false, {}};
   spec.show_legend = true;
   for (const Component& c : components) {
-    Series s{c.name, {}, {}};
+    Series s{c.name, {}, {}, c.colour};
     bool nonzero = false;
     for (const Conserved& r : rows) {
       s.x.push_back(units.display_time(r.time));

@@ -10,6 +10,9 @@ namespace orbita::render {
 struct Series {
   std::string name;
   std::vector<double> x, y;
+  // Colour: index into the charts' palette (Okabe-Ito blue, orange, green, pink, vermillion, sky
+  // blue, yellow, black); -1: the series' position in the plot.
+  int colour = -1;
 };
 
 struct PlotSpec {
