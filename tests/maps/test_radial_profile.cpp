@@ -110,6 +110,11 @@ TEST(RadialProfile, SedovLineIsTheSedovTaylorSolution) {
     peak = std::max(peak, p[0].ex_y[k]);
   }
   EXPECT_NEAR(peak, 4.0, 0.05);  // (gamma + 1) / (gamma - 1) behind the shock
+  // A scene without the setup's energy (an older run): no line, the profile still drawn.
+  io::Snapshot old = s;
+  old.parameters.erase("setup.energy");
+  EXPECT_TRUE(radial_profile(old)[0].ex_x.empty());
+  EXPECT_FALSE(radial_profile(old)[0].mean_x.empty());
   // Beyond the shock the line is the undisturbed gas at the setup's pressure: log10 of
   // 1e-5 / 1^gamma for the entropy.
   EXPECT_NEAR(p[3].ex_y.back(), -5.0, 1e-12);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <initializer_list>
 #include <memory>
 #include <string>
 #include <vector>
@@ -134,15 +135,21 @@ Values particle_values(const io::Snapshot& s, const ProfileCentre& c, double gam
   return v;
 }
 
-// The analytic state (rho, v_r, P) at radius r, when the run has one.
 struct Analytic {
   std::string name;
   std::function<analysis::Primitive(double)> at;
   double edge = 0;  // a jump (the shock) or kink (the star's surface), sampled on both sides
 };
 
+// The analytic state (rho, v_r, P) at radius r, when the run has one and its scene holds every
+// parameter it needs (snapshots of older runs may lack some: then no line).
 std::optional<Analytic> analytic(const io::Snapshot& s, Setup setup, double gamma) {
-  if (setup == Setup::sedov && s.time > 0) {
+  auto has = [&s](std::initializer_list<const char*> keys) {
+    for (const char* k : keys)
+      if (s.parameter(k).empty()) return false;
+    return true;
+  };
+  if (setup == Setup::sedov && s.time > 0 && has({"setup.pressure", "setup.energy", "setup.rho"})) {
     const double P0 = number_parameter(s, "setup.pressure");
     const auto st = std::make_shared<analysis::SedovTaylor>(
         gamma, 3, number_parameter(s, "setup.energy"), number_parameter(s, "setup.rho"));
@@ -156,7 +163,8 @@ std::optional<Analytic> analytic(const io::Snapshot& s, Setup setup, double gamm
                     },
                     st->shock_radius(t)};
   }
-  if (setup == Setup::toy_star) {
+  if (setup == Setup::toy_star &&
+      has({"eos.K", "setup.amplitude", "external.nu", "setup.radius"})) {
     // The self-similar solution holds for P = K rho^2 (gamma = 2) only.
     if (std::abs(gamma - 2) > 1e-12 || s.parameter("eos.type") != "\"polytropic\"")
       return std::nullopt;

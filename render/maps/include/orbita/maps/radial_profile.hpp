@@ -37,8 +37,9 @@ struct RadialProfileOptions {
 // and entropy are shown as log10 (said in the labels), in logarithmic radial bins; the other runs
 // are linear but for the entropy of sedov (ambient 1e-5 against O(1) behind the shock). The
 // binned mean is the mean of the particles' values in each bin (before any log10); the analytic
-// lines cover [0, the largest radius]. Throws InputError when the run is not centred, or the
-// gas has no Coordinates / Density, or a parameter the analytic solution needs is missing.
+// lines cover [0, the largest radius] (none when the scene lacks a parameter they need). Throws
+// InputError when the run is not centred, or the gas has no Coordinates / Density, or a
+// parameter is not a number.
 std::array<ProfilePanel, 4> radial_profile(const io::Snapshot& s,
                                            const RadialProfileOptions& o = {});
 
