@@ -57,6 +57,12 @@ void keep_pair(const std::string& name, const RgbImage& sph, const RgbImage& ana
   std::printf("%s: images written to %s\n", name.c_str(), kOut.c_str());
 }
 
+// Removes what keep_pair wrote for NAME in an earlier, failed run of the test.
+void drop_pair(const std::string& name) {
+  for (const char* part : {"_sph.png", "_analytic.png", "_difference.png"})
+    fs::remove(kOut / (name + part));
+}
+
 // A map on the pixels of `like`, with value f(x, y) at each pixel centre.
 Map2D map_like(const Map2D& like, const std::function<double(double, double)>& f) {
   Map2D m = like;
@@ -207,10 +213,12 @@ TEST(PhysicsImages, SingleParticleColumnIsTheProjectedKernel) {
     EXPECT_LT(py.max_peak, kTolPyramid) << "h = " << h;
     for (const ColumnError& e : {d_wider, d_other}) EXPECT_GT(e.max_rel, 10 * kTolDirect);
     for (const ColumnError& e : {p_wider, p_other}) EXPECT_GT(e.max_peak, 10 * kTolPyramid);
+    char name[64];
+    std::snprintf(name, sizeof name, "single_particle_h%.2f", h);
+    drop_pair(std::string(name) + "_direct");
+    drop_pair(std::string(name) + "_pyramid");
     if (!(d.max_rel < kTolDirect) || !(py.max_peak < kTolPyramid)) {
       const maps::ColourScale scale = maps::auto_scale(ref.v, true);
-      char name[64];
-      std::snprintf(name, sizeof name, "single_particle_h%.2f", h);
       const bool pyr = !(py.max_peak < kTolPyramid);
       keep_pair(std::string(name) + (pyr ? "_pyramid" : "_direct"),
                 maps::colourise(pyr ? pyramid : direct, scale, maps::ColourMap::viridis),
@@ -313,13 +321,19 @@ struct Tolerance {
 void expect_match(const std::string& name, const Compared& c, const Tolerance& tol) {
   EXPECT_LT(c.d.fraction_over, tol.over) << name;
   EXPECT_LT(c.d.mean, tol.mean) << name;
-  if (!(c.d.fraction_over < tol.over && c.d.mean < tol.mean)) keep_pair(name, c.sph, c.analytic);
+  if (!(c.d.fraction_over < tol.over && c.d.mean < tol.mean))
+    keep_pair(name, c.sph, c.analytic);
+  else
+    drop_pair(name);
 }
 void expect_mismatch(const std::string& name, const Compared& c, const Tolerance& tol) {
   const bool fails = c.d.fraction_over > tol.over && (tol.mean >= 1 || c.d.mean > tol.mean);
   EXPECT_TRUE(fails) << name << ": the negative control passes a tolerance (" << c.d.fraction_over
                      << " of the pixels off by > 0.1, mean " << c.d.mean << ")";
-  if (!fails) keep_pair(name, c.sph, c.analytic);
+  if (!fails)
+    keep_pair(name, c.sph, c.analytic);
+  else
+    drop_pair(name);
 }
 
 // Image metrics of both physics tests: the fraction of pixels whose largest channel differs by
