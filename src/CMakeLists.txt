@@ -1,5 +1,5 @@
 # Components, dependencies pointing one way: core <- kernels, analysis, io, nbody <- sph, gravity
-# <- sim <- app.
+# <- sim <- compare (with render/maps, and render/vtk when built) <- app.
 orbita_component(core DEPS Eigen3::Eigen fmt::fmt toml11::toml11)
 orbita_component(io DEPS orbita::core PRIVATE_DEPS hdf5::hdf5)
 orbita_component(nbody DEPS orbita::core OpenMP::OpenMP_CXX)
@@ -8,3 +8,10 @@ orbita_component(analysis DEPS orbita::core)
 orbita_component(sph DEPS orbita::core orbita::kernels OpenMP::OpenMP_CXX)
 orbita_component(gravity DEPS orbita::core orbita::kernels OpenMP::OpenMP_CXX)
 orbita_component(sim DEPS orbita::io orbita::nbody orbita::sph orbita::gravity)
+# `orbita compare`: runs variants of a scene and writes one report. Its pictures need orbita::render
+# (plots.cpp draws none without it); render/ is added after src/, the names resolve at generation.
+orbita_component(compare DEPS orbita::sim orbita::analysis orbita::maps)
+if(ORBITA_WITH_RENDER)
+  target_link_libraries(orbita_compare PRIVATE orbita::render)
+  target_compile_definitions(orbita_compare PRIVATE ORBITA_HAVE_RENDER=1)
+endif()

@@ -8,10 +8,11 @@ orbita_test_suite(gravity DEPS orbita::gravity orbita::test_support)
 orbita_test_suite(sim DEPS orbita::sim)
 orbita_test_suite(cli DEPS orbita::sim)
 orbita_test_suite(maps DEPS orbita::maps)
+orbita_test_suite(compare DEPS orbita::sim orbita::analysis)
 if(ORBITA_WITH_RENDER)
   orbita_test_suite(render DEPS orbita::render)
 endif()
-orbita_test_pch(sph REUSED_BY nbody gravity sim cli maps render)
+orbita_test_pch(sph REUSED_BY nbody gravity sim cli maps render compare)
 
 # The CLI tests run the orbita executable as a user would.
 if(TARGET test_cli)
@@ -19,6 +20,14 @@ if(TARGET test_cli)
   if(ORBITA_WITH_RENDER)
     target_compile_definitions(test_cli PRIVATE ORBITA_HAVE_RENDER=1)
     target_link_libraries(test_cli PRIVATE orbita::render)
+  endif()
+endif()
+
+# `orbita compare` runs the orbita executable too.
+if(TARGET test_compare)
+  add_dependencies(test_compare orbita)
+  if(ORBITA_WITH_RENDER)
+    target_compile_definitions(test_compare PRIVATE ORBITA_HAVE_RENDER=1)
   endif()
 endif()
 

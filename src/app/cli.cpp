@@ -101,6 +101,25 @@ int cli_main(int argc, char** argv) {
       "seal", "Accept snapshots edited on purpose (h5py...): re-seal them as they are now");
   seal_cmd->add_option("files", seal_files, "Snapshot, checkpoint or map files")->required();
 
+  CompareArgs compare;
+  auto* compare_cmd = app.add_subcommand(
+      "compare", "Run a scene with each variation and write one report (report.html, report.md)");
+  compare_cmd->add_option("scene", compare.scene, "Scene file (TOML)")->required();
+  compare_cmd
+      ->add_option("--vary", compare.vary,
+                   "One axis of variation: --vary sph.kernel=cubic,wendland_c4; several form the "
+                   "product (default: the lecture's comparisons for the scene)")
+      ->allow_extra_args(false);
+  compare_cmd->add_option(
+      "--out", compare.out,
+      "Report and run directories (default: the scene's output.dir + _compare)");
+  compare_cmd->add_option("--set", compare.sets, "Override a scene key in every variant")
+      ->allow_extra_args(false);
+  compare_cmd
+      ->add_option("--threads", compare.threads,
+                   "OpenMP threads of each run (default: the cores shared by the runs at once)")
+      ->check(CLI::PositiveNumber);
+
   RenderArgs render;
   auto* render_cmd = app.add_subcommand("render", "Render a run: PNGs, ParaView files, movies");
   add_render_options(*render_cmd, render);
@@ -128,6 +147,10 @@ int cli_main(int argc, char** argv) {
     if (*info_cmd) return info_command(info_file);
     if (*seal_cmd) return seal_command(seal_files);
     if (*render_cmd) return render_command(render);
+    if (*compare_cmd) {
+      for (int i = 0; i < argc; ++i) compare.command += (i ? " " : "") + shell_word(argv[i]);
+      return compare_command(compare);
+    }
   } catch (const orbita::sim::Interrupted& e) {
     fmt::print(stderr, "\norbita: {}\norbita: continue with: {}\n", e.what(), resume_command(run));
     return kExitOk;

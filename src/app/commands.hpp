@@ -25,6 +25,17 @@ int check_command(const CheckArgs& a);
 
 int info_command(const std::filesystem::path& file);
 
+// `orbita compare SCENE [--vary key=v1,v2]... [--out DIR] [--set k=v]... [--threads N]`.
+struct CompareArgs {
+  std::filesystem::path scene;
+  std::vector<std::string> vary;
+  std::filesystem::path out;
+  std::vector<std::string> sets;
+  int threads = 0;
+  std::string command;  // the command line as typed, for the report
+};
+int compare_command(const CompareArgs& a);
+
 // `orbita seal FILE...`: re-seals Orbita files that were edited on purpose (io/seal.hpp).
 int seal_command(const std::vector<std::filesystem::path>& files);
 

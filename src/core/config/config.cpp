@@ -144,9 +144,14 @@ void Config::set(std::string_view assignment) {
   for (const auto& p : parts)
     if (p.empty()) throw ConfigError(origin, key, "empty component in dotted key");
 
+  // "key=" (nothing after '=') removes the key: the scene then reads its default, or does not
+  // have the key at all (e.g. a key that only one integrator accepts, when another is chosen).
+  // An empty string value is written as key="".
+  const bool remove = value.find_first_not_of(' ') == std::string::npos;
   toml::value* cur = &state_->doc;
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
     const auto& p = parts[i];
+    if (remove && cur->is_table() && !cur->as_table().count(p)) return;  // nothing to remove
     if (cur->is_array()) {
       const bool digits = p.find_first_not_of("0123456789") == std::string::npos;
       if (!digits || std::stoul(p) >= cur->as_array().size())
@@ -163,6 +168,10 @@ void Config::set(std::string_view assignment) {
     }
   }
   if (!cur->is_table()) throw ConfigError(origin, key, "parent is not a table");
+  if (remove) {
+    cur->as_table().erase(parts.back());
+    return;
+  }
   cur->as_table()[parts.back()] = parse_override_value(value, origin);
 }
 

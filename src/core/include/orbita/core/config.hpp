@@ -51,7 +51,8 @@ class Config {
   static Config parse(const std::string& text, const std::string& name);
 
   // Applies "dotted.key=value" (value parsed as TOML, else taken as a string). Array elements are
-  // addressed by index: "bodies.1.mass=0.001". Throws ConfigError on a malformed assignment.
+  // addressed by index: "bodies.1.mass=0.001". "key=" with nothing after '=' removes the key
+  // (absent: nothing happens). Throws ConfigError on a malformed assignment.
   void set(std::string_view assignment);
 
   Section root();

@@ -1,0 +1,43 @@
+#pragma once
+// Runs the variants as `orbita run` child processes (fork + exec of the orbita executable: the
+// OpenMP runtime of the parent, which loaded the scenes, does not survive a fork without exec),
+// several at once, each with its share of the cores, output and log in DIR/<variant>/.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace orbita::compare {
+
+struct RunRequest {
+  std::string name;                    // run directory DIR/<name>
+  std::vector<std::string> overrides;  // --set list
+};
+
+struct RunOutcome {
+  bool ok = false;
+  int exit_code = -1;
+  std::string message;      // the run's last log line when it failed
+  double wall_seconds = 0;  // of the child process (scene setup included)
+};
+
+// How many runs at once, and the threads of each.
+struct Parallelism {
+  int at_once = 1, threads_each = 1;
+};
+
+// `threads` > 0 (--threads): each run gets that many, and max(1, cores / threads) run at once;
+// else min(runs, cores) at once, each with max(1, cores / at_once) threads.
+Parallelism plan(int runs, int threads, int cores);
+
+// Runs every request with `exe run SCENE --out DIR/<name> --threads T --set ...`, stdout and
+// stderr in DIR/<name>/run.log, and writes DIR/<name>/compare_run.toml (status, exit code, wall
+// time, message, overrides). A failed run is an outcome, not an exception; FileError when a
+// directory cannot be made or a process cannot be started.
+std::vector<RunOutcome> run_all(const std::filesystem::path& exe,
+                                const std::filesystem::path& scene,
+                                const std::vector<RunRequest>& requests,
+                                const std::filesystem::path& out_dir, Parallelism p,
+                                std::FILE* log);
+
+}  // namespace orbita::compare
