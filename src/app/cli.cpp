@@ -119,6 +119,11 @@ int cli_main(int argc, char** argv) {
       ->add_option("--threads", compare.threads,
                    "OpenMP threads of each run (default: the cores shared by the runs at once)")
       ->check(CLI::PositiveNumber);
+  compare_cmd
+      ->add_option("--timeout", compare.timeout,
+                   "Seconds of wall time per run before it is stopped (its state saved, its row "
+                   "marked); 0 = no limit (default 600)")
+      ->check(CLI::NonNegativeNumber);
 
   RenderArgs render;
   auto* render_cmd = app.add_subcommand("render", "Render a run: PNGs, ParaView files, movies");

@@ -32,6 +32,7 @@ struct CompareArgs {
   std::filesystem::path out;
   std::vector<std::string> sets;
   int threads = 0;
+  double timeout = 600;
   std::string command;  // the command line as typed, for the report
 };
 int compare_command(const CompareArgs& a);

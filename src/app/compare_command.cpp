@@ -11,6 +11,7 @@ int compare_command(const CompareArgs& a) {
   o.out = a.out;
   o.sets = a.sets;
   o.threads = a.threads;
+  o.timeout = a.timeout;
   // The runs are `orbita run` processes of this executable.
   o.exe = "/proc/self/exe";
   o.command = a.command;

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <thread>
 
 #include "orbita/compare/defaults.hpp"
@@ -106,7 +108,8 @@ CompareResult run_compare(const CompareOptions& o) {
     which.push_back(i);
   }
   const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  const Parallelism par = plan(static_cast<int>(requests.size()), o.threads, cores);
+  Parallelism par = plan(static_cast<int>(requests.size()), o.threads, cores);
+  par.timeout = o.timeout;
   if (o.log)
     fmt::print(o.log, "orbita compare: {} variants of {}, {} at a time, {} threads each -> {}\n",
                requests.size(), o.scene.string(), par.at_once, par.threads_each,
@@ -146,14 +149,26 @@ CompareResult run_compare(const CompareOptions& o) {
   }
   write_sentences(rep.rows);
   bool any_solution = false;
-  std::vector<PlotRun> plot_runs;
+  double t_last = 0;
+  for (const Row& row : rep.rows)
+    if (row.measures) t_last = std::max(t_last, row.measures->t_final);
+  // Profiles and maps at one time: the runs that reached the last time (not those stopped early).
+  std::vector<PlotRun> plot_runs, map_runs;
   std::vector<ProfileRun> profile_runs;
   for (const Row& row : rep.rows)
     if (row.measures) {
       const std::string label = row.variant.base ? "base" : row.variant.name;
       plot_runs.push_back({label, result.dir / row.variant.name, &*row.measures});
-      profile_runs.push_back({label, row.measures->last_snapshot});
       any_solution = any_solution || row.measures->solution != Solution::none;
+      if (std::abs(row.measures->t_final - t_last) <= 1e-9 * std::max(1.0, std::abs(t_last))) {
+        map_runs.push_back(plot_runs.back());
+        profile_runs.push_back({label, row.measures->last_snapshot});
+      } else {
+        rep.notes.push_back(fmt::format(
+            "{} is not in the profiles and maps: its last snapshot is at t = {:.6g}, the others' "
+            "at t = {:.6g}.",
+            label, row.measures->t_final, t_last));
+      }
     }
   rep.solution_note = solution_note(kind, "\"" + base_setup + "\"", any_solution);
   std::vector<ProfileChart> profiles;
@@ -162,7 +177,7 @@ CompareResult run_compare(const CompareOptions& o) {
   } catch (const Error& e) {
     rep.notes.push_back(std::string("No profiles: ") + e.what());
   }
-  rep.figures = draw_figures(plot_runs, profiles, result.dir, rep.notes);
+  rep.figures = draw_figures(plot_runs, map_runs, profiles, result.dir, rep.notes);
   write_toml(rep, result.dir / "report.toml");
   write_markdown(rep, result.dir / "report.md");
   write_html(rep, result.dir / "report.html");

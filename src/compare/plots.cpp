@@ -26,8 +26,9 @@ bool pictures_available() {
   return false;
 }
 
-std::vector<Figure> draw_figures(const std::vector<PlotRun>&, const std::vector<ProfileChart>&,
-                                 const std::filesystem::path&, std::vector<std::string>& notes) {
+std::vector<Figure> draw_figures(const std::vector<PlotRun>&, const std::vector<PlotRun>&,
+                                 const std::vector<ProfileChart>&, const std::filesystem::path&,
+                                 std::vector<std::string>& notes) {
   notes.push_back(
       "No pictures: this orbita was built without the render module (ORBITA_WITH_RENDER=OFF); "
       "the energy chart, the profiles and the maps need it.");
@@ -134,6 +135,7 @@ bool pictures_available() {
 }
 
 std::vector<Figure> draw_figures(const std::vector<PlotRun>& runs,
+                                 const std::vector<PlotRun>& map_runs,
                                  const std::vector<ProfileChart>& profiles,
                                  const std::filesystem::path& dir,
                                  std::vector<std::string>& notes) {
@@ -160,7 +162,18 @@ std::vector<Figure> draw_figures(const std::vector<PlotRun>& runs,
       p.x_label = c.x_label;
       p.y_label = c.y_label;
       p.show_legend = true;
-      for (const Curve& cv : c.curves) p.series.push_back({cv.name, cv.x, cv.y});
+      // Colours follow the series index: every run keeps its colour of the energy chart (runs
+      // not in the profiles get an empty series, which is not drawn) and the exact solution is
+      // black, the palette's eighth colour.
+      for (const PlotRun& r : runs) {
+        render::Series se;
+        se.name = r.name;
+        for (const Curve& cv : c.curves)
+          if (cv.name == r.name) se.x = cv.x, se.y = cv.y;
+        p.series.push_back(std::move(se));
+      }
+      while (p.series.size() % 8 != 7) p.series.push_back({});
+      p.series.push_back({c.curves.back().name, c.curves.back().x, c.curves.back().y});
       const std::string file = "profile_" + std::to_string(k) + ".png";
       render::write_png(dir / file, charts.plot(p));
       figs.push_back({c.quantity + " profile", file,
@@ -173,7 +186,7 @@ std::vector<Figure> draw_figures(const std::vector<PlotRun>& runs,
     notes.push_back(std::string("Charts not drawn: ") + ex.what());
   }
   try {
-    draw_maps(runs, dir, figs, notes);
+    draw_maps(map_runs, dir, figs, notes);
   } catch (const std::exception& ex) {
     notes.push_back(std::string("Maps not drawn: ") + ex.what());
   }

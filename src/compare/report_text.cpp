@@ -15,7 +15,7 @@ std::string row_status(const Row& r) {
   if (!r.variant.skipped.empty()) return "skipped";
   if (!r.run.ok) return "failed";
   if (!r.measures) return "unreadable";
-  return "ok";
+  return r.run.stopped ? "stopped (time limit)" : "ok";
 }
 
 namespace {

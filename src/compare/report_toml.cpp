@@ -16,8 +16,9 @@ void write_toml(const Report& r, const std::filesystem::path& path) {
   for (const Row& row : r.rows) {
     f << "\n[[variant]]\nname = " << toml_string(row.variant.name)
       << "\nbase = " << (row.variant.base ? "true" : "false")
-      << "\nreference = " << toml_string(row.variant.reference)
-      << "\nstatus = " << toml_string(row_status(row)) << "\nmessage = "
+      << "\nreference = " << toml_string(row.variant.reference) << "\nstatus = "
+      << toml_string(row_status(row) == "stopped (time limit)" ? "stopped" : row_status(row))
+      << "\nmessage = "
       << toml_string(!row.variant.skipped.empty() ? row.variant.skipped
                      : row.measures               ? std::string()
                                                   : row.problem)

@@ -8,10 +8,12 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstring>
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <thread>
 
 #include "orbita/compare/toml_text.hpp"
 #include "orbita/core/errors.hpp"
@@ -36,7 +38,7 @@ void write_run_toml(const std::filesystem::path& dir, const RunRequest& r, const
   std::ofstream f(dir / "compare_run.toml");
   f << "# Written by orbita compare after the run of this directory.\n";
   f << "name = " << toml_string(r.name) << "\n";
-  f << "status = " << toml_string(o.ok ? "ok" : "failed") << "\n";
+  f << "status = " << toml_string(!o.ok ? "failed" : o.stopped ? "stopped" : "ok") << "\n";
   f << "exit_code = " << o.exit_code << "\n";
   f << "wall_seconds = " << toml_number(o.wall_seconds) << "\n";
   f << "threads = " << threads << "\n";
@@ -50,7 +52,10 @@ void write_run_toml(const std::filesystem::path& dir, const RunRequest& r, const
 struct Child {
   std::size_t index;
   Clock::time_point start;
+  bool terminated = false, killed = false;
 };
+
+constexpr double kKillGrace = 30;  // seconds after SIGTERM
 
 }  // namespace
 
@@ -113,21 +118,40 @@ std::vector<RunOutcome> run_all(const std::filesystem::path& exe,
       ::_exit(127);
     }
     ::close(fd);
-    running[pid] = {i, Clock::now()};
+    running[pid] = {i, Clock::now(), false, false};
     if (log) fmt::print(log, "orbita compare: started {} ({} threads)\n", r.name, p.threads_each);
   };
   while (next < requests.size() || !running.empty()) {
     while (next < requests.size() && static_cast<int>(running.size()) < p.at_once)
       start_one(next++);
     int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, 0);
+    const pid_t pid = ::waitpid(-1, &status, WNOHANG);
     if (pid < 0) {
       if (errno == EINTR) continue;
       throw RunError(std::string("compare: waitpid: ") + std::strerror(errno));
     }
+    if (pid == 0) {
+      // None has ended: enforce the time limit, then look again shortly.
+      for (auto& [cpid, c] : running) {
+        const double age = std::chrono::duration<double>(Clock::now() - c.start).count();
+        if (p.timeout > 0 && age > p.timeout && !c.terminated) {
+          ::kill(cpid, SIGTERM);
+          c.terminated = true;
+          if (log)
+            fmt::print(log, "orbita compare: {} stopped by the time limit ({:.0f} s)\n",
+                       requests[c.index].name, p.timeout);
+        } else if (c.terminated && !c.killed && age > p.timeout + kKillGrace) {
+          ::kill(cpid, SIGKILL);
+          c.killed = true;
+        }
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      continue;
+    }
     const auto it = running.find(pid);
     if (it == running.end()) continue;  // not one of ours
     const std::size_t i = it->second.index;
+    const bool terminated = it->second.terminated;
     RunOutcome& o = out[i];
     o.wall_seconds = std::chrono::duration<double>(Clock::now() - it->second.start).count();
     running.erase(it);
@@ -140,11 +164,16 @@ std::vector<RunOutcome> run_all(const std::filesystem::path& exe,
       o.exit_code = 128 + WTERMSIG(status);
       o.message = std::string("killed by signal ") + std::to_string(WTERMSIG(status));
     }
+    if (terminated) {
+      o.stopped = true;
+      if (o.ok) o.message = fmt::format("stopped by the time limit ({:.0f} s)", p.timeout);
+    }
     if (!o.ok && o.message.empty()) o.message = last_line(dir / "run.log");
     write_run_toml(dir, requests[i], o, p.threads_each);
     if (log)
       fmt::print(log, "orbita compare: {} {} in {:.2f} s{}\n", requests[i].name,
-                 o.ok ? "finished" : "FAILED", o.wall_seconds, o.ok ? "" : ": " + o.message);
+                 o.ok ? "finished" : "FAILED", o.wall_seconds,
+                 o.message.empty() ? "" : ": " + o.message);
   }
   return out;
 }

@@ -27,6 +27,7 @@ std::string ratio_phrase(double a, double b) {
   if (b == 0) return "above (the other is 0)";
   if (a == 0) return "below (it is 0)";
   const double r = a / b;
+  if (r > 0.995 && r < 1.005) return "within 0.5 % of";
   if (r >= 1) return fmt::format("{:.3g}x", r);
   return fmt::format("1/{:.3g} of", 1 / r);
 }
@@ -52,6 +53,12 @@ void fill_sentences(std::vector<Row>& rows) {
       continue;
     }
     const Measures& m = *r.measures;
+    const std::string stopped =
+        r.run.stopped ? fmt::format(
+                            "Stopped by the time limit at t = {:.6g}: its numbers cover "
+                            "0 <= t <= {:.6g}. ",
+                            m.t_final, m.t_final)
+                      : std::string();
     const Row* ref = nullptr;
     for (const Row& o : rows)
       if (o.variant.name == r.variant.reference && o.measures) ref = &o;
@@ -59,12 +66,13 @@ void fill_sentences(std::vector<Row>& rows) {
     if (!ref) {
       s = fmt::format("{}: max energy error {}, final {}, after {} steps in {:.2f} s{}.", label(r),
                       sci(m.energy_max), sci(m.energy_final), m.steps, r.run.wall_seconds,
-                      m.solution != Solution::none
-                          ? fmt::format(", analytic error {}", sci(m.analytic_error))
-                          : std::string());
+                      m.solution == Solution::none ? std::string()
+                      : m.solution == Solution::kepler
+                          ? fmt::format(", Kepler position error {}", sci(m.analytic_error))
+                          : fmt::format(", L1 density error {}", sci(m.analytic_error)));
       if (!r.variant.reference.empty())
         s += " Its reference row (" + r.variant.reference + ") has no numbers.";
-      r.sentence = s;
+      r.sentence = stopped + s;
       continue;
     }
     const Measures& q = *ref->measures;
@@ -80,7 +88,7 @@ void fill_sentences(std::vector<Row>& rows) {
       s += "; its " + compare_clause("momentum error", m.momentum, q.momentum, rl);
     s += fmt::format("; it took {:.2f} s and {} steps against {:.2f} s and {} steps.",
                      r.run.wall_seconds, m.steps, ref->run.wall_seconds, q.steps);
-    r.sentence = s;
+    r.sentence = stopped + s;
   }
 }
 

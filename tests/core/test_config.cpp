@@ -208,6 +208,20 @@ TEST(Config, OverridesReplaceAndAddKeys) {
   EXPECT_EQ(root.section("output").string("dir"), "out/x");
 }
 
+// "key=" removes the key: the default is read, and a key the scene would refuse is gone.
+TEST(Config, EmptyOverrideRemovesTheKey) {
+  Config c = Config::parse(kScene, "s.toml");
+  c.set("run.t_end=");
+  c.set("nbody.no_such_key=");  // absent: nothing happens
+  c.set("missing_table.key=");  // no table is made for it
+  c.set("output.dir=\"\"");     // an empty string is written as a TOML literal
+  auto root = c.root();
+  EXPECT_FALSE(root.section("run").has("t_end"));
+  EXPECT_DOUBLE_EQ(root.section("run").number("t_end", 7.0), 7.0);
+  EXPECT_FALSE(root.has("missing_table"));
+  EXPECT_EQ(root.section("output").string("dir"), "");
+}
+
 TEST(Config, BadOverridesAreErrors) {
   Config c = Config::parse(kScene, "s.toml");
   EXPECT_THROW(c.set("no_equals_sign"), ConfigError);

@@ -19,6 +19,7 @@ struct CompareOptions {
   std::filesystem::path out;      // default: the scene's output.dir + "_compare"
   std::vector<std::string> sets;
   int threads = 0;            // per run; 0 = share the cores
+  double timeout = 600;       // seconds of wall time per run before it is stopped; 0 = none
   std::filesystem::path exe;  // the orbita executable the runs are started with
   std::string command;        // the command line, for the report
   std::FILE* log = stderr;

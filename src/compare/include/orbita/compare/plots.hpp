@@ -23,8 +23,10 @@ struct PlotRun {
 // Whether this build draws pictures.
 bool pictures_available();
 
-// Writes the PNGs into `dir` and returns them as figures; what could not be drawn goes to `notes`.
+// Writes the PNGs into `dir` and returns them as figures: the energy chart of `runs`, the maps of
+// `map_runs` (those at the same time); what could not be drawn goes to `notes`.
 std::vector<Figure> draw_figures(const std::vector<PlotRun>& runs,
+                                 const std::vector<PlotRun>& map_runs,
                                  const std::vector<ProfileChart>& profiles,
                                  const std::filesystem::path& dir, std::vector<std::string>& notes);
 

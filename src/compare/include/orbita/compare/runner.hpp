@@ -16,14 +16,16 @@ struct RunRequest {
 
 struct RunOutcome {
   bool ok = false;
+  bool stopped = false;  // stopped by the time limit (SIGTERM: the run saved its state)
   int exit_code = -1;
   std::string message;      // the run's last log line when it failed
   double wall_seconds = 0;  // of the child process (scene setup included)
 };
 
-// How many runs at once, and the threads of each.
+// How many runs at once, the threads of each, and the wall-time limit of each run.
 struct Parallelism {
   int at_once = 1, threads_each = 1;
+  double timeout = 0;  // seconds; 0 = none
 };
 
 // `threads` > 0 (--threads): each run gets that many, and max(1, cores / threads) run at once;
@@ -32,8 +34,10 @@ Parallelism plan(int runs, int threads, int cores);
 
 // Runs every request with `exe run SCENE --out DIR/<name> --threads T --set ...`, stdout and
 // stderr in DIR/<name>/run.log, and writes DIR/<name>/compare_run.toml (status, exit code, wall
-// time, message, overrides). A failed run is an outcome, not an exception; FileError when a
-// directory cannot be made or a process cannot be started.
+// time, message, overrides). A run still going after p.timeout seconds gets SIGTERM: `orbita run`
+// then writes a snapshot with its state and ends (ok, stopped: its numbers cover the time it
+// reached); SIGKILL 30 s later if it has not. A failed run is an outcome, not an exception;
+// FileError when a directory cannot be made or a process cannot be started.
 std::vector<RunOutcome> run_all(const std::filesystem::path& exe,
                                 const std::filesystem::path& scene,
                                 const std::vector<RunRequest>& requests,
