@@ -62,11 +62,13 @@ CompareResult run_compare(const CompareOptions& o) {
   }
   const SceneKind kind = scene_kind(resolved);
   std::vector<Variant> variants;
+  std::vector<std::string> varied_keys;
   if (o.vary.empty()) {
     variants = default_variants(kind, resolved);
   } else {
     std::vector<Axis> axes;
     for (const auto& v : o.vary) axes.push_back(parse_vary(v));
+    for (const auto& a : axes) varied_keys.push_back(a.key);
     variants = product(axes);
   }
   std::vector<std::string> problems;
@@ -124,6 +126,7 @@ CompareResult run_compare(const CompareOptions& o) {
   rep.command = o.command;
   rep.kind = kind == SceneKind::gas ? "gas" : "N-body";
   rep.defaults = o.vary.empty();
+  rep.varied_keys = varied_keys;
   rep.at_once = par.at_once;
   rep.threads_each = par.threads_each;
   for (Variant& v : variants) {

@@ -104,9 +104,10 @@ std::vector<std::string> definitions(const Report& r) {
 }
 
 std::vector<KeySlide> compared_slides(const Report& r) {
+  std::vector<std::string> keys = r.varied_keys;
+  for (const Row& row : r.rows) keys.push_back(row.variant.key);
   std::vector<KeySlide> out;
-  for (const Row& row : r.rows) {
-    const std::string& k = row.variant.key;
+  for (const std::string& k : keys) {
     if (k.empty()) continue;
     bool seen = false;
     for (const auto& o : out) seen = seen || o.key == k;

@@ -33,6 +33,7 @@ struct Report {
   std::string kind;  // "gas" or "N-body"
   bool defaults = false;
   std::vector<Row> rows;
+  std::vector<std::string> varied_keys;  // the --vary keys (the lecture slides of each)
   std::vector<Figure> figures;
   std::vector<std::string> notes;  // said under the figures (e.g. pictures need the render module)
   std::string solution_note;       // the analytic solution used, or why there is none
