@@ -130,6 +130,24 @@ TEST(Compare, CloseEncounterFixedStepWhFarAboveHybrid) {
   }
 }
 
+// A variant that fails while it runs is a row marked failed with the run's message; the report
+// is written and the exit code is 1.
+TEST(Compare, FailedVariantIsARowNotACrash) {
+  const auto dir = scratch("compare_fail") / "cmp";
+  const auto r = run_orbita("compare " + scene("sod.toml") +
+                            " --set setup.dim=1 --set setup.n_particles=400 --set setup.width= "
+                            "--set setup.lattice= --vary run.max_energy_error=0,1e-12 --out " +
+                            dir.string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  const auto rows = variants(dir / "report.toml");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(toml::find<std::string>(rows.at("run.max_energy_error=0"), "status"), "ok");
+  const auto& bad = rows.at("run.max_energy_error=1e-12");
+  EXPECT_EQ(toml::find<std::string>(bad, "status"), "failed");
+  EXPECT_NE(toml::find<std::string>(bad, "message").find("max_energy_error"), std::string::npos);
+  EXPECT_NE(read_text(dir / "report.md").find("the run failed (exit code 1)"), std::string::npos);
+}
+
 // A bad key or value of --vary gets the scene's own message (with "did you mean") and exit code 2
 // before anything runs: no directory is made.
 TEST(Compare, BadVaryRefusedBeforeAnyRun) {
