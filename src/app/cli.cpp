@@ -110,6 +110,9 @@ int cli_main(int argc, char** argv) {
                    "One axis of variation: --vary sph.kernel=cubic,wendland_c4; several form the "
                    "product (default: the lecture's comparisons for the scene)")
       ->allow_extra_args(false);
+  compare_cmd->add_flag("--zip", compare.zip,
+                        "A listed set instead of the product: variant i takes the i-th value of "
+                        "every --vary (all with as many values)");
   compare_cmd->add_option(
       "--out", compare.out,
       "Report and run directories (default: the scene's output.dir + _compare)");
@@ -123,6 +126,11 @@ int cli_main(int argc, char** argv) {
       ->add_option("--timeout", compare.timeout,
                    "Seconds of wall time per run before it is stopped (its state saved, its row "
                    "marked); 0 = no limit (default 600)")
+      ->check(CLI::NonNegativeNumber);
+  compare_cmd
+      ->add_option("--relative-timeout", compare.relative_timeout,
+                   "Once the first row has run, stop the others after this many times its wall "
+                   "time, at least 30 s (default 20); 0 = only --timeout")
       ->check(CLI::NonNegativeNumber);
 
   RenderArgs render;

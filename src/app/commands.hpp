@@ -29,10 +29,12 @@ int info_command(const std::filesystem::path& file);
 struct CompareArgs {
   std::filesystem::path scene;
   std::vector<std::string> vary;
+  bool zip = false;
   std::filesystem::path out;
   std::vector<std::string> sets;
   int threads = 0;
   double timeout = 600;
+  double relative_timeout = 20;
   std::string command;  // the command line as typed, for the report
 };
 int compare_command(const CompareArgs& a);

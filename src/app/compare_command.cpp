@@ -8,10 +8,12 @@ int compare_command(const CompareArgs& a) {
   compare::CompareOptions o;
   o.scene = a.scene;
   o.vary = a.vary;
+  o.zip = a.zip;
   o.out = a.out;
   o.sets = a.sets;
   o.threads = a.threads;
   o.timeout = a.timeout;
+  o.relative_timeout = a.relative_timeout;
   // The runs are `orbita run` processes of this executable.
   o.exe = "/proc/self/exe";
   o.command = a.command;

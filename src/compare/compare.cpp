@@ -69,7 +69,7 @@ CompareResult run_compare(const CompareOptions& o) {
     std::vector<Axis> axes;
     for (const auto& v : o.vary) axes.push_back(parse_vary(v));
     for (const auto& a : axes) varied_keys.push_back(a.key);
-    variants = product(axes);
+    variants = o.zip ? listed(axes) : product(axes);
   }
   std::vector<std::string> problems;
   for (Variant& v : variants) {
@@ -112,6 +112,7 @@ CompareResult run_compare(const CompareOptions& o) {
   const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   Parallelism par = plan(static_cast<int>(requests.size()), o.threads, cores);
   par.timeout = o.timeout;
+  par.relative_timeout = o.relative_timeout;
   if (o.log)
     fmt::print(o.log, "orbita compare: {} variants of {}, {} at a time, {} threads each -> {}\n",
                requests.size(), o.scene.string(), par.at_once, par.threads_each,

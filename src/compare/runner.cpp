@@ -81,6 +81,8 @@ std::vector<RunOutcome> run_all(const std::filesystem::path& exe,
   std::vector<RunOutcome> out(requests.size());
   std::map<pid_t, Child> running;
   std::size_t next = 0;
+  double limit = p.timeout;  // seconds; 0 = none
+
   auto start_one = [&](std::size_t i) {
     const RunRequest& r = requests[i];
     const auto dir = out_dir / r.name;
@@ -134,13 +136,13 @@ std::vector<RunOutcome> run_all(const std::filesystem::path& exe,
       // None has ended: enforce the time limit, then look again shortly.
       for (auto& [cpid, c] : running) {
         const double age = std::chrono::duration<double>(Clock::now() - c.start).count();
-        if (p.timeout > 0 && age > p.timeout && !c.terminated) {
+        if (limit > 0 && age > limit && !c.terminated) {
           ::kill(cpid, SIGTERM);
           c.terminated = true;
           if (log)
             fmt::print(log, "orbita compare: {} stopped by the time limit ({:.0f} s)\n",
-                       requests[c.index].name, p.timeout);
-        } else if (c.terminated && !c.killed && age > p.timeout + kKillGrace) {
+                       requests[c.index].name, limit);
+        } else if (c.terminated && !c.killed && age > limit + kKillGrace) {
           ::kill(cpid, SIGKILL);
           c.killed = true;
         }
@@ -166,7 +168,14 @@ std::vector<RunOutcome> run_all(const std::filesystem::path& exe,
     }
     if (terminated) {
       o.stopped = true;
-      if (o.ok) o.message = fmt::format("stopped by the time limit ({:.0f} s)", p.timeout);
+      if (o.ok) o.message = fmt::format("stopped by the time limit ({:.0f} s)", limit);
+    }
+    if (i == 0 && o.ok && !o.stopped && p.relative_timeout > 0) {
+      const double relative = std::max(p.relative_floor, p.relative_timeout * o.wall_seconds);
+      limit = limit > 0 ? std::min(limit, relative) : relative;
+      if (log)
+        fmt::print(log, "orbita compare: {} took {:.1f} s: the other runs stop after {:.0f} s\n",
+                   requests[0].name, o.wall_seconds, limit);
     }
     if (!o.ok && o.message.empty()) o.message = last_line(dir / "run.log");
     write_run_toml(dir, requests[i], o, p.threads_each);

@@ -38,6 +38,22 @@ std::vector<std::string> split_values(const std::string& s) {
   return out;
 }
 
+// The variants of the given assignment lists, the first the reference of the others.
+std::vector<Variant> variants_of(std::vector<std::vector<Assignment>> combos,
+                                 const std::vector<Axis>& axes) {
+  std::vector<Variant> out;
+  for (auto& c : combos) {
+    Variant v;
+    v.shown = c;
+    v.assignments = c;
+    v.name = directory_name(c);
+    if (!out.empty()) v.reference = out.front().name;
+    if (axes.size() == 1) v.key = axes.front().key;
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
 }  // namespace
 
 Axis parse_vary(const std::string& arg) {
@@ -66,17 +82,21 @@ std::vector<Variant> product(const std::vector<Axis>& axes) {
       }
     combos = std::move(next);
   }
-  std::vector<Variant> out;
-  for (auto& c : combos) {
-    Variant v;
-    v.shown = c;
-    v.assignments = c;
-    v.name = directory_name(c);
-    if (!out.empty()) v.reference = out.front().name;
-    if (axes.size() == 1) v.key = axes.front().key;
-    out.push_back(std::move(v));
-  }
-  return out;
+  return variants_of(std::move(combos), axes);
+}
+
+std::vector<Variant> listed(const std::vector<Axis>& axes) {
+  if (axes.empty()) return variants_of({{}}, axes);
+  const std::size_t n = axes.front().values.size();
+  for (const Axis& a : axes)
+    if (a.values.size() != n)
+      throw InputError("--zip: every --vary needs as many values as the first (" +
+                       axes.front().key + " has " + std::to_string(n) + ", " + a.key + " has " +
+                       std::to_string(a.values.size()) + ")");
+  std::vector<std::vector<Assignment>> combos(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (const Axis& a : axes) combos[i].push_back({a.key, a.values[i]});
+  return variants_of(std::move(combos), axes);
 }
 
 std::string directory_name(const std::vector<Assignment>& shown) {

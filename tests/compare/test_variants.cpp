@@ -23,6 +23,19 @@ TEST(CompareVariants, ProductOfTwoAxesFirstSlowest) {
   EXPECT_TRUE(v[0].reference.empty());
 }
 
+TEST(CompareVariants, ListedSetPairsTheIthValuesOfEveryAxis) {
+  const auto v = listed(
+      {parse_vary("sph.kernel=gaussian,cubic,wendland_c4"), parse_vary("sph.eta=1.0,1.2,1.5")});
+  ASSERT_EQ(v.size(), 3u);
+  EXPECT_EQ(v[0].name, "sph.kernel=gaussian,sph.eta=1.0");
+  EXPECT_EQ(v[2].name, "sph.kernel=wendland_c4,sph.eta=1.5");
+  EXPECT_EQ(v[2].reference, v[0].name);
+  ASSERT_EQ(v[1].assignments.size(), 2u);
+  EXPECT_EQ(v[1].assignments[1].value, "1.2");
+  EXPECT_THROW(listed({parse_vary("sph.kernel=gaussian,cubic"), parse_vary("sph.eta=1.2")}),
+               orbita::InputError);
+}
+
 TEST(CompareVariants, ValuesSplitOutsideBracketsAndNamesAreSanitised) {
   const Axis a = parse_vary("bodies.1.position=[1, 0, 0],[2, 0, 0]");
   ASSERT_EQ(a.values.size(), 2u);

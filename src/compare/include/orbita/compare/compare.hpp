@@ -16,12 +16,14 @@ namespace orbita::compare {
 struct CompareOptions {
   std::filesystem::path scene;
   std::vector<std::string> vary;  // "key=v1,v2"
+  bool zip = false;               // the i-th values of every --vary together, not the product
   std::filesystem::path out;      // default: the scene's output.dir + "_compare"
   std::vector<std::string> sets;
-  int threads = 0;            // per run; 0 = share the cores
-  double timeout = 600;       // seconds of wall time per run before it is stopped; 0 = none
-  std::filesystem::path exe;  // the orbita executable the runs are started with
-  std::string command;        // the command line, for the report
+  int threads = 0;               // per run; 0 = share the cores
+  double timeout = 600;          // seconds of wall time per run before it is stopped; 0 = none
+  double relative_timeout = 20;  // x the reference row's wall time (>= 30 s); 0 = none
+  std::filesystem::path exe;     // the orbita executable the runs are started with
+  std::string command;           // the command line, for the report
   std::FILE* log = stderr;
 };
 

@@ -26,6 +26,11 @@ struct RunOutcome {
 struct Parallelism {
   int at_once = 1, threads_each = 1;
   double timeout = 0;  // seconds; 0 = none
+  // > 0: once the first request (the reference row) has ended well, every other run's limit
+  // becomes min(timeout, max(relative_floor, relative_timeout x the reference's wall time)), so
+  // a variant whose step collapses (Euler on the toy star) is stopped after a fair share of time.
+  double relative_timeout = 0;
+  double relative_floor = 30;  // seconds
 };
 
 // `threads` > 0 (--threads): each run gets that many, and max(1, cores / threads) run at once;
@@ -34,7 +39,8 @@ Parallelism plan(int runs, int threads, int cores);
 
 // Runs every request with `exe run SCENE --out DIR/<name> --threads T --set ...`, stdout and
 // stderr in DIR/<name>/run.log, and writes DIR/<name>/compare_run.toml (status, exit code, wall
-// time, message, overrides). A run still going after p.timeout seconds gets SIGTERM: `orbita run`
+// time, message, overrides). A run still going after its limit (p.timeout, or the relative one
+// once the reference has ended) gets SIGTERM: `orbita run`
 // then writes a snapshot with its state and ends (ok, stopped: its numbers cover the time it
 // reached); SIGKILL 30 s later if it has not. A failed run is an outcome, not an exception;
 // FileError when a directory cannot be made or a process cannot be started.

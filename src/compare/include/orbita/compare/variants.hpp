@@ -1,6 +1,7 @@
 #pragma once
 // The variants of an `orbita compare`: each one the base scene with a few keys set (or removed).
-//   --vary key=v1,v2,...   one axis; several --vary form the cartesian product of their values;
+//   --vary key=v1,v2,...   one axis; several --vary form the cartesian product of their values,
+//                          or with --zip a listed set (the i-th values of every axis together);
 //   no --vary              the lecture's comparisons for the kind of scene (defaults.hpp).
 #include <string>
 #include <vector>
@@ -36,6 +37,10 @@ Axis parse_vary(const std::string& arg);
 // The cartesian product of the axes, the first axis varying slowest; the first variant is the
 // reference of the others.
 std::vector<Variant> product(const std::vector<Axis>& axes);
+
+// The listed set (--zip): variant i sets the i-th value of every axis; the first variant is the
+// reference of the others. Throws InputError when the axes have different numbers of values.
+std::vector<Variant> listed(const std::vector<Axis>& axes);
 
 // "a=1,b=x": the shown values joined by ',', with '/' and other characters a directory name
 // should not hold replaced by '_'. "base" when there are none.
