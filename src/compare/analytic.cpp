@@ -4,20 +4,12 @@
 
 #include "orbita/analysis/kepler.hpp"
 #include "orbita/core/errors.hpp"
+#include "orbita/maps/scene_parameter.hpp"
+#include "orbita/maps/shock_tube.hpp"
 
 namespace orbita::compare {
 
 namespace {
-
-double number(const io::Snapshot& s, const std::string& key) {
-  const std::string v = s.parameter(key);
-  if (v.empty()) throw InputError("compare: the snapshot's parameters lack " + key);
-  try {
-    return std::stod(v);
-  } catch (const std::exception&) {
-    throw InputError("compare: parameter " + key + " = " + v + " is not a number");
-  }
-}
 
 const io::Dataset& dataset(const io::ParticleGroup& g, const std::string& name) {
   const io::Dataset* d = g.find(name);
@@ -25,39 +17,14 @@ const io::Dataset& dataset(const io::ParticleGroup& g, const std::string& name) 
   return *d;
 }
 
-// Toy star: A(t), C(t) from dA/dt = 4 K C - nu^2 - A^2, dC/dt = -3 A C (RK4), H from the mass
-// M = (4/3) H^{3/2} / C^{1/2} of rho = H - C x^2 (which stays fixed).
-void toy_star_state(double A0, double K, double nu, double R, double t, double& A, double& C,
-                    double& H) {
-  const double C0 = nu * nu / (4 * K), H0 = C0 * R * R;
-  const double M = 4.0 / 3.0 * std::pow(H0, 1.5) / std::sqrt(C0);
-  auto f = [&](double a, double c, double& da, double& dc) {
-    da = 4 * K * c - nu * nu - a * a;
-    dc = -3 * a * c;
-  };
-  A = A0, C = C0;
-  const int n = std::max(1, static_cast<int>(std::ceil(std::abs(t) / 1e-3)));
-  const double h = t / n;
-  for (int i = 0; i < n; ++i) {
-    double a1, c1, a2, c2, a3, c3, a4, c4;
-    f(A, C, a1, c1);
-    f(A + 0.5 * h * a1, C + 0.5 * h * c1, a2, c2);
-    f(A + 0.5 * h * a2, C + 0.5 * h * c2, a3, c3);
-    f(A + h * a3, C + h * c3, a4, c4);
-    A += h / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
-    C += h / 6 * (c1 + 2 * c2 + 2 * c3 + c4);
-  }
-  H = std::pow(3 * M * std::sqrt(C) / 4, 2.0 / 3.0);
-}
-
 }  // namespace
 
 Solution solution_of(const io::Snapshot& s) {
-  const std::string setup = s.parameter("setup.type");
+  const std::string setup = maps::setup_type(s);
   if (s.gas.count > 0) {
-    if (setup == "\"sod\"") return Solution::sod;
-    if (setup == "\"sedov\"") return Solution::sedov;
-    if (setup == "\"toy_star\"") return Solution::toy_star;
+    if (setup == "sod") return Solution::sod;
+    if (setup == "sedov") return Solution::sedov;
+    if (setup == "toy_star") return Solution::toy_star;
     return Solution::none;
   }
   return s.points.count == 2 ? Solution::kepler : Solution::none;
@@ -79,20 +46,21 @@ std::string solution_name(Solution k) {
 }
 
 GasSolution::GasSolution(const io::Snapshot& s) : kind_(solution_of(s)) {
+  auto number = [&s](const std::string& key) { return maps::number_parameter(s, key); };
   switch (kind_) {
     case Solution::sod: {
-      const analysis::Primitive L{number(s, "setup.rho_left"), 0.0, number(s, "setup.P_left")};
-      const analysis::Primitive R{number(s, "setup.rho_right"), 0.0, number(s, "setup.P_right")};
-      riemann_.emplace(L, R, number(s, "eos.gamma"));
-      mirror_.emplace(R, L, number(s, "eos.gamma"));
+      const analysis::Primitive L{number("setup.rho_left"), 0.0, number("setup.P_left")};
+      const analysis::Primitive R{number("setup.rho_right"), 0.0, number("setup.P_right")};
+      riemann_.emplace(L, R, number("eos.gamma"));
+      mirror_.emplace(R, L, number("eos.gamma"));
       break;
     }
     case Solution::sedov:
-      sedov_.emplace(number(s, "eos.gamma"), 3, number(s, "setup.energy"), number(s, "setup.rho"));
+      sedov_.emplace(number("eos.gamma"), 3, number("setup.energy"), number("setup.rho"));
       break;
     case Solution::toy_star:
-      p_ = {number(s, "setup.amplitude"), number(s, "eos.K"), number(s, "external.nu"),
-            number(s, "setup.radius")};
+      p_ = {number("setup.amplitude"), number("eos.K"), number("external.nu"),
+            number("setup.radius")};
       break;
     default:
       throw InputError("compare: no analytic gas solution for this run");
@@ -101,21 +69,21 @@ GasSolution::GasSolution(const io::Snapshot& s) : kind_(solution_of(s)) {
 
 ExactState GasSolution::at(double q, double t) const {
   if (riemann_) {
-    // The periodic tube [-1, 1): the interface at x = 0 and its mirror at x = +-1.
-    auto xi = [t](double d) { return t > 0 ? d / t : (d < 0 ? -1e300 : 1e300); };
-    const analysis::Primitive w = q > 0.5    ? mirror_->sample(xi(q - 1.0))
-                                  : q < -0.5 ? mirror_->sample(xi(q + 1.0))
-                                             : riemann_->sample(xi(q));
+    const analysis::Primitive w = maps::tube_exact(*riemann_, *mirror_, q, t);
     return {w.rho, w.u, w.P};
   }
   if (sedov_) {
     const analysis::Primitive w = sedov_->sample(q, t);
     return {w.rho, w.u, w.P};
   }
-  double A, C, H;
-  toy_star_state(p_[0], p_[1], p_[2], p_[3], t, A, C, H);
-  const double rho = std::max(0.0, H - C * q * q);
-  return {rho, rho > 0 ? A * q : 0.0, p_[1] * rho * rho};
+  // The toy star's A, C, H integrated from t = 0 once per time asked (every particle of a
+  // snapshot asks for the same one).
+  if (!(toy_time_ == t)) {
+    toy_ = analysis::toy_star_state(p_[0], p_[1], p_[2], p_[3], t);
+    toy_time_ = t;
+  }
+  const double rho = toy_.density(q);
+  return {rho, rho > 0 ? toy_.velocity(q) : 0.0, p_[1] * rho * rho};
 }
 
 double GasSolution::coordinate(Solution k, const io::Snapshot& s, std::size_t i) {

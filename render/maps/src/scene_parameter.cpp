@@ -8,11 +8,11 @@ namespace orbita::maps {
 
 double number_parameter(const io::Snapshot& s, const std::string& key) {
   const std::string v = s.parameter(key);
-  if (v.empty()) throw InputError("render: the snapshot's parameters lack " + key);
+  if (v.empty()) throw InputError("the snapshot's parameters lack " + key);
   try {
     return std::stod(v);
   } catch (const std::exception&) {
-    throw InputError("render: parameter " + key + " = " + v + " is not a number");
+    throw InputError("the snapshot's parameter " + key + " = " + v + " is not a number");
   }
 }
 

@@ -3,7 +3,7 @@
 //   Sod shock tube (setup.type = "sod"): exact Riemann solution (analysis/riemann.hpp), along x;
 //   Sedov blast (setup.type = "sedov"): the Sedov-Taylor solution (analysis/sedov.hpp), along r;
 //   toy star (setup.type = "toy_star"): the self-similar oscillation rho = H(t) - C(t) x^2
-//     (Monaghan & Price 2004; A, C integrated here from the ODEs of analysis/toy_star.hpp);
+//     (Monaghan & Price 2004; analysis::toy_star_state);
 //   two bodies, no gas: the Kepler orbit (analysis/kepler.hpp) of body 1 about body 0.
 // Evrard's collapse and every other scene: none (said so in the report).
 #include <optional>
@@ -12,6 +12,7 @@
 
 #include "orbita/analysis/riemann.hpp"
 #include "orbita/analysis/sedov.hpp"
+#include "orbita/analysis/toy_star.hpp"
 #include "orbita/io/snapshot.hpp"
 
 namespace orbita::compare {
@@ -42,7 +43,9 @@ class GasSolution {
   Solution kind_;
   std::optional<analysis::ExactRiemann> riemann_, mirror_;  // Sod: x = 0 and x = +-1
   std::optional<analysis::SedovTaylor> sedov_;
-  std::vector<double> p_;  // toy star: A0, K, nu, R
+  std::vector<double> p_;         // toy star: A0, K, nu, R
+  mutable double toy_time_ = -1;  // the time of toy_ (t >= 0 once set)
+  mutable analysis::ToyStarState toy_;
 };
 
 // The L1 density error of a gas snapshot, mean over particles of |rho_i - rho_exact(q_i, t)|:
