@@ -58,6 +58,16 @@ UnitSystem UnitSystem::parsec() {
   return astronomical("parsec", kParsecCm, "pc", "T_pc", 1e6 * kYearS, "Myr");
 }
 
+UnitSystem UnitSystem::galactic() {
+  // GADGET's kpc and 1e10 Msun; with G = 1 the time unit is 4.714 Myr and the velocity unit
+  // 207.4 km/s (GADGET instead fixes km/s and takes G = 43007.1).
+  UnitSystem u = astronomical("galactic", 1e3 * kParsecCm, "kpc", "T_gal", 1e6 * kYearS, "Myr");
+  u.mass_cgs = 1e10 * kSolarMassG;
+  u.time_cgs = time_from(u.length_cgs, u.mass_cgs);
+  u.mass_label = "1e10 Msun";
+  return u;
+}
+
 UnitSystem UnitSystem::custom(double length_cgs, double mass_cgs) {
   UnitSystem u;
   u.name = "custom";
@@ -73,17 +83,20 @@ UnitSystem UnitSystem::custom(double length_cgs, double mass_cgs) {
 }
 
 UnitSystem UnitSystem::from_config(Section s) {
-  enum class Kind { code, solar, parsec, custom };
+  enum class Kind { code, solar, parsec, galactic, custom };
   const Kind k = s.choice<Kind>("system", "code",
                                 {{"code", Kind::code},
                                  {"solar", Kind::solar},
                                  {"parsec", Kind::parsec},
+                                 {"galactic", Kind::galactic},
                                  {"custom", Kind::custom}});
   switch (k) {
     case Kind::solar:
       return solar();
     case Kind::parsec:
       return parsec();
+    case Kind::galactic:
+      return galactic();
     case Kind::custom:
       return custom(s.number("length_cgs", Bounds::positive()),
                     s.number("mass_cgs", Bounds::positive()));

@@ -7,6 +7,7 @@
 #include <regex>
 
 #include "h5/h5.hpp"
+#include "orbita/core/collisionless.hpp"
 #include "orbita/core/errors.hpp"
 #include "orbita/io/snapshot.hpp"
 #include "snapshot/units_group.hpp"
@@ -21,7 +22,9 @@ int expected_components(const std::string& field) {
     std::map<std::string, int> m;
     static const GasParticles gas;
     static const PointMasses points;
-    for (const ParticleGroupView& v : {gas.view(), points.view()})
+    static const CollisionlessParticles collisionless;
+    for (const ParticleGroupView& v :
+         {gas.view(), points.view(), collisionless.view(CollisionlessType::stars)})
       for (const FieldView& f : v.fields) m[f.info.name] = f.components;
     return m;
   }();
@@ -123,6 +126,8 @@ Snapshot read_snapshot(const std::filesystem::path& path) {
   }
   s.gas = read_group(root, kGasGroup);
   s.points = read_group(root, kPointMassGroup);
+  s.dark_matter = read_group(root, kDarkMatterGroup);
+  s.stars = read_group(root, kStarGroup);
   if (root.has("Checkpoint")) {
     h5::Group ck = root.open_group("Checkpoint");
     for (const auto& name : ck.children()) s.checkpoint[name] = ck.read_doubles(name);

@@ -65,8 +65,13 @@ void write_snapshot(const std::filesystem::path& path, const SnapshotContent& s)
     std::vector<std::uint32_t> npart(6, 0), high(6, 0);
     npart[0] = static_cast<std::uint32_t>(gas.count & 0xffffffffu);
     high[0] = static_cast<std::uint32_t>(static_cast<std::uint64_t>(gas.count) >> 32);
-    npart[5] = static_cast<std::uint32_t>(points.count & 0xffffffffu);
-    high[5] = static_cast<std::uint32_t>(static_cast<std::uint64_t>(points.count) >> 32);
+    auto count = [&](int type, std::size_t n) {
+      npart[type] = static_cast<std::uint32_t>(n & 0xffffffffu);
+      high[type] = static_cast<std::uint32_t>(static_cast<std::uint64_t>(n) >> 32);
+    };
+    count(1, s.dark_matter.count);
+    count(4, s.stars.count);
+    count(5, points.count);
     header.attr_u32("NumPart_ThisFile", npart);
     header.attr_u32("NumPart_Total", npart);
     header.attr_u32("NumPart_Total_HighWord", high);
@@ -99,6 +104,8 @@ void write_snapshot(const std::filesystem::path& path, const SnapshotContent& s)
     params.attr("resolved_scene_toml", s.scene_toml);
 
     write_group(root, kGasGroup, gas, {}, s.units);
+    if (s.dark_matter.count > 0) write_group(root, kDarkMatterGroup, s.dark_matter, {}, s.units);
+    if (s.stars.count > 0) write_group(root, kStarGroup, s.stars, {}, s.units);
     write_group(root, kPointMassGroup, points, s.point_names, s.units);
 
     if (!s.checkpoint.empty()) write_checkpoint_group(root, s.checkpoint);

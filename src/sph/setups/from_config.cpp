@@ -2,6 +2,8 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <stdexcept>
+
 #include "orbita/core/errors.hpp"
 #include "orbita/sph/gravity_setups.hpp"
 #include "orbita/sph/setups.hpp"
@@ -25,11 +27,17 @@ SetupType read_setup_type(Section& s) {
                               {"gresho", SetupType::gresho},
                               {"evrard", SetupType::evrard},
                               {"cloud", SetupType::cloud},
-                              {"disc", SetupType::disc}});
+                              {"disc", SetupType::disc},
+                              {"hernquist_sphere", SetupType::hernquist_sphere},
+                              {"plummer_sphere", SetupType::plummer_sphere},
+                              {"disc_galaxy", SetupType::disc_galaxy},
+                              {"galaxy_merger", SetupType::galaxy_merger},
+                              {"file", SetupType::file}});
 }
 
 bool is_gravity_setup(SetupType t) {
-  return t == SetupType::evrard || t == SetupType::cloud || t == SetupType::disc;
+  return t != SetupType::uniform && t != SetupType::sod && t != SetupType::sedov &&
+         t != SetupType::toy_star && t != SetupType::kelvin_helmholtz && t != SetupType::gresho;
 }
 
 namespace {
@@ -205,6 +213,13 @@ InitialConditions make_initial_conditions(Section s, SphOptions& o, const SetupC
       return disc(s, o, ctx);
     case SetupType::uniform:
       break;
+    case SetupType::hernquist_sphere:
+    case SetupType::plummer_sphere:
+    case SetupType::disc_galaxy:
+    case SetupType::galaxy_merger:
+    case SetupType::file:
+      // The caller (sim::make_gas_system) dispatches these to src/galaxy and src/sim/setups.
+      throw std::logic_error("make_initial_conditions: setup type made outside orbita::sph");
   }
   return uniform(s, o);
 }

@@ -33,9 +33,10 @@ inline constexpr double kAuCm = 1.495978707e13;       // IAU 2012
 inline constexpr double kSolarMassG = 1.98840987e33;  // from IAU nominal GM_sun / G
 inline constexpr double kParsecCm = 3.0856775814913673e18;
 inline constexpr double kYearS = 3.15576e7;  // Julian year
+inline constexpr double kKmS = 1e5;          // km/s in cm/s
 
 struct UnitSystem {
-  std::string name = "code";  // "code", "solar", "parsec", "custom"
+  std::string name = "code";  // "code", "solar", "parsec", "galactic", "custom"
   double length_cgs = 1.0;
   double mass_cgs = 1.0;
   double time_cgs = 1.0;
@@ -47,6 +48,8 @@ struct UnitSystem {
   static UnitSystem code();
   static UnitSystem solar();
   static UnitSystem parsec();
+  // kpc and 1e10 Msun (G = 1: time unit 4.714 Myr, velocity unit 207.4 km/s); times in Myr.
+  static UnitSystem galactic();
   static UnitSystem custom(double length_cgs, double mass_cgs);
   // Reads [units] system, length_cgs, mass_cgs.
   static UnitSystem from_config(Section units);

@@ -1,6 +1,8 @@
 #pragma once
 // Snapshots: one HDF5 file per output, laid out as GADGET/SWIFT snapshots (see README, "Output
-// format"). /PartType0 holds gas, /PartType5 the point masses (stars, planets, sinks).
+// format"). /PartType0 holds gas, /PartType1 dark matter, /PartType4 collisionless stars,
+// /PartType5 the point masses (stars, planets, sinks). The collisionless groups are written only
+// when a run has such particles (NumPart_* is 0 for them otherwise).
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -14,6 +16,8 @@
 namespace orbita::io {
 
 inline constexpr const char* kGasGroup = "PartType0";
+inline constexpr const char* kDarkMatterGroup = "PartType1";
+inline constexpr const char* kStarGroup = "PartType4";
 inline constexpr const char* kPointMassGroup = "PartType5";
 
 // What the simulator hands to the writer.
@@ -27,6 +31,8 @@ struct SnapshotContent {
   ParticleGroupView gas;                                        // kind "gas" (may be empty)
   ParticleGroupView points;                                     // kind "point_masses"
   std::vector<std::string> point_names;                         // names of the point masses
+  ParticleGroupView dark_matter;                                // kind "dark_matter" (may be empty)
+  ParticleGroupView stars;                                      // kind "stars" (may be empty)
   double box_size = 0;                                          // 0 = open boundaries
   Domain domain;                                                // bounds, periodicity, dim
   std::map<std::string, std::vector<double>> checkpoint;        // integrator state, /Checkpoint
@@ -65,6 +71,7 @@ struct Snapshot {
   // From /Header BoxLo, BoxHi, Periodic, Dimension (snapshots without them: dim 3, open).
   Domain domain;
   ParticleGroup gas, points;
+  ParticleGroup dark_matter, stars;  // empty (count 0) when the file has none
   std::map<std::string, std::vector<double>> checkpoint;
 
   // A resolved scene value as text (TOML literal), or `fallback` when absent.

@@ -4,6 +4,7 @@
 #include <functional>
 #include <optional>
 
+#include "orbita/core/collisionless.hpp"
 #include "orbita/core/config.hpp"
 #include "orbita/sph/box.hpp"
 #include "orbita/sph/gas_state.hpp"
@@ -16,6 +17,8 @@ struct InitialConditions {
   int dim = 3;
   Box box;
   GasState gas;
+  // Collisionless particles (galaxy setups, files): moved by gravity alone.
+  CollisionlessParticles dark_matter, stars;
 };
 
 // Uniform periodic box of density rho and specific energy u.
@@ -117,7 +120,13 @@ enum class SetupType {
   gresho,
   evrard,
   cloud,
-  disc
+  disc,
+  // Made outside orbita::sph (src/galaxy, src/sim/setups): collisionless galaxies and files.
+  hernquist_sphere,
+  plummer_sphere,
+  disc_galaxy,
+  galaxy_merger,
+  file
 };
 // Reads [setup] type (default "uniform").
 SetupType read_setup_type(Section& setup);
