@@ -14,5 +14,6 @@ orbita_bench(nbody DEPS orbita::nbody_internal)
 orbita_bench(sph DEPS orbita::sim)
 orbita_bench(gravity DEPS orbita::gravity orbita::test_support)
 orbita_bench(sim DEPS orbita::sim)
+orbita_bench(galaxy DEPS orbita::gravity)
 # The column, slice and grid maps: VTK-free, so built with or without ORBITA_WITH_RENDER.
 orbita_bench(render DEPS orbita::maps)

@@ -89,7 +89,10 @@ InitialConditions warm_state(const ThroughputParams& p, int threads) {
   }
   std::printf(", rest %.1f s (integrator, time steps)\n", seconds_since(w0) - setup - phases);
   std::fflush(stdout);
-  return InitialConditions{3, sim.hydro().box(), sim.gas()};
+  InitialConditions warm;
+  warm.box = sim.hydro().box();
+  warm.gas = sim.gas();
+  return warm;
 }
 
 void timed_run(const ThroughputParams& p, const InitialConditions& warm, int threads) {

@@ -44,7 +44,7 @@ TEST(Operator, ExternalForceThroughAnOperatorMatchesTheBuiltInPotential) {
   sph::ToyStarParams p;
   p.n_particles = 100;
   GasPhysics builtin{o};
-  builtin.external = {gravity::ExternalType::harmonic, 1.0, 0.0, 1.0};
+  builtin.external.parts = {gravity::HarmonicModel{1.0}};
   GasSystem a(builtin, sph::toy_star_setup(p, o));
   std::string log;
   std::vector<std::unique_ptr<Operator>> ops;

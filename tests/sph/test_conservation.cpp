@@ -86,7 +86,7 @@ TEST(Conservation, AngularMomentumInCentralPotential) {
   // steps. Energy (with the external potential) to the integration error, bound 1e-4.
   SphOptions o;
   sim::GasPhysics physics{o};
-  physics.external = {gravity::ExternalType::point_mass, 10.0, 0.0, 1.0};
+  physics.external.parts = {gravity::PointMassModel{10.0, 0.0}};
   UniformParams p;
   p.n_particles = 1000;
   p.u = 0.1;

@@ -24,7 +24,7 @@ TEST(ToyStar, BreathingModeFrequency) {
   o.eos.gamma = 2.0;
   o.eos.K = 0.25;
   sim::GasPhysics physics{o};
-  physics.external = {gravity::ExternalType::harmonic, 1.0, 0.0, 1.0};
+  physics.external.parts = {gravity::HarmonicModel{1.0}};
   ToyStarParams p;
   p.n_particles = 200;
   p.amplitude = 0.05;

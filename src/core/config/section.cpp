@@ -48,6 +48,11 @@ bool Section::has(std::string_view key) const {
   return state_->find(detail::join_path(path_, key)) != nullptr;
 }
 
+bool Section::is_array(std::string_view key) const {
+  const auto* v = state_->find(detail::join_path(path_, key));
+  return v && v->is_array();
+}
+
 std::string Section::where(std::string_view key) const {
   if (!key.empty())
     if (const auto* v = state_->find(detail::join_path(path_, key))) return state_->where(*v);

@@ -40,7 +40,7 @@ const char* model_name(const MassModel& m) {
 }
 
 double potential(const MassModel& model, const Vec3& x) {
-  const double r2 = x.squaredNorm(), r = std::sqrt(r2);
+  const double r2 = x[0] * x[0] + x[1] * x[1] + x[2] * x[2], r = std::sqrt(r2);
   return std::visit(
       Overloaded{[&](const PointMassModel& p) {
                    return -p.mass / std::sqrt(r2 + p.softening * p.softening);

@@ -36,11 +36,29 @@ void GasSystem::start_particle_step(std::size_t i, int b, std::uint64_t t, std::
   ++histogram_[b];
 }
 
+void GasSystem::start_collisionless_step(std::size_t i, int b, std::uint64_t t, std::uint64_t N,
+                                         double tick) {
+  CollisionlessSet& c = *coll_;
+  const std::uint64_t L = N >> b;
+  c.bin[i] = static_cast<std::uint8_t>(b);
+  c.tick_begin[i] = t;
+  c.tick_end[i] = t + L;
+  c.kick(i, 0.5 * tick * static_cast<double>(L));
+  ++histogram_[b];
+}
+
+void GasSystem::collisionless_closing_kicks(double tick) {
+  CollisionlessSet& c = *coll_;
+  for (std::size_t i = 0; i < c.size(); ++i)
+    if (c.active[i]) c.kick(i, 0.5 * tick * static_cast<double>(c.tick_end[i] - c.tick_begin[i]));
+}
+
 void GasSystem::block(double T) {
   const sph::SphOptions& o = hydro_->options();
   const int top = o.integrator.max_bins - 1;
+  CollisionlessSet& c = *coll_;
   // A block longer than 2^top times the smallest stable step is split into equal blocks.
-  double lo = INFINITY;
+  double lo = c.min_step();
   for (double d : gas_.dt_stable) lo = std::min(lo, d);
   if (T > std::ldexp(lo, top)) {
     const double k = std::ceil(T / std::ldexp(lo, top));
@@ -57,10 +75,14 @@ void GasSystem::block(double T) {
   histogram_.assign(static_cast<std::size_t>(o.integrator.max_bins), 0);
   for (std::size_t i = 0; i < n; ++i)
     start_particle_step(i, bin_for(gas_.dt_stable[i], T, 0, top), 0, N, tick);
+  c.active.assign(c.size(), 1);
+  for (std::size_t i = 0; i < c.size(); ++i)
+    start_collisionless_step(i, bin_for(c.dt_stable[i], T, 0, top), 0, N, tick);
   std::uint64_t t = 0;
   while (t < N) {
     std::uint64_t next = N;
     for (std::size_t i = 0; i < n; ++i) next = std::min(next, gas_.tick_end[i]);
+    for (std::size_t i = 0; i < c.size(); ++i) next = std::min(next, c.tick_end[i]);
     // The bodies live on the smallest bin: substeps no longer than their own stable step.
     const double dtb = operator_timestep();
     if (std::isfinite(dtb)) {
@@ -84,9 +106,15 @@ void GasSystem::block_substep(std::uint64_t t, std::uint64_t next, double tick) 
   const double dts = tick * static_cast<double>(next - t);
   kick_operators(0.5 * dts);
   std::size_t nactive = 0;
+  CollisionlessSet& c = *coll_;
   {
     auto tm = hydro_->timers().scope("drift");
     for (std::size_t i = 0; i < n; ++i) kdk::drift(gas_, i, dts, hydro_->box(), evolve_h);
+    c.drift_all(dts);
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      c.active[i] = c.tick_end[i] == next ? 1 : 0;
+      nactive += c.active[i];
+    }
   }
   {
     auto tm = hydro_->timers().scope("predict");
@@ -115,6 +143,7 @@ void GasSystem::block_substep(std::uint64_t t, std::uint64_t next, double tick) 
       kdk::closing_kick(gas_, i, 0.5 * dti, evolve_u, o.eos);
       work_[i] = dti;
     }
+    collisionless_closing_kicks(tick);
   }
   kick_operators(0.5 * dts);
   hydro_->update_viscosity(gas_, work_);
@@ -126,6 +155,13 @@ void GasSystem::block_substep(std::uint64_t t, std::uint64_t next, double tick) 
 void GasSystem::block_rebin(std::uint64_t t, std::uint64_t N, double tick, int top) {
   const bool evolve_u = hydro_->options().eos.evolves_u();
   const double T = tick * static_cast<double>(N);
+  CollisionlessSet& c = *coll_;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (!c.active[i]) continue;
+    int b = bin_for(c.dt_stable[i], T, 0, top);
+    while (b < c.bin[i] && t % (N >> b) != 0) ++b;
+    start_collisionless_step(i, b, t, N, tick);
+  }
   for (std::size_t i = 0; i < gas_.size(); ++i) {
     if (gas_.active[i]) {
       // Smaller steps at any step end; a larger step only when t is a multiple of it.

@@ -63,6 +63,15 @@ BodySet bodies_from_rows(const std::vector<double>& rows, const PointMasses& ini
   return b;
 }
 
+// The collisionless particles' arrays that outlive a step, by checkpoint name.
+std::vector<std::pair<const char*, std::vector<double>*>> collisionless_arrays(
+    CollisionlessSet& c) {
+  CollisionlessParticles& p = c.p;
+  return {{"coll_x", &p.x},   {"coll_y", &p.y},   {"coll_z", &p.z},     {"coll_vx", &p.vx},
+          {"coll_vy", &p.vy}, {"coll_vz", &p.vz}, {"coll_ax", &p.ax},   {"coll_ay", &p.ay},
+          {"coll_az", &p.az}, {"coll_m", &p.m},   {"coll_eps", &p.eps}, {"coll_dt", &c.dt_stable}};
+}
+
 }  // namespace
 
 State GasSystem::save() const {
@@ -71,6 +80,11 @@ State GasSystem::save() const {
   st["sph_id"] = std::vector<double>(gas_.id.begin(), gas_.id.end());
   st["clock"] = {time_, static_cast<double>(steps_), hydro_->global_h()};
   if (bodies_.size() > 0 || ledger_) st["bodies"] = body_rows(bodies_);
+  if (!coll_->empty()) {
+    for (const auto& [name, a] : collisionless_arrays(*coll_)) st[name] = *a;
+    st["coll_id"] = std::vector<double>(coll_->p.id.begin(), coll_->p.id.end());
+    st["coll_star"] = std::vector<double>(coll_->star.begin(), coll_->star.end());
+  }
   for (const auto& op : operators_) op->save(st);
   return st;
 }
@@ -90,9 +104,30 @@ void GasSystem::restore(const State& st) {
   steps_ = static_cast<std::uint64_t>(clock[1]);
   hydro_->set_global_h(clock[2]);
   if (st.count("bodies")) bodies_ = bodies_from_rows(st.at("bodies"), bodies_.points);
+  if (st.count("coll_id")) restore_collisionless(st);
   for (auto& op : operators_) op->restore(st);
   // The derivatives (a, du/dt, ...) were restored with the state: no re-evaluation, the next
   // step continues bit for bit.
+}
+
+void GasSystem::restore_collisionless(const State& st) {
+  const std::vector<double>& ids = entry(st, "coll_id");
+  const std::vector<double>& star = entry(st, "coll_star");
+  const std::size_t n = ids.size();
+  CollisionlessSet& c = *coll_;
+  c.p.resize(n);
+  for (std::size_t i = 0; i < n; ++i) c.p.id[i] = static_cast<std::uint64_t>(ids[i]);
+  for (auto& [name, a] : collisionless_arrays(c)) {
+    *a = entry(st, name);
+    if (a->size() != n)
+      throw InputError(fmt::format("checkpoint array '{}' has the wrong length", name));
+  }
+  if (star.size() != n) throw InputError("checkpoint array 'coll_star' has the wrong length");
+  c.star.assign(star.begin(), star.end());
+  c.active.assign(n, 1);
+  c.bin.assign(n, 0);
+  c.tick_begin.assign(n, 0);
+  c.tick_end.assign(n, 0);
 }
 
 }  // namespace orbita::sim

@@ -17,6 +17,9 @@ class GasModel final : public Model {
   void step(double t_max) override { sys_->step(t_max); }
   GasParticles gas() const override { return sys_->gas().output_fields(); }
   PointMasses bodies() const override { return sys_->bodies(); }
+  CollisionlessParticles collisionless(CollisionlessType t) const override {
+    return sys_->collisionless().of(t);
+  }
   std::optional<Fault> find_fault() const override {
     return sim::find_fault(gas_fields_of(sys_->gas()), sys_->bodies());
   }

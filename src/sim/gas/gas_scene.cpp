@@ -7,6 +7,7 @@
 
 #include "orbita/core/errors.hpp"
 #include "orbita/nbody/options.hpp"
+#include "orbita/sim/external_config.hpp"
 #include "orbita/sim/gas_physics.hpp"
 #include "orbita/sim/gas_system.hpp"
 #include "orbita/sim/model.hpp"
@@ -16,25 +17,21 @@ namespace orbita::sim {
 
 namespace {
 
-gravity::ExternalPotential read_external(Section root) {
-  gravity::ExternalPotential p;
-  Section x = root.section("external");
-  p.type = x.choice<gravity::ExternalType>("type", "none",
-                                           {{"none", gravity::ExternalType::none},
-                                            {"point_mass", gravity::ExternalType::point_mass},
-                                            {"harmonic", gravity::ExternalType::harmonic}});
-  if (p.type == gravity::ExternalType::point_mass) {
-    p.mass = x.number("mass", 1.0, Bounds::positive());
-    p.softening = x.number("softening", 0.0, Bounds::non_negative());
-  }
-  if (p.type == gravity::ExternalType::harmonic) p.nu = x.number("nu", 1.0, Bounds::positive());
-  return p;
+// Galaxies and files: self-gravity on unless the scene turns it off.
+bool self_gravity_by_default(std::optional<sph::SetupType> t) {
+  using T = sph::SetupType;
+  return t && (*t == T::hernquist_sphere || *t == T::plummer_sphere || *t == T::disc_galaxy ||
+               *t == T::galaxy_merger || *t == T::file);
 }
 
-GravityOptions read_gravity(Section root, const sph::SphOptions& o, bool has_bodies) {
+GravityOptions read_gravity(Section root, const sph::SphOptions& o, bool has_bodies,
+                            bool by_default) {
   GravityOptions g;
   Section s = root.section("gravity");
-  g.enabled = s.boolean("enabled", root.has("gravity"));
+  g.enabled = s.boolean("enabled", root.has("gravity") || by_default);
+  // Collisionless particles' steps: resolved (and written into outputs) where they can occur.
+  if (by_default || s.has("step_accuracy"))
+    g.step_accuracy = s.number("step_accuracy", g.step_accuracy, Bounds::positive());
   g.method = s.choice<GravityMethod>(
       "method", "tree", {{"tree", GravityMethod::tree}, {"direct", GravityMethod::direct}});
   g.tree = gravity::read_tree_options(s);
@@ -82,7 +79,7 @@ std::unique_ptr<GasSystem> make_gas_system(Section root) {
   physics.external = read_external(root);
   PointMasses bodies;
   if (gravity_tables || (type && sph::is_gravity_setup(*type))) {
-    GravityOptions g = read_gravity(root, physics.sph, has_bodies);
+    GravityOptions g = read_gravity(root, physics.sph, has_bodies, self_gravity_by_default(type));
     if (has_bodies) {
       physics.nbody = nbody::parse_options(root.section("nbody"));
       bodies = nbody::read_bodies(root, *physics.nbody);
@@ -93,8 +90,8 @@ std::unique_ptr<GasSystem> make_gas_system(Section root) {
   }
   sph::SetupContext ctx;
   if (bodies.size() > 0) ctx.star_mass = bodies.mass[0];
-  if (physics.external.type == gravity::ExternalType::harmonic)
-    ctx.harmonic_nu = physics.external.nu;
+  for (const auto& part : physics.external.parts)
+    if (const auto* h = std::get_if<gravity::HarmonicModel>(&part)) ctx.harmonic_nu = h->nu;
   sph::InitialConditions ic = sph::make_initial_conditions(setup, physics.sph, ctx);
   return std::make_unique<GasSystem>(physics, std::move(ic), std::move(bodies));
 }

@@ -12,12 +12,17 @@
 namespace orbita::sim {
 
 void GasSystem::evaluate() {
-  hydro_->density(gas_);  // permutes the gas into tree order: every array travels with it
-  hydro_->forces(gas_);
+  if (gas_.size() > 0) {
+    hydro_->density(gas_);  // permutes the gas into tree order: every array travels with it
+    hydro_->forces(gas_);
+  }
+  coll_->zero_active_accelerations();
   for (auto& op : operators_) {
     auto t = hydro_->timers().scope(op->name());
     op->accelerate(gas_);
   }
+  if (coll_->empty()) return;
+  for (auto& op : operators_) op->accelerate(*coll_);
 }
 
 void GasSystem::kick_operators(double dt) {
@@ -41,14 +46,18 @@ void GasSystem::leapfrog_step(double dt) {
   const bool evolve_u = o.eos.evolves_u(), evolve_h = o.h_mode != sph::HMode::global;
   const double hdt = 0.5 * dt;
   gas_.active.assign(n, 1);
+  CollisionlessSet& c = *coll_;
+  c.active.assign(c.size(), 1);
   {
     auto t = hydro_->timers().scope("kick");
     for (std::size_t i = 0; i < n; ++i) kdk::half_kick(gas_, i, hdt, evolve_u);
+    for (std::size_t i = 0; i < c.size(); ++i) c.kick(i, hdt);
   }
   kick_operators(hdt);
   {
     auto t = hydro_->timers().scope("drift");
     for (std::size_t i = 0; i < n; ++i) kdk::drift(gas_, i, dt, hydro_->box(), evolve_h);
+    c.drift_all(dt);
   }
   drift_operators(dt);
   {
@@ -59,12 +68,13 @@ void GasSystem::leapfrog_step(double dt) {
   {
     auto t = hydro_->timers().scope("kick");
     for (std::size_t i = 0; i < n; ++i) kdk::closing_kick(gas_, i, hdt, evolve_u, o.eos);
+    for (std::size_t i = 0; i < c.size(); ++i) c.kick(i, hdt);
   }
   kick_operators(hdt);
   hydro_->update_viscosity(gas_, dt);
   stable_steps(false);
   ++substeps_;
-  particle_updates_ += n;
+  particle_updates_ += n + c.size();
 }
 
 void GasSystem::euler_step(double dt) {

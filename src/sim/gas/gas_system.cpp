@@ -32,6 +32,19 @@ void check_box(const GasPhysics& p, const sph::InitialConditions& ic, std::size_
     throw InputError("self-gravity and point masses need an open (non-periodic) box");
 }
 
+// What collisionless particles need: self-gravity and leapfrog; point masses with them are not
+// coupled yet.
+void check_collisionless(const GasPhysics& p, const CollisionlessSet& c, std::size_t n_bodies) {
+  if (c.empty()) return;
+  if (!p.gravity || !p.gravity->enabled)
+    throw InputError("collisionless particles (dark matter, stars) need [gravity] enabled = true");
+  if (p.sph.integrator.type == sph::IntegratorType::euler)
+    throw InputError("collisionless particles need [integrator] type = \"leapfrog\"");
+  if (n_bodies > 0)
+    throw InputError(
+        "point masses ([[bodies]]) with collisionless particles are not supported yet");
+}
+
 // The bodies with their spins (none yet) and accretion radii: body 0's, then every other's.
 BodySet make_bodies(PointMasses points, const std::optional<GravityOptions>& g) {
   BodySet b;
@@ -46,12 +59,16 @@ BodySet make_bodies(PointMasses points, const std::optional<GravityOptions>& g) 
 
 GasSystem::GasSystem(const GasPhysics& physics, sph::InitialConditions ic, PointMasses bodies,
                      std::vector<std::unique_ptr<Operator>> extra)
-    : hydro_(sph::make_hydro(with_dim(physics.sph, ic.dim), ic.box)), gas_(std::move(ic.gas)) {
-  if (gas_.size() == 0) throw InputError("SPH setup produced no particles");
-  check_box(physics, ic, bodies.size());
+    : hydro_(sph::make_hydro(with_dim(physics.sph, ic.dim), ic.box)),
+      gas_(std::move(ic.gas)),
+      coll_(std::make_unique<CollisionlessSet>(CollisionlessSet::from(
+          ic.dark_matter, ic.stars, physics.gravity ? physics.gravity->step_accuracy : 0.025))) {
+  if (gas_.size() == 0 && coll_->empty()) throw InputError("the setup produced no particles");
+  check_box(physics, ic, bodies.size() + coll_->size());
+  check_collisionless(physics, *coll_, bodies.size());
   bodies_ = make_bodies(std::move(bodies), physics.gravity);
-  if (physics.external.type != gravity::ExternalType::none)
-    operators_.push_back(std::make_unique<ExternalOperator>(physics.external));
+  if (!physics.external.empty())
+    operators_.push_back(std::make_unique<ExternalOperator>(physics.external, coll_.get()));
   if (physics.gravity) add_gravity_operators(physics);
   for (auto& op : extra) operators_.push_back(std::move(op));
   initialise();  // density, forces, operators, viscosity parameters, stable steps
@@ -62,7 +79,8 @@ void GasSystem::add_gravity_operators(const GasPhysics& physics) {
   const GravityOptions& g = *physics.gravity;
   PhaseTimers& timers = hydro_->timers();
   if (g.enabled)
-    operators_.push_back(std::make_unique<SelfGravity>(g, hydro_->options(), gas_, timers));
+    operators_.push_back(
+        std::make_unique<SelfGravity>(g, hydro_->options(), gas_, coll_.get(), timers));
   if (g.bodies == BodyMotion::wisdom_holman) {
     auto op = std::make_unique<WisdomHolmanBodies>(g, physics.nbody, bodies_, gas_, timers, time_);
     split_ = op.get();
@@ -120,7 +138,8 @@ void GasSystem::run_to(double t_end) {
 void GasSystem::after_step() {
   Change c;
   for (auto& op : operators_) c |= op->after_step(gas_, time_, messages_);
-  if (gas_.size() == 0) throw RunError(fmt::format("all gas was accreted by t = {}", time_));
+  if (gas_.size() == 0 && coll_->empty())
+    throw RunError(fmt::format("all gas was accreted by t = {}", time_));
   if (c.body_masses)
     for (auto& op : operators_) op->bodies_changed(time_);
   if (c.gas && !split_) refresh();
@@ -130,12 +149,25 @@ void GasSystem::check_finite() const {
   for (std::size_t i = 0; i < gas_.size(); i += 97)
     if (!std::isfinite(gas_.x[i]) || !std::isfinite(gas_.u[i]))
       throw RunError(fmt::format("gas state became non-finite at t = {}", time_));
+  const CollisionlessParticles& p = coll_->p;
+  for (std::size_t i = 0; i < p.size(); i += 97)
+    if (!std::isfinite(p.x[i]) || !std::isfinite(p.vx[i]))
+      throw RunError(fmt::format("collisionless particles became non-finite at t = {}", time_));
 }
 
 Conserved GasSystem::conserved() const {
   Conserved c = kinematic_totals(gas_, bodies_);
+  const CollisionlessParticles& p = coll_->p;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3 x(p.x[i], p.y[i], p.z[i]), v(p.vx[i], p.vy[i], p.vz[i]);
+    c.kinetic += 0.5 * p.m[i] * v.squaredNorm();
+    c.mass += p.m[i];
+    c.momentum += p.m[i] * v;
+    c.angular_momentum += p.m[i] * x.cross(v);
+  }
   c.time = time_;
   c.dt = next_dt();
+  std::fill(coll_->p.phi.begin(), coll_->p.phi.end(), 0.0);  // the operators add theirs
   for (const auto& op : operators_) op->add_potential(gas_, c);
   return c;
 }
@@ -151,9 +183,12 @@ Domain GasSystem::domain() const {
       d.lo[a] = b.lo[a], d.hi[a] = b.hi[a];
       continue;
     }
-    if (gas_.size() == 0) continue;
-    const auto [lo, hi] = std::minmax_element(x[a], x[a] + gas_.size());
-    d.lo[a] = *lo, d.hi[a] = *hi;
+    const std::vector<double>* cx[3] = {&coll_->p.x, &coll_->p.y, &coll_->p.z};
+    double lo = INFINITY, hi = -INFINITY;
+    for (std::size_t i = 0; i < gas_.size(); ++i)
+      lo = std::min(lo, x[a][i]), hi = std::max(hi, x[a][i]);
+    for (double v : *cx[a]) lo = std::min(lo, v), hi = std::max(hi, v);
+    if (lo <= hi) d.lo[a] = lo, d.hi[a] = hi;
   }
   return d;
 }

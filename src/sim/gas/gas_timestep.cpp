@@ -10,8 +10,9 @@ namespace orbita::sim {
 void GasSystem::initialise() {
   const sph::SphOptions& o = hydro_->options();
   gas_.active.assign(gas_.size(), 1);
+  coll_->active.assign(coll_->size(), 1);
   // The lecture's h = h0/<rho>^(1/d) needs <rho>: iterated to a fixed point from the setup's h.
-  if (o.h_mode == sph::HMode::global)
+  if (o.h_mode == sph::HMode::global && gas_.size() > 0)
     for (int k = 0; k < 4; ++k) hydro_->density(gas_);
   const double alpha = o.av_switch != sph::ViscositySwitch::none ? o.alpha_min : o.alpha;
   std::fill(gas_.alpha.begin(), gas_.alpha.end(), alpha);
@@ -22,6 +23,7 @@ void GasSystem::initialise() {
 
 void GasSystem::refresh() {
   gas_.active.assign(gas_.size(), 1);
+  coll_->active.assign(coll_->size(), 1);
   evaluate();
   stable_steps(true);
 }
@@ -29,6 +31,8 @@ void GasSystem::refresh() {
 void GasSystem::stable_steps(bool separate_pass) {
   const sph::SphOptions& o = hydro_->options();
   const std::size_t n = gas_.size();
+  coll_->update_steps();
+  if (n == 0) return;
   hydro_->particle_timesteps(gas_, work_);
   if (gas_.dt_stable.size() != n) gas_.dt_stable.assign(n, INFINITY);
   for (std::size_t i = 0; i < n; ++i)
@@ -54,9 +58,12 @@ double GasSystem::operator_timestep() const {
 
 double GasSystem::block_dt() const {
   const sph::SphOptions& o = hydro_->options();
-  if (!o.integrator.individual_timesteps)
-    return std::min(hydro_->timestep(gas_), operator_timestep());
-  double lo = INFINITY, hi = 0;
+  const double coll_lo = coll_->min_step();
+  if (!o.integrator.individual_timesteps) {
+    const double gas = gas_.size() > 0 ? hydro_->timestep(gas_) : INFINITY;
+    return std::min({gas, operator_timestep(), coll_lo});
+  }
+  double lo = coll_lo, hi = coll_->empty() ? 0.0 : coll_->max_step();
   for (double d : gas_.dt_stable) lo = std::min(lo, d), hi = std::max(hi, d);
   return std::min(hi, std::ldexp(lo, o.integrator.max_bins - 1));
 }

@@ -1,26 +1,24 @@
 #pragma once
-// An external potential acting on the gas (gravity/external.hpp).
-#include "orbita/gravity/external.hpp"
+// External potentials (gravity/mass_model.hpp) acting on the gas and the collisionless particles.
+#include "orbita/gravity/mass_model.hpp"
 #include "orbita/sim/operator.hpp"
 
 namespace orbita::sim {
 
 class ExternalOperator final : public Operator {
  public:
-  explicit ExternalOperator(const gravity::ExternalPotential& p) : p_(p) {}
+  // `coll` (may be null) is the driver's collisionless set: its potential energy and its
+  // particles' Potentials include the external part.
+  ExternalOperator(gravity::CompositeModel m, CollisionlessSet* coll)
+      : m_(std::move(m)), coll_(coll) {}
   const char* name() const override { return "external"; }
-  void accelerate(sph::GasState& g) override {
-    for (std::size_t i = 0; i < g.size(); ++i)
-      if (g.active[i]) p_.accelerate(g.x[i], g.y[i], g.z[i], g.ax[i], g.ay[i], g.az[i]);
-  }
-  void add_potential(const sph::GasState& g, Conserved& c) const override {
-    double E = 0;
-    for (std::size_t i = 0; i < g.size(); ++i) E += p_.energy(g.m[i], g.x[i], g.y[i], g.z[i]);
-    c.potential += E;
-  }
+  void accelerate(sph::GasState& g) override;
+  void accelerate(CollisionlessSet& c) override;
+  void add_potential(const sph::GasState& g, Conserved& c) const override;
 
  private:
-  gravity::ExternalPotential p_;
+  gravity::CompositeModel m_;
+  CollisionlessSet* coll_;
 };
 
 }  // namespace orbita::sim

@@ -1,5 +1,7 @@
 #include "self_gravity.hpp"
 
+#include <algorithm>
+
 #include "active_mask.hpp"
 #include "orbita/gravity/gravity.hpp"
 #include "orbita/sph/grad_h.hpp"
@@ -7,18 +9,53 @@
 namespace orbita::sim {
 
 SelfGravity::SelfGravity(const GravityOptions& g, const sph::SphOptions& so,
-                         const sph::GasState& gas, PhaseTimers& timers)
-    : opt_(g), h_mode_(so.h_mode), gas_(gas), timers_(timers) {}
+                         const sph::GasState& gas, CollisionlessSet* coll, PhaseTimers& timers)
+    : opt_(g), h_mode_(so.h_mode), gas_(gas), coll_(coll), timers_(timers) {
+  // The kernel's self potential phi(0, h) = phi0 / h: that of one unit mass with h = 1.
+  const std::vector<double> zero{0.0}, one{1.0};
+  std::vector<double> ax, ay, az, phi;
+  const auto v = gravity::GasView::of(zero, zero, zero, one, one);
+  gravity::direct_accelerations(v, v, opt_.tree, gravity::GasOutput::of(1, ax, ay, az, &phi));
+  self_phi0_ = phi[0];
+}
 
 bool SelfGravity::grad_h() const {
   return opt_.tree.grad_h && opt_.tree.softening == gravity::Softening::kernel &&
          h_mode_ == sph::HMode::adaptive;
 }
 
+gravity::GasView SelfGravity::sources(const sph::GasState& gas,
+                                      const std::vector<double>* zeta) const {
+  if (!with_collisionless()) return gravity::GasView::of(gas.x, gas.y, gas.z, gas.m, gas.h, zeta);
+  const CollisionlessParticles& p = coll_->p;
+  auto join = [](std::vector<double>& out, const std::vector<double>& a,
+                 const std::vector<double>& b) {
+    out.assign(a.begin(), a.end());
+    out.insert(out.end(), b.begin(), b.end());
+  };
+  join(sx_, gas.x, p.x);
+  join(sy_, gas.y, p.y);
+  join(sz_, gas.z, p.z);
+  join(sm_, gas.m, p.m);
+  join(sh_, gas.h, p.eps);
+  if (zeta) {
+    szeta_.assign(zeta->begin(), zeta->end());
+    szeta_.resize(gas.size() + p.size(), 0.0);  // no grad-h term for fixed softenings
+  }
+  return gravity::GasView::of(sx_, sy_, sz_, sm_, sh_, zeta ? &szeta_ : nullptr);
+}
+
+void SelfGravity::solve(const gravity::GasView& v, const gravity::GasOutput& out) const {
+  if (opt_.method == GravityMethod::tree)
+    gravity::tree_accelerations(v, opt_.tree, out);
+  else
+    gravity::direct_accelerations(v, v, opt_.tree, out);
+}
+
 void SelfGravity::accelerate(sph::GasState& gas) {
   const std::uint8_t* active = active_mask(gas);
   const std::size_t n = gas.size();
-  const bool gh = grad_h();
+  const bool gh = grad_h() && n > 0;
   if (gh) {
     auto t = timers_.scope("grad-h zeta");
     // Inactive particles keep the zeta of their last evaluation (like their Omega and rho); if
@@ -28,14 +65,19 @@ void SelfGravity::accelerate(sph::GasState& gas) {
     sph::grad_h_zeta(gas, opt_.tree.kernel, zeta_, mask);
     zeta_store_.scatter(gas.id, zeta_);
   }
-  const auto gv = gravity::GasView::of(gas.x, gas.y, gas.z, gas.m, gas.h, gh ? &zeta_ : nullptr);
+  const gravity::GasView gv = sources(gas, gh ? &zeta_ : nullptr);
   auto t = timers_.scope("self-gravity");
-  gravity::GasOutput out = gravity::GasOutput::of(n, gx_, gy_, gz_);
-  out.active = active;
-  if (opt_.method == GravityMethod::tree)
-    gravity::tree_accelerations(gv, opt_.tree, out);
-  else
-    gravity::direct_accelerations(gv, gv, opt_.tree, out);
+  gravity::GasOutput out = gravity::GasOutput::of(gv.n, gx_, gy_, gz_);
+  if (with_collisionless()) {
+    // One mask over both: the gas's (all when it has none) and the collisionless particles'.
+    mask_.assign(n, 1);
+    if (active) std::copy(active, active + n, mask_.begin());
+    mask_.insert(mask_.end(), coll_->active.begin(), coll_->active.end());
+    out.active = mask_.data();
+  } else {
+    out.active = active;
+  }
+  solve(gv, out);
   for (std::size_t i = 0; i < n; ++i) {
     if (!out.wants(i)) continue;
     gas.ax[i] += gx_[i];
@@ -44,15 +86,32 @@ void SelfGravity::accelerate(sph::GasState& gas) {
   }
 }
 
+// The collisionless part of the solve done in accelerate(gas) of the same evaluation.
+void SelfGravity::accelerate(CollisionlessSet& c) {
+  if (!with_collisionless()) return;
+  const std::size_t n = gas_.size();
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (!c.active[i]) continue;
+    c.p.ax[i] += gx_[n + i];
+    c.p.ay[i] += gy_[n + i];
+    c.p.az[i] += gz_[n + i];
+  }
+}
+
 void SelfGravity::add_potential(const sph::GasState& g, Conserved& c) const {
-  const auto gv = gravity::GasView::of(g.x, g.y, g.z, g.m, g.h);
+  const gravity::GasView gv = sources(g, nullptr);
   std::vector<double> ax, ay, az, phi;
-  const auto out = gravity::GasOutput::of(g.size(), ax, ay, az, &phi);
-  if (opt_.method == GravityMethod::tree)
-    gravity::tree_accelerations(gv, opt_.tree, out);
-  else
-    gravity::direct_accelerations(gv, gv, opt_.tree, out);
+  solve(gv, gravity::GasOutput::of(gv.n, ax, ay, az, &phi));
   c.potential += gravity::potential_energy(gv, phi.data());
+  if (!with_collisionless()) return;
+  // A collisionless particle's fixed softening makes its self term a constant, left out of its
+  // Potential and of the energy (so that 2K/|W| is the virial ratio of the particles).
+  CollisionlessParticles& p = coll_->p;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double self = p.m[i] * self_phi0_ / p.eps[i];
+    p.phi[i] += phi[g.size() + i] - self;
+    c.potential -= 0.5 * p.m[i] * self;
+  }
 }
 
 void SelfGravity::save(State& st) const {

@@ -1,14 +1,17 @@
 #pragma once
-// Self-gravity of the gas: Barnes-Hut tree or direct summation, softened by the SPH kernel, with
-// the grad-h term zeta/Omega of Price & Monaghan (2007, MNRAS 374, 1347, eqs. 26-28) where h is
-// tied to rho (adaptive h), so that the softened force is the exact gradient of the potential
-// energy as h adapts. The potential energy is computed on request (output times), not in every
-// force evaluation:
-//   W = 1/2 sum_i m_i phi_i   (phi including the kernel self term).
+// Self-gravity of the gas and the collisionless particles: Barnes-Hut tree or direct summation
+// over one set of sources (gas softened by its h, collisionless particles by their eps, both
+// with the SPH kernel), with the grad-h term zeta/Omega of Price & Monaghan (2007, MNRAS 374,
+// 1347, eqs. 26-28) for the gas where h is tied to rho (adaptive h), so that the softened force
+// is the exact gradient of the potential energy as h adapts. The potential energy is computed
+// on request (output times), not in every force evaluation:
+//   W = 1/2 sum_i m_i phi_i   (phi including the kernel self term),
+// and the collisionless particles' Potentials with it.
 #include <vector>
 
 #include "by_id.hpp"
 #include "orbita/core/timer.hpp"
+#include "orbita/gravity/view.hpp"
 #include "orbita/sim/gas_physics.hpp"
 #include "orbita/sim/operator.hpp"
 
@@ -16,11 +19,13 @@ namespace orbita::sim {
 
 class SelfGravity final : public Operator {
  public:
-  // `gas` is the driver's (its ids give the stored factors their particles).
+  // `gas` is the driver's (its ids give the stored factors their particles); `coll` its
+  // collisionless particles (may be null or empty).
   SelfGravity(const GravityOptions& g, const sph::SphOptions& so, const sph::GasState& gas,
-              PhaseTimers& timers);
+              CollisionlessSet* coll, PhaseTimers& timers);
   const char* name() const override { return "self-gravity"; }
   void accelerate(sph::GasState& gas) override;
+  void accelerate(CollisionlessSet& c) override;
   void add_potential(const sph::GasState& gas, Conserved& c) const override;
   // The grad-h factors of the inactive particles' last evaluation, by id (needed for a
   // bit-identical restart with individual steps).
@@ -29,13 +34,22 @@ class SelfGravity final : public Operator {
 
  private:
   bool grad_h() const;
+  bool with_collisionless() const { return coll_ && !coll_->empty(); }
+  // Sources: the gas, then the collisionless particles (copied into src_ when there are any).
+  gravity::GasView sources(const sph::GasState& gas, const std::vector<double>* zeta) const;
+  void solve(const gravity::GasView& v, const gravity::GasOutput& out) const;
 
   GravityOptions opt_;
   sph::HMode h_mode_;
   const sph::GasState& gas_;
+  CollisionlessSet* coll_;
   PhaseTimers& timers_;
   std::vector<double> gx_, gy_, gz_, zeta_;  // scratch in the gas order of the last call
   ById zeta_store_;                          // zeta/Omega by particle id across re-orderings
+  // Joined sources and targets (gas + collisionless): positions, masses, softenings, zeta, mask.
+  mutable std::vector<double> sx_, sy_, sz_, sm_, sh_, szeta_;
+  std::vector<std::uint8_t> mask_;
+  double self_phi0_ = 0;  // phi(0, h) h of the softening kernel (the self term of a unit mass)
 };
 
 }  // namespace orbita::sim

@@ -26,8 +26,22 @@ std::string name_of_dir(const std::filesystem::path& dir, const OutputOptions& o
   return fmt::format("[output] dir = \"{}\" (the default)", dir.string());
 }
 
+// Copies of the model's particles, which the snapshot's views borrow.
+struct OutputParticles {
+  explicit OutputParticles(const Model& m)
+      : gas(m.gas()),
+        bodies(m.bodies()),
+        dark_matter(m.collisionless(CollisionlessType::dark_matter)),
+        stars(m.collisionless(CollisionlessType::stars)) {}
+  GasParticles gas;
+  PointMasses bodies;
+  CollisionlessParticles dark_matter, stars;
+};
+
 io::SnapshotContent content_of(const Scene& s, std::uint64_t step, std::size_t index,
-                               const GasParticles& gas, const PointMasses& bodies) {
+                               const OutputParticles& p) {
+  const GasParticles& gas = p.gas;
+  const PointMasses& bodies = p.bodies;
   io::SnapshotContent c;
   c.time = s.model->time();
   c.step = step;
@@ -38,6 +52,8 @@ io::SnapshotContent content_of(const Scene& s, std::uint64_t step, std::size_t i
   c.gas = gas.view();
   c.points = bodies.view();
   c.point_names = bodies.name;
+  c.dark_matter = p.dark_matter.view(CollisionlessType::dark_matter);
+  c.stars = p.stars.view(CollisionlessType::stars);
   c.domain = s.model->domain();
   return c;
 }
@@ -128,9 +144,8 @@ io::CheckpointState RunOutput::checkpoint_state(std::uint64_t step) const {
 }
 
 void RunOutput::snapshot(std::uint64_t step) {
-  const GasParticles gas = scene_.model->gas();
-  const PointMasses bodies = scene_.model->bodies();
-  io::SnapshotContent c = content_of(scene_, step, next_index_, gas, bodies);
+  const OutputParticles particles(*scene_.model);
+  io::SnapshotContent c = content_of(scene_, step, next_index_, particles);
   if (scene_.output.checkpoint) c.checkpoint = checkpoint_state(step);
   const auto path = io::snapshot_path(dir_, next_index_);
   flush();  // first: the time series always reaches the newest checkpoint
@@ -202,12 +217,11 @@ std::string RunOutput::last_checkpoint_text() const {
 }
 
 void RunOutput::fail(std::uint64_t step, const std::string& what) {
-  const GasParticles gas = scene_.model->gas();
-  const PointMasses bodies = scene_.model->bodies();
+  const OutputParticles particles(*scene_.model);
   const auto path = dir_ / "failed_state.h5";
   std::string saved;
   try {
-    io::write_snapshot(path, content_of(scene_, step, next_index_, gas, bodies));
+    io::write_snapshot(path, content_of(scene_, step, next_index_, particles));
     saved = "the failed state is in " + path.string();
   } catch (const std::exception& e) {
     saved = std::string("the failed state could not be written: ") + e.what();

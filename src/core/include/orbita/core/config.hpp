@@ -85,6 +85,8 @@ class Section {
   bool has(std::string_view key) const;
   // Whether the sub-table `key` is present in the document.
   bool has_section(std::string_view key) const { return has(key); }
+  // Whether `key` is present and an array ([[key]] tables, or a TOML array).
+  bool is_array(std::string_view key) const;
 
   double number(std::string_view key, double fallback, Bounds b = {});
   double number(std::string_view key, Bounds b = {});  // required

@@ -2,7 +2,8 @@
 // What a gas run is made of, as the scene chooses it: the SPH options (hydrodynamics, EOS, time
 // integration) and, each optional, the operators that act on the gas besides hydrodynamics.
 // make_gas_system (src/sim/gas/gas_scene.cpp) is the one place where a scene's tables select them:
-//   [external]  type = "point_mass" | "harmonic"       an external potential
+//   [external]  type = "hernquist" | "nfw" | ...          external potentials, one table or
+//               [[external]] several (external_config.hpp)
 //   [gravity]   enabled (default true when the table exists), method, theta, softening ...
 //               self-gravity of the gas through the tree or by direct summation
 //   [[bodies]]  point masses with the gas, moved as [gravity] bodies says:
@@ -14,7 +15,7 @@
 #include <vector>
 
 #include "orbita/core/config.hpp"
-#include "orbita/gravity/external.hpp"
+#include "orbita/gravity/mass_model.hpp"
 #include "orbita/gravity/options.hpp"
 #include "orbita/nbody/options.hpp"
 #include "orbita/sim/sinks.hpp"
@@ -37,6 +38,8 @@ struct GravityOptions {
   BodyMotion bodies = BodyMotion::leapfrog;  // the scene's default is wisdom_holman with [[bodies]]
   double star_accretion_radius = 0.0;        // body 0's (0: does not accrete)
   double planet_accretion_radius = 0.0;      // every other initial body's
+  double step_accuracy =
+      0.025;  // eta of the collisionless particles' steps (collisionless_set.hpp)
 };
 
 struct GasPhysics {
@@ -44,7 +47,7 @@ struct GasPhysics {
   GasPhysics(sph::SphOptions o = {}) : sph(std::move(o)) {}  // NOLINT(google-explicit-constructor)
 
   sph::SphOptions sph;                    // [sph], [eos], [integrator]
-  gravity::ExternalPotential external;    // [external]
+  gravity::CompositeModel external;       // [external] (external_config.hpp)
   std::optional<GravityOptions> gravity;  // [gravity], when the scene has gravity or bodies
   std::optional<nbody::Options> nbody;    // [nbody], when the scene has [[bodies]]
   std::optional<SinkParams> sinks;        // [sinks], when enabled

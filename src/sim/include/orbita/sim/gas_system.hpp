@@ -16,6 +16,11 @@
 //   gas over dt/2 . split_step . gas over dt/2,
 // the gas intervals covered by equal steps (or blocks) no longer than the gas allows.
 // After each step the operators' after_step (accretion, sink creation).
+// Collisionless particles (dark matter, stars: collisionless_set.hpp) share the clock: in a
+// global step they are kicked and drifted with the gas; in a block each has its own bin from
+// its acceleration criterion, and a substep ends at the next step end of either kind. Their
+// gravity comes from the same tree as the gas's (self_gravity.hpp). A run may have no gas when
+// it has collisionless particles.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -25,6 +30,7 @@
 #include "orbita/core/domain.hpp"
 #include "orbita/core/timer.hpp"
 #include "orbita/sim/bodies.hpp"
+#include "orbita/sim/collisionless_set.hpp"
 #include "orbita/sim/gas_physics.hpp"
 #include "orbita/sim/operator.hpp"
 #include "orbita/sph/hydro.hpp"
@@ -58,6 +64,7 @@ class GasSystem {
   const sph::GasState& gas() const { return gas_; }
   sph::GasState& gas() { return gas_; }
   const PointMasses& bodies() const { return bodies_.points; }
+  const CollisionlessSet& collisionless() const { return *coll_; }
   const BodySet& body_set() const { return bodies_; }
   sph::Hydro& hydro() { return *hydro_; }
   const sph::Hydro& hydro() const { return *hydro_; }
@@ -93,7 +100,10 @@ class GasSystem {
   void block_substep(std::uint64_t t, std::uint64_t next, double tick);
   void block_rebin(std::uint64_t t, std::uint64_t N, double tick, int top);
   void start_particle_step(std::size_t i, int bin, std::uint64_t t, std::uint64_t N, double tick);
-  void gas_interval(double T);  // equal steps covering T (fixed-step composition)
+  void start_collisionless_step(std::size_t i, int bin, std::uint64_t t, std::uint64_t N,
+                                double tick);
+  void collisionless_closing_kicks(double tick);  // the active ones, at their step end
+  void gas_interval(double T);                    // equal steps covering T (fixed-step composition)
   void kick_operators(double dt);
   void drift_operators(double dt);
   // Time steps (gas_timestep.cpp).
@@ -104,10 +114,13 @@ class GasSystem {
   double operator_timestep() const;
   void after_step();
   void check_finite() const;
+  void restore_collisionless(const State& st);
 
   std::unique_ptr<sph::Hydro> hydro_;
   sph::GasState gas_;
   BodySet bodies_;
+  // Owned through a pointer so that const diagnostics can refresh its Potentials (output only).
+  std::unique_ptr<CollisionlessSet> coll_;
   std::vector<std::unique_ptr<Operator>> operators_;
   Operator* split_ = nullptr;  // the fixed-step operator, if any
   const AccretionLedger* ledger_ = nullptr;

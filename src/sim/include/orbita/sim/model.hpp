@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "orbita/core/collisionless.hpp"
 #include "orbita/core/config.hpp"
 #include "orbita/core/conserved.hpp"
 #include "orbita/core/domain.hpp"
@@ -33,6 +34,7 @@ class Model {
   // Output views, synchronised to time(). Either may be empty.
   virtual GasParticles gas() const { return {}; }
   virtual PointMasses bodies() const { return {}; }
+  virtual CollisionlessParticles collisionless(CollisionlessType) const { return {}; }
   // The simulated region (bounds, periodic axes, dimension), written into every snapshot header.
   virtual Domain domain() const { return {}; }
   // The first non-finite or non-positive value of the state (health_check.hpp), if any; checked

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "orbita/core/conserved.hpp"
+#include "orbita/sim/collisionless_set.hpp"
 #include "orbita/sim/state.hpp"
 #include "orbita/sph/gas_state.hpp"
 
@@ -39,6 +40,9 @@ class Operator {
 
   // Adds its accelerations to the active gas (ax, ay, az), and sets those of its bodies.
   virtual void accelerate(sph::GasState& gas) {}
+  // Adds its accelerations to the active collisionless particles (c.active[i] == 1), after every
+  // operator's accelerate(gas) of the same evaluation.
+  virtual void accelerate(CollisionlessSet& c) {}
   // Moves its bodies within the gas's kick-drift-kick (sub)steps.
   virtual void kick(double dt) {}
   virtual void drift(double dt) {}
