@@ -24,20 +24,29 @@ double exponential_disc_vc2(double M, double Rd, double R) {
           std::cyl_bessel_i(1.0, y) * std::cyl_bessel_k(1.0, y));
 }
 
-CircularSpeeds2 circular_speeds2(const DiscGalaxyParams& p, double R) {
+GalaxyModel::GalaxyModel(const DiscGalaxyParams& params)
+    : p(params),
+      stars(params.disc_scale_length, params.disc_scale_height),
+      gas(params.gas_scale_length == params.disc_scale_length &&
+                  params.gas_scale_height == params.disc_scale_height
+              ? stars
+              : ThickDiscCurve(params.gas_scale_length, params.gas_scale_height)) {}
+
+CircularSpeeds2 circular_speeds2(const GalaxyModel& m, double R) {
+  const DiscGalaxyParams& p = m.p;
   CircularSpeeds2 c;
-  c.stars = exponential_disc_vc2(p.stellar_disc_mass(), p.disc_scale_length, R);
-  c.gas = exponential_disc_vc2(p.gas_mass(), p.gas_scale_length, R);
+  c.stars = m.stars.vc2(p.stellar_disc_mass(), R);
+  c.gas = m.gas.vc2(p.gas_mass(), R);
   if (p.bulge_mass > 0) c.bulge = std::pow(gravity::circular_velocity(bulge_model(p), R), 2);
   c.halo = std::pow(gravity::circular_velocity(halo_model(p), R), 2);
   return c;
 }
 
-double total_vc2(const DiscGalaxyParams& p, double R) {
-  return circular_speeds2(p, R).total();
+double total_vc2(const GalaxyModel& m, double R) {
+  return circular_speeds2(m, R).total();
 }
 
-double kappa(const DiscGalaxyParams& p, double R) {
+double kappa(const GalaxyModel& p, double R) {
   const double h = 1e-4 * R;
   const double dv2 = (total_vc2(p, R + h) - total_vc2(p, R - h)) / (2 * h);
   return std::sqrt(std::max(dv2 / R + 2 * total_vc2(p, R) / (R * R), 0.0));
@@ -45,17 +54,19 @@ double kappa(const DiscGalaxyParams& p, double R) {
 
 namespace {
 
-double sigma_R(const DiscGalaxyParams& p, double R) {
+double sigma_R(const GalaxyModel& m, double R) {
+  const DiscGalaxyParams& p = m.p;
   return p.toomre_q * 3.36 *
-         exponential_surface_density(p.stellar_disc_mass(), p.disc_scale_length, R) / kappa(p, R);
+         exponential_surface_density(p.stellar_disc_mass(), p.disc_scale_length, R) / kappa(m, R);
 }
 
 }  // namespace
 
-DiscMoments stellar_moments(const DiscGalaxyParams& p, double R) {
+DiscMoments stellar_moments(const GalaxyModel& g, double R) {
+  const DiscGalaxyParams& p = g.p;
   DiscMoments m;
-  const double k = kappa(p, R), vc2 = total_vc2(p, R), omega2 = vc2 / (R * R);
-  m.sigma_R = sigma_R(p, R);
+  const double k = kappa(g, R), vc2 = total_vc2(g, R), omega2 = vc2 / (R * R);
+  m.sigma_R = sigma_R(g, R);
   const double sigma_disc =
       exponential_surface_density(p.stellar_disc_mass(), p.disc_scale_length, R) +
       exponential_surface_density(p.gas_mass(), p.gas_scale_length, R);
@@ -65,7 +76,7 @@ DiscMoments stellar_moments(const DiscGalaxyParams& p, double R) {
   // dln(Sigma sigma_R^2)/dln R by central differences in ln R.
   const double h = 1e-4;
   const auto ln_p = [&](double r) {
-    const double s = sigma_R(p, r);
+    const double s = sigma_R(g, r);
     return std::log(exponential_surface_density(p.stellar_disc_mass(), p.disc_scale_length, r) * s *
                     s);
   };
@@ -75,8 +86,9 @@ DiscMoments stellar_moments(const DiscGalaxyParams& p, double R) {
   return m;
 }
 
-double gas_vphi(const DiscGalaxyParams& p, double R, double gamma) {
-  return std::sqrt(std::max(total_vc2(p, R) - (gamma - 1) * p.gas_u * R / p.gas_scale_length, 0.0));
+double gas_vphi(const GalaxyModel& m, double R, double gamma) {
+  return std::sqrt(
+      std::max(total_vc2(m, R) - (gamma - 1) * m.p.gas_u * R / m.p.gas_scale_length, 0.0));
 }
 
 }  // namespace orbita::galaxy

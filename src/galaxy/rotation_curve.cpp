@@ -14,8 +14,9 @@ namespace {
 std::vector<RotationComponent> disc_curve(const DiscGalaxyParams& p, const std::vector<double>& R) {
   std::vector<RotationComponent> out{
       {"stars", {}}, {"gas", {}}, {"bulge", {}}, {"halo", {}}, {"total", {}}};
+  const GalaxyModel m(p);
   for (double r : R) {
-    const CircularSpeeds2 c = circular_speeds2(p, r);
+    const CircularSpeeds2 c = circular_speeds2(m, r);
     const double v2[5] = {c.stars, c.gas, c.bulge, c.halo, c.total()};
     for (int k = 0; k < 5; ++k) out[k].v.push_back(std::sqrt(v2[k]));
   }

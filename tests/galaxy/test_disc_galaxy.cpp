@@ -55,11 +55,12 @@ TEST(DiscGalaxy, RotationCurveOfTheParticlesMatchesTheAnalyticOne) {
   // halo's Poisson noise is ~0.3 % per ring.
   const GalaxySetup& g = galaxy();
   const DiscGalaxyParams p = test_galaxy();
+  const GalaxyModel model(p);
   Sources s;
   s.add(g.ic.dark_matter, g.ic.dark_matter.eps);
   s.add(g.ic.stars, g.ic.stars.eps);
   s.add(g.ic.gas, g.ic.gas.h);
-  constexpr int kAz = 32;
+  constexpr int kAz = 128;
   std::vector<double> tx, ty, tz, tm, th, radii;
   for (double q = 1.0; q <= 5.01; q += 0.5) {
     radii.push_back(q * p.disc_scale_length);
@@ -80,7 +81,7 @@ TEST(DiscGalaxy, RotationCurveOfTheParticlesMatchesTheAnalyticOne) {
       const std::size_t i = b * kAz + k;
       gR -= (ax[i] * tx[i] + ay[i] * ty[i]) / radii[b] / kAz;
     }
-    const double v = std::sqrt(gR * radii[b]), want = std::sqrt(total_vc2(p, radii[b]));
+    const double v = std::sqrt(gR * radii[b]), want = std::sqrt(total_vc2(model, radii[b]));
     std::printf("  R = %5.2f: v_c particles %.4f, analytic %.4f (%+.2f %%)\n", radii[b], v, want,
                 100 * (v / want - 1));
     worst = std::max(worst, std::abs(v / want - 1));
@@ -94,6 +95,7 @@ TEST(DiscGalaxy, ToomreQOfTheStellarDiscIsTheAskedOne) {
   // capped anywhere). The sampling noise is ~1.5 % per annulus (~6000 particles).
   const GalaxySetup& g = galaxy();
   const DiscGalaxyParams p = test_galaxy();
+  const GalaxyModel model(p);
   const std::size_t nd = split_particles(p).disc;  // the disc's stars come before the bulge's
   const double Rd = p.disc_scale_length, w = 0.25 * Rd;
   constexpr int kBins = 12;
@@ -111,7 +113,7 @@ TEST(DiscGalaxy, ToomreQOfTheStellarDiscIsTheAskedOne) {
   for (int b = 0; b < kBins; ++b) {
     const double r0 = Rd + b * w, r1 = r0 + w, Rm = 0.5 * (r0 + r1);
     const double sigma = mass[b] / (kPi * (r1 * r1 - r0 * r0));
-    const double Q = std::sqrt(v2[b] / cnt[b]) * kappa(p, Rm) / (3.36 * sigma);
+    const double Q = std::sqrt(v2[b] / cnt[b]) * kappa(model, Rm) / (3.36 * sigma);
     std::printf("  R = %5.2f (%zu stars): Q = %.3f\n", Rm, cnt[b], Q);
     worst = std::max(worst, std::abs(Q / p.toomre_q - 1));
   }
