@@ -2,6 +2,7 @@
 // the stellar disc's Toomre Q, the centre-of-mass frame and the particle split.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -17,13 +18,35 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// The default Milky-Way-like galaxy with 2e5 particles, half of them in the stellar disc (so
-// that the Q bins hold ~6000 particles).
+// The default Milky-Way-like galaxy with 3e5 particles: 1.8e5 in the halo (its particles' mass
+// fluctuations dominate the noise of the measured v_c: ~700 of the default 6e4 lie inside 3 kpc)
+// and 9e4 in the stellar disc (the Q bins hold ~5800).
 DiscGalaxyParams test_galaxy() {
   DiscGalaxyParams p;
-  p.n_particles = 200000;
-  p.weight_halo = 0.35, p.weight_disc = 0.5, p.weight_gas = 0.1, p.weight_bulge = 0.05;
+  p.n_particles = 300000;
+  p.weight_halo = 0.6, p.weight_disc = 0.3, p.weight_gas = 0.05, p.weight_bulge = 0.05;
   return p;
+}
+
+// Radial acceleration at the ring points from the sources by direct summation, each source a
+// uniform sphere of radius 2 eps_j (Newtonian beyond, as the kernel softening is beyond its
+// support 2 h for the cubic spline).
+std::vector<double> radial_pull(const std::vector<Vec3>& ring, const std::vector<double>& x,
+                                const std::vector<double>& y, const std::vector<double>& z,
+                                const std::vector<double>& m, const std::vector<double>& eps) {
+  std::vector<double> g(ring.size());
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < ring.size(); ++k) {
+    const double R = std::hypot(ring[k][0], ring[k][1]), ex = ring[k][0] / R, ey = ring[k][1] / R;
+    double s = 0;
+    for (std::size_t j = 0; j < x.size(); ++j) {
+      const double dx = x[j] - ring[k][0], dy = y[j] - ring[k][1], dz = z[j] - ring[k][2];
+      const double d = std::sqrt(dx * dx + dy * dy + dz * dz), b = std::max(d, 2 * eps[j]);
+      s += m[j] * (dx * ex + dy * ey) / (b * b * b);
+    }
+    g[k] = -s;
+  }
+  return g;
 }
 
 const GalaxySetup& galaxy() {
@@ -48,11 +71,10 @@ struct Sources {
 };
 
 TEST(DiscGalaxy, RotationCurveOfTheParticlesMatchesTheAnalyticOne) {
-  // v_c from the particles' gravity (direct summation, kernel softening with each particle's
-  // eps or h) at 32 azimuths of the midplane rings R = 1 .. 5 R_d, azimuthally averaged, against
-  // the analytic total sqrt(v_c^2) (Freeman's thin disc + bulge + halo): within 2 %. The disc's
-  // thickness (z0 = 0.1 R_d) lowers its midplane force by ~1-2 % of the disc's share, and the
-  // halo's Poisson noise is ~0.3 % per ring.
+  // v_c from the particles' gravity (direct summation, each particle softened by its own eps or
+  // h: radial_pull) at 64 azimuths of the midplane rings R = 1 .. 5 R_d, azimuthally averaged,
+  // against the analytic total sqrt(v_c^2) (thick discs, thick_disc.hpp, + bulge + halo): within
+  // 2 %. The noise is ~0.5 % at 1 R_d (mostly the halo's particle count inside R), less outside.
   const GalaxySetup& g = galaxy();
   const DiscGalaxyParams p = test_galaxy();
   const GalaxyModel model(p);
@@ -60,26 +82,23 @@ TEST(DiscGalaxy, RotationCurveOfTheParticlesMatchesTheAnalyticOne) {
   s.add(g.ic.dark_matter, g.ic.dark_matter.eps);
   s.add(g.ic.stars, g.ic.stars.eps);
   s.add(g.ic.gas, g.ic.gas.h);
-  constexpr int kAz = 128;
-  std::vector<double> tx, ty, tz, tm, th, radii;
+  constexpr int kAz = 64;
+  std::vector<Vec3> ring;
+  std::vector<double> radii;
   for (double q = 1.0; q <= 5.01; q += 0.5) {
     radii.push_back(q * p.disc_scale_length);
     for (int k = 0; k < kAz; ++k) {
       const double ph = 2 * kPi * (k + 0.5) / kAz;
-      tx.push_back(radii.back() * std::cos(ph)), ty.push_back(radii.back() * std::sin(ph));
-      tz.push_back(0.0), tm.push_back(0.0), th.push_back(1e-3);
+      ring.emplace_back(radii.back() * std::cos(ph), radii.back() * std::sin(ph), 0.0);
     }
   }
-  std::vector<double> ax, ay, az;
-  gravity::direct_accelerations(gravity::GasView::of(s.x, s.y, s.z, s.m, s.h),
-                                gravity::GasView::of(tx, ty, tz, tm, th), gravity::TreeOptions{},
-                                gravity::GasOutput::of(tx.size(), ax, ay, az));
+  const std::vector<double> pull = radial_pull(ring, s.x, s.y, s.z, s.m, s.h);
   double worst = 0;
   for (std::size_t b = 0; b < radii.size(); ++b) {
     double gR = 0;
     for (int k = 0; k < kAz; ++k) {
       const std::size_t i = b * kAz + k;
-      gR -= (ax[i] * tx[i] + ay[i] * ty[i]) / radii[b] / kAz;
+      gR += pull[i] / kAz;
     }
     const double v = std::sqrt(gR * radii[b]), want = std::sqrt(total_vc2(model, radii[b]));
     std::printf("  R = %5.2f: v_c particles %.4f, analytic %.4f (%+.2f %%)\n", radii[b], v, want,
@@ -90,31 +109,38 @@ TEST(DiscGalaxy, RotationCurveOfTheParticlesMatchesTheAnalyticOne) {
 }
 
 TEST(DiscGalaxy, ToomreQOfTheStellarDiscIsTheAskedOne) {
-  // Q = sigma_R kappa / (3.36 Sigma) in 12 annuli of 0.25 R_d from 1 to 4 R_d, sigma_R and Sigma
-  // measured from the disc's star particles, kappa analytic: within 10 % of toomre_q (Q is not
-  // capped anywhere). The sampling noise is ~1.5 % per annulus (~6000 particles).
+  // Q = sigma_R kappa / (3.36 Sigma) in 10 annuli of equal star counts (~5800) from 1 to 4 R_d,
+  // sigma_R and Sigma measured from the disc's star particles, kappa analytic at the annulus'
+  // mean radius: within 10 % of toomre_q (Q is not capped anywhere). The sampling noise is
+  // ~1.6 % per annulus; the sigma_R gradient across the widest (outer) annulus biases it by ~1 %.
   const GalaxySetup& g = galaxy();
   const DiscGalaxyParams p = test_galaxy();
   const GalaxyModel model(p);
   const std::size_t nd = split_particles(p).disc;  // the disc's stars come before the bulge's
-  const double Rd = p.disc_scale_length, w = 0.25 * Rd;
-  constexpr int kBins = 12;
-  double mass[kBins] = {}, v2[kBins] = {};
-  std::size_t cnt[kBins] = {};
+  const double Rd = p.disc_scale_length;
   const CollisionlessParticles& s = g.ic.stars;
+  struct Star {
+    double R, vR, m;
+  };
+  std::vector<Star> in;
   for (std::size_t i = 0; i < nd; ++i) {
     const double R = std::hypot(s.x[i], s.y[i]);
-    const int b = static_cast<int>(std::floor((R - Rd) / w));
-    if (b < 0 || b >= kBins) continue;
-    const double vR = (s.x[i] * s.vx[i] + s.y[i] * s.vy[i]) / R;
-    mass[b] += s.m[i], v2[b] += vR * vR, ++cnt[b];
+    if (R >= Rd && R < 4 * Rd) in.push_back({R, (s.x[i] * s.vx[i] + s.y[i] * s.vy[i]) / R, s.m[i]});
   }
+  std::sort(in.begin(), in.end(), [](const Star& a, const Star& b) { return a.R < b.R; });
+  constexpr int kBins = 10;
   double worst = 0;
   for (int b = 0; b < kBins; ++b) {
-    const double r0 = Rd + b * w, r1 = r0 + w, Rm = 0.5 * (r0 + r1);
-    const double sigma = mass[b] / (kPi * (r1 * r1 - r0 * r0));
-    const double Q = std::sqrt(v2[b] / cnt[b]) * kappa(model, Rm) / (3.36 * sigma);
-    std::printf("  R = %5.2f (%zu stars): Q = %.3f\n", Rm, cnt[b], Q);
+    const std::size_t i0 = in.size() * b / kBins, i1 = in.size() * (b + 1) / kBins;
+    const double r0 = b == 0 ? Rd : 0.5 * (in[i0 - 1].R + in[i0].R);
+    const double r1 = b == kBins - 1 ? 4 * Rd : 0.5 * (in[i1 - 1].R + in[i1].R);
+    double mass = 0, v2 = 0, Rsum = 0;
+    for (std::size_t i = i0; i < i1; ++i)
+      mass += in[i].m, v2 += in[i].vR * in[i].vR, Rsum += in[i].R;
+    const double n = static_cast<double>(i1 - i0), Rm = Rsum / n;
+    const double sigma = mass / (kPi * (r1 * r1 - r0 * r0));
+    const double Q = std::sqrt(v2 / n) * kappa(model, Rm) / (3.36 * sigma);
+    std::printf("  R = %5.2f .. %5.2f (%zu stars): Q = %.3f\n", r0, r1, i1 - i0, Q);
     worst = std::max(worst, std::abs(Q / p.toomre_q - 1));
   }
   EXPECT_LT(worst, 0.10);
@@ -129,10 +155,10 @@ TEST(DiscGalaxy, CentreOfMassFrameAndTheDocumentedSplit) {
   EXPECT_LT(c.centre.norm(), 1e-12 * p.disc_scale_length);
   const ParticleSplit n = split_particles(p);
   EXPECT_EQ(n.halo + n.disc + n.gas + n.bulge, p.n_particles);
-  EXPECT_EQ(n.halo, 70000u);  // weights 0.35 : 0.5 : 0.1 : 0.05 of 2e5
-  EXPECT_EQ(n.disc, 100000u);
-  EXPECT_EQ(n.gas, 20000u);
-  EXPECT_EQ(n.bulge, 10000u);
+  EXPECT_EQ(n.halo, 180000u);  // weights 0.6 : 0.3 : 0.05 : 0.05 of 3e5
+  EXPECT_EQ(n.disc, 90000u);
+  EXPECT_EQ(n.gas, 15000u);
+  EXPECT_EQ(n.bulge, 15000u);
   EXPECT_EQ(g.ic.dark_matter.size(), n.halo);
   EXPECT_EQ(g.ic.stars.size(), n.disc + n.bulge);
   EXPECT_EQ(g.ic.gas.size(), n.gas);

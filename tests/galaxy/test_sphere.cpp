@@ -8,6 +8,7 @@
 
 #include "orbita/galaxy/profiles.hpp"
 #include "orbita/galaxy/sphere.hpp"
+#include "orbita/gravity/gravity.hpp"
 
 namespace orbita::galaxy {
 namespace {
@@ -111,6 +112,24 @@ TEST(Sphere, PlummerProfileVirialAndEnergies) {
   p.n_particles = 100000;
   p.truncation = 20.0;
   check_sphere(p, [](double e) { return plummer_df(e, 1.0, 1.0); });
+}
+
+TEST(Sphere, HernquistVirialRatioBySummation) {
+  // 2e4 particles, W = 1/2 sum m_i phi_i by Newtonian summation (tree, theta 0.3): 2K/|W| within
+  // 0.05 of 1 (sampling noise ~1 %, the truncation at 100 a changes W and 2K alike: for a sphere
+  // W(<r_t) = -int M(r) dM / r, the same sum the virial theorem gives for 2K).
+  SphereParams p;
+  p.n_particles = 20000;
+  const CollisionlessParticles s = make_sphere(p);
+  gravity::TreeOptions o;
+  o.theta = 0.3;  // tree error ~1e-4 of W
+  o.softening = gravity::Softening::newtonian;
+  const double W = gravity::potential_energy(gravity::GasView::of(s.x, s.y, s.z, s.m, s.eps), o);
+  double K = 0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    K += 0.5 * s.m[i] * (s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i]);
+  std::printf("  W = %.5f (untruncated model: %.5f), 2K/|W| = %.4f\n", W, -1.0 / 6, 2 * K / -W);
+  EXPECT_NEAR(2 * K / -W, 1.0, 0.05);
 }
 
 TEST(Sphere, SameSeedSameParticles) {
