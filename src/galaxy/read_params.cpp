@@ -98,15 +98,20 @@ DiscGalaxyParams read_disc_galaxy(Section& s, std::size_t default_particles) {
   read_halo(s, p);
   p.weight_disc = s.number("particle_weight_disc", p.weight_disc, Bounds::non_negative());
   p.softening_stars = s.number("softening_stars", p.softening_stars, Bounds::positive());
-  // Every component present needs a particle.
-  const ParticleSplit n = split_particles(p);
-  const bool missing = (p.stellar_disc_mass() > 0 && n.disc == 0) ||
-                       (p.gas_mass() > 0 && n.gas == 0) || (p.bulge_mass > 0 && n.bulge == 0) ||
-                       (p.halo == HaloKind::live && n.halo == 0);
-  if (missing) {
+  // Every component present needs a particle: reported, then made with the default weights (and
+  // count, if still too few) so that reading can go on.
+  const auto missing = [](const DiscGalaxyParams& q) {
+    const ParticleSplit n = split_particles(q);
+    return (q.stellar_disc_mass() > 0 && n.disc == 0) || (q.gas_mass() > 0 && n.gas == 0) ||
+           (q.bulge_mass > 0 && n.bulge == 0) || (q.halo == HaloKind::live && n.halo == 0);
+  };
+  if (missing(p)) {
     s.report("n_particles",
              "too few particles (or a zero particle_weight_*) for every component to get one");
-    p = DiscGalaxyParams{};
+    const DiscGalaxyParams d;
+    p.weight_halo = d.weight_halo, p.weight_disc = d.weight_disc, p.weight_gas = d.weight_gas,
+    p.weight_bulge = d.weight_bulge;
+    if (missing(p)) p.n_particles = d.n_particles;
   }
   return p;
 }

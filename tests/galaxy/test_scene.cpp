@@ -1,6 +1,7 @@
 // The [setup] reader of the galaxy setups and the analytic rotation curve of a scene.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "orbita/galaxy/rotation_curve.hpp"
@@ -47,6 +48,29 @@ TEST(GalaxyScene, SpheresAndGalaxiesAreMade) {
   EXPECT_EQ(g.ic.dark_matter.size(), 500u);
   EXPECT_EQ(g.ic.gas.size(), 0u);
   EXPECT_NO_THROW(cfg.finish());
+}
+
+TEST(GalaxyScene, LiveNfwHaloGalaxy) {
+  // A live NFW halo (truncated at r_vir) has an isotropic equilibrium in the total potential
+  // (make_disc_galaxy throws when f(E) < 0 anywhere); the gas sets the adiabatic EOS.
+  Config cfg = Config::parse(
+      "[setup]\ntype = \"disc_galaxy\"\nn_particles = 5000\n"
+      "halo_profile = \"nfw\"\nconcentration = 12.0\n",
+      "s");
+  Section s = cfg.root().section("setup");
+  sph::SphOptions o;
+  o.eos.type = sph::EosType::isothermal;
+  const GalaxySetup g = make_galaxy_setup(sph::read_setup_type(s), s, o);
+  EXPECT_NO_THROW(cfg.finish());
+  EXPECT_EQ(g.ic.dark_matter.size(), 3000u);  // weights 0.6 : 0.25 : 0.1 : 0.05
+  EXPECT_EQ(g.ic.stars.size(), 1250u + 250u);
+  EXPECT_EQ(g.ic.gas.size(), 500u);
+  EXPECT_EQ(o.eos.type, sph::EosType::adiabatic);
+  double rmax = 0;
+  for (std::size_t i = 0; i < g.ic.dark_matter.size(); ++i)
+    rmax = std::max(
+        rmax, std::hypot(g.ic.dark_matter.x[i], g.ic.dark_matter.y[i], g.ic.dark_matter.z[i]));
+  EXPECT_LT(rmax, 200.0 * 1.01);  // r_vir, plus the centre-of-mass shift
 }
 
 TEST(GalaxyScene, AnalyticRotationCurveOfAResolvedScene) {
