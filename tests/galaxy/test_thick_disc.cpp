@@ -19,6 +19,12 @@ TEST(ThickDisc, VerticalTransformLimits) {
   EXPECT_NEAR(sech2_transform(1e4) * 1e4, 1.0, 1e-3);
 }
 
+TEST(ThickDisc, AsymptoticBesselJ1) {
+  // The Hankel expansion used beyond x = 20 against std::cyl_bessel_j: 1e-9 absolute.
+  for (double x : {20.0, 25.0, 40.0, 100.0, 1000.0, 12345.6})
+    EXPECT_NEAR(bessel_j1(x), std::cyl_bessel_j(1.0, x), 1e-9) << "x = " << x;
+}
+
 TEST(ThickDisc, ThinLimitIsFreemanAndThicknessLowersTheInnerCurve) {
   // z0 -> 0: the Hankel integral reproduces Freeman's I0 K0 - I1 K1 curve to 1e-4 (quadrature
   // and Z table). z0 = 0.1 Rd: a few per cent lower at Rd, converging to the thin curve

@@ -31,5 +31,7 @@ class ThickDiscCurve {
 // Z(b) = int_0^inf sech^2(u) e^{-b u} du (Z(0) = 1, ~1/b for large b), by Simpson's rule on
 // 1000 intervals of [0, min(40, 50/b)] (the table of ThickDiscCurve holds it on 1200 values of b).
 double sech2_transform(double b);
+// J1(x): std::cyl_bessel_j below x = 20, Hankel's asymptotic expansion beyond (faster there).
+double bessel_j1(double x);
 
 }  // namespace orbita::galaxy
