@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "moment_table.hpp"
 #include "orbita/core/errors.hpp"
 #include "orbita/galaxy/disc_model.hpp"
 #include "orbita/galaxy/eddington.hpp"
@@ -50,13 +51,14 @@ void place(P& ps, std::size_t i, const DiscPoint& d, double vR, double vphi, dou
 }
 
 // Stars of the disc: v_R, v_phi - <v_phi>, v_z Gaussian with the Jeans/epicyclic moments.
-CollisionlessParticles stellar_disc(const GalaxyModel& g, std::size_t n, Random& rng) {
+CollisionlessParticles stellar_disc(const GalaxyModel& g, const MomentTable& table, std::size_t n,
+                                    Random& rng) {
   const DiscGalaxyParams& p = g.p;
   CollisionlessParticles s;
   s.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const DiscPoint d = disc_point(p.disc_scale_length, p.disc_scale_height, rng);
-    const DiscMoments m = stellar_moments(g, d.R);
+    const DiscMoments m = table.moments(d.R);
     const double vR = m.sigma_R * rng.normal(), vphi = m.mean_vphi + m.sigma_phi * rng.normal();
     place(s, i, d, vR, vphi, m.sigma_z * rng.normal());
     s.m[i] = p.stellar_disc_mass() / static_cast<double>(n);
@@ -67,15 +69,15 @@ CollisionlessParticles stellar_disc(const GalaxyModel& g, std::size_t n, Random&
 
 // Gas disc: circular orbits with the pressure correction, u from the key, h = eta (m/rho)^(1/3)
 // from the analytic density rho = Sigma_g(R) / (2 z0) sech^2(z/z0).
-void gas_disc(const GalaxyModel& model, std::size_t n, const sph::SphOptions& o, Random& rng,
-              sph::GasState& g) {
+void gas_disc(const GalaxyModel& model, const MomentTable& table, std::size_t n,
+              const sph::SphOptions& o, Random& rng, sph::GasState& g) {
   const DiscGalaxyParams& p = model.p;
   g.resize(n);
   std::vector<double> rho(n);
   const double z0 = p.gas_scale_height;
   for (std::size_t i = 0; i < n; ++i) {
     const DiscPoint d = disc_point(p.gas_scale_length, z0, rng);
-    place(g, i, d, 0.0, gas_vphi(model, d.R, o.eos.gamma), 0.0);
+    place(g, i, d, 0.0, table.gas(d.R), 0.0);
     g.m[i] = p.gas_mass() / static_cast<double>(n);
     g.u[i] = p.gas_u;
     const double sech = 1 / std::cosh(d.z / z0);
@@ -127,13 +129,14 @@ GalaxySetup make_disc_galaxy(const DiscGalaxyParams& p, sph::SphOptions& o) {
   else
     out.static_potential.push_back(halo);
   const GalaxyModel model(p);
-  if (n.disc > 0) ic.stars = stellar_disc(model, n.disc, rng_disc);
+  const MomentTable table(model, std::min(p.disc_scale_length, p.gas_scale_length), o.eos.gamma);
+  if (n.disc > 0) ic.stars = stellar_disc(model, table, n.disc, rng_disc);
   if (n.bulge > 0)
     ic.stars.append(spheroid(bulge, bulge_others, p, n.bulge, p.bulge_truncation * p.bulge_scale,
                              p.bulge_scale, p.softening_stars, rng_bulge));
   if (n.gas > 0) {
     o.eos.type = sph::EosType::adiabatic;
-    gas_disc(model, n.gas, o, rng_gas, ic.gas);
+    gas_disc(model, table, n.gas, o, rng_gas, ic.gas);
   }
   to_centre_of_mass_frame(ic);
   number_particles(ic);

@@ -19,7 +19,7 @@ struct DiscGalaxyParams {
   // gas; gas_fraction of it is gas.
   double disc_mass = 5.0, disc_scale_length = 3.0, disc_scale_height = 0.3;
   double gas_fraction = 0.1;
-  double gas_scale_length = 3.0, gas_scale_height = 0.3;
+  double gas_scale_length = 3.0, gas_scale_height = 0.3;  // the scene reader: the disc's
   double gas_u = 0.005;   // specific internal energy (galactic units: ~1e4 K at mu = 0.6)
   double toomre_q = 1.5;  // stellar Q = sigma_R kappa / (3.36 G Sigma_stars)
   double bulge_mass = 1.0, bulge_scale = 0.6;  // Hernquist; mass 0: no bulge

@@ -31,7 +31,7 @@ CircularSpeeds2 circular_speeds2(const GalaxyModel& m, double R);
 double total_vc2(const GalaxyModel& m, double R);
 
 // Epicyclic frequency kappa^2 = R d(Omega^2)/dR + 4 Omega^2 = (1/R) d(v_c^2)/dR + 2 v_c^2/R^2
-// (B&T eq. 3.80), the derivative by central differences.
+// (B&T eq. 3.80) of the total midplane v_c (thick discs), the derivative by central differences.
 double kappa(const GalaxyModel& m, double R);
 
 // The stellar disc's velocity moments at R:
