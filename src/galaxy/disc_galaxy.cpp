@@ -142,9 +142,11 @@ GalaxySetup make_disc_galaxy(const DiscGalaxyParams& p, sph::SphOptions& o) {
   number_particles(ic);
   // An open box well beyond the outermost particle.
   double L = 10 * p.disc_scale_length;
-  for (const auto* c : {&ic.dark_matter, &ic.stars})
-    for (std::size_t i = 0; i < c->size(); ++i)
-      L = std::max({L, std::abs(c->x[i]), std::abs(c->y[i]), std::abs(c->z[i])});
+  const auto extend = [&L](const auto& c) {
+    for (std::size_t i = 0; i < c.x.size(); ++i)
+      L = std::max({L, std::abs(c.x[i]), std::abs(c.y[i]), std::abs(c.z[i])});
+  };
+  extend(ic.dark_matter), extend(ic.stars), extend(ic.gas);
   L *= 2;
   ic.box = sph::Box{{-L, -L, -L}, {L, L, L}, {false, false, false}};
   return out;

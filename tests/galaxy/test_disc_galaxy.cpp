@@ -176,6 +176,14 @@ TEST(DiscGalaxy, CentreOfMassFrameAndTheDocumentedSplit) {
   EXPECT_NEAR(mg, p.gas_mass(), 1e-9);
   EXPECT_NEAR(g.ic.dark_matter.total_mass(),
               gravity::enclosed_mass(halo_model(p), p.halo_truncation()), 1e-9);
+  // Every particle inside the open box.
+  const auto inside = [&](const auto& c) {
+    for (std::size_t i = 0; i < c.x.size(); ++i)
+      for (double v : {c.x[i], c.y[i], c.z[i]})
+        if (!(v > g.ic.box.lo[0] && v < g.ic.box.hi[0])) return false;
+    return true;
+  };
+  EXPECT_TRUE(inside(g.ic.gas) && inside(g.ic.dark_matter) && inside(g.ic.stars));
   for (std::size_t i = 0; i < g.ic.gas.size(); ++i) {
     ASSERT_GT(g.ic.gas.h[i], 0.0);
     ASSERT_EQ(g.ic.gas.u[i], p.gas_u);
