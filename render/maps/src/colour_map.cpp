@@ -115,11 +115,21 @@ std::vector<Rgb> tabulate(const Rgb (&rgb)[N], bool smooth) {
   return v;
 }
 
+// Galaxy pictures (galaxy_maps.hpp): gas in `nebula`, black through indigo and violet to a pale
+// lavender; stars in `stellar`, black through brown and orange to cream white. Our own anchors,
+// lightness rising monotonically (tests/maps/test_colour_map.cpp).
+constexpr Rgb kNebula[] = {{0x00, 0x00, 0x00}, {0x0d, 0x08, 0x2e}, {0x22, 0x16, 0x63},
+                           {0x45, 0x2a, 0x9c}, {0x75, 0x4b, 0xc8}, {0xa8, 0x82, 0xe6},
+                           {0xd6, 0xc4, 0xf7}, {0xf6, 0xf0, 0xff}};
+constexpr Rgb kStellar[] = {{0x00, 0x00, 0x00}, {0x2a, 0x10, 0x05}, {0x5c, 0x25, 0x08},
+                            {0x96, 0x43, 0x10}, {0xcf, 0x6f, 0x25}, {0xf0, 0xa4, 0x50},
+                            {0xfb, 0xd6, 0x98}, {0xff, 0xf6, 0xe6}};
+
 const std::vector<Rgb>& table(ColourMap map) {
   // Built on first use, constant afterwards (thread-safe static initialisation).
-  static const std::array<std::vector<Rgb>, 4> tables{
-      tabulate(kViridis, true), tabulate(kInferno, true), tabulate(kMagma, true),
-      tabulate(kDiverging, false)};
+  static const std::array<std::vector<Rgb>, 6> tables{
+      tabulate(kViridis, true),    tabulate(kInferno, true), tabulate(kMagma, true),
+      tabulate(kDiverging, false), tabulate(kNebula, true),  tabulate(kStellar, true)};
   switch (map) {
     case ColourMap::viridis:
       return tables[0];
@@ -129,6 +139,10 @@ const std::vector<Rgb>& table(ColourMap map) {
       return tables[2];
     case ColourMap::diverging:
       return tables[3];
+    case ColourMap::nebula:
+      return tables[4];
+    case ColourMap::stellar:
+      return tables[5];
   }
   return tables[0];
 }

@@ -28,11 +28,13 @@ constexpr std::array<std::pair<const char*, Mode>, 6> kModes{{{"slice", Mode::sl
                                                               {"profile", Mode::profile}}};
 constexpr std::array<std::pair<const char*, Axis>, 3> kAxes{
     {{"x", Axis::x}, {"y", Axis::y}, {"z", Axis::z}}};
-constexpr std::array<std::pair<const char*, ColourMap>, 4> kMaps{
+constexpr std::array<std::pair<const char*, ColourMap>, 6> kMaps{
     {{"viridis", ColourMap::viridis},
      {"inferno", ColourMap::inferno},
      {"magma", ColourMap::magma},
-     {"diverging", ColourMap::diverging}}};
+     {"diverging", ColourMap::diverging},
+     {"nebula", ColourMap::nebula},
+     {"stellar", ColourMap::stellar}}};
 
 constexpr std::array<std::pair<const char*, ProjectionWeight>, 2> kWeights{
     {{"mass", ProjectionWeight::mass}, {"density", ProjectionWeight::density}}};

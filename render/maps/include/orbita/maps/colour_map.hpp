@@ -5,7 +5,7 @@
 
 namespace orbita::maps {
 
-enum class ColourMap { viridis, inferno, magma, diverging };
+enum class ColourMap { viridis, inferno, magma, diverging, nebula, stellar };
 
 using Rgb = std::array<std::uint8_t, 3>;
 
@@ -13,7 +13,8 @@ using Rgb = std::array<std::uint8_t, 3>;
 // CIELAB through the published 9-10 anchor colours of van der Walt & Smith's maps (the hex
 // palettes of their 9/10-step versions); `diverging`: ColorBrewer RdBu reversed, white at 0.5,
 // straight segments in CIELAB. Lightness rises monotonically (diverging: to the middle); the
-// tests compare with the published 256-entry tables.
+// tests compare with the published 256-entry tables. nebula (gas) and stellar (stars): the
+// galaxy pictures' maps, Catmull-Rom in CIELAB through our own anchors (colour_map.cpp).
 Rgb sample(ColourMap map, double t);
 
 }  // namespace orbita::maps

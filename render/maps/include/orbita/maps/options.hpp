@@ -44,8 +44,9 @@ struct MapOptions {
 
 // "slice" | "column" | "grid" | "3d" | "volume" | "profile"
 Mode parse_mode(const std::string& s);
-Axis parse_axis(const std::string& s);             // "x" | "y" | "z"
-ColourMap parse_colour_map(const std::string& s);  // "viridis" | "inferno" | "magma" | "diverging"
+Axis parse_axis(const std::string& s);  // "x" | "y" | "z"
+// "viridis" | "inferno" | "magma" | "diverging" | "nebula" | "stellar"
+ColourMap parse_colour_map(const std::string& s);
 ProjectionWeight parse_weight(const std::string& s);  // "mass" | "density"
 // Checks resolution 8..8192, a field name, grid side 0 or >= 2. Throws InputError.
 void validate(const MapOptions& o);
