@@ -27,7 +27,7 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
   cmd.add_flag("--linear", a.linear,
                "Linear colour scale (the default for fields other than density)")
       ->excludes("--log");
-  cmd.add_option("--cmap", a.cmap, "viridis | inferno | magma | diverging");
+  cmd.add_option("--cmap", a.cmap, "viridis | inferno | magma | diverging | nebula | stellar");
   cmd.add_flag("--movie", a.movie, "Also encode render/movie.mp4 with ffmpeg");
   cmd.add_flag("--vtk,!--no-vtk", a.vtk,
                "Write .vtu/.pvd/.vtp/.vti files for ParaView (default on)");
@@ -67,6 +67,9 @@ int render_command(const RenderArgs& a) {
   o.grid_side = a.grid_side;
   o.camera_orbit_deg = a.orbit;
   o.camera_elevation_deg = a.elevation;
+  // Galaxy runs: the analytic rotation curves of the scene's mass models would be supplied here
+  // (o.analytic_rotation, maps::AnalyticRotationProvider); none yet, so only the measured curves
+  // are drawn.
   render::validate(o);
   const render::RenderSummary summary = render::render_run(a.run_dir, o);
   // Every readable snapshot was rendered; the damaged ones were named as they were found.

@@ -77,7 +77,7 @@ TEST(RotationCurve, ComponentsTotalAndAnalyticCurves) {
   }
   ASSERT_EQ(rc.analytic.size(), 1u);
   EXPECT_EQ(rc.analytic[0].name, "halo");
-  EXPECT_EQ(rc.centre.method, "centre of mass of the stars (shrinking spheres)");
+  EXPECT_EQ(rc.centre.method, "shrinking-sphere centre of mass of the stars");
   EXPECT_THROW(rotation_curve(io::Snapshot{}), InputError);
 }
 

@@ -109,7 +109,7 @@ GalaxyCentre galaxy_centre(const io::Snapshot& s) {
     const std::string of =
         std::string(" of the ") + (c == Component::dark_matter ? "dark matter" : component_name(c));
     if (!p.phi.empty() && c != Component::gas) return {most_bound(p), "potential minimum" + of};
-    return {shrinking_spheres(p), "centre of mass" + of + " (shrinking spheres)"};
+    return {shrinking_spheres(p), "shrinking-sphere centre of mass" + of};
   }
   return {{0, 0, 0}, "origin"};
 }

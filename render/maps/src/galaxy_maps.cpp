@@ -84,14 +84,20 @@ std::vector<ComponentMaps> galaxy_maps(const io::Snapshot& s, const GalaxyView& 
   return out;
 }
 
-ColourScale component_scale(const ComponentMaps& m) {
-  double hi = 0;
-  for (const Map2D* map : {&m.face_on, &m.edge_on})
-    for (double v : map->v)
-      if (std::isfinite(v)) hi = std::max(hi, v);
-  if (!(hi > 0)) return {1e-4, 1, true};
+PanelScales component_scales(const ComponentMaps& m) {
   const double decades = m.component == Component::gas ? 3.5 : 4.0;
-  return {hi * std::pow(10.0, -decades), hi, true};
+  auto scale = [decades](const Map2D& map) {
+    std::vector<double> pos;
+    for (double v : map.v)
+      if (std::isfinite(v) && v > 0) pos.push_back(v);
+    if (pos.empty()) return ColourScale{1e-4, 1, true};
+    const double hi = *std::max_element(pos.begin(), pos.end());
+    const auto k = std::ptrdiff_t(0.01 * double(pos.size() - 1));
+    std::nth_element(pos.begin(), pos.begin() + k, pos.end());
+    return ColourScale{std::max(hi * std::pow(10.0, -decades), 0.5 * pos[std::size_t(k)]), hi,
+                       true};
+  };
+  return {scale(m.face_on), scale(m.edge_on)};
 }
 
 }  // namespace orbita::maps

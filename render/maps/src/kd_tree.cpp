@@ -1,54 +1,41 @@
 #include "kd_tree.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
 
 namespace orbita::maps::detail {
 
-KdTree::KdTree(const double* x, const double* y, const double* z, std::size_t n)
-    : p_(n), order_(n), where_(n) {
-  for (std::size_t i = 0; i < n; ++i) p_[i] = {x[i], y[i], z[i]}, order_[i] = std::uint32_t(i);
-  nodes_.reserve(2 * (n / kLeaf + 1));
+KdTree::KdTree(const double* x, const double* y, const double* z, std::size_t n) : p_(n) {
+  for (std::size_t i = 0; i < n; ++i) p_[i] = {{x[i], y[i], z[i]}, std::uint32_t(i)};
+  nodes_.reserve(4 * (n / kLeaf + 1));
   if (n > 0) build(0, std::uint32_t(n));
-  for (std::size_t t = 0; t < n; ++t) where_[order_[t]] = std::uint32_t(t);
 }
 
-std::int32_t KdTree::build(std::uint32_t start, std::uint32_t count) {
+// Depth-first: a node's left child follows it in nodes_.
+void KdTree::build(std::uint32_t start, std::uint32_t count) {
   Node nd;
   nd.start = start, nd.count = count;
-  nd.lo = p_[start], nd.hi = p_[start];
+  for (int d = 0; d < 3; ++d) nd.lo[d] = nd.hi[d] = p_[start].x[d];
   for (std::uint32_t i = start; i < start + count; ++i)
     for (int d = 0; d < 3; ++d)
-      nd.lo[d] = std::min(nd.lo[d], p_[i][d]), nd.hi[d] = std::max(nd.hi[d], p_[i][d]);
-  const auto id = std::int32_t(nodes_.size());
+      nd.lo[d] = std::min(nd.lo[d], p_[i].x[d]), nd.hi[d] = std::max(nd.hi[d], p_[i].x[d]);
+  const std::size_t id = nodes_.size();
   nodes_.push_back(nd);
-  if (count <= std::uint32_t(kLeaf)) return id;
+  if (count <= std::uint32_t(kLeaf)) return;
   int axis = 0;
   for (int d = 1; d < 3; ++d)
     if (nd.hi[d] - nd.lo[d] > nd.hi[axis] - nd.lo[axis]) axis = d;
-  // Split at the median: points and their original indices permuted together.
   const std::uint32_t half = count / 2;
-  std::vector<std::uint32_t> perm(count);
-  for (std::uint32_t i = 0; i < count; ++i) perm[i] = i;
-  std::nth_element(
-      perm.begin(), perm.begin() + half, perm.end(),
-      [&](std::uint32_t a, std::uint32_t b) { return p_[start + a][axis] < p_[start + b][axis]; });
-  std::vector<std::array<double, 3>> pts(count);
-  std::vector<std::uint32_t> ord(count);
-  for (std::uint32_t i = 0; i < count; ++i)
-    pts[i] = p_[start + perm[i]], ord[i] = order_[start + perm[i]];
-  std::copy(pts.begin(), pts.end(), p_.begin() + start);
-  std::copy(ord.begin(), ord.end(), order_.begin() + start);
-  const std::int32_t l = build(start, half);
-  const std::int32_t r = build(start + half, count - half);
-  nodes_[std::size_t(id)].left = l, nodes_[std::size_t(id)].right = r;
-  return id;
+  const auto first = p_.begin() + start;
+  std::nth_element(first, first + half, first + count,
+                   [axis](const Rec& a, const Rec& b) { return a.x[axis] < b.x[axis]; });
+  build(start, half);
+  nodes_[id].right = std::int32_t(nodes_.size());
+  build(start + half, count - half);
 }
 
 namespace {
-double box_distance2(const std::array<double, 3>& lo, const std::array<double, 3>& hi,
-                     const std::array<double, 3>& q) {
+inline double box_distance2(const double* lo, const double* hi, const double* q) {
   double s = 0;
   for (int d = 0; d < 3; ++d) {
     const double e = q[d] < lo[d] ? lo[d] - q[d] : (q[d] > hi[d] ? q[d] - hi[d] : 0.0);
@@ -58,40 +45,56 @@ double box_distance2(const std::array<double, 3>& lo, const std::array<double, 3
 }
 }  // namespace
 
-// `heap`: a max-heap of the k smallest squared distances found so far.
-void KdTree::search(std::int32_t node, const std::array<double, 3>& q, std::uint32_t self, int k,
-                    std::vector<double>& heap) const {
-  const Node& nd = nodes_[std::size_t(node)];
-  const bool full = heap.size() == std::size_t(k);
-  if (full && box_distance2(nd.lo, nd.hi, q) >= heap.front()) return;
-  if (nd.left < 0) {
-    for (std::uint32_t i = nd.start; i < nd.start + nd.count; ++i) {
-      if (i == self) continue;
-      const double dx = p_[i][0] - q[0], dy = p_[i][1] - q[1], dz = p_[i][2] - q[2];
-      const double d2 = dx * dx + dy * dy + dz * dz;
-      if (heap.size() < std::size_t(k)) {
-        heap.push_back(d2);
-        std::push_heap(heap.begin(), heap.end());
-      } else if (d2 < heap.front()) {
-        std::pop_heap(heap.begin(), heap.end());
-        heap.back() = d2;
-        std::push_heap(heap.begin(), heap.end());
-      }
-    }
-    return;
-  }
-  const Node &a = nodes_[std::size_t(nd.left)], &b = nodes_[std::size_t(nd.right)];
-  const bool left_first = box_distance2(a.lo, a.hi, q) <= box_distance2(b.lo, b.hi, q);
-  search(left_first ? nd.left : nd.right, q, self, k, heap);
-  search(left_first ? nd.right : nd.left, q, self, k, heap);
-}
-
-double KdTree::kth_distance2(std::size_t self, int k, std::vector<double>& heap) const {
+double KdTree::kth_distance2(std::size_t t, int k, double bound2, std::vector<double>& heap) const {
   heap.clear();
   if (k < 1 || p_.size() <= std::size_t(k)) return std::numeric_limits<double>::infinity();
-  const std::uint32_t t = where_[self];
-  search(0, p_[t], t, k, heap);
-  return heap.front();
+  const double* q = p_[t].x;
+  // `heap`: a max-heap of the k smallest squared distances found so far; `worst` what a node or
+  // point must beat.
+  double worst = bound2;
+  struct Item {
+    std::int32_t node;
+    double d2;
+  };
+  Item stack[128];
+  int top = 0;
+  stack[top++] = {0, 0.0};
+  while (top > 0) {
+    const Item it = stack[--top];
+    if (it.d2 > worst) continue;
+    const Node& nd = nodes_[std::size_t(it.node)];
+    if (nd.right < 0) {
+      for (std::uint32_t i = nd.start; i < nd.start + nd.count; ++i) {
+        if (i == t) continue;
+        const double dx = p_[i].x[0] - q[0], dy = p_[i].x[1] - q[1], dz = p_[i].x[2] - q[2];
+        const double d2 = dx * dx + dy * dy + dz * dz;
+        if (d2 > worst) continue;
+        if (heap.size() < std::size_t(k)) {
+          heap.push_back(d2);
+          std::push_heap(heap.begin(), heap.end());
+          if (heap.size() == std::size_t(k)) worst = std::min(worst, heap.front());
+        } else {
+          std::pop_heap(heap.begin(), heap.end());
+          heap.back() = d2;
+          std::push_heap(heap.begin(), heap.end());
+          worst = heap.front();
+        }
+      }
+      continue;
+    }
+    const std::int32_t a = it.node + 1, b = nd.right;
+    const double da = box_distance2(nodes_[std::size_t(a)].lo, nodes_[std::size_t(a)].hi, q);
+    const double db = box_distance2(nodes_[std::size_t(b)].lo, nodes_[std::size_t(b)].hi, q);
+    // The nearer child is popped first.
+    if (da <= db) {
+      if (db <= worst) stack[top++] = {b, db};
+      if (da <= worst) stack[top++] = {a, da};
+    } else {
+      if (da <= worst) stack[top++] = {a, da};
+      if (db <= worst) stack[top++] = {b, db};
+    }
+  }
+  return heap.size() == std::size_t(k) ? heap.front() : std::numeric_limits<double>::infinity();
 }
 
 }  // namespace orbita::maps::detail

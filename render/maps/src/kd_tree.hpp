@@ -1,8 +1,10 @@
 #pragma once
 // A k-d tree over 3D points for k-nearest-neighbour queries (render/maps has no dependency on
 // orbita::sph, whose tree gathers within a radius instead). Median splits on the widest axis of
-// each node's box down to leaves of at most kLeaf points; queries descend nearer child first
-// and prune nodes whose box is farther than the current k-th candidate.
+// each node's box, in place on one array of point records, down to leaves of at most kLeaf
+// points; queries walk the tree nearer child first with an explicit stack and prune nodes
+// farther than the current k-th candidate, or than a bound the caller knows (the k-th distance
+// of a nearby point plus the distance to it: the triangle inequality).
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -11,30 +13,33 @@ namespace orbita::maps::detail {
 
 class KdTree {
  public:
-  static constexpr int kLeaf = 12;
+  static constexpr int kLeaf = 16;
   // Builds over n points (copied, in tree order). O(n log n).
   KdTree(const double* x, const double* y, const double* z, std::size_t n);
 
-  // Squared distance from point `self` (an index into the arrays given to the constructor) to
-  // its k-th nearest other point, or +infinity when there are fewer than k others. `heap` is
-  // the caller's scratch (one per thread).
-  double kth_distance2(std::size_t self, int k, std::vector<double>& heap) const;
-  // The points in tree order (original indices): queries in this order touch nearby memory.
-  const std::vector<std::uint32_t>& order() const { return order_; }
+  std::size_t size() const { return p_.size(); }
+  // Original index of the point at tree position t; its coordinates.
+  std::uint32_t index(std::size_t t) const { return p_[t].i; }
+  const double* point(std::size_t t) const { return p_[t].x; }
+
+  // Squared distance from the point at tree position t to its k-th nearest other point, given
+  // `bound2` >= that (infinity when unknown); +infinity when there are fewer than k others.
+  // `heap` is the caller's scratch (one per thread).
+  double kth_distance2(std::size_t t, int k, double bound2, std::vector<double>& heap) const;
 
  private:
-  struct Node {
-    std::array<double, 3> lo, hi;
-    std::uint32_t start, count;
-    std::int32_t left = -1, right = -1;  // -1: leaf
+  struct Rec {
+    double x[3];
+    std::uint32_t i;
   };
-  std::int32_t build(std::uint32_t start, std::uint32_t count);
-  void search(std::int32_t node, const std::array<double, 3>& q, std::uint32_t self, int k,
-              std::vector<double>& heap) const;
+  struct Node {
+    double lo[3], hi[3];
+    std::uint32_t start, count;
+    std::int32_t right = -1;  // left child is this + 1; -1: leaf
+  };
+  void build(std::uint32_t start, std::uint32_t count);
 
-  std::vector<std::array<double, 3>> p_;  // tree order
-  std::vector<std::uint32_t> order_;      // tree position -> original index
-  std::vector<std::uint32_t> where_;      // original index -> tree position
+  std::vector<Rec> p_;  // tree order
   std::vector<Node> nodes_;
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "kd_tree.hpp"
 #include "orbita/core/errors.hpp"
@@ -31,16 +32,28 @@ std::vector<double> knn_smoothing_lengths(const std::vector<double>& x,
     return h;
   }
   const detail::KdTree tree(x.data(), y.data(), z.data(), n);
-  const std::vector<std::uint32_t>& order = tree.order();
-  const auto count = std::ptrdiff_t(n);
+  // Tree order, in blocks of 256: each walk is bounded by the previous point's k-th distance
+  // plus the distance between the two (triangle inequality), pruning from the first node on.
+  const auto blocks = std::ptrdiff_t((n + 255) / 256);
 #pragma omp parallel
   {
     std::vector<double> heap;
     heap.reserve(std::size_t(k));
-#pragma omp for schedule(dynamic, 256)
-    for (std::ptrdiff_t t = 0; t < count; ++t) {
-      const std::uint32_t i = order[std::size_t(t)];
-      h[i] = std::sqrt(tree.kth_distance2(i, k, heap)) / support_radius;
+#pragma omp for schedule(dynamic, 4)
+    for (std::ptrdiff_t b = 0; b < blocks; ++b) {
+      double prev = INFINITY;
+      const double* prev_x = nullptr;
+      for (std::size_t t = std::size_t(b) * 256; t < std::min(n, std::size_t(b + 1) * 256); ++t) {
+        const double* p = tree.point(t);
+        double bound2 = INFINITY;
+        if (prev_x && std::isfinite(prev)) {
+          const double r = std::hypot(p[0] - prev_x[0], p[1] - prev_x[1], p[2] - prev_x[2]);
+          bound2 = (prev + r) * (prev + r) * (1 + 1e-12);
+        }
+        prev = std::sqrt(tree.kth_distance2(t, k, bound2, heap));
+        prev_x = p;
+        h[tree.index(t)] = prev / support_radius;
+      }
     }
   }
   return h;

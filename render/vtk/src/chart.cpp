@@ -90,6 +90,7 @@ maps::RgbImage draw_plot(OffscreenContext& ctx, const PlotSpec& spec) {
     const auto* c = colours[std::size_t(s.colour >= 0 ? s.colour : int(k)) % 8];
     line->SetColor(c[0], c[1], c[2], 255);
     line->SetWidth(2.0);
+    if (s.dashed) line->GetPen()->SetLineType(vtkPen::DASH_LINE);
     tables.push_back(table);
   }
   maps::RgbImage img = ctx.capture();

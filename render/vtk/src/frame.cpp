@@ -330,6 +330,8 @@ maps::RgbImage draw_frame(OffscreenContext& ctx, const FrameScene& s) {
   add_orbits(ren, s, in3d);
   if (!s.time_label.empty())
     ren->AddActor2D(text(s.time_label, font(H, 10), H - font(H, 26), font(H, 16), false));
+  if (!s.caption.empty())
+    ren->AddActor2D(text(s.caption, MW - font(H, 10), H - font(H, 26), font(H, 16), true));
   if (s.scale_bar > 0 && !in3d) {
     const double bx = s.x0 + 0.05 * (s.x1 - s.x0), by = s.y0 + 0.05 * (s.y1 - s.y0);
     const double white[3] = {0.95, 0.95, 0.95};

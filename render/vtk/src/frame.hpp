@@ -25,6 +25,7 @@ struct FrameScene {
   std::vector<std::vector<double>> trails_w;
   std::vector<double> bodies_w;
   std::string time_label;  // top-left
+  std::string caption;     // top-right (empty: none)
   double scale_bar = 0;    // world length; 0 = none
   std::string scale_label;
   bool colour_bar = false;

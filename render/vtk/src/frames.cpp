@@ -52,6 +52,7 @@ detail::FrameScene base_scene(const ParticleGroupView* points, const io::Timeser
   auto [len, label] = detail::nice_scale_bar(info.x1 - info.x0, 1.0, info.units.length_label);
   s.scale_bar = len;
   s.scale_label = label;
+  s.caption = info.caption;
   return s;
 }
 
@@ -76,6 +77,12 @@ maps::RgbImage FrameRenderer::map(const maps::Map2D& m, const maps::ColourScale&
   s.scale = scale;
   s.cmap = cmap;
   s.colour_title = title;
+  return detail::draw_frame(impl_->ctx, s);
+}
+
+maps::RgbImage FrameRenderer::picture(const maps::RgbImage& background, const FrameInfo& info) {
+  detail::FrameScene s = base_scene(nullptr, {}, info);
+  s.background = &background;
   return detail::draw_frame(impl_->ctx, s);
 }
 

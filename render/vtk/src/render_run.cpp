@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "damage.hpp"
+#include "galaxy_outputs.hpp"
 #include "map_outputs.hpp"
 #include "movie.hpp"
 #include "orbita/core/errors.hpp"
@@ -64,13 +65,19 @@ FrameInfo frame_info(const io::Snapshot& s, const maps::RunScan& scan, maps::Axi
 }
 
 void write_particles(const io::Snapshot& s, const std::string& label, Outputs& out) {
-  const std::pair<const io::ParticleGroup*, const char*> groups[] = {{&s.gas, "gas"},
-                                                                     {&s.points, "points"}};
-  for (int part = 0; part < 2; ++part) {
-    const auto& [g, name] = groups[part];
+  struct Part {
+    const io::ParticleGroup* group;
+    const char *file, *kind;
+  };
+  const Part groups[] = {{&s.gas, "gas", "gas"},
+                         {&s.points, "points", "point_masses"},
+                         {&s.dark_matter, "dark_matter", "dark_matter"},
+                         {&s.stars, "stars", "stars"}};
+  for (int part = 0; part < 4; ++part) {
+    const auto& [g, name, kind] = groups[part];
     if (g->count == 0) continue;
     const std::string file = std::string(name) + "_" + label + ".vtu";
-    write_vtu(out.vtk_dir / file, maps::group_view(*g, part == 0 ? "gas" : "point_masses"));
+    write_vtu(out.vtk_dir / file, maps::group_view(*g, kind));
     out.summary.vtk_files.push_back(out.vtk_dir / file);
     out.pvd.push_back({s.time, part, "vtk/" + file});
   }
@@ -133,6 +140,7 @@ class RunRenderer {
   std::optional<Progress> progress_;
   std::optional<maps::ProjectedKernel> kernel_;
   std::optional<detail::MapOutputs> map_outputs_;
+  std::optional<detail::GalaxyOutputs> galaxy_;    // from the first galaxy snapshot
   bool keep_ = false;                              // maps cached between the passes
   std::vector<std::optional<maps::Map2D>> cache_;  // the maps of pass 1, when kept
   std::vector<io::ParticleGroup> points_;          // small: kept for the overlays of pass 2
@@ -279,6 +287,10 @@ void RunRenderer::first_pass(std::size_t k) {
     first_pass_gas(s, k);
   }
   if (scan_.has_gas) points_[k] = s.points;
+  if (maps::is_galaxy(s)) {
+    if (!galaxy_) galaxy_.emplace(out_.dir, o_.resolution, o_.analytic_rotation);
+    galaxy_->draw(s, label, out_.summary.pictures);
+  }
   tick(k, label);
 }
 
@@ -387,6 +399,16 @@ void RunRenderer::finish() {
       std::fprintf(stderr, "%srender: %s\n", newline(), why->c_str());
     } else {
       out_.summary.movie = movie;
+    }
+  }
+  // Galaxy runs get their movie without being asked.
+  if (galaxy_ && !galaxy_->movie_frames().empty()) {
+    const fs::path movie = out_.dir / "galaxy_movie.mp4";
+    if (auto why = detail::encode_movie(galaxy_->movie_frames(), movie, 10)) {
+      out_.summary.notes.push_back("galaxy movie: " + *why);
+      std::fprintf(stderr, "%srender: galaxy movie: %s\n", newline(), why->c_str());
+    } else {
+      out_.summary.galaxy_movie = movie;
     }
   }
   if (progress_) progress_->finish(passes_ * n_, double(passes_ * n_));

@@ -22,7 +22,8 @@ std::vector<Component> galaxy_components(const io::Snapshot& s);
 
 struct GalaxyCentre {
   std::array<double, 3> position{0, 0, 0};
-  std::string method;  // "potential minimum of the stars", "centre of mass of the stars", ...
+  std::string
+      method;  // "potential minimum of the stars", "shrinking-sphere centre of mass of the stars"
 };
 
 // Where a galaxy is: when the stars (else the dark matter) carry Potentials that are not all

@@ -38,8 +38,13 @@ std::vector<ComponentMaps> galaxy_maps(const io::Snapshot& s, const GalaxyView& 
                                        int resolution, const ProjectedKernel& kernel,
                                        int neighbours = kDefaultNeighbours);
 
-// A logarithmic scale for a component over a run: [max / 10^decades, max], max the largest pixel
-// of both panels (`decades` 4 for the collisionless components, 3.5 for gas).
-ColourScale component_scale(const ComponentMaps& m);
+// Logarithmic scales for a component's panels over a run, face-on and edge-on apart (the edge-on
+// columns of a disc are many times the face-on ones): [lo, max], max the panel's largest pixel and
+// lo half its 1 % quantile of the positive pixels (the faintest parts just above black), but no
+// less than max / 10^decades, `decades` 4 for the collisionless components and 3.5 for gas.
+struct PanelScales {
+  ColourScale face_on, edge_on;
+};
+PanelScales component_scales(const ComponentMaps& m);
 
 }  // namespace orbita::maps

@@ -25,6 +25,7 @@ struct FrameInfo {
   UnitSystem units;
   maps::Axis axis = maps::Axis::z;
   double x0 = -1, x1 = 1, y0 = -1, y1 = 1;  // image-plane extent (code units)
+  std::string caption;                      // top right (e.g. "Stars, face-on"); empty: none
 };
 
 // Perspective camera of 3D views: looking at the centre of the frame's extent at depth w0, from
@@ -51,6 +52,10 @@ class FrameRenderer {
   maps::RgbImage map(const maps::Map2D& m, const maps::ColourScale& scale, maps::ColourMap cmap,
                      const std::string& title, const ParticleGroupView* points,
                      const io::Timeseries& ts, const FrameInfo& info);
+
+  // A picture already coloured (e.g. maps::composite) over the frame's extent, with time stamp,
+  // scale bar and caption, no colour bar.
+  maps::RgbImage picture(const maps::RgbImage& background, const FrameInfo& info);
 
   // Perspective view of particles (u, v, w) coloured by `values`, with colour bar; the point
   // masses (when `points` is not null) as dots and their trails up to info.time in 3D.

@@ -9,6 +9,7 @@
 
 #include "orbita/maps/colour_map.hpp"
 #include "orbita/maps/options.hpp"
+#include "orbita/maps/rotation_curve.hpp"
 
 namespace orbita::render {
 
@@ -27,6 +28,9 @@ struct RenderOptions : maps::MapOptions {
   // full turn), camera_elevation_deg above the image plane.
   double camera_orbit_deg = 360;
   double camera_elevation_deg = 25;
+  // Galaxy runs: the analytic rotation curves drawn beside the measured ones (rotation_curve.hpp;
+  // empty: none).
+  maps::AnalyticRotationProvider analytic_rotation;
 };
 
 // "lo:hi" with lo < hi (both finite; with --log both > 0 is checked by validate()).

@@ -13,6 +13,7 @@ struct Series {
   // Colour: index into the charts' palette (Okabe-Ito blue, orange, green, pink, vermillion, sky
   // blue, yellow, black); -1: the series' position in the plot.
   int colour = -1;
+  bool dashed = false;  // e.g. an analytic curve beside the measured one of the same colour
 };
 
 struct PlotSpec {

@@ -13,7 +13,12 @@
 //                 P / rho^gamma against the distance from the centre: particles as points, their
 //                 binned mean as a line, and the Sedov-Taylor or toy star solution as a line;
 //                 maps/radial_profile.hpp)
-//   --vtk:        vtk/gas_NNNN.vtu, vtk/points_NNNN.vtu, snapshots.pvd, orbits.vtp
+//   galaxy runs (dark matter /PartType1 or stars /PartType4), in every mode (galaxy_outputs.hpp):
+//                 galaxy_{gas,stars,dark_matter}_NNNN.png (surface density face-on and edge-on),
+//                 galaxy_composite_NNNN.png (gas and stars blended), rotation_curve_NNNN.png, and
+//                 galaxy_movie.mp4 of the composites (without --movie; needs ffmpeg)
+//   --vtk:        vtk/gas_NNNN.vtu, vtk/points_NNNN.vtu, vtk/dark_matter_NNNN.vtu,
+//                 vtk/stars_NNNN.vtu (pvd parts 0, 1, 2, 3), snapshots.pvd, orbits.vtp
 //   --movie:      movie.mp4 from the PNG frames rendered (needs the ffmpeg program)
 //   timeseries.h5 present: energy_components.png (kinetic, thermal, potential, total energy
 //                 against time), energy_error.png, angular_momentum_error.png (unless L is
@@ -40,6 +45,7 @@ struct RenderSummary {
   std::vector<std::filesystem::path> vtk_files;   // .vtu/.vtp/.vti/.pvd
   std::vector<std::filesystem::path> map_files;   // maps/*.h5 and *.vti, maps.pvd
   std::filesystem::path movie;                    // empty when none was made
+  std::filesystem::path galaxy_movie;             // galaxy runs: the composites' movie
   std::vector<std::string> notes;                 // e.g. "ffmpeg not found: no movie"
   std::vector<DamagedFile> damaged;               // snapshots skipped, in index order
   std::optional<DamagedFile> damaged_timeseries;  // timeseries.h5 present but unreadable

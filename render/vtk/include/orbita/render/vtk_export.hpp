@@ -22,7 +22,7 @@ void write_vtu(const std::filesystem::path& path, const ParticleGroupView& group
 
 struct PvdEntry {
   double time = 0;
-  int part = 0;      // 0 gas, 1 point masses
+  int part = 0;      // 0 gas, 1 point masses, 2 dark matter, 3 stars
   std::string file;  // relative to the .pvd
 };
 void write_pvd(const std::filesystem::path& path, const std::vector<PvdEntry>& entries);
