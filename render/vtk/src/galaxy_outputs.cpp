@@ -117,12 +117,20 @@ maps::RgbImage GalaxyOutputs::rotation_plot(const io::Snapshot& s) {
                 rc.centre.method.c_str());
   spec.title = t;
   spec.x_label = "r [" + s.units.length_label + "]";
-  spec.y_label = "v_c = sqrt(G M(<r) / r) [" + s.units.label(dim::velocity) + "]";
+  // Physical units show speeds in km/s; code units in their own.
+  const bool kms = s.units.name != "code";
+  const double f = kms ? s.units.to_cgs(dim::velocity) / kKmS : 1.0;
+  spec.y_label = "v_c = sqrt(G M(<r) / r) [" +
+                 (kms ? std::string("km/s") : s.units.label(dim::velocity)) + "]";
   spec.show_legend = true;
+  auto scaled = [f](std::vector<double> v) {
+    for (double& x : v) x *= f;
+    return v;
+  };
   for (const auto& c : rc.measured)
-    spec.series.push_back({c.name, rc.R, c.v, curve_colour(c.name)});
+    spec.series.push_back({c.name, rc.R, scaled(c.v), curve_colour(c.name)});
   for (const auto& a : rc.analytic)
-    spec.series.push_back({a.name + " (analytic)", rc.R, a.v, curve_colour(a.name), true});
+    spec.series.push_back({a.name + " (analytic)", rc.R, scaled(a.v), curve_colour(a.name), true});
   // Head room for the legend (top right) above the curves.
   double v_max = 0;
   for (const Series& c : spec.series)

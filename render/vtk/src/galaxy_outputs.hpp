@@ -5,7 +5,8 @@
 //                               edge-on (x-z) panels, each with its colour bar
 //   galaxy_composite_NNNN.png   gas (nebula) with the stars (stellar) blended over it, face-on
 //                               and edge-on (when the run has gas or stars)
-//   rotation_curve_NNNN.png     v_c(R) per component and total, analytic curves dashed
+//   rotation_curve_NNNN.png     v_c(R) per component and total, analytic curves dashed (km/s
+//                               in physical unit systems)
 // The view (centre and size) and each component's colour scale are fixed by the first snapshot
 // holding the component, so the frames of a movie share them.
 #include <filesystem>

@@ -31,7 +31,7 @@ struct RotationCurve {
     std::string name;       // "stars", "gas", "dark matter", "point masses", "total"
     std::vector<double> v;  // at R
   };
-  std::vector<Curve> measured;          // the components present, then "total"
+  std::vector<Curve> measured;          // the components present, then "total" (if > 1)
   std::vector<AnalyticCurve> analytic;  // from the provider, at R
   GalaxyCentre centre;
 };
