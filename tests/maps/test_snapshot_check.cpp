@@ -88,5 +88,24 @@ TEST(SnapshotCheck, ScanLeavesOutAndReportsADamagedSnapshot) {
   }
 }
 
+// Dark matter and stars: non-finite values and missing Coordinates or Masses are damage too.
+TEST(SnapshotCheck, CollisionlessGroupsAreChecked) {
+  io::Snapshot s;
+  s.stars.count = 1;
+  io::Dataset x, m;
+  x.info.name = "Coordinates", x.components = 3, x.values = {0, 0, 0};
+  m.info.name = "Masses", m.components = 1, m.values = {1};
+  s.stars.fields = {x, m};
+  EXPECT_EQ(snapshot_damage(s), "");
+  s.stars.fields[0].values[1] = NAN;
+  EXPECT_EQ(snapshot_damage(s), "PartType4/Coordinates has a non-finite value in row 0");
+  s.stars.fields = {x};
+  EXPECT_EQ(snapshot_damage(s), "PartType4 has no Masses dataset");
+  s.stars = {};
+  s.dark_matter.count = 1;
+  s.dark_matter.fields = {m};
+  EXPECT_EQ(snapshot_damage(s), "PartType1 has no Coordinates dataset");
+}
+
 }  // namespace
 }  // namespace orbita::maps

@@ -24,11 +24,29 @@ std::string non_finite(const io::ParticleGroup& g, const char* group) {
   return {};
 }
 
+// Collisionless particles need Coordinates (3) and Masses (1) to be drawn.
+std::string collisionless_damage(const io::ParticleGroup& g, const char* group) {
+  if (std::string why = non_finite(g, group); !why.empty()) return why;
+  if (g.count == 0) return {};
+  for (const auto& [name, components] :
+       {std::pair<const char*, int>{"Coordinates", 3}, {"Masses", 1}}) {
+    const io::Dataset* d = g.find(name);
+    if (!d) return std::string(group) + " has no " + name + " dataset";
+    if (d->components != components || d->values.size() != g.count * std::size_t(components))
+      return std::string(group) + "/" + name + " does not hold " + std::to_string(components) +
+             " values per particle";
+  }
+  return {};
+}
+
 }  // namespace
 
 std::string snapshot_damage(const io::Snapshot& s) {
   if (std::string why = non_finite(s.gas, io::kGasGroup); !why.empty()) return why;
   if (std::string why = non_finite(s.points, io::kPointMassGroup); !why.empty()) return why;
+  if (std::string why = collisionless_damage(s.dark_matter, io::kDarkMatterGroup); !why.empty())
+    return why;
+  if (std::string why = collisionless_damage(s.stars, io::kStarGroup); !why.empty()) return why;
   if (!std::isfinite(s.time)) return "/Header Time is not a finite number";
   if (s.gas.count == 0) return {};
   for (const auto& [name, components] : {std::pair<const char*, int>{"Coordinates", 3},

@@ -11,7 +11,9 @@ namespace orbita::maps {
 
 // Empty when `s` can be drawn; otherwise why not: a dataset of the gas or the point masses
 // holding a non-finite value ("PartType0/Pressure has a non-finite value in row 17"), gas without
-// Coordinates, Masses, SmoothingLength or Density, or a non-positive smoothing length.
+// Coordinates, Masses, SmoothingLength or Density, or a non-positive smoothing length; the same
+// non-finite check for dark matter and stars (PartType1, PartType4), which need Coordinates and
+// Masses.
 std::string snapshot_damage(const io::Snapshot& s);
 
 // The reason an exception from reading a snapshot gives: its message, preceded by its type when
