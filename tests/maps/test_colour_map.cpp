@@ -107,5 +107,18 @@ TEST(ColourMap, AnchorsAndOrdering) {
   EXPECT_DOUBLE_EQ(s.normalise(1.0), 0.5);
 }
 
+// The galaxy maps (nebula for gas, stellar for stars): black to near white, L* rising at every
+// one of 64 steps, and parse/to_string know them.
+TEST(ColourMap, GalaxyMapsRiseFromBlackToWhite) {
+  for (const ColourMap map : {ColourMap::nebula, ColourMap::stellar}) {
+    EXPECT_LT(lightness(sample(map, 0.0)), 1.0) << to_string(map);
+    EXPECT_GT(lightness(sample(map, 1.0)), 90.0) << to_string(map);
+    for (int k = 0; k < 64; ++k)
+      EXPECT_GT(lightness(sample(map, (k + 1.0) / 64)), lightness(sample(map, k / 64.0)))
+          << to_string(map) << " step " << k;
+    EXPECT_EQ(parse_colour_map(to_string(map)), map);
+  }
+}
+
 }  // namespace
 }  // namespace orbita::maps
