@@ -35,6 +35,8 @@ TEST(KnnSmoothing, UniformRandomDensityGivesKNeighboursInTheSupport) {
     }
     EXPECT_GT(count, 4000);
     EXPECT_NEAR(sum / count, 1.0, 0.02) << "k = " << k;
+    std::printf("k = %d: mean (4/3) pi (R h)^3 n / k = %.4f over %d particles\n", k, sum / count,
+                count);
   }
 }
 

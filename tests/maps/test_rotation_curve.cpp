@@ -1,7 +1,9 @@
 // Rotation curves from the particles (rotation_curve.hpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "orbita/core/errors.hpp"
 #include "orbita/maps/group_view.hpp"
@@ -42,12 +44,16 @@ TEST(RotationCurve, HernquistSphereMatchesTheAnalyticCurve) {
   ASSERT_EQ(rc.measured.size(), 1u);
   EXPECT_EQ(rc.measured[0].name, "dark matter");
   int checked = 0;
+  double worst = 0;
   for (std::size_t k = 0; k < rc.R.size(); ++k) {
     const double r = rc.R[k];
     if (r < 0.2) continue;
-    EXPECT_NEAR(rc.measured[0].v[k] / (std::sqrt(r) / (r + 1)), 1.0, 0.03) << "r = " << r;
+    const double ratio = rc.measured[0].v[k] / (std::sqrt(r) / (r + 1));
+    EXPECT_NEAR(ratio, 1.0, 0.03) << "r = " << r;
+    worst = std::max(worst, std::abs(ratio - 1));
     ++checked;
   }
+  std::printf("Hernquist v_c: largest relative deviation %.4f over %d radii\n", worst, checked);
   EXPECT_GT(checked, 40);
 }
 

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "orbita/maps/galaxy_maps.hpp"
 #include "orbita/maps/knn_smoothing.hpp"
@@ -38,7 +39,7 @@ const DiscMap& disc_map() {
 }
 
 // The mean of the pixels in annuli 0.5 R_d wide between 1 and 4 R_d against the analytic
-// Sigma(R) averaged over the same pixels: within 10 % (Poisson noise 2-3 % per annulus at 4 R_d,
+// Sigma(R) averaged over the same pixels: within 5 % (Poisson noise 2-3 % per annulus at 4 R_d,
 // kernel smoothing bias ~1 %).
 TEST(SurfaceDensity, ExponentialDiscMatchesSigmaInAnnuli) {
   const Map2D& m = disc_map().map;
@@ -53,7 +54,8 @@ TEST(SurfaceDensity, ExponentialDiscMatchesSigmaInAnnuli) {
         got += m.at(i, j), want += exponential_disc_sigma(R, 1.0, 1.0), ++count;
       }
     ASSERT_GT(count, 100);
-    EXPECT_NEAR(got / want, 1.0, 0.10) << "annulus " << r0 << " .. " << r0 + 0.5;
+    EXPECT_NEAR(got / want, 1.0, 0.05) << "annulus " << r0 << " .. " << r0 + 0.5;
+    std::printf("R = %.1f .. %.1f R_d: map / analytic Sigma = %.4f\n", r0, r0 + 0.5, got / want);
   }
 }
 
@@ -67,6 +69,7 @@ TEST(SurfaceDensity, MapIntegralIsTheMassInTheFrame) {
   for (std::size_t i = 0; i < d.p.size(); ++i)
     if (std::abs(d.p.x[i]) < 6 && std::abs(d.p.y[i]) < 6) inside += d.p.m[i];
   EXPECT_NEAR(d.map.integral() / inside, 1.0, 1e-3);
+  std::printf("map integral / mass inside the frame - 1 = %.2e\n", d.map.integral() / inside - 1);
 
   const CollisionlessParticles p = exponential_disc(2000, 1.0, 1.0, 0.1, 3);
   const ProjectedKernel k(kernels::KernelKind::cubic);
