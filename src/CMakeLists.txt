@@ -8,7 +8,7 @@ orbita_component(analysis DEPS orbita::core)
 orbita_component(sph DEPS orbita::core orbita::kernels OpenMP::OpenMP_CXX)
 orbita_component(gravity DEPS orbita::core orbita::kernels OpenMP::OpenMP_CXX)
 orbita_component(galaxy DEPS orbita::sph orbita::gravity)
-orbita_component(sim DEPS orbita::io orbita::nbody orbita::sph orbita::gravity)
+orbita_component(sim DEPS orbita::io orbita::nbody orbita::sph orbita::gravity orbita::galaxy)
 # `orbita compare`: runs variants of a scene and writes one report. Its pictures need orbita::render
 # (plots.cpp draws none without it); render/ is added after src/, the names resolve at generation.
 orbita_component(compare DEPS orbita::sim orbita::analysis orbita::maps)

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "orbita/core/errors.hpp"
+#include "orbita/galaxy/setup.hpp"
 #include "orbita/nbody/options.hpp"
 #include "orbita/sim/external_config.hpp"
 #include "orbita/sim/gas_physics.hpp"
@@ -18,10 +19,25 @@ namespace orbita::sim {
 namespace {
 
 // Galaxies and files: self-gravity on unless the scene turns it off.
-bool self_gravity_by_default(std::optional<sph::SetupType> t) {
+bool is_galaxy(sph::SetupType t) {
   using T = sph::SetupType;
-  return t && (*t == T::hernquist_sphere || *t == T::plummer_sphere || *t == T::disc_galaxy ||
-               *t == T::galaxy_merger || *t == T::file);
+  return t == T::hernquist_sphere || t == T::plummer_sphere || t == T::disc_galaxy ||
+         t == T::galaxy_merger;
+}
+
+bool self_gravity_by_default(std::optional<sph::SetupType> t) {
+  return t && (is_galaxy(*t) || *t == sph::SetupType::file);
+}
+
+// The particles of [setup]: the galaxies' (their static components become external
+// potentials) or orbita::sph's.
+sph::InitialConditions make_setup(Section setup, GasPhysics& physics,
+                                  const sph::SetupContext& ctx) {
+  const sph::SetupType type = sph::read_setup_type(setup);
+  if (!is_galaxy(type)) return sph::make_initial_conditions(setup, physics.sph, ctx);
+  galaxy::GalaxySetup g = galaxy::make_galaxy_setup(type, setup, physics.sph);
+  for (auto& m : g.static_potential) physics.external.parts.push_back(std::move(m));
+  return std::move(g.ic);
 }
 
 GravityOptions read_gravity(Section root, const sph::SphOptions& o, bool has_bodies,
@@ -92,7 +108,7 @@ std::unique_ptr<GasSystem> make_gas_system(Section root) {
   if (bodies.size() > 0) ctx.star_mass = bodies.mass[0];
   for (const auto& part : physics.external.parts)
     if (const auto* h = std::get_if<gravity::HarmonicModel>(&part)) ctx.harmonic_nu = h->nu;
-  sph::InitialConditions ic = sph::make_initial_conditions(setup, physics.sph, ctx);
+  sph::InitialConditions ic = make_setup(setup, physics, ctx);
   return std::make_unique<GasSystem>(physics, std::move(ic), std::move(bodies));
 }
 
