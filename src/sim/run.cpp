@@ -52,6 +52,7 @@ RunSummary run(Scene& scene, const RunControl& control) {
   Model& model = *scene.model;
   const auto dir = control.out_override.empty() ? output.dir : control.out_override;
   check_output_dir(dir, output, control);
+  for (const auto& note : scene.notes) fmt::print(control.log, "orbita: {}\n", note);
 
   std::uint64_t step = 0;
   std::optional<ResumePoint> resumed;

@@ -11,6 +11,7 @@
 #include "orbita/sim/gas_system.hpp"
 #include "orbita/sim/model.hpp"
 #include "orbita/sph/setups.hpp"
+#include "setups/file_setup.hpp"
 
 namespace orbita::sim {
 
@@ -31,10 +32,11 @@ gravity::ExternalPotential read_external(Section root) {
   return p;
 }
 
-GravityOptions read_gravity(Section root, const sph::SphOptions& o, bool has_bodies) {
+GravityOptions read_gravity(Section root, const sph::SphOptions& o, bool has_bodies,
+                            bool enabled_default) {
   GravityOptions g;
   Section s = root.section("gravity");
-  g.enabled = s.boolean("enabled", root.has("gravity"));
+  g.enabled = s.boolean("enabled", enabled_default);
   g.method = s.choice<GravityMethod>(
       "method", "tree", {{"tree", GravityMethod::tree}, {"direct", GravityMethod::direct}});
   g.tree = gravity::read_tree_options(s);
@@ -71,7 +73,7 @@ std::optional<SinkParams> read_sinks(Section root, const GravityOptions& g, std:
 
 }  // namespace
 
-std::unique_ptr<GasSystem> make_gas_system(Section root) {
+std::unique_ptr<GasSystem> make_gas_system(Section root, ModelContext* model_ctx) {
   const bool has_bodies = root.has("bodies");
   const bool gravity_tables = root.has("gravity") || root.has("sinks") || has_bodies;
   Section setup = root.section("setup");
@@ -82,7 +84,9 @@ std::unique_ptr<GasSystem> make_gas_system(Section root) {
   physics.external = read_external(root);
   PointMasses bodies;
   if (gravity_tables || (type && sph::is_gravity_setup(*type))) {
-    GravityOptions g = read_gravity(root, physics.sph, has_bodies);
+    const bool from_file = type == sph::SetupType::file;  // file setups: self-gravity by default
+    GravityOptions g =
+        read_gravity(root, physics.sph, has_bodies, root.has("gravity") || from_file);
     if (has_bodies) {
       physics.nbody = nbody::parse_options(root.section("nbody"));
       bodies = nbody::read_bodies(root, *physics.nbody);
@@ -95,6 +99,25 @@ std::unique_ptr<GasSystem> make_gas_system(Section root) {
   if (bodies.size() > 0) ctx.star_mass = bodies.mass[0];
   if (physics.external.type == gravity::ExternalType::harmonic)
     ctx.harmonic_nu = physics.external.nu;
+  // --- file setups (src/sim/setups/file_setup.hpp): particles, bodies and units from a file ---
+  if (!type && root.has("setup")) type = sph::read_setup_type(setup);  // what make_i_c reads first
+  if (type == sph::SetupType::file) {
+    ModelContext none;
+    ModelContext& mc = model_ctx ? *model_ctx : none;
+    if (!mc.scene_units && root.has("units"))
+      mc.scene_units = UnitSystem::from_config(root.section("units"));
+    FileSetup fs = read_file_setup(setup, physics.sph, mc.scene_dir, mc.scene_units);
+    if (has_bodies && fs.bodies.size() > 0)
+      setup.fail("path", "the file has point masses (/PartType5): remove the scene's [[bodies]]");
+    if (fs.bodies.size() > 0) bodies = std::move(fs.bodies);
+    mc.file_units = fs.run_units;
+    mc.checkpoint = std::move(fs.checkpoint);
+    mc.origin_parameters = std::move(fs.origin_parameters);
+    mc.has_points = bodies.size() > 0;
+    mc.messages = std::move(fs.messages);
+    return std::make_unique<GasSystem>(physics, std::move(fs.ic), std::move(bodies));
+  }
+  // --- end of file setups ---
   sph::InitialConditions ic = sph::make_initial_conditions(setup, physics.sph, ctx);
   return std::make_unique<GasSystem>(physics, std::move(ic), std::move(bodies));
 }

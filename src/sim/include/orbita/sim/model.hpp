@@ -3,7 +3,10 @@
 // (the gas driver, gas_system.hpp). The run driver (run.hpp) owns time-stepping policy, output,
 // progress and checkpoints; a Model only knows its physics. All state needed to continue a run is
 // in save()/restore().
+#include <filesystem>
+#include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,13 +52,28 @@ class Model {
   virtual void restore(const State& state) = 0;
 };
 
+// What building a model needs from the scene besides its tables, and what a file setup
+// ([setup] type = "file", src/sim/setups/file_setup.hpp) hands back to the scene.
+struct ModelContext {
+  std::filesystem::path scene_dir;        // relative paths of the scene are from here
+  std::optional<UnitSystem> scene_units;  // the scene's [units], when it has the table
+  // Set by a file setup: the run's units (the file's when the scene has none), the original
+  // run's checkpoint and resolved scene (an Orbita snapshot), what was assumed.
+  std::optional<UnitSystem> file_units;
+  std::optional<State> checkpoint;
+  std::map<std::string, std::string> origin_parameters;
+  bool has_points = false;
+  std::vector<std::string> messages;
+};
+
 // Builds the model a scene describes (reads its keys; unknown keys are caught by Config::finish):
 // the gas model for scenes with [sph] or [setup], the N-body model otherwise.
-std::unique_ptr<Model> make_model(Section root, const UnitSystem& units);
+std::unique_ptr<Model> make_model(Section root, ModelContext& ctx);
 
 std::unique_ptr<Model> make_nbody_model(Section root);
-// The gas driver a gas scene describes, and the Model around one.
-std::unique_ptr<GasSystem> make_gas_system(Section root);
+// The gas driver a gas scene describes, and the Model around one. Without a context a file
+// setup's path is relative to the working directory.
+std::unique_ptr<GasSystem> make_gas_system(Section root, ModelContext* ctx = nullptr);
 std::unique_ptr<Model> make_gas_model(std::unique_ptr<GasSystem> sys);
 
 }  // namespace orbita::sim

@@ -42,6 +42,8 @@ struct Scene {
   RunOptions run;
   OutputOptions output;
   std::unique_ptr<Model> model;
+  std::vector<std::string>
+      notes;  // what loading assumed (a file setup's units, ...): logged by run
 };
 
 // Reads the scene, applies the overrides ("key=value"), builds the model and checks that no key
