@@ -18,8 +18,7 @@ const fs::path& files() {
   static const fs::path dir = [] {
     fs::path d = fs::temp_directory_path() / ("orbita_gadget_" + std::to_string(::getpid()));
     fs::remove_all(d);
-    if (test::have_h5py())
-      for (const char* mode : {"gadget", "swift", "multi", "bad"}) test::write_gadget_ics(mode, d);
+    if (test::have_h5py()) test::write_gadget_ics("gadget,swift,multi,bad", d);
     return d;
   }();
   return dir;
@@ -142,4 +141,20 @@ TEST(GadgetIcs, BadFilesAreNamedWithTheirDataset) {
   const std::string absent = failure("no_such.hdf5");
   EXPECT_NE(absent.find("no such file"), std::string::npos) << absent;
   EXPECT_NE(absent.find("no_such.hdf5"), std::string::npos) << absent;
+}
+
+TEST(GadgetIcs, MultiFileSnapshotWithAMissingPartIsRefused) {
+  NEED_WRITER();
+  const fs::path alone = files() / "alone";
+  fs::create_directories(alone);
+  fs::copy_file(files() / "ics_multi.0.hdf5", alone / "ics_multi.0.hdf5",
+                fs::copy_options::overwrite_existing);
+  try {
+    io::read_gadget_ics(alone / "ics_multi.0.hdf5", {});
+    FAIL() << "no error";
+  } catch (const FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("part 1 of 2 of the snapshot is missing"),
+              std::string::npos)
+        << e.what();
+  }
 }

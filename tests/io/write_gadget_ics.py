@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Independent writer of GADGET (format 3) and SWIFT HDF5 initial conditions for Orbita's tests.
 
-Usage: write_gadget_ics.py MODE OUTDIR
+Usage: write_gadget_ics.py MODE[,MODE...] OUTDIR
   gadget     ics_gadget.hdf5: types 0, 1, 2, 4, 5; float32 coordinates and velocities, u32 ids,
              type 1 masses from MassTable, GADGET unit attributes in /Header
   swift      ics_swift.hdf5: types 0, 1, 4; /Units (U_L, U_M, U_t), SWIFT dataset names,
@@ -192,5 +192,6 @@ def bad(out):
 
 
 if __name__ == "__main__":
-    {"gadget": gadget, "swift": swift, "multi": multi, "gas": gas, "bad": bad}[sys.argv[1]](
-        sys.argv[2])
+    for mode in sys.argv[1].split(","):
+        {"gadget": gadget, "swift": swift, "multi": multi, "gas": gas, "bad": bad}[mode](
+            sys.argv[2])

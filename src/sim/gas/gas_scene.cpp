@@ -3,6 +3,8 @@
 // into every output): [setup] type first unless the scene has [gravity], [sinks] or bodies, then
 // [sph], [eos], [integrator], [external], then [gravity], [nbody], [[bodies]], [sinks] when the
 // scene has self-gravity, bodies or sinks (or a self-gravitating setup), then [setup].
+#include <fmt/format.h>
+
 #include <memory>
 
 #include "orbita/core/errors.hpp"
@@ -109,6 +111,11 @@ std::unique_ptr<GasSystem> make_gas_system(Section root, ModelContext* model_ctx
     FileSetup fs = read_file_setup(setup, physics.sph, mc.scene_dir, mc.scene_units);
     if (has_bodies && fs.bodies.size() > 0)
       setup.fail("path", "the file has point masses (/PartType5): remove the scene's [[bodies]]");
+    // Until the gas driver integrates collisionless particles: refused, not silently dropped.
+    if (fs.ic.dark_matter.size() + fs.ic.stars.size() > 0)
+      setup.fail("path", fmt::format("the file has {} dark matter and {} star particles, which "
+                                     "the gas driver does not integrate yet",
+                                     fs.ic.dark_matter.size(), fs.ic.stars.size()));
     if (fs.bodies.size() > 0) bodies = std::move(fs.bodies);
     mc.file_units = fs.run_units;
     mc.checkpoint = std::move(fs.checkpoint);

@@ -17,11 +17,11 @@ inline bool have_h5py() {
   return ok;
 }
 
-// Writes the files of `mode` (see the script) into `dir`; false on failure.
-inline bool write_gadget_ics(const std::string& mode, const std::filesystem::path& dir) {
+// Writes the files of `modes` (comma-separated, see the script) into `dir`; false on failure.
+inline bool write_gadget_ics(const std::string& modes, const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
   const std::string cmd = "/usr/bin/python3 " ORBITA_SOURCE_DIR "/tests/io/write_gadget_ics.py " +
-                          mode + " '" + dir.string() + "'";
+                          modes + " '" + dir.string() + "'";
   return std::system(cmd.c_str()) == 0;
 }
 
