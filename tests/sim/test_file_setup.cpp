@@ -9,6 +9,7 @@
 
 #include "orbita/core/config.hpp"
 #include "orbita/core/errors.hpp"
+#include "orbita/io/snapshot.hpp"
 #include "orbita/test_support/gadget_files.hpp"
 #include "setups/file_setup.hpp"
 
@@ -166,4 +167,43 @@ TEST(FileSetup, GasWithoutInternalEnergyIsRefusedUnlessTheSceneGivesU) {
   }
   const sim::FileSetup fs = setup_of("path = \"bad_no_u.hdf5\"\nu = 3.5\n");
   EXPECT_EQ(fs.ic.gas.u, std::vector<double>(40, 3.5));
+}
+
+TEST(FileSetup, OrbitaSnapshotKeepsItsUnitsNamesAndValues) {
+  // Written by Orbita's own writer (no checkpoint): read back bit for bit in its exact units.
+  const fs::path dir = files() / "orbita";
+  fs::create_directories(dir);
+  GasParticles gas;
+  gas.resize(3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    gas.id[i] = 10 + i;
+    gas.x[i] = 0.1 * (i + 1) + 1e-17, gas.y[i] = -0.3 * i, gas.z[i] = 1.0 / 3.0;
+    gas.vx[i] = 0.7 / (i + 1), gas.m[i] = 1e-7 * (i + 1), gas.h[i] = 0.05, gas.u[i] = 1e-3 * i;
+    gas.rho[i] = 2.0;
+  }
+  PointMasses points;
+  points.add("Sun", 1.0, 0.00465, {0, 0, 0}, {0, 0, 0});
+  points.add("Jupiter", 9.5e-4, 0.0, {5.2, 0, 0}, {0, 0.4385, 0});
+  io::SnapshotContent s;
+  s.units = UnitSystem::solar();
+  s.gas = gas.view();
+  s.points = points.view();
+  s.point_names = points.name;
+  io::write_snapshot(dir / "snapshot_0000.h5", s);
+
+  const sim::FileSetup fs = setup_of("path = \"orbita/snapshot_0000.h5\"");
+  EXPECT_EQ(fs.run_units.name, "solar");
+  EXPECT_EQ(fs.run_units.time_cgs, UnitSystem::solar().time_cgs);
+  EXPECT_EQ(fs.ic.gas.id, gas.id);
+  EXPECT_EQ(fs.ic.gas.x, gas.x);
+  EXPECT_EQ(fs.ic.gas.vx, gas.vx);
+  EXPECT_EQ(fs.ic.gas.m, gas.m);
+  EXPECT_EQ(fs.ic.gas.h, gas.h);  // Orbita's h as written
+  EXPECT_EQ(fs.ic.gas.u, gas.u);
+  EXPECT_EQ(fs.bodies.name, points.name);
+  EXPECT_EQ(fs.bodies.id, points.id);
+  EXPECT_EQ(fs.bodies.radius, points.radius);
+  EXPECT_EQ(fs.bodies.vel[1], points.vel[1]);
+  EXPECT_FALSE(fs.ic.box.any_periodic());
+  EXPECT_FALSE(fs.checkpoint);
 }
