@@ -3,8 +3,9 @@
 
 Usage: check_yt.py SNAPSHOT EXPECTED.values
 EXPECTED.values lists, as the C++ test wrote them, "PartTypeN/Coordinates x0 y0 z0 ..." and
-"PartTypeN/Masses ...", plus "length_cgs L" and "mass_cgs M". Checks for every type: yt's
-("PartTypeN", "Coordinates") and ("PartTypeN", "Masses") in cgs equal value * unit (relative
+"PartTypeN/Velocities ...", "PartTypeN/Masses ...", plus "length_cgs L", "mass_cgs M" and
+"time_cgs T". Checks for every type: yt's ("PartTypeN", "Coordinates"), "Velocities" and
+"Masses" in cgs equal value * unit (relative
 1e-12; yt's particle order is the file's). Exit 0 when all agree, 1 when not, 77 without yt.
 
 yt 4.1's GadgetHDF5Dataset reads no units from a file: without `unit_base` it assumes GADGET's
@@ -27,6 +28,8 @@ with open(sys.argv[2]) as f:
         expected[key] = np.array([float(v) for v in vals])
 L = expected.pop("length_cgs")[0]
 M = expected.pop("mass_cgs")[0]
+T = expected.pop("time_cgs")[0]
+cgs = {"Coordinates": ("cm", L), "Velocities": ("cm/s", L / T), "Masses": ("g", M)}
 
 import h5py
 
@@ -45,8 +48,7 @@ ok = True
 for key, want in expected.items():
     ptype, field = key.split("/")
     got = ad[(ptype, field)]
-    unit = "cm" if field == "Coordinates" else "g"
-    scale = L if field == "Coordinates" else M
+    unit, scale = cgs[field]
     got_cgs = got.to(unit).d.reshape(-1)
     want_cgs = want * scale
     err = np.max(np.abs(got_cgs - want_cgs) / np.maximum(np.abs(want_cgs), 1e-300 + scale * 1e-12))

@@ -1,5 +1,5 @@
 // yt's Gadget HDF5 frontend opens an Orbita snapshot with gas, dark matter, stars and point
-// masses, and reads every type's coordinates and masses in the right units
+// masses, and reads every type's coordinates, velocities and masses in the right units
 // (tests/io/check_yt.py, run with /usr/bin/python3; skipped when yt is not importable).
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -29,17 +29,35 @@ void fill(P& p, std::size_t n, double offset, double mass) {
     p.y[i] = -offset + 0.11 * static_cast<double>(i * i % 7);
     p.z[i] = 0.05 * static_cast<double>(i) - 1.0;
     p.m[i] = mass * (1.0 + 0.01 * static_cast<double>(i));
+    p.vx[i] = 0.3 - 0.01 * static_cast<double>(i), p.vy[i] = offset, p.vz[i] = -0.2;
   }
 }
 
-void list(std::ofstream& out, const char* type, const std::vector<double>& x,
-          const std::vector<double>& y, const std::vector<double>& z,
-          const std::vector<double>& m) {
+void list(std::ofstream& out, const std::string& field, const std::vector<double>& x,
+          const std::vector<double>& y, const std::vector<double>& z) {
   out.precision(17);
-  out << type << "/Coordinates";
-  for (std::size_t i = 0; i < m.size(); ++i) out << ' ' << x[i] << ' ' << y[i] << ' ' << z[i];
-  out << '\n' << type << "/Masses";
-  for (double v : m) out << ' ' << v;
+  out << field;
+  for (std::size_t i = 0; i < x.size(); ++i) out << ' ' << x[i] << ' ' << y[i] << ' ' << z[i];
+  out << '\n';
+}
+
+template <class P>
+void list(std::ofstream& out, const char* type, const P& p) {
+  list(out, std::string(type) + "/Coordinates", p.x, p.y, p.z);
+  list(out, std::string(type) + "/Velocities", p.vx, p.vy, p.vz);
+  out << type << "/Masses";
+  for (double v : p.m) out << ' ' << v;
+  out << '\n';
+}
+
+void list_points(std::ofstream& out, const PointMasses& p) {
+  std::vector<double> c[6];
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (int a = 0; a < 3; ++a) c[a].push_back(p.pos[i][a]), c[3 + a].push_back(p.vel[i][a]);
+  list(out, "PartType5/Coordinates", c[0], c[1], c[2]);
+  list(out, "PartType5/Velocities", c[3], c[4], c[5]);
+  out << "PartType5/Masses";
+  for (double v : p.mass) out << ' ' << v;
   out << '\n';
 }
 
@@ -76,13 +94,12 @@ TEST(YtSnapshot, GadgetFrontendReadsEveryType) {
 
   {
     std::ofstream out(d / "expected.values");
-    list(out, "PartType0", gas.x, gas.y, gas.z, gas.m);
-    list(out, "PartType1", dm.x, dm.y, dm.z, dm.m);
-    list(out, "PartType4", stars.x, stars.y, stars.z, stars.m);
-    std::vector<double> px, py, pz;
-    for (const auto& p : points.pos) px.push_back(p.x()), py.push_back(p.y()), pz.push_back(p.z());
-    list(out, "PartType5", px, py, pz, points.mass);
-    out << "length_cgs " << s.units.length_cgs << "\nmass_cgs " << s.units.mass_cgs << '\n';
+    list(out, "PartType0", gas);
+    list(out, "PartType1", dm);
+    list(out, "PartType4", stars);
+    list_points(out, points);
+    out << "length_cgs " << s.units.length_cgs << "\nmass_cgs " << s.units.mass_cgs << "\ntime_cgs "
+        << s.units.time_cgs << '\n';
   }
   const std::string cmd = "/usr/bin/python3 " ORBITA_SOURCE_DIR "/tests/io/check_yt.py '" +
                           snap.string() + "' '" + (d / "expected.values").string() + "'";
