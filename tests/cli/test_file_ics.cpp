@@ -45,13 +45,15 @@ path = "ics_gas.hdf5"
 TEST(FileIcs, BadFilesExitTwoNamingFileAndDataset) {
   NEED_WRITER();
   const fs::path d = scratch("file_ics_bad");
-  ASSERT_TRUE(orbita::test::write_gadget_ics("bad", d));
+  ASSERT_TRUE(orbita::test::write_gadget_ics("bad,gadget", d));
   const std::pair<const char*, const char*> cases[] = {
       {"absent.hdf5", "no such file"},
       {"bad_missing.hdf5", "missing dataset Velocities (in /PartType1)"},
       {"bad_rows.hdf5", "dataset Masses has 39 rows"},
       {"bad_cosmo.hdf5", "no comoving integration"},
-      {"bad_no_u.hdf5", "missing dataset InternalEnergy"}};
+      {"bad_no_u.hdf5", "missing dataset InternalEnergy"},
+      // Until the gas driver moves collisionless particles (not dropped silently).
+      {"ics_gadget.hdf5", "has 30 dark matter and 30 star particles, which the gas driver does"}};
   for (const auto& [file, message] : cases) {
     const auto scene = write_file(d / "bad.toml", std::string("[run]\nt_end = 0.01\n[setup]\n"
                                                               "type = \"file\"\npath = \"") +

@@ -113,9 +113,10 @@ std::unique_ptr<GasSystem> make_gas_system(Section root, ModelContext* model_ctx
       setup.fail("path", "the file has point masses (/PartType5): remove the scene's [[bodies]]");
     // Until the gas driver integrates collisionless particles: refused, not silently dropped.
     if (fs.ic.dark_matter.size() + fs.ic.stars.size() > 0)
-      setup.fail("path", fmt::format("the file has {} dark matter and {} star particles, which "
-                                     "the gas driver does not integrate yet",
-                                     fs.ic.dark_matter.size(), fs.ic.stars.size()));
+      setup.fail("path",
+                 fmt::format("{} has {} dark matter and {} star particles, which the "
+                             "gas driver does not integrate yet",
+                             fs.path.string(), fs.ic.dark_matter.size(), fs.ic.stars.size()));
     if (fs.bodies.size() > 0) bodies = std::move(fs.bodies);
     mc.file_units = fs.run_units;
     mc.checkpoint = std::move(fs.checkpoint);

@@ -86,6 +86,7 @@ FileSetup read_file_setup(Section s, sph::SphOptions& o, const std::filesystem::
   const std::filesystem::path path = given.is_absolute() ? given : scene_dir / given;
 
   FileSetup out;
+  out.path = path;
   const io::GadgetFile f = io::read_gadget_ics(path, over);
   out.messages = f.messages;
   out.file_units = file_unit_system(f);

@@ -27,10 +27,11 @@
 namespace orbita::sim {
 
 struct FileSetup {
-  sph::InitialConditions ic;  // gas, dark matter, stars in run units; ids as in the file
-  PointMasses bodies;         // /PartType5
-  UnitSystem file_units;      // the file's length and mass with G = 1
-  UnitSystem run_units;       // the scene's [units], else file_units
+  std::filesystem::path path;  // the file read (the first part of a multi-file snapshot)
+  sph::InitialConditions ic;   // gas, dark matter, stars in run units; ids as in the file
+  PointMasses bodies;          // /PartType5
+  UnitSystem file_units;       // the file's length and mass with G = 1
+  UnitSystem run_units;        // the scene's [units], else file_units
   // An Orbita snapshot's /Checkpoint (orbita_step and orbita_e0 removed), with the run units
   // equal to the file's; the caller restores it only when the physics is the original's
   // (same_physics.hpp). Its /Parameters, for that check.
