@@ -136,6 +136,12 @@ TEST(FileIcs, OrbitaSnapshotContinuesBitForBitFromItsCheckpoint) {
   for (const auto& f : a4.gas.fields)
     EXPECT_EQ(field(b, f.info.name.c_str()).values, f.values) << f.info.name;
 
+  // Other physics: the checkpoint is not used, and the log says which key differs.
+  run_scene(d, "b2", sedov_scene(file_setup(snap3, true) + "[sph]\neta = 1.25\n", 1), &log);
+  EXPECT_NE(log.find("not used (the physics differs: sph.eta: 1.25 here, 1.2 in the original)"),
+            std::string::npos)
+      << log;
+
   // Without the checkpoint: the particles again (c0, written after the density pass that
   // permutes them into tree order: matched by id), then one step of its own.
   const auto c = run_scene(d, "c", sedov_scene(file_setup(snap3, false), 1), &log);

@@ -207,3 +207,16 @@ TEST(FileSetup, OrbitaSnapshotKeepsItsUnitsNamesAndValues) {
   EXPECT_FALSE(fs.ic.box.any_periodic());
   EXPECT_FALSE(fs.checkpoint);
 }
+
+TEST(FileSetup, PeriodicBoxFromBoxSizeOnRequest) {
+  NEED_WRITER();
+  EXPECT_FALSE(setup_of("path = \"ics_swift.hdf5\"").ic.box.any_periodic());  // default: open
+  const sim::FileSetup fs = setup_of("path = \"ics_swift.hdf5\"\nperiodic = true\n");
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_TRUE(fs.ic.box.periodic[a]);
+    EXPECT_EQ(fs.ic.box.lo[a], 0.0);
+    EXPECT_EQ(fs.ic.box.hi[a], 3.0);  // BoxSize, length factor 1
+  }
+  // GADGET file with BoxSize 0: a problem with the key.
+  EXPECT_THROW(setup_of("path = \"ics_gadget.hdf5\"\nperiodic = true\n"), ConfigError);
+}
