@@ -52,7 +52,7 @@ Scene load_scene(const std::filesystem::path& file, const std::vector<std::strin
     s.output = read_output(root, s.name, s.run.t_end);
     s.model = make_model(root, ctx);
     // A file setup without [units]: the run's units are the file's (G = 1).
-    if (ctx.file_units) s.units = *ctx.file_units;
+    if (ctx.run_units) s.units = *ctx.run_units;
   } catch (const ConfigError& e) {
     s.config.add_problem(e);
     complete = false;

@@ -136,6 +136,16 @@ TEST(FileIcs, OrbitaSnapshotContinuesBitForBitFromItsCheckpoint) {
   for (const auto& f : a4.gas.fields)
     EXPECT_EQ(field(b, f.info.name.c_str()).values, f.values) << f.info.name;
 
+  // A periodic file without [gravity]: self-gravity (the file setups' default) is refused there.
+  const auto periodic =
+      write_file(d / "periodic.toml", "[run]\nt_end = 1.0\n[setup]\ntype = \"file\"\npath = \"" +
+                                          snap3.string() + "\"\n");
+  const auto rp = run_orbita("run " + periodic.string() + " --out " + (d / "p").string());
+  EXPECT_EQ(rp.code, 2) << rp.output;
+  EXPECT_NE(rp.output.find("has a periodic box, and file setups turn self-gravity on by default"),
+            std::string::npos)
+      << rp.output;
+
   // Other physics: the checkpoint is not used, and the log says which key differs.
   run_scene(d, "b2", sedov_scene(file_setup(snap3, true) + "[sph]\neta = 1.25\n", 1), &log);
   EXPECT_NE(log.find("not used (the physics differs: sph.eta: 1.25 here, 1.2 in the original)"),

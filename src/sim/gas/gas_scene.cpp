@@ -117,8 +117,13 @@ std::unique_ptr<GasSystem> make_gas_system(Section root, ModelContext* model_ctx
                  fmt::format("{} has {} dark matter and {} star particles, which the "
                              "gas driver does not integrate yet",
                              fs.path.string(), fs.ic.dark_matter.size(), fs.ic.stars.size()));
+    if (fs.ic.box.any_periodic() && physics.gravity && physics.gravity->enabled &&
+        !root.section("gravity").has("enabled"))
+      setup.fail("path", fs.path.string() +
+                             " has a periodic box, and file setups turn "
+                             "self-gravity on by default: set [gravity] enabled = false");
     if (fs.bodies.size() > 0) bodies = std::move(fs.bodies);
-    mc.file_units = fs.run_units;
+    mc.run_units = fs.run_units;
     mc.checkpoint = std::move(fs.checkpoint);
     mc.origin_parameters = std::move(fs.origin_parameters);
     mc.has_points = bodies.size() > 0;

@@ -59,7 +59,7 @@ struct ModelContext {
   std::optional<UnitSystem> scene_units;  // the scene's [units], when it has the table
   // Set by a file setup: the run's units (the file's when the scene has none), the original
   // run's checkpoint and resolved scene (an Orbita snapshot), what was assumed.
-  std::optional<UnitSystem> file_units;
+  std::optional<UnitSystem> run_units;
   std::optional<State> checkpoint;
   std::map<std::string, std::string> origin_parameters;
   bool has_points = false;
