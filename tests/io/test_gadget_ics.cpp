@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "h5/h5.hpp"
 #include "orbita/core/errors.hpp"
 #include "orbita/io/gadget_ics.hpp"
 #include "orbita/test_support/gadget_files.hpp"
@@ -157,4 +158,17 @@ TEST(GadgetIcs, MultiFileSnapshotWithAMissingPartIsRefused) {
               std::string::npos)
         << e.what();
   }
+}
+
+TEST(GadgetIcs, SwiftCosmologicalRunIsRefused) {
+  NEED_WRITER();
+  const fs::path p = files() / "swift_cosmo.hdf5";
+  fs::copy_file(files() / "ics_swift.hdf5", p, fs::copy_options::overwrite_existing);
+  {
+    const io::h5::File f = io::h5::File::open_write(p);
+    io::h5::Group(f).open_group("Cosmology").attr_i32("Cosmological run", 1);
+  }
+  const std::string m = failure("swift_cosmo.hdf5");
+  EXPECT_NE(m.find("swift_cosmo.hdf5: attribute 'Cosmological run' is 1"), std::string::npos) << m;
+  EXPECT_NE(m.find("(in /Cosmology)"), std::string::npos) << m;
 }
