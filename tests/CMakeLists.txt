@@ -1,13 +1,13 @@
 include(GoogleTest)
 orbita_test_suite(core DEPS orbita::core)
 orbita_test_suite(analysis DEPS orbita::analysis)
-orbita_test_suite(io DEPS orbita::io_internal)
+orbita_test_suite(io DEPS orbita::io_internal orbita::test_support)
 orbita_test_suite(nbody DEPS orbita::nbody_internal orbita::analysis)
 orbita_test_suite(sph DEPS orbita::sim orbita::sph_internal orbita::analysis)
 orbita_test_suite(gravity DEPS orbita::gravity orbita::test_support)
 orbita_test_suite(galaxy DEPS orbita::galaxy orbita::gravity)
-orbita_test_suite(sim DEPS orbita::sim)
-orbita_test_suite(cli DEPS orbita::sim)
+orbita_test_suite(sim DEPS orbita::sim_internal orbita::test_support)
+orbita_test_suite(cli DEPS orbita::sim orbita::test_support)
 orbita_test_suite(maps DEPS orbita::maps orbita::test_support)
 orbita_test_suite(compare DEPS orbita::compare orbita::sim orbita::analysis)
 if(ORBITA_WITH_RENDER)
@@ -38,6 +38,15 @@ if(TARGET test_nbody)
            COMMAND test_nbody --gtest_filter=KeplerDrift.RandomCasesAgainstLongDoubleReference)
   set_tests_properties(KeplerDrift.MillionRandomCases PROPERTIES
     LABELS "nbody;long" ENVIRONMENT "ORBITA_KEPLER_CASES=1000000;OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive")
+endif()
+
+# The Hernquist sphere at the issue's 1e5 particles (the discovered test runs 2e4): ~10 minutes,
+# label `manual`, which scripts/test.sh (and so CI) leaves out: `ctest -L manual` runs it.
+if(TARGET test_sim)
+  add_test(NAME HernquistEquilibrium.HundredThousandParticles
+           COMMAND test_sim --gtest_filter=HernquistEquilibrium.*)
+  set_tests_properties(HernquistEquilibrium.HundredThousandParticles PROPERTIES
+    LABELS "manual" ENVIRONMENT "ORBITA_HERNQUIST_N=100000;OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive")
 endif()
 
 # The reduced sanitizer test set (label `sanitize`): read by ctest after the discovered tests, so it

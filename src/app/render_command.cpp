@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "orbita/core/errors.hpp"
+#include "orbita/galaxy/rotation_curve.hpp"
 
 #ifdef ORBITA_HAVE_RENDER
 #include "orbita/maps/field_names.hpp"
@@ -67,9 +68,14 @@ int render_command(const RenderArgs& a) {
   o.grid_side = a.grid_side;
   o.camera_orbit_deg = a.orbit;
   o.camera_elevation_deg = a.elevation;
-  // Galaxy runs: the analytic rotation curves of the scene's mass models would be supplied here
-  // (o.analytic_rotation, maps::AnalyticRotationProvider); none yet, so only the measured curves
-  // are drawn.
+  // Galaxy runs: the analytic rotation curves of the scene's components (orbita::galaxy),
+  // drawn dashed beside the measured ones.
+  o.analytic_rotation = [](const std::string& scene, const std::vector<double>& R) {
+    std::vector<maps::AnalyticCurve> out;
+    for (auto& c : galaxy::analytic_rotation_curve(scene, R))
+      out.push_back({std::move(c.name), std::move(c.v)});
+    return out;
+  };
   render::validate(o);
   const render::RenderSummary summary = render::render_run(a.run_dir, o);
   // Every readable snapshot was rendered; the damaged ones were named as they were found.

@@ -3,6 +3,8 @@
 // into every output): [setup] type first unless the scene has [gravity], [sinks] or bodies, then
 // [sph], [eos], [integrator], [external], then [gravity], [nbody], [[bodies]], [sinks] when the
 // scene has self-gravity, bodies or sinks (or a self-gravitating setup), then [setup].
+#include <fmt/format.h>
+
 #include <memory>
 
 #include "orbita/core/errors.hpp"
@@ -13,6 +15,7 @@
 #include "orbita/sim/gas_system.hpp"
 #include "orbita/sim/model.hpp"
 #include "orbita/sph/setups.hpp"
+#include "setups/file_setup.hpp"
 
 namespace orbita::sim {
 
@@ -82,9 +85,35 @@ std::optional<SinkParams> read_sinks(Section root, const GravityOptions& g, std:
   return p;
 }
 
+// [setup] type = "file" (setups/file_setup.hpp): particles, bodies and units from a file; the
+// run's units, the checkpoint and the original's parameters go back to the scene through `mc`.
+std::unique_ptr<GasSystem> make_file_system(Section root, Section setup, GasPhysics& physics,
+                                            bool has_bodies, PointMasses bodies,
+                                            ModelContext* model_ctx) {
+  ModelContext none;
+  ModelContext& mc = model_ctx ? *model_ctx : none;
+  if (!mc.scene_units && root.has("units"))
+    mc.scene_units = UnitSystem::from_config(root.section("units"));
+  FileSetup fs = read_file_setup(setup, physics.sph, mc.scene_dir, mc.scene_units);
+  if (has_bodies && fs.bodies.size() > 0)
+    setup.fail("path", "the file has point masses (/PartType5): remove the scene's [[bodies]]");
+  if (fs.ic.box.any_periodic() && physics.gravity && physics.gravity->enabled &&
+      !root.section("gravity").has("enabled"))
+    setup.fail("path", fs.path.string() +
+                           " has a periodic box, and file setups turn "
+                           "self-gravity on by default: set [gravity] enabled = false");
+  if (fs.bodies.size() > 0) bodies = std::move(fs.bodies);
+  mc.run_units = fs.run_units;
+  mc.checkpoint = std::move(fs.checkpoint);
+  mc.origin_parameters = std::move(fs.origin_parameters);
+  mc.has_points = bodies.size() > 0;
+  mc.messages = std::move(fs.messages);
+  return std::make_unique<GasSystem>(physics, std::move(fs.ic), std::move(bodies));
+}
+
 }  // namespace
 
-std::unique_ptr<GasSystem> make_gas_system(Section root) {
+std::unique_ptr<GasSystem> make_gas_system(Section root, ModelContext* model_ctx) {
   const bool has_bodies = root.has("bodies");
   const bool gravity_tables = root.has("gravity") || root.has("sinks") || has_bodies;
   Section setup = root.section("setup");
@@ -108,6 +137,9 @@ std::unique_ptr<GasSystem> make_gas_system(Section root) {
   if (bodies.size() > 0) ctx.star_mass = bodies.mass[0];
   for (const auto& part : physics.external.parts)
     if (const auto* h = std::get_if<gravity::HarmonicModel>(&part)) ctx.harmonic_nu = h->nu;
+  if (!type && root.has("setup")) type = sph::read_setup_type(setup);  // what make_i_c reads first
+  if (type == sph::SetupType::file)
+    return make_file_system(root, setup, physics, has_bodies, std::move(bodies), model_ctx);
   sph::InitialConditions ic = make_setup(setup, physics, ctx);
   return std::make_unique<GasSystem>(physics, std::move(ic), std::move(bodies));
 }
