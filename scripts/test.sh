@@ -9,4 +9,5 @@ bash "$root/scripts/build.sh" -DORBITA_WERROR=ON "$@"
 cd "$root/build"
 # The image and CLI tests must pass without a display, as on a fresh server.
 unset DISPLAY
-ctest --output-on-failure -j "$(nproc 2>/dev/null || echo 2)" --timeout 900
+# Label `manual`: the issue-size physics runs of minutes each (ctest -L manual runs them).
+ctest --output-on-failure -j "$(nproc 2>/dev/null || echo 2)" --timeout 900 -LE manual

@@ -42,6 +42,36 @@ path = "ics_gas.hdf5"
   EXPECT_NEAR(last.time, 0.0005, 1e-12);
 }
 
+TEST(FileIcs, SwiftFileWithDarkMatterAndStarsRuns) {
+  // Gas, dark matter and stars from a SWIFT file (open boundaries: the periodic box is not
+  // taken without `periodic = true`) run with self-gravity and come out in PartType0/1/4.
+  NEED_WRITER();
+  const fs::path d = scratch("file_ics_swift_run");
+  ASSERT_TRUE(orbita::test::write_gadget_ics("swift", d));
+  const auto scene = write_file(d / "from_swift.toml", R"([run]
+t_end = 1e-4
+[setup]
+type = "file"
+path = "ics_swift.hdf5"
+)");
+  const auto r = run_orbita("run " + scene.string() + " --out " + (d / "out").string() +
+                            " --set output.snapshot_every=5e-5");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto snaps = orbita::io::list_snapshots(d / "out");
+  ASSERT_FALSE(snaps.empty());
+  const auto first = orbita::io::read_snapshot(snaps.front());
+  const auto last = orbita::io::read_snapshot(snaps.back());
+  EXPECT_EQ(last.gas.count, 25u);
+  EXPECT_EQ(last.dark_matter.count, 15u);
+  EXPECT_EQ(last.stars.count, 5u);
+  EXPECT_EQ(first.dark_matter.ids, last.dark_matter.ids);
+  // The particles moved: the run integrated them.
+  const auto* x0 = first.stars.find("Coordinates");
+  const auto* x1 = last.stars.find("Coordinates");
+  ASSERT_TRUE(x0 && x1);
+  EXPECT_NE(x0->values, x1->values);
+}
+
 TEST(FileIcs, BadFilesExitTwoNamingFileAndDataset) {
   NEED_WRITER();
   const fs::path d = scratch("file_ics_bad");
@@ -52,8 +82,8 @@ TEST(FileIcs, BadFilesExitTwoNamingFileAndDataset) {
       {"bad_rows.hdf5", "dataset Masses has 39 rows"},
       {"bad_cosmo.hdf5", "no comoving integration"},
       {"bad_no_u.hdf5", "missing dataset InternalEnergy"},
-      // Until the gas driver moves collisionless particles (not dropped silently).
-      {"ics_gadget.hdf5", "has 30 dark matter and 30 star particles, which the gas driver does"}};
+      // Point masses with collisionless particles: refused, not dropped silently.
+      {"ics_gadget.hdf5", "has point masses (/PartType5) with 30 dark matter and 30 star"}};
   for (const auto& [file, message] : cases) {
     const auto scene = write_file(d / "bad.toml", std::string("[run]\nt_end = 0.01\n[setup]\n"
                                                               "type = \"file\"\npath = \"") +

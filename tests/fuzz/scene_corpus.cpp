@@ -369,10 +369,18 @@ std::vector<std::pair<std::string, MutationFn>> mutations() {
 }  // namespace
 
 std::string small_base(const std::string& scene_name, const std::string& text) {
-  static const std::map<std::string, int> kSmall{
-      {"cloud_collapse", 300},  {"disc", 300},   {"disc_two_planets", 300},
-      {"evrard_collapse", 300}, {"gresho", 256}, {"kelvin_helmholtz", 256},
-      {"sedov", 512},           {"sod", 500},    {"toy_star", 100}};
+  static const std::map<std::string, int> kSmall{{"cloud_collapse", 300},
+                                                 {"disc", 300},
+                                                 {"disc_two_planets", 300},
+                                                 {"evrard_collapse", 300},
+                                                 {"gresho", 256},
+                                                 {"kelvin_helmholtz", 256},
+                                                 {"sedov", 512},
+                                                 {"sod", 500},
+                                                 {"toy_star", 100},
+                                                 {"hernquist_sphere", 500},
+                                                 {"disc_galaxy", 600},
+                                                 {"galaxy_merger", 1200}};
   const auto it = kSmall.find(scene_name);
   if (it == kSmall.end()) return text;
   auto lines = split(text);

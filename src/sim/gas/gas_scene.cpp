@@ -97,6 +97,11 @@ std::unique_ptr<GasSystem> make_file_system(Section root, Section setup, GasPhys
   FileSetup fs = read_file_setup(setup, physics.sph, mc.scene_dir, mc.scene_units);
   if (has_bodies && fs.bodies.size() > 0)
     setup.fail("path", "the file has point masses (/PartType5): remove the scene's [[bodies]]");
+  if (fs.bodies.size() > 0 && fs.ic.dark_matter.size() + fs.ic.stars.size() > 0)
+    setup.fail("path", fmt::format("{} has point masses (/PartType5) with {} dark matter and {} "
+                                   "star particles: point masses with collisionless particles "
+                                   "are not supported yet",
+                                   fs.path.string(), fs.ic.dark_matter.size(), fs.ic.stars.size()));
   if (fs.ic.box.any_periodic() && physics.gravity && physics.gravity->enabled &&
       !root.section("gravity").has("enabled"))
     setup.fail("path", fs.path.string() +
