@@ -47,6 +47,11 @@ if(TARGET test_sim)
            COMMAND test_sim --gtest_filter=HernquistEquilibrium.*)
   set_tests_properties(HernquistEquilibrium.HundredThousandParticles PROPERTIES
     LABELS "manual" ENVIRONMENT "ORBITA_HERNQUIST_N=100000;OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive")
+  # A disc in a static halo for 1 Gyr, 2e4 particles: minutes.
+  add_test(NAME StaticHaloDisc.OneGyr
+           COMMAND test_sim --gtest_filter=StaticHaloDisc.* --gtest_also_run_disabled_tests)
+  set_tests_properties(StaticHaloDisc.OneGyr PROPERTIES
+    LABELS "manual" ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive")
 endif()
 
 # The reduced sanitizer test set (label `sanitize`): read by ctest after the discovered tests, so it

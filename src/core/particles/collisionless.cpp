@@ -46,13 +46,8 @@ double CollisionlessParticles::total_mass() const {
 }
 
 ParticleGroupView CollisionlessParticles::view(CollisionlessType t) const {
-  ParticleGroupView g;
-  g.kind = type_name(t);
-  g.count = size();
-  g.ids = id.data();
-  g.fields.push_back(vector_field({"Coordinates", dim::length, "Position"}, x, y, z));
-  g.fields.push_back(vector_field({"Velocities", dim::velocity, "Velocity"}, vx, vy, vz));
-  g.fields.push_back(scalar_field({"Masses", dim::mass, "Particle mass"}, m));
+  ParticleGroupView g =
+      moving_particles_view(type_name(t), size(), id.data(), x, y, z, vx, vy, vz, m);
   g.fields.push_back(scalar_field(
       {"Softenings", dim::length,
        "Gravitational softening length (kernel h; Newtonian beyond the kernel's support)"},

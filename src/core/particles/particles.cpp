@@ -54,13 +54,7 @@ void GasParticles::resize(std::size_t n) {
 }
 
 ParticleGroupView GasParticles::view() const {
-  ParticleGroupView g;
-  g.kind = "gas";
-  g.count = size();
-  g.ids = id.data();
-  g.fields.push_back(vector_field({"Coordinates", dim::length, "Position"}, x, y, z));
-  g.fields.push_back(vector_field({"Velocities", dim::velocity, "Velocity"}, vx, vy, vz));
-  g.fields.push_back(scalar_field({"Masses", dim::mass, "Particle mass"}, m));
+  ParticleGroupView g = moving_particles_view("gas", size(), id.data(), x, y, z, vx, vy, vz, m);
   g.fields.push_back(scalar_field(
       {"SmoothingLength", dim::length, "Smoothing length h (kernel support is a multiple of h)"},
       h));

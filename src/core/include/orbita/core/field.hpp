@@ -53,4 +53,20 @@ inline FieldView vector_field(FieldInfo info, const std::vector<double>& x,
   return f;
 }
 
+// The view of a particle set that moves: its ids with Coordinates, Velocities and Masses; the
+// caller appends its own fields.
+inline ParticleGroupView moving_particles_view(
+    std::string kind, std::size_t count, const std::uint64_t* ids, const std::vector<double>& x,
+    const std::vector<double>& y, const std::vector<double>& z, const std::vector<double>& vx,
+    const std::vector<double>& vy, const std::vector<double>& vz, const std::vector<double>& m) {
+  ParticleGroupView g;
+  g.kind = std::move(kind);
+  g.count = count;
+  g.ids = ids;
+  g.fields.push_back(vector_field({"Coordinates", dim::length, "Position"}, x, y, z));
+  g.fields.push_back(vector_field({"Velocities", dim::velocity, "Velocity"}, vx, vy, vz));
+  g.fields.push_back(scalar_field({"Masses", dim::mass, "Particle mass"}, m));
+  return g;
+}
+
 }  // namespace orbita
