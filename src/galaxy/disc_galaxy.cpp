@@ -16,8 +16,6 @@ namespace orbita::galaxy {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 // x = R/Rd holding the mass fraction q of an exponential disc: 1 - (1 + x) e^{-x} = q (bisection).
 double exponential_radius(double q) {
   double lo = 0, hi = 60;
@@ -36,7 +34,7 @@ struct DiscPoint {
 DiscPoint disc_point(double Rd, double z0, Random& rng) {
   DiscPoint d;
   d.R = Rd * exponential_radius(rng.uniform());
-  d.phi = 2 * kPi * rng.uniform();
+  d.phi = 2 * std::numbers::pi * rng.uniform();
   d.z = z0 * std::atanh(2 * rng.uniform_open0() - 1);
   return d;
 }

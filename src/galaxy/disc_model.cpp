@@ -6,20 +6,18 @@
 
 namespace orbita::galaxy {
 
-namespace {
-constexpr double kPi = std::numbers::pi;
-}
+namespace {}
 
 double exponential_surface_density(double M, double Rd, double R) {
-  return M / (2 * kPi * Rd * Rd) * std::exp(-R / Rd);
+  return M / (2 * std::numbers::pi * Rd * Rd) * std::exp(-R / Rd);
 }
 
 double exponential_disc_vc2(double M, double Rd, double R) {
   if (!(M > 0) || !(R > 0)) return 0.0;
   const double y = R / (2 * Rd);
   if (y > 300) return M / R;  // Keplerian; the Bessel products underflow/overflow beyond
-  const double s0 = M / (2 * kPi * Rd * Rd);
-  return 4 * kPi * s0 * Rd * y * y *
+  const double s0 = M / (2 * std::numbers::pi * Rd * Rd);
+  return 4 * std::numbers::pi * s0 * Rd * y * y *
          (std::cyl_bessel_i(0.0, y) * std::cyl_bessel_k(0.0, y) -
           std::cyl_bessel_i(1.0, y) * std::cyl_bessel_k(1.0, y));
 }
@@ -70,7 +68,7 @@ DiscMoments stellar_moments(const GalaxyModel& g, double R) {
   const double sigma_disc =
       exponential_surface_density(p.stellar_disc_mass(), p.disc_scale_length, R) +
       exponential_surface_density(p.gas_mass(), p.gas_scale_length, R);
-  m.sigma_z = std::sqrt(kPi * sigma_disc * p.disc_scale_height);
+  m.sigma_z = std::sqrt(std::numbers::pi * sigma_disc * p.disc_scale_height);
   const double ratio = k * k / (4 * omega2);  // sigma_phi^2 / sigma_R^2
   m.sigma_phi = m.sigma_R * std::sqrt(ratio);
   // dln(Sigma sigma_R^2)/dln R by central differences in ln R.

@@ -11,8 +11,6 @@ namespace orbita::galaxy {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 // d2rho/dPsi2 and drho/dPsi at r (header: the chain rule along r; rho' and rho'' of the tracer
 // given, or central differences in ln r with step 1e-3, truncation error ~1e-7 relative).
 struct RhoDerivatives {
@@ -30,7 +28,8 @@ RhoDerivatives rho_psi_derivatives(const SphericalSystem& s, double r) {
     rho1 = dl / r, rho2 = (dll - dl) / (r * r);
   }
   const double M = s.total_mass(r);
-  const double psi1 = -M / (r * r), psi2 = -4 * kPi * s.total_density(r) + 2 * M / (r * r * r);
+  const double psi1 = -M / (r * r),
+               psi2 = -4 * std::numbers::pi * s.total_density(r) + 2 * M / (r * r * r);
   return {rho1 / psi1, (rho2 * psi1 - rho1 * psi2) / (psi1 * psi1 * psi1)};
 }
 
@@ -79,7 +78,7 @@ EddingtonDf::EddingtonDf(const SphericalSystem& s, const EddingtonGrid& g) {
   f_.resize(ne);
   lnf_.resize(ne);
   lneps_.resize(ne);
-  const double norm = 1.0 / (std::sqrt(8.0) * kPi * kPi);
+  const double norm = 1.0 / (std::sqrt(8.0) * std::numbers::pi * std::numbers::pi);
   for (int j = 0; j < ne; ++j) {
     const int kj = static_cast<int>(std::lround((n - 1) * (1.0 - j / (ne - 1.0))));
     const double eps = psi_[kj];

@@ -6,9 +6,7 @@
 
 namespace orbita::galaxy {
 
-namespace {
-constexpr double kPi = std::numbers::pi;
-}
+namespace {}
 
 RadialFunction model_density(const gravity::MassModel& m) {
   return [m](double r) { return gravity::density(m, Vec3(r, 0, 0)); };
@@ -60,7 +58,7 @@ double exponential_disc_mass(double M, double Rd, double r) {
 
 double exponential_disc_spherical_density(double M, double Rd, double r) {
   // dM/dr = M r e^{-r/Rd} / Rd^2.
-  return M * std::exp(-r / Rd) / (Rd * Rd * 4 * kPi * r);
+  return M * std::exp(-r / Rd) / (Rd * Rd * 4 * std::numbers::pi * r);
 }
 
 SphericalSystem composite_system(const gravity::MassModel& tracer,
@@ -99,7 +97,8 @@ double hernquist_df(double eps, double M, double a) {
   if (!(eps > 0)) return 0.0;
   const double q2 = eps * a / M, q = std::sqrt(q2), vg = std::sqrt(M / a);
   if (!(q < 1)) return 0.0;  // eps reaches Psi(0) = M/a only at the centre
-  const double pre = M / (8 * std::sqrt(2.0) * kPi * kPi * kPi * a * a * a * vg * vg * vg);
+  const double pre = M / (8 * std::sqrt(2.0) * std::numbers::pi * std::numbers::pi *
+                          std::numbers::pi * a * a * a * vg * vg * vg);
   const double w = 1.0 - q2;
   return pre / std::pow(w, 2.5) *
          (3 * std::asin(q) + q * std::sqrt(w) * (1 - 2 * q2) * (8 * q2 * q2 - 8 * q2 - 3));
@@ -107,7 +106,9 @@ double hernquist_df(double eps, double M, double a) {
 
 double plummer_df(double eps, double M, double a) {
   if (!(eps > 0)) return 0.0;
-  return 24 * std::sqrt(2.0) * a * a / (7 * kPi * kPi * kPi * M * M * M * M) * std::pow(eps, 3.5);
+  return 24 * std::sqrt(2.0) * a * a /
+         (7 * std::numbers::pi * std::numbers::pi * std::numbers::pi * M * M * M * M) *
+         std::pow(eps, 3.5);
 }
 
 }  // namespace orbita::galaxy

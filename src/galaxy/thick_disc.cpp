@@ -11,8 +11,6 @@ namespace orbita::galaxy {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 // Z(b) on ln b in [ln 1e-6, ln 1e6], linear in ln b (error ~2e-5); 1 - b ln 2 and 1/b outside.
 class Sech2Table {
  public:
@@ -60,10 +58,11 @@ double integral(double c, double s, const Sech2Table& Z) {
     prev = sum;
     sum += panel(a, b);
     a = b;
-    w = std::min(kPi, 1.5 * w);
+    w = std::min(std::numbers::pi, 1.5 * w);
     // Envelope of the rest: x sqrt(2/(pi x)) (1 + x^2 c^2)^(-3/2) Z(x s).
-    const double env = std::sqrt(2 * a / kPi) * std::pow(1 + a * a * c * c, -1.5) * Z(a * s);
-    if (w == kPi && a > 4 * kPi && env < 1e-7 * std::abs(sum)) break;
+    const double env =
+        std::sqrt(2 * a / std::numbers::pi) * std::pow(1 + a * a * c * c, -1.5) * Z(a * s);
+    if (w == std::numbers::pi && a > 4 * std::numbers::pi && env < 1e-7 * std::abs(sum)) break;
   }
   return 0.5 * (sum + prev);
 }
@@ -77,8 +76,8 @@ double bessel_j1(double x) {
   const double y = 1 / (8 * x), y2 = y * y;  // mu = 4: (mu-1)(mu-9)... over (8x)^k k!
   const double P = 1 + 15.0 / 2 * y2 - 14175.0 / 24 * y2 * y2;
   const double Q = y * (3 - 315.0 / 6 * y2 + 1091475.0 / 120 * y2 * y2);
-  const double chi = x - 0.75 * kPi;
-  return std::sqrt(2 / (kPi * x)) * (P * std::cos(chi) - Q * std::sin(chi));
+  const double chi = x - 0.75 * std::numbers::pi;
+  return std::sqrt(2 / (std::numbers::pi * x)) * (P * std::cos(chi) - Q * std::sin(chi));
 }
 
 double sech2_transform(double b) {

@@ -7,8 +7,6 @@ namespace orbita::gravity {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 // NFW's m(x) = ln(1 + x) - x / (1 + x): M(r) = 4 pi rho_s r_s^3 m(r / r_s).
 double nfw_m(double x) {
   return std::log1p(x) - x / (1.0 + x);
@@ -25,7 +23,7 @@ Overloaded(F...) -> Overloaded<F...>;
 
 double NfwModel::rho_s() const {
   const double rs = scale();
-  return virial_mass / (4 * kPi * rs * rs * rs * nfw_m(concentration));
+  return virial_mass / (4 * std::numbers::pi * rs * rs * rs * nfw_m(concentration));
 }
 
 const char* model_name(const MassModel& m) {
@@ -48,7 +46,7 @@ double potential(const MassModel& model, const Vec3& x) {
                  [&](const PlummerModel& p) { return -p.mass / std::sqrt(r2 + p.scale * p.scale); },
                  [&](const HernquistModel& p) { return -p.mass / (r + p.scale); },
                  [&](const NfwModel& p) {
-                   const double rs = p.scale(), k = 4 * kPi * p.rho_s() * rs * rs * rs;
+                   const double rs = p.scale(), k = 4 * std::numbers::pi * p.rho_s() * rs * rs * rs;
                    if (r < 1e-12 * rs) return -k / rs;  // the limit ln(1 + r/rs)/r -> 1/rs
                    return -k * std::log1p(r / rs) / r;
                  },
@@ -70,78 +68,79 @@ Vec3 acceleration(const MassModel& model, const Vec3& x) {
   const double r2 = x.squaredNorm(), r = std::sqrt(r2);
   // Spherical models: a = -M(r)/r^3 x, written as -g(r)/r x.
   auto radial = [&](double g_over_r) -> Vec3 { return -g_over_r * x; };
-  return std::visit(Overloaded{[&](const PointMassModel& p) {
-                                 const double s2 = r2 + p.softening * p.softening;
-                                 return radial(p.mass / (s2 * std::sqrt(s2)));
-                               },
-                               [&](const PlummerModel& p) {
-                                 const double s2 = r2 + p.scale * p.scale;
-                                 return radial(p.mass / (s2 * std::sqrt(s2)));
-                               },
-                               [&](const HernquistModel& p) {
-                                 if (r == 0) return Vec3(Vec3::Zero());
-                                 const double d = r + p.scale;
-                                 return radial(p.mass / (d * d * r));
-                               },
-                               [&](const NfwModel& p) {
-                                 if (r == 0) return Vec3(Vec3::Zero());
-                                 const double rs = p.scale();
-                                 const double M =
-                                     4 * kPi * p.rho_s() * rs * rs * rs * nfw_m(r / rs);
-                                 return radial(M / (r2 * r));
-                               },
-                               [&](const LogarithmicModel& p) {
-                                 const double q2 = p.flattening * p.flattening;
-                                 const double D = p.core_radius * p.core_radius + x[0] * x[0] +
-                                                  x[1] * x[1] + x[2] * x[2] / q2;
-                                 const double k = p.v0 * p.v0 / D;
-                                 return Vec3(-k * x[0], -k * x[1], -k * x[2] / q2);
-                               },
-                               [&](const MiyamotoNagaiModel& p) {
-                                 const double zb = std::sqrt(x[2] * x[2] + p.b * p.b), s = p.a + zb;
-                                 const double D2 = x[0] * x[0] + x[1] * x[1] + s * s;
-                                 const double k = p.mass / (D2 * std::sqrt(D2));
-                                 return Vec3(-k * x[0], -k * x[1], -k * x[2] * s / zb);
-                               },
-                               [&](const HarmonicModel& p) { return Vec3(-p.nu * p.nu * x); }},
-                    model);
+  return std::visit(
+      Overloaded{[&](const PointMassModel& p) {
+                   const double s2 = r2 + p.softening * p.softening;
+                   return radial(p.mass / (s2 * std::sqrt(s2)));
+                 },
+                 [&](const PlummerModel& p) {
+                   const double s2 = r2 + p.scale * p.scale;
+                   return radial(p.mass / (s2 * std::sqrt(s2)));
+                 },
+                 [&](const HernquistModel& p) {
+                   if (r == 0) return Vec3(Vec3::Zero());
+                   const double d = r + p.scale;
+                   return radial(p.mass / (d * d * r));
+                 },
+                 [&](const NfwModel& p) {
+                   if (r == 0) return Vec3(Vec3::Zero());
+                   const double rs = p.scale();
+                   const double M = 4 * std::numbers::pi * p.rho_s() * rs * rs * rs * nfw_m(r / rs);
+                   return radial(M / (r2 * r));
+                 },
+                 [&](const LogarithmicModel& p) {
+                   const double q2 = p.flattening * p.flattening;
+                   const double D =
+                       p.core_radius * p.core_radius + x[0] * x[0] + x[1] * x[1] + x[2] * x[2] / q2;
+                   const double k = p.v0 * p.v0 / D;
+                   return Vec3(-k * x[0], -k * x[1], -k * x[2] / q2);
+                 },
+                 [&](const MiyamotoNagaiModel& p) {
+                   const double zb = std::sqrt(x[2] * x[2] + p.b * p.b), s = p.a + zb;
+                   const double D2 = x[0] * x[0] + x[1] * x[1] + s * s;
+                   const double k = p.mass / (D2 * std::sqrt(D2));
+                   return Vec3(-k * x[0], -k * x[1], -k * x[2] * s / zb);
+                 },
+                 [&](const HarmonicModel& p) { return Vec3(-p.nu * p.nu * x); }},
+      model);
 }
 
 double density(const MassModel& model, const Vec3& x) {
   const double r2 = x.squaredNorm(), r = std::sqrt(r2);
-  return std::visit(
-      Overloaded{[&](const PointMassModel&) { return 0.0; },
-                 [&](const PlummerModel& p) {
-                   const double a2 = p.scale * p.scale;
-                   return 3 * p.mass / (4 * kPi * a2 * p.scale) * std::pow(1 + r2 / a2, -2.5);
-                 },
-                 [&](const HernquistModel& p) {
-                   const double d = r + p.scale;
-                   return p.mass * p.scale / (2 * kPi * r * d * d * d);
-                 },
-                 [&](const NfwModel& p) {
-                   const double s = r / p.scale();
-                   return p.rho_s() / (s * (1 + s) * (1 + s));
-                 },
-                 [&](const LogarithmicModel& p) {
-                   // Binney & Tremaine (2008) eq. 2.72a.
-                   const double q2 = p.flattening * p.flattening,
-                                rc2 = p.core_radius * p.core_radius;
-                   const double R2 = x[0] * x[0] + x[1] * x[1], z2 = x[2] * x[2];
-                   const double D = rc2 + R2 + z2 / q2;
-                   return p.v0 * p.v0 / (4 * kPi * q2) *
-                          ((2 * q2 + 1) * rc2 + R2 + (2 - 1 / q2) * z2) / (D * D);
-                 },
-                 [&](const MiyamotoNagaiModel& p) {
-                   // Binney & Tremaine (2008) eq. 2.69a.
-                   const double R2 = x[0] * x[0] + x[1] * x[1], b2 = p.b * p.b;
-                   const double zb = std::sqrt(x[2] * x[2] + b2), s = p.a + zb;
-                   const double D = R2 + s * s;
-                   return b2 * p.mass / (4 * kPi) * (p.a * R2 + (p.a + 3 * zb) * s * s) /
-                          (std::pow(D, 2.5) * zb * zb * zb);
-                 },
-                 [&](const HarmonicModel&) { return 0.0; }},
-      model);
+  return std::visit(Overloaded{[&](const PointMassModel&) { return 0.0; },
+                               [&](const PlummerModel& p) {
+                                 const double a2 = p.scale * p.scale;
+                                 return 3 * p.mass / (4 * std::numbers::pi * a2 * p.scale) *
+                                        std::pow(1 + r2 / a2, -2.5);
+                               },
+                               [&](const HernquistModel& p) {
+                                 const double d = r + p.scale;
+                                 return p.mass * p.scale / (2 * std::numbers::pi * r * d * d * d);
+                               },
+                               [&](const NfwModel& p) {
+                                 const double s = r / p.scale();
+                                 return p.rho_s() / (s * (1 + s) * (1 + s));
+                               },
+                               [&](const LogarithmicModel& p) {
+                                 // Binney & Tremaine (2008) eq. 2.72a.
+                                 const double q2 = p.flattening * p.flattening,
+                                              rc2 = p.core_radius * p.core_radius;
+                                 const double R2 = x[0] * x[0] + x[1] * x[1], z2 = x[2] * x[2];
+                                 const double D = rc2 + R2 + z2 / q2;
+                                 return p.v0 * p.v0 / (4 * std::numbers::pi * q2) *
+                                        ((2 * q2 + 1) * rc2 + R2 + (2 - 1 / q2) * z2) / (D * D);
+                               },
+                               [&](const MiyamotoNagaiModel& p) {
+                                 // Binney & Tremaine (2008) eq. 2.69a.
+                                 const double R2 = x[0] * x[0] + x[1] * x[1], b2 = p.b * p.b;
+                                 const double zb = std::sqrt(x[2] * x[2] + b2), s = p.a + zb;
+                                 const double D = R2 + s * s;
+                                 return b2 * p.mass / (4 * std::numbers::pi) *
+                                        (p.a * R2 + (p.a + 3 * zb) * s * s) /
+                                        (std::pow(D, 2.5) * zb * zb * zb);
+                               },
+                               [&](const HarmonicModel&) { return 0.0; }},
+                    model);
 }
 
 double circular_velocity(const MassModel& m, double R) {
@@ -162,7 +161,7 @@ double enclosed_mass(const MassModel& model, double r) {
           },
           [&](const NfwModel& p) {
             const double rs = p.scale();
-            return 4 * kPi * p.rho_s() * rs * rs * rs * nfw_m(r / rs);
+            return 4 * std::numbers::pi * p.rho_s() * rs * rs * rs * nfw_m(r / rs);
           },
           [&](const LogarithmicModel& p) { return r * std::pow(circular_velocity(p, r), 2); },
           [&](const MiyamotoNagaiModel& p) { return p.mass; },
