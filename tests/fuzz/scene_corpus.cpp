@@ -388,9 +388,15 @@ std::string small_base(const std::string& scene_name, const std::string& text) {
   // The glass of the Evrard sphere takes seconds to relax even at 300 particles (tests/sph
   // covers it); the corpus starts from the cubic lattice.
   static const std::regex glass(R"(\s*lattice\s*=\s*"glass".*)");
+  // A galaxy's step is a block of individual steps up to the next output: short outputs keep
+  // its three steps short even when a mutant drops n_particles (10,000 and more by default).
+  static const std::regex every_line(R"(\s*snapshot_every\s*=.*)");
+  const bool galaxy =
+      scene_name.find("galaxy") != std::string::npos || scene_name == "hernquist_sphere";
   for (auto& l : lines) {
     if (std::regex_match(l.text, n_line)) l.text = "n_particles = " + std::to_string(it->second);
     if (std::regex_match(l.text, glass)) l.text = "lattice = \"cubic\"";
+    if (galaxy && std::regex_match(l.text, every_line)) l.text = "snapshot_every = 0.05";
   }
   return join(lines);
 }
