@@ -43,11 +43,15 @@ function(orbita_component name)
     target_include_directories(orbita_${name} PUBLIC ${root}/include PRIVATE ${root})
     target_link_libraries(orbita_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
     orbita_compile_options(orbita_${name})
-    # The `sanitize` preset sets ORBITA_UNITY: the instrumented libraries then compile in ~60 % of
-    # the CPU time (the headers of Eigen, toml11 and HDF5 parsed once per batch, not per file), so
-    # a source's file-local names must not clash with another's of the same library.
+    # ORBITA_UNITY (the `sanitize` preset, and CI's test build): the libraries then compile in
+    # ~60 % of the CPU time (the headers of Eigen, toml11 and HDF5 parsed once per batch, not per
+    # file), so a source's file-local names must not clash with another's of the same library.
+    # GCC's -Wsubobject-linkage is meant for headers: in a batch every source is an included
+    # file, and a class of a source holding a member of that source's anonymous namespace (a
+    # pimpl's Impl) would warn where the plain build does not.
     if(ORBITA_UNITY)
       set_target_properties(orbita_${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+      target_compile_options(orbita_${name} PRIVATE -Wno-subobject-linkage)
     endif()
   else()
     add_library(orbita_${name} INTERFACE)

@@ -19,12 +19,19 @@
 
 #include <numbers>
 
+#include "orbita/core/particle_budget.hpp"
+
 namespace orbita::galaxy {
 
 namespace {
 
+// Peak resident bytes per collisionless particle of a run (set-up plus tree: the Hernquist sphere
+// grows by 440 B per particle from 1e5 to 5e5): a count whose run cannot fit in this machine's
+// memory is refused at the key.
+constexpr double kPeakBytesPerParticle = 500.0;
+
 std::size_t count(Section& s, std::int64_t fallback) {
-  return static_cast<std::size_t>(s.integer("n_particles", fallback, Bounds{1, 1e9}));
+  return static_cast<std::size_t>(particle_count(s, fallback, {1, kPeakBytesPerParticle}));
 }
 
 std::uint64_t seed(Section& s) {

@@ -1,9 +1,11 @@
 // The [setup] reader of the galaxy setups and the analytic rotation curve of a scene.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
+#include "orbita/core/particle_budget.hpp"
 #include "orbita/galaxy/rotation_curve.hpp"
 #include "orbita/galaxy/setup.hpp"
 
@@ -38,6 +40,18 @@ TEST(GalaxyScene, BadKeysAreReportedByName) {
                          "pericentre = 20.0\nseparation = 10.0\n"),
             std::vector<std::string>{"setup.separation"});
   EXPECT_TRUE(problem_keys(head + "halo = \"static\"\nhalo_profile = \"nfw\"\n").empty());
+}
+
+// A count whose run cannot fit in this machine's memory (500 B per particle) is refused at the
+// key before anything is allocated; the fuzzer found 1e9 particles running out of memory.
+TEST(GalaxyScene, CountPastTheMachineMemoryIsRefusedAtTheKey) {
+  const double have = physical_memory_bytes();
+  if (!(have > 0)) GTEST_SKIP() << "this system does not report its physical memory";
+  const auto n = static_cast<std::int64_t>(std::min(1e9, 1.1 * have / 500.0));
+  for (const char* type : {"hernquist_sphere", "disc_galaxy", "galaxy_merger"}) {
+    const std::string text = fmt::format("[setup]\ntype = \"{}\"\nn_particles = {}\n", type, n);
+    EXPECT_EQ(problem_keys(text), std::vector<std::string>{"setup.n_particles"}) << type;
+  }
 }
 
 TEST(GalaxyScene, SpheresAndGalaxiesAreMade) {

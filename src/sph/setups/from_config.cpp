@@ -1,10 +1,10 @@
 // [setup]: the type and the parameters of each setup, read from the scene.
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <stdexcept>
 
 #include "orbita/core/errors.hpp"
+#include "orbita/core/particle_budget.hpp"
 #include "orbita/sph/gravity_setups.hpp"
 #include "orbita/sph/setups.hpp"
 
@@ -46,22 +46,9 @@ namespace {
 // 650-700 B): a count whose run cannot fit in this machine's memory is refused at the key.
 constexpr double kPeakBytesPerParticle = 700.0;
 
-double physical_memory_bytes() {
-  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
-  return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
-}
-
 double particle_count(Section& s, double fallback, double at_least = 1) {
-  const auto n = static_cast<double>(s.integer("n_particles", static_cast<std::int64_t>(fallback),
-                                               Bounds{at_least, 1e9, false, false}));
-  const double need = n * kPeakBytesPerParticle, have = physical_memory_bytes();
-  if (have > 0 && need > have) {
-    s.report("n_particles", fmt::format("{:.0f} particles need about {:.1f} GiB; this machine has "
-                                        "{:.1f} GiB",
-                                        n, need / 1073741824.0, have / 1073741824.0));
-    return fallback;
-  }
-  return n;
+  return static_cast<double>(orbita::particle_count(s, static_cast<std::int64_t>(fallback),
+                                                    {at_least, kPeakBytesPerParticle}));
 }
 
 InitialConditions sod(Section& s, const SphOptions& o) {
