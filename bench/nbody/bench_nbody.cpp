@@ -170,28 +170,33 @@ void bench_planet_scaling(double& sink) {
   }
 }
 
-// Test particles are stepped in parallel: wall time with one thread and with all.
+// Test particles are stepped in parallel: wall time of the steps alone (the set-up, serial, is
+// left out) with one thread and with all.
 void bench_test_particles(double& sink) {
   const int threads = omp_get_max_threads();
   std::printf(
-      "\nScaling with test particles (5 planets, WH Jacobi dkd; wall time, 1 and %d OpenMP "
-      "threads)\n",
+      "\nScaling with test particles (5 planets, WH Jacobi dkd; wall time of the steps, 1 and %d "
+      "OpenMP threads)\n",
       threads);
-  std::printf("%10s %20s %20s\n", "particles", "ns/particle-step (1)", "ns/particle-step (N)");
-  for (int np : {100, 1000, 10000, 100000}) {
+  std::printf("%10s %20s %20s %9s\n", "particles", "ns/particle-step (1)", "ns/particle-step (N)",
+              "speed-up");
+  for (int np : {100, 1000, 10000, 100000, 1000000}) {
     Options o;
     o.dt = 2.0 * std::numbers::pi / 30.0;
-    const long st = std::max(20L, 2000000L / np);
+    const long st = std::max(20L, 10000000L / np);
     const PointMasses b = planets(5, np);
     double per[2];
     for (int k = 0; k < 2; ++k) {
       omp_set_num_threads(k == 0 ? 1 : threads);
+      auto in = make_integrator(o);
+      in->init(b, 0.0);
       const auto w0 = std::chrono::steady_clock::now();
-      time_run(o, b, st, 1000000, sink);
+      for (long s = 0; s < st; ++s) in->step();
       per[k] = 1e9 * std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count() /
-               st / np;
+               static_cast<double>(st) / np;
+      sink += in->synchronised().pos[1].x();
     }
-    std::printf("%10d %20.1f %20.1f\n", np, per[0], per[1]);
+    std::printf("%10d %20.1f %20.1f %8.2fx\n", np, per[0], per[1], per[0] / per[1]);
   }
 }
 

@@ -3,12 +3,34 @@
 #include <omp.h>
 
 #include "commands.hpp"
+#include "orbita/core/particle_budget.hpp"
 #include "orbita/sim/run.hpp"
 
 namespace orbita::app {
 
+namespace {
+
+// The cost line: particle-steps per second of wall time over the steps, and the peak resident
+// memory, also per particle once the libraries' share (resident before the scene) is taken off.
+void print_cost(const sim::RunSummary& s, double resident0) {
+  const double rate =
+      s.step_seconds > 0 ? static_cast<double>(s.particle_steps) / s.step_seconds : 0.0;
+  const double peak = s.peak_resident_bytes;
+  std::string per;
+  if (s.particles > 0 && peak > resident0)
+    per = fmt::format(", {:.0f} B per particle above the {:.0f} MiB before the scene",
+                      (peak - resident0) / static_cast<double>(s.particles), resident0 / 1048576.0);
+  fmt::print(stderr,
+             "orbita: {:.4g} particle-steps per second ({} in {:.2f} s); peak memory {:.3g} "
+             "GiB{}\n",
+             rate, s.particle_steps, s.step_seconds, peak / 1073741824.0, per);
+}
+
+}  // namespace
+
 int run_command(const RunArgs& a) {
   if (a.threads > 0) omp_set_num_threads(a.threads);
+  const double resident0 = resident_bytes();  // libraries and the executable, before the scene
   sim::Scene scene = sim::load_scene(a.scene, a.sets);
   const auto dir = a.out.empty() ? scene.output.dir : a.out;
   fmt::print(stderr, "orbita: running {} to t = {} ({} threads) -> {}\n", a.scene.string(),
@@ -22,6 +44,7 @@ int run_command(const RunArgs& a) {
              s.steps, s.time, scene.units.display_time(s.time), scene.units.display_time_label,
              s.wall_seconds, s.snapshots);
   fmt::print(stderr, "orbita: max |dE/E0| = {:.3e} over the time series\n", s.energy_error);
+  print_cost(s, resident0);
   for (const auto& [name, secs] : scene.model->timers().phases())
     fmt::print(stderr, "orbita:   {:<16} {:8.3f} s\n", name, secs);
   fmt::print("{}\n", (s.out_dir / "timeseries.h5").string());

@@ -25,6 +25,7 @@ class NBodyModel final : public Model {
     integrator_->step_toward(t_max);
     dt_last_ = integrator_->time() - t0;
     ++steps_;
+    updates_ += initial_.size();
   }
   PointMasses bodies() const override { return synchronised(); }
   Conserved diagnostics() const override {
@@ -39,6 +40,7 @@ class NBodyModel final : public Model {
     return out;
   }
   const PhaseTimers& timers() const override { return timers_; }
+  std::uint64_t particle_steps() const override { return updates_; }
   State save() const override { return integrator_->save(); }
   void restore(const State& s) override {
     integrator_->restore(s, initial_);
@@ -61,6 +63,7 @@ class NBodyModel final : public Model {
   std::unique_ptr<nbody::Integrator> integrator_;
   PhaseTimers timers_;
   std::uint64_t steps_ = 0;
+  std::uint64_t updates_ = 0;  // bodies of the start advanced, summed over this process's steps
   double dt_last_ = 0.0;
   mutable std::uint64_t cache_step_ = ~std::uint64_t{0};
   mutable PointMasses cache_;

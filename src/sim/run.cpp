@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "orbita/core/errors.hpp"
+#include "orbita/core/particle_budget.hpp"
 #include "orbita/core/progress.hpp"
 #include "orbita/sim/health_check.hpp"
 #include "output/run_output.hpp"
@@ -86,6 +87,8 @@ RunSummary run(Scene& scene, const RunControl& control) {
   const auto every = static_cast<std::uint64_t>(output.timeseries_every);
   Progress progress("run", opt.t_end, control.log);
   progress.update(step, model.time());
+  const auto loop0 = Clock::now();
+  const std::uint64_t updates0 = model.particle_steps();
   while (model.time() < opt.t_end - eps && (max_steps == 0 || step < max_steps)) {
     model.step(t_next);
     ++step;
@@ -121,6 +124,10 @@ RunSummary run(Scene& scene, const RunControl& control) {
   sum.out_dir = dir;
   sum.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
   sum.energy_error = out.max_energy_error();
+  sum.particle_steps = model.particle_steps() - updates0;
+  sum.step_seconds = std::chrono::duration<double>(Clock::now() - loop0).count();
+  sum.particles = model.particle_count();
+  sum.peak_resident_bytes = peak_resident_bytes();
   return sum;
 }
 

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <regex>
 
 #include "orbita/io/snapshot.hpp"
 #include "orbita/io/timeseries.hpp"
@@ -160,4 +161,25 @@ TEST(EndToEnd, SnapshotHeaderRecordsThePeriodicBox) {
   }
   const orbita::io::Snapshot nb = orbita::io::read_snapshot(two_body_run() / "snapshot_0001.h5");
   EXPECT_FALSE(nb.domain.any_periodic());
+}
+
+// The cost line at the end of a run: particle-steps (bodies x steps for the N-body driver),
+// their rate, and the peak memory.
+TEST(EndToEnd, RunPrintsParticleStepsAndPeakMemory) {
+  const fs::path d = scratch("two_body_cost") / "run";
+  auto r = run_orbita("run " + scene("two_body.toml") + " --out " + d.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::smatch steps, cost;
+  ASSERT_TRUE(std::regex_search(r.output, steps, std::regex(R"(orbita: (\d+) steps to t)")))
+      << r.output;
+  ASSERT_TRUE(std::regex_search(
+      r.output, cost,
+      std::regex(R"(orbita: (\S+) particle-steps per second \((\d+) in (\S+) s\); peak memory )"
+                 R"((\S+) GiB)")))
+      << r.output;
+  EXPECT_EQ(std::stoull(cost[2].str()), 2 * std::stoull(steps[1].str()));  // two bodies
+  EXPECT_GT(std::stod(cost[1].str()), 0.0);
+  const double gib = std::stod(cost[4].str());
+  EXPECT_GT(gib, 0.001);  // at least the executable and its libraries
+  EXPECT_LT(gib, 4.0);
 }

@@ -82,7 +82,8 @@ TEST(CheckpointFile, SnapshotCheckpointIsVerified) {
   io::SnapshotContent s;
   s.time = 2.0;
   s.step = 42;
-  s.checkpoint = sample_state();
+  const io::CheckpointState state = sample_state();
+  s.checkpoint = io::view_of(state);
   const auto path = io::snapshot_path(dir, 3);
   io::write_snapshot(path, s);
   const io::Checkpoint c = io::read_checkpoint(path);

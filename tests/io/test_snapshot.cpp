@@ -75,7 +75,8 @@ TEST(Snapshot, RoundTripsEveryDatasetAndAttribute) {
   c.domain.dim = 2;
   c.domain.lo = {-1, -0.5, 0}, c.domain.hi = {1, 0.5, 0};
   c.domain.periodic = {true, false, false};
-  c.checkpoint = {{"jacobi_pos", {1, 2, 3, 4.5}}, {"time", {12.5}}};
+  const io::CheckpointState ck = {{"jacobi_pos", {1, 2, 3, 4.5}}, {"time", {12.5}}};
+  c.checkpoint = io::view_of(ck);
   const fs::path p = io::snapshot_path(dir, 7);
   EXPECT_EQ(p.filename(), "snapshot_0007.h5");
   io::write_snapshot(p, c);
@@ -94,7 +95,7 @@ TEST(Snapshot, RoundTripsEveryDatasetAndAttribute) {
   EXPECT_EQ(s.parameter("sph.kernel"), "\"cubic\"");
   EXPECT_EQ(s.parameter("run.t_end"), "100.0");
   EXPECT_EQ(s.scene_toml, c.scene_toml);
-  EXPECT_EQ(s.checkpoint.at("jacobi_pos"), c.checkpoint.at("jacobi_pos"));
+  EXPECT_EQ(s.checkpoint.at("jacobi_pos"), ck.at("jacobi_pos"));
 
   ASSERT_EQ(s.gas.count, gas.size());
   EXPECT_EQ(s.gas.ids, gas.id);

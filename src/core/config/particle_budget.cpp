@@ -1,13 +1,33 @@
 #include "orbita/core/particle_budget.hpp"
 
 #include <fmt/format.h>
+#include <sys/resource.h>
 #include <unistd.h>
+
+#include <cstdio>
 
 namespace orbita {
 
 double physical_memory_bytes() {
   const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
   return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
+}
+
+double resident_bytes() {
+  // /proc/self/statm: total and resident pages.
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if (!f) return 0.0;
+  long total = 0, resident = 0;
+  const bool ok = std::fscanf(f, "%ld %ld", &total, &resident) == 2;
+  std::fclose(f);
+  const long page = ::sysconf(_SC_PAGESIZE);
+  return ok && page > 0 ? static_cast<double>(resident) * static_cast<double>(page) : 0.0;
+}
+
+double peak_resident_bytes() {
+  rusage u{};
+  if (::getrusage(RUSAGE_SELF, &u) != 0) return 0.0;
+  return static_cast<double>(u.ru_maxrss) * 1024.0;  // kilobytes on Linux
 }
 
 std::int64_t particle_count(Section& s, std::int64_t fallback, const ParticleBudget& b) {

@@ -54,19 +54,7 @@ void GasParticles::resize(std::size_t n) {
 }
 
 ParticleGroupView GasParticles::view() const {
-  ParticleGroupView g = moving_particles_view("gas", size(), id.data(), x, y, z, vx, vy, vz, m);
-  g.fields.push_back(scalar_field(
-      {"SmoothingLength", dim::length, "Smoothing length h (kernel support is a multiple of h)"},
-      h));
-  g.fields.push_back(
-      scalar_field({"Density", dim::density, "SPH density sum_j m_j W(r_ij, h_i)"}, rho));
-  g.fields.push_back(
-      scalar_field({"Pressure", dim::pressure, "Pressure from the equation of state"}, P));
-  g.fields.push_back(
-      scalar_field({"InternalEnergy", dim::specific_energy, "Specific internal energy u"}, u));
-  g.fields.push_back(vector_field(
-      {"Acceleration", dim::acceleration, "Total acceleration (hydro + gravity)"}, ax, ay, az));
-  return g;
+  return gas_view_of(*this);
 }
 
 }  // namespace orbita

@@ -32,7 +32,17 @@ const std::regex& checkpoint_pattern() {
 
 }  // namespace
 
+CheckpointView view_of(const CheckpointState& state) {
+  CheckpointView v;
+  for (const auto& [name, values] : state) v.emplace(name, std::span<const double>(values));
+  return v;
+}
+
 std::string checkpoint_checksum(const CheckpointState& state) {
+  return checkpoint_checksum(view_of(state));
+}
+
+std::string checkpoint_checksum(const CheckpointView& state) {
   std::uint64_t h = kFnvOffset;
   for (const auto& [name, values] : state) {
     fnv1a(h, name.data(), name.size() + 1);  // with the terminating zero: names stay apart
@@ -43,7 +53,7 @@ std::string checkpoint_checksum(const CheckpointState& state) {
   return fmt::format("fnv1a64:{:016x}", h);
 }
 
-void write_checkpoint_group(const h5::Group& root, const CheckpointState& state) {
+void write_checkpoint_group(const h5::Group& root, const CheckpointView& state) {
   h5::Group ck = root.create_group("Checkpoint");
   ck.attr("description",
           std::string("Integrator state for bit-identical restart (orbita run --resume)"));
@@ -80,6 +90,11 @@ std::uint64_t read_step(const std::filesystem::path& path) {
 
 void write_checkpoint_file(const std::filesystem::path& path, double time, std::uint64_t step,
                            const CheckpointState& state) {
+  write_checkpoint_file(path, time, step, view_of(state));
+}
+
+void write_checkpoint_file(const std::filesystem::path& path, double time, std::uint64_t step,
+                           const CheckpointView& state) {
   AtomicFile out(path);
   {
     h5::File f = h5::File::create(out.temp_path(), /*sealed=*/true);

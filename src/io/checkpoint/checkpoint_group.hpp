@@ -5,6 +5,6 @@
 
 namespace orbita::io {
 
-void write_checkpoint_group(const h5::Group& root, const CheckpointState& state);
+void write_checkpoint_group(const h5::Group& root, const CheckpointView& state);
 
 }  // namespace orbita::io

@@ -83,9 +83,14 @@ void WisdomHolman::step() {
   Vec3* x = x_.data();
   Vec3* v = v_.data();
   if (dkd_) {
-    drift(synced_ ? 0.5 * h : h, x, v);  // pending half drift merged with this step's first one
-    kernel_interaction(x, v);
-    apply_kick(h, v);
+    const double hd = synced_ ? 0.5 * h : h;  // pending half drift merged with this step's first
+    if (fused_test_particle_step()) {
+      dkd_test_particle_step(hd, h, x, v);
+    } else {
+      drift(hd, x, v);
+      kernel_interaction(x, v);
+      apply_kick(h, v);
+    }
     synced_ = false;
     ++steps_;
     return;

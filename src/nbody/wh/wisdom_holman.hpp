@@ -40,6 +40,11 @@ class WisdomHolman final : public Integrator {
   void kernel_interaction(const Vec3* x, const Vec3* v) const;
   void drift(double h, Vec3* x, Vec3* v) const;       // Kepler, exact
   void jump(double h, Vec3* x, const Vec3* v) const;  // democratic heliocentric only
+  // DKD with many test particles, no external force and the standard kernel: Drift(hd) then
+  // Kick(h) in one parallel region (test_particle_step.cpp); fused_test_particle_step() says
+  // whether it applies.
+  bool fused_test_particle_step() const;
+  void dkd_test_particle_step(double hd, double h, Vec3* x, Vec3* v) const;
   // Inertial positions and velocities of the internal (possibly unsynchronised, uncorrected)
   // state, internal order: cheap, for encounter checks. Also the layout.
   void current_inertial(std::vector<Vec3>& x, std::vector<Vec3>& v) const;

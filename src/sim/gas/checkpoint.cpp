@@ -75,18 +75,23 @@ std::vector<std::pair<const char*, std::vector<double>*>> collisionless_arrays(
 }  // namespace
 
 State GasSystem::save() const {
-  State st;
-  for (const auto& [name, a] : gas_.named_arrays()) st[std::string("sph_") + name] = *a;
+  return save_snapshot().materialise();
+}
+
+StateSnapshot GasSystem::save_snapshot() const {
+  StateSnapshot s;
+  State& st = s.owned;
+  for (const auto& [name, a] : gas_.named_arrays()) s.borrowed[std::string("sph_") + name] = a;
   st["sph_id"] = std::vector<double>(gas_.id.begin(), gas_.id.end());
   st["clock"] = {time_, static_cast<double>(steps_), hydro_->global_h()};
   if (bodies_.size() > 0 || ledger_) st["bodies"] = body_rows(bodies_);
   if (!coll_->empty()) {
-    for (const auto& [name, a] : collisionless_arrays(*coll_)) st[name] = *a;
+    for (const auto& [name, a] : collisionless_arrays(*coll_)) s.borrowed[name] = a;
     st["coll_id"] = std::vector<double>(coll_->p.id.begin(), coll_->p.id.end());
     st["coll_star"] = std::vector<double>(coll_->star.begin(), coll_->star.end());
   }
   for (const auto& op : operators_) op->save(st);
-  return st;
+  return s;
 }
 
 void GasSystem::restore(const State& st) {

@@ -16,6 +16,7 @@ class GasModel final : public Model {
   double dt() const override { return sys_->next_dt(); }
   void step(double t_max) override { sys_->step(t_max); }
   GasParticles gas() const override { return sys_->gas().output_fields(); }
+  std::optional<ParticleGroupView> gas_view() const override { return gas_view_of(sys_->gas()); }
   PointMasses bodies() const override { return sys_->bodies(); }
   CollisionlessParticles collisionless(CollisionlessType t) const override {
     return sys_->collisionless().of(t);
@@ -27,7 +28,12 @@ class GasModel final : public Model {
   Conserved diagnostics() const override { return sys_->conserved(); }
   std::vector<std::string> take_messages() override { return sys_->take_messages(); }
   const PhaseTimers& timers() const override { return sys_->timers(); }
+  std::uint64_t particle_steps() const override { return sys_->particle_updates(); }
+  std::size_t particle_count() const override {
+    return sys_->gas().size() + sys_->collisionless().size() + sys_->bodies().size();
+  }
   State save() const override { return sys_->save(); }
+  StateSnapshot save_snapshot() const override { return sys_->save_snapshot(); }
   void restore(const State& s) override { sys_->restore(s); }
 
  private:

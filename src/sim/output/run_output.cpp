@@ -26,13 +26,16 @@ std::string name_of_dir(const std::filesystem::path& dir, const OutputOptions& o
   return fmt::format("[output] dir = \"{}\" (the default)", dir.string());
 }
 
-// Copies of the model's particles, which the snapshot's views borrow.
+// The model's particles, which the snapshot's views borrow: the gas lent by the model where it
+// can (no copy), else copied, as the other particle sets are.
 struct OutputParticles {
   explicit OutputParticles(const Model& m)
-      : gas(m.gas()),
+      : gas_lent(m.gas_view()),
+        gas(gas_lent ? GasParticles{} : m.gas()),
         bodies(m.bodies()),
         dark_matter(m.collisionless(CollisionlessType::dark_matter)),
         stars(m.collisionless(CollisionlessType::stars)) {}
+  std::optional<ParticleGroupView> gas_lent;
   GasParticles gas;
   PointMasses bodies;
   CollisionlessParticles dark_matter, stars;
@@ -49,7 +52,7 @@ io::SnapshotContent content_of(const Scene& s, std::uint64_t step, std::size_t i
   c.units = s.units;
   c.parameters = s.config.resolved_flat();
   c.scene_toml = s.config.resolved_toml();
-  c.gas = gas.view();
+  c.gas = p.gas_lent ? *p.gas_lent : gas.view();
   c.points = bodies.view();
   c.point_names = bodies.name;
   c.dark_matter = p.dark_matter.view(CollisionlessType::dark_matter);
@@ -136,17 +139,21 @@ void RunOutput::set_resumed(const CheckpointRef& from, std::size_t next_index,
   }
 }
 
-io::CheckpointState RunOutput::checkpoint_state(std::uint64_t step) const {
-  io::CheckpointState c = scene_.model->save();
-  c["orbita_step"] = {static_cast<double>(step)};
-  if (have_e0_) c["orbita_e0"] = {e0_};
+StateSnapshot RunOutput::checkpoint_state(std::uint64_t step) const {
+  StateSnapshot c = scene_.model->save_snapshot();
+  c.owned["orbita_step"] = {static_cast<double>(step)};
+  if (have_e0_) c.owned["orbita_e0"] = {e0_};
   return c;
 }
 
 void RunOutput::snapshot(std::uint64_t step) {
   const OutputParticles particles(*scene_.model);
   io::SnapshotContent c = content_of(scene_, step, next_index_, particles);
-  if (scene_.output.checkpoint) c.checkpoint = checkpoint_state(step);
+  StateSnapshot state;  // the checkpoint's views borrow the model's arrays, as c's do
+  if (scene_.output.checkpoint) {
+    state = checkpoint_state(step);
+    c.checkpoint = state.view();
+  }
   const auto path = io::snapshot_path(dir_, next_index_);
   flush();  // first: the time series always reaches the newest checkpoint
   try {
@@ -163,7 +170,7 @@ void RunOutput::checkpoint_file(std::uint64_t step) {
   const double t = scene_.model->time();
   flush();
   try {
-    io::write_checkpoint_file(path, t, step, checkpoint_state(step));
+    io::write_checkpoint_file(path, t, step, checkpoint_state(step).view());
   } catch (const std::exception& e) {
     write_failed(path, e);
   }

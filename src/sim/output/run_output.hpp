@@ -53,7 +53,7 @@ class RunOutput {
   void flush();
 
  private:
-  io::CheckpointState checkpoint_state(std::uint64_t step) const;
+  StateSnapshot checkpoint_state(std::uint64_t step) const;
   void energy(std::uint64_t step, double total);
   std::string last_checkpoint_text() const;
   [[noreturn]] void write_failed(const std::filesystem::path& file, const std::exception& e);

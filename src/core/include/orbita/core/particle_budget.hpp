@@ -10,6 +10,10 @@ namespace orbita {
 
 // Physical memory of this machine in bytes; 0 where the system does not say.
 double physical_memory_bytes();
+// This process's resident memory now, and its peak so far (getrusage), in bytes; 0 where the
+// system does not say.
+double resident_bytes();
+double peak_resident_bytes();
 
 struct ParticleBudget {
   double at_least = 1;                 // smallest count the setup accepts

@@ -46,4 +46,25 @@ struct GasParticles {
   ParticleGroupView view() const;
 };
 
+// The gas output view of any particle set with GasParticles' field names: GasParticles itself,
+// and the solver's state lending its own arrays to a snapshot (no copy).
+template <class G>
+ParticleGroupView gas_view_of(const G& g) {
+  ParticleGroupView v =
+      moving_particles_view("gas", g.size(), g.id.data(), g.x, g.y, g.z, g.vx, g.vy, g.vz, g.m);
+  v.fields.push_back(scalar_field(
+      {"SmoothingLength", dim::length, "Smoothing length h (kernel support is a multiple of h)"},
+      g.h));
+  v.fields.push_back(
+      scalar_field({"Density", dim::density, "SPH density sum_j m_j W(r_ij, h_i)"}, g.rho));
+  v.fields.push_back(
+      scalar_field({"Pressure", dim::pressure, "Pressure from the equation of state"}, g.P));
+  v.fields.push_back(
+      scalar_field({"InternalEnergy", dim::specific_energy, "Specific internal energy u"}, g.u));
+  v.fields.push_back(
+      vector_field({"Acceleration", dim::acceleration, "Total acceleration (hydro + gravity)"},
+                   g.ax, g.ay, g.az));
+  return v;
+}
+
 }  // namespace orbita

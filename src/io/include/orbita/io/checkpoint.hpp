@@ -6,14 +6,20 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <span>
 #include <string>
 #include <vector>
 
 namespace orbita::io {
 
 using CheckpointState = std::map<std::string, std::vector<double>>;
+// What is written: every dataset by name, as a view (of a model's own arrays, so that writing a
+// checkpoint copies no particle data).
+using CheckpointView = std::map<std::string, std::span<const double>>;
+CheckpointView view_of(const CheckpointState& state);
 
 // FNV-1a (64 bit) over every dataset in name order: its name, its length and its values' bytes.
+std::string checkpoint_checksum(const CheckpointView& state);
 std::string checkpoint_checksum(const CheckpointState& state);
 
 // A checkpoint read back and verified.
@@ -33,6 +39,8 @@ Checkpoint read_checkpoint(const std::filesystem::path& path);
 std::uint64_t read_step(const std::filesystem::path& path);
 
 // Writes a checkpoint file (a /Header with Time and Step, and /Checkpoint) atomically.
+void write_checkpoint_file(const std::filesystem::path& path, double time, std::uint64_t step,
+                           const CheckpointView& state);
 void write_checkpoint_file(const std::filesystem::path& path, double time, std::uint64_t step,
                            const CheckpointState& state);
 

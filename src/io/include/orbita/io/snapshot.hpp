@@ -12,6 +12,7 @@
 #include "orbita/core/domain.hpp"
 #include "orbita/core/particles.hpp"
 #include "orbita/core/units.hpp"
+#include "orbita/io/checkpoint.hpp"
 
 namespace orbita::io {
 
@@ -35,7 +36,7 @@ struct SnapshotContent {
   ParticleGroupView stars;                                      // kind "stars" (may be empty)
   double box_size = 0;                                          // 0 = open boundaries
   Domain domain;                                                // bounds, periodicity, dim
-  std::map<std::string, std::vector<double>> checkpoint;        // integrator state, /Checkpoint
+  CheckpointView checkpoint;  // integrator state, /Checkpoint (views: kept alive by the caller)
 };
 
 // Writes `path` atomically (temporary name, then rename).

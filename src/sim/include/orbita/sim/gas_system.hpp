@@ -87,6 +87,8 @@ class GasSystem {
 
   // Checkpoint: restore(save()) continues bit-identically.
   State save() const;
+  // The same checkpoint as views of the particle arrays (no copy), for writing.
+  StateSnapshot save_snapshot() const;
   void restore(const State& st);
 
  private:

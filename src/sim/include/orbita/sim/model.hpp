@@ -36,6 +36,9 @@ class Model {
 
   // Output views, synchronised to time(). Either may be empty.
   virtual GasParticles gas() const { return {}; }
+  // The gas output fields as a view of the model's own arrays (valid while it is not stepped),
+  // so that a snapshot copies no particle data; nullopt: not lent, snapshots copy gas().
+  virtual std::optional<ParticleGroupView> gas_view() const { return std::nullopt; }
   virtual PointMasses bodies() const { return {}; }
   virtual CollisionlessParticles collisionless(CollisionlessType) const { return {}; }
   // The simulated region (bounds, periodic axes, dimension), written into every snapshot header.
@@ -48,9 +51,20 @@ class Model {
   // Human-readable events since the last call (collisions, ejections, sinks formed...).
   virtual std::vector<std::string> take_messages() { return {}; }
   virtual const PhaseTimers& timers() const = 0;
+  // Particle updates so far: the particles advanced, summed over steps (with individual time
+  // steps, the active ones of each substep), for the run's particle-steps per second.
+  virtual std::uint64_t particle_steps() const = 0;
+  // Particles of every kind (gas, collisionless, point masses) now.
+  virtual std::size_t particle_count() const { return bodies().size(); }
 
   // Checkpoint/restart: restore(save()) continues bit-identically.
   virtual State save() const = 0;
+  // The checkpoint to write: by default a copy of save(); a model may lend its arrays instead.
+  virtual StateSnapshot save_snapshot() const {
+    StateSnapshot s;
+    s.owned = save();
+    return s;
+  }
   virtual void restore(const State& state) = 0;
 };
 

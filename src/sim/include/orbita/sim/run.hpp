@@ -73,6 +73,12 @@ struct RunSummary {
   std::filesystem::path out_dir;
   double wall_seconds = 0;
   double energy_error = 0;  // max |dE/E0| over the rows written
+  // Cost: particle updates of this process's steps and their wall time (outputs included), the
+  // particles at the end (gas, collisionless and point masses) and the peak resident memory.
+  std::uint64_t particle_steps = 0;
+  double step_seconds = 0;
+  std::size_t particles = 0;
+  double peak_resident_bytes = 0;
 };
 
 RunSummary run(Scene& scene, const RunControl& control);
