@@ -8,6 +8,7 @@
 #include "orbita/nbody/elements.hpp"
 #include "orbita/nbody/kepler.hpp"
 #include "scene_fixture.hpp"
+#include "test_particle_ring.hpp"
 
 namespace orbita::nbody {
 namespace {
@@ -18,15 +19,7 @@ TEST(TestParticles, ManyMasslessBodiesFollowKeplerOrbits) {
   // round-off (1e-11 after 100 steps, as for the two-body test).
   PointMasses b;
   b.add("star", 1.0, 0.0, Vec3::Zero(), Vec3::Zero());
-  for (int k = 0; k < 3000; ++k) {
-    Elements el;
-    el.a = 1.0 + 0.001 * k;
-    el.e = 0.3 * (k % 7) / 7.0;
-    el.inc = 0.01 * (k % 11);
-    el.f = 0.37 * k;
-    const StateVector s = elements_to_cartesian(1.0, el);
-    b.add("tp" + std::to_string(k), 0.0, 0.0, s.r, s.v);
-  }
+  add_test_particles(b, {3000, 1.0, 0.001, 0.3, 7, 0.01, 11, 0.37});
   for (IntegratorKind kind : {IntegratorKind::wh, IntegratorKind::hybrid}) {
     Options o;
     o.integrator = kind;
@@ -63,15 +56,7 @@ TEST(TestParticles, ThreadedJacobiKickMatchesTheGeneralOne) {
     const StateVector s = elements_to_cartesian(1.0 + 1e-3, el);
     b.add("planet" + std::to_string(p), 1e-3, 0.0, s.r, s.v);
   }
-  for (int k = 0; k < 2100; ++k) {
-    Elements el;
-    el.a = 2.5 + 0.001 * k;
-    el.e = 0.1 * (k % 5) / 5.0;
-    el.inc = 0.01 * (k % 7);
-    el.f = 0.61 * k;
-    const StateVector s = elements_to_cartesian(1.0, el);
-    b.add("tp" + std::to_string(k), 0.0, 0.0, s.r, s.v);
-  }
+  add_test_particles(b, {2100, 2.5, 0.001, 0.1, 5, 0.01, 7, 0.61});
   for (int variant = 0; variant < 3; ++variant) {
     Options o;
     o.dt = 0.1;

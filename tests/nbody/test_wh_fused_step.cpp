@@ -8,6 +8,7 @@
 
 #include "common/flat_system.hpp"
 #include "orbita/nbody/elements.hpp"
+#include "test_particle_ring.hpp"
 #include "wh/wisdom_holman.hpp"
 
 namespace orbita::nbody {
@@ -25,15 +26,7 @@ PointMasses planets_and_test_particles(int n_test) {
     const StateVector s = elements_to_cartesian(1.0 + 1e-3, el);
     b.add("planet" + std::to_string(p), 1e-3, 0.0, s.r, s.v);
   }
-  for (int k = 0; k < n_test; ++k) {
-    Elements el;
-    el.a = 3.5 + 0.0005 * k;
-    el.e = 0.2 * (k % 9) / 9.0;
-    el.inc = 0.01 * (k % 13);
-    el.f = 0.43 * k;
-    const StateVector s = elements_to_cartesian(1.0, el);
-    b.add("tp" + std::to_string(k), 0.0, 0.0, s.r, s.v);
-  }
+  add_test_particles(b, {n_test, 3.5, 0.0005, 0.2, 9, 0.01, 13, 0.43});
   return b;
 }
 

@@ -74,31 +74,27 @@ void WisdomHolman::interaction(const Vec3* x, const Vec3* v) const {
 //   x_k = x'_k + R (R = x'_0, the centre of mass), a_k = sum_j G m_j (x_j - x_k) / |x_j - x_k|^3,
 //   a'_k = a_k - A (A = sum_j m_j a_j / M, the Jacobi map of the accelerations), and the Kepler
 //   term mu_k x'_k / |x'_k|^3.
-void WisdomHolman::jacobi_test_particles_interaction(const Vec3* x) const {
-  const std::size_t n = sys_.n, nm = sys_.nm;
+void WisdomHolman::massive_jacobi_interaction(const Vec3* x) const {
+  const std::size_t nm = sys_.nm;
   const double* m = sys_.m.data();
-  const double G = opts_.G;
   jacobi_to_inertial(nm, m, x, xi_.data());
-  direct_accelerations(G, nm, nm, m, xi_.data(), ai_.data());
+  direct_accelerations(opts_.G, nm, nm, m, xi_.data(), ai_.data());
   inertial_to_jacobi(nm, m, ai_.data(), aj_.data());
   for (std::size_t i = 1; i < nm; ++i) {
     const double r2 = x[i].squaredNorm();
     acc_[i] = aj_[i] + (mu_[i] / (r2 * std::sqrt(r2))) * x[i];
   }
-  const Vec3 R = x[0], A = aj_[0];
-  const Vec3* xm = xi_.data();
-  parallel_for(nm, n, [&](std::size_t k) {
+}
+
+void WisdomHolman::jacobi_test_particles_interaction(const Vec3* x) const {
+  massive_jacobi_interaction(x);
+  const Vec3 R = x[0];
+  parallel_for(sys_.nm, sys_.n, [&](std::size_t k) {
     const Vec3 xk = x[k] + R;
-    Vec3 a = Vec3::Zero();
-    for (std::size_t j = 0; j < nm; ++j) {
-      const Vec3 d = xm[j] - xk;
-      const double r2 = d.squaredNorm();
-      a += (G * m[j] / (r2 * std::sqrt(r2))) * d;
-    }
+    const Vec3 a = attraction_of_massive(xk);
     xi_[k] = xk;
     ai_[k] = a;
-    const double r2 = x[k].squaredNorm();
-    acc_[k] = (a - A) + (mu_[k] / (r2 * std::sqrt(r2))) * x[k];
+    acc_[k] = test_particle_jacobi_acceleration(a, x[k], k);
   });
 }
 

@@ -30,8 +30,6 @@ bool WisdomHolman::fused_test_particle_step() const {
 
 void WisdomHolman::dkd_test_particle_step(double hd, double h, Vec3* x, Vec3* v) const {
   const std::size_t n = sys_.n, nm = sys_.nm;
-  const double* m = sys_.m.data();
-  const double G = opts_.G;
   std::atomic<std::size_t> failed{0};  // exceptions may not leave an OpenMP region
   auto drift_block = [&](std::size_t first, std::size_t last) {
     const std::size_t bad =
@@ -42,32 +40,15 @@ void WisdomHolman::dkd_test_particle_step(double hd, double h, Vec3* x, Vec3* v)
   // The centre of mass and the first block (every massive body), then their interaction.
   x[0] += hd * v[0];
   drift_block(0, std::min(kDriftBlock, n - 1));
-  jacobi_to_inertial(nm, m, x, xi_.data());
-  direct_accelerations(G, nm, nm, m, xi_.data(), ai_.data());
-  inertial_to_jacobi(nm, m, ai_.data(), aj_.data());
+  massive_jacobi_interaction(x);
   acc_[0].setZero();
-  v[0] += h * acc_[0];
-  for (std::size_t i = 1; i < nm; ++i) {
-    const double r2 = x[i].squaredNorm();
-    acc_[i] = aj_[i] + (mu_[i] / (r2 * std::sqrt(r2))) * x[i];
-    v[i] += h * acc_[i];
-  }
-  const Vec3 R = x[0], A = aj_[0];
-  const Vec3* xm = xi_.data();
+  for (std::size_t i = 0; i < nm; ++i) v[i] += h * acc_[i];
+  const Vec3 R = x[0];
   // Block b holds bodies 1 + [b kDriftBlock, (b + 1) kDriftBlock); block 0 has drifted.
   parallel_blocks(n - 1, kDriftBlock, [&](std::size_t first, std::size_t last) {
     if (first > 0) drift_block(first, last);
-    for (std::size_t k = std::max(first + 1, nm); k < last + 1; ++k) {
-      const Vec3 xk = x[k] + R;
-      Vec3 a = Vec3::Zero();
-      for (std::size_t j = 0; j < nm; ++j) {
-        const Vec3 d = xm[j] - xk;
-        const double r2 = d.squaredNorm();
-        a += (G * m[j] / (r2 * std::sqrt(r2))) * d;
-      }
-      const double r2 = x[k].squaredNorm();
-      v[k] += h * ((a - A) + (mu_[k] / (r2 * std::sqrt(r2))) * x[k]);
-    }
+    for (std::size_t k = std::max(first + 1, nm); k < last + 1; ++k)
+      v[k] += h * test_particle_jacobi_acceleration(attraction_of_massive(x[k] + R), x[k], k);
   });
   if (failed)
     throw RunError("Wisdom-Holman drift: a body has an invalid Kepler orbit (r = 0 or NaN)");

@@ -9,6 +9,7 @@
 //   step(h) = Kick(h/2) o Jump(h/2) o Drift(h) o Jump(h/2) o Kick(h/2).
 // Consecutive outer half operators are merged; synchronised() applies the pending half operator
 // (and the inverse symplectic corrector) to a copy of the state.
+#include <cmath>
 #include <vector>
 
 #include "common/flat_system.hpp"
@@ -34,8 +35,14 @@ class WisdomHolman final : public Integrator {
   // The kick in two parts: the interaction accelerations at (x, v) into acc_, then v += h acc_.
   void interaction(const Vec3* x, const Vec3* v) const;
   void apply_kick(double h, Vec3* v) const;
-  // interaction() for Jacobi coordinates with many test particles and no external force.
+  // interaction() for Jacobi coordinates with many test particles and no external force, in
+  // parts: the massive bodies' accelerations into acc_ (their inertial positions stay in xi_,
+  // the Jacobi map's A = aj_[0]); the attraction of the massive bodies at an inertial position;
+  // test particle k's Jacobi acceleration from it and its Jacobi position.
   void jacobi_test_particles_interaction(const Vec3* x) const;
+  void massive_jacobi_interaction(const Vec3* x) const;
+  Vec3 attraction_of_massive(const Vec3& xk) const;
+  Vec3 test_particle_jacobi_acceleration(const Vec3& a, const Vec3& xk_jacobi, std::size_t k) const;
   // interaction() of the step's kernel (opts.kernel): the modified kick's accelerations.
   void kernel_interaction(const Vec3* x, const Vec3* v) const;
   void drift(double h, Vec3* x, Vec3* v) const;       // Kepler, exact
@@ -78,5 +85,25 @@ class WisdomHolman final : public Integrator {
   mutable PointMasses ext_bodies_;
   mutable std::vector<Vec3> ext_acc_;
 };
+
+// Inline: called once per test particle from the threaded loops.
+inline Vec3 WisdomHolman::attraction_of_massive(const Vec3& xk) const {
+  const double G = opts_.G;
+  const double* m = sys_.m.data();
+  const Vec3* xm = xi_.data();
+  Vec3 a = Vec3::Zero();
+  for (std::size_t j = 0; j < sys_.nm; ++j) {
+    const Vec3 d = xm[j] - xk;
+    const double r2 = d.squaredNorm();
+    a += (G * m[j] / (r2 * std::sqrt(r2))) * d;
+  }
+  return a;
+}
+
+inline Vec3 WisdomHolman::test_particle_jacobi_acceleration(const Vec3& a, const Vec3& xk_jacobi,
+                                                            std::size_t k) const {
+  const double r2 = xk_jacobi.squaredNorm();
+  return (a - aj_[0]) + (mu_[k] / (r2 * std::sqrt(r2))) * xk_jacobi;
+}
 
 }  // namespace orbita::nbody::detail
