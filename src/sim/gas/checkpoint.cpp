@@ -99,7 +99,18 @@ void GasSystem::restore(const State& st) {
   gas_.resize(ids.size());
   for (std::size_t i = 0; i < ids.size(); ++i) gas_.id[i] = static_cast<std::uint64_t>(ids[i]);
   for (auto& [name, a] : gas_.named_arrays()) {
-    *a = entry(st, std::string("sph_") + name);
+    const std::string key = std::string("sph_") + name;
+    if (key == "sph_zeta" && !st.count(key)) {
+      // Checkpoints before the density pass computed zeta kept it as self-gravity's
+      // "gravity_zeta", in the same order; without either the run never used it.
+      const auto old = st.find("gravity_zeta");
+      if (old != st.end())
+        *a = old->second;
+      else
+        a->assign(ids.size(), 0.0);
+    } else {
+      *a = entry(st, key);
+    }
     if (a->size() != ids.size())
       throw InputError(fmt::format("checkpoint array 'sph_{}' has the wrong length", name));
   }

@@ -18,8 +18,12 @@ namespace orbita::sim {
 
 namespace {
 
-sph::SphOptions with_dim(sph::SphOptions o, int dim) {
+// The hydro's options: the setup's dimension, and the grad-h gravity term in the density pass
+// when self-gravity takes it.
+sph::SphOptions hydro_options(const GasPhysics& p, int dim) {
+  sph::SphOptions o = p.sph;
   o.dim = dim;
+  o.gravity_zeta = p.gravity && wants_gravity_zeta(*p.gravity, o);
   return o;
 }
 
@@ -59,7 +63,7 @@ BodySet make_bodies(PointMasses points, const std::optional<GravityOptions>& g) 
 
 GasSystem::GasSystem(const GasPhysics& physics, sph::InitialConditions ic, PointMasses bodies,
                      std::vector<std::unique_ptr<Operator>> extra)
-    : hydro_(sph::make_hydro(with_dim(physics.sph, ic.dim), ic.box)),
+    : hydro_(sph::make_hydro(hydro_options(physics, ic.dim), ic.box)),
       gas_(std::move(ic.gas)),
       coll_(std::make_unique<CollisionlessSet>(CollisionlessSet::from(
           ic.dark_matter, ic.stars, physics.gravity ? physics.gravity->step_accuracy : 0.025))) {

@@ -4,13 +4,14 @@
 
 #include "active_mask.hpp"
 #include "orbita/gravity/gravity.hpp"
-#include "orbita/sph/grad_h.hpp"
 
 namespace orbita::sim {
 
 SelfGravity::SelfGravity(const GravityOptions& g, const sph::SphOptions& so,
                          const sph::GasState& gas, CollisionlessSet* coll, PhaseTimers& timers)
-    : opt_(g), h_mode_(so.h_mode), gas_(gas), coll_(coll), timers_(timers) {
+    : opt_(g), grad_h_(wants_gravity_zeta(g, so)), gas_(gas), coll_(coll), timers_(timers) {
+  if (grad_h_ && !so.gravity_zeta)
+    throw std::logic_error("self-gravity's grad-h term needs SphOptions::gravity_zeta");
   // The kernel's self potential phi(0, h) = phi0 / h: that of one unit mass with h = 1.
   const std::vector<double> zero{0.0}, one{1.0};
   std::vector<double> ax, ay, az, phi;
@@ -19,9 +20,13 @@ SelfGravity::SelfGravity(const GravityOptions& g, const sph::SphOptions& so,
   self_phi0_ = phi[0];
 }
 
+bool wants_gravity_zeta(const GravityOptions& g, const sph::SphOptions& so) {
+  return g.enabled && g.tree.grad_h && g.tree.softening == gravity::Softening::kernel &&
+         so.h_mode == sph::HMode::adaptive;
+}
+
 bool SelfGravity::grad_h() const {
-  return opt_.tree.grad_h && opt_.tree.softening == gravity::Softening::kernel &&
-         h_mode_ == sph::HMode::adaptive;
+  return grad_h_;
 }
 
 gravity::GasView SelfGravity::sources(const sph::GasState& gas,
@@ -56,16 +61,9 @@ void SelfGravity::accelerate(sph::GasState& gas) {
   const std::uint8_t* active = active_mask(gas);
   const std::size_t n = gas.size();
   const bool gh = grad_h() && n > 0;
-  if (gh) {
-    auto t = timers_.scope("grad-h zeta");
-    // Inactive particles keep the zeta of their last evaluation (like their Omega and rho); if
-    // some are not stored (first call, restart, accretion) everyone is recomputed.
-    const std::uint8_t* mask = active;
-    if (mask && !zeta_store_.gather(gas.id, zeta_)) mask = nullptr;
-    sph::grad_h_zeta(gas, opt_.tree.kernel, zeta_, mask);
-    zeta_store_.scatter(gas.id, zeta_);
-  }
-  const gravity::GasView gv = sources(gas, gh ? &zeta_ : nullptr);
+  // The grad-h factors zeta/Omega come from the density pass (SphOptions::gravity_zeta); the
+  // inactive particles keep those of their last evaluation, like their Omega and rho.
+  const gravity::GasView gv = sources(gas, gh ? &gas.zeta : nullptr);
   auto t = timers_.scope("self-gravity");
   gravity::GasOutput out = gravity::GasOutput::of(gv.n, gx_, gy_, gz_);
   if (with_collisionless()) {
@@ -114,15 +112,8 @@ void SelfGravity::add_potential(const sph::GasState& g, Conserved& c) const {
   }
 }
 
-void SelfGravity::save(State& st) const {
-  std::vector<double> z;
-  if (grad_h() && zeta_store_.gather(gas_.id, z)) st["gravity_zeta"] = std::move(z);
-}
+void SelfGravity::save(State&) const {}  // zeta is a gas array (sph_zeta)
 
-void SelfGravity::restore(const State& st) {
-  const auto it = st.find("gravity_zeta");
-  zeta_store_.clear();
-  if (it != st.end() && it->second.size() == gas_.size()) zeta_store_.scatter(gas_.id, it->second);
-}
+void SelfGravity::restore(const State&) {}
 
 }  // namespace orbita::sim

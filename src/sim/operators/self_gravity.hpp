@@ -9,13 +9,16 @@
 // and the collisionless particles' Potentials with it.
 #include <vector>
 
-#include "by_id.hpp"
 #include "orbita/core/timer.hpp"
 #include "orbita/gravity/view.hpp"
 #include "orbita/sim/gas_physics.hpp"
 #include "orbita/sim/operator.hpp"
 
 namespace orbita::sim {
+
+// Whether self-gravity takes the grad-h term (adaptive h, kernel softening): then the hydro's
+// density pass must compute it (SphOptions::gravity_zeta).
+bool wants_gravity_zeta(const GravityOptions& g, const sph::SphOptions& so);
 
 class SelfGravity final : public Operator {
  public:
@@ -27,8 +30,7 @@ class SelfGravity final : public Operator {
   void accelerate(sph::GasState& gas) override;
   void accelerate(CollisionlessSet& c) override;
   void add_potential(const sph::GasState& gas, Conserved& c) const override;
-  // The grad-h factors of the inactive particles' last evaluation, by id (needed for a
-  // bit-identical restart with individual steps).
+  // Nothing of its own: the grad-h factors are the gas array zeta.
   void save(State& st) const override;
   void restore(const State& st) override;
 
@@ -40,12 +42,11 @@ class SelfGravity final : public Operator {
   void solve(const gravity::GasView& v, const gravity::GasOutput& out) const;
 
   GravityOptions opt_;
-  sph::HMode h_mode_;
+  bool grad_h_;
   const sph::GasState& gas_;
   CollisionlessSet* coll_;
   PhaseTimers& timers_;
-  std::vector<double> gx_, gy_, gz_, zeta_;  // scratch in the gas order of the last call
-  ById zeta_store_;                          // zeta/Omega by particle id across re-orderings
+  std::vector<double> gx_, gy_, gz_;  // scratch in the gas order of the last call
   // Joined sources and targets (gas + collisionless): positions, masses, softenings, zeta, mask.
   mutable std::vector<double> sx_, sy_, sz_, sm_, sh_, szeta_;
   std::vector<std::uint8_t> mask_;

@@ -6,6 +6,7 @@
 // 0 unless on): a constant of the run, so it has no position gradient (forces unchanged but for
 // rho and Omega, momentum still exact) and Omega stays the derivative of the rho actually used.
 #include <cmath>
+#include <cstdint>
 
 #include "orbita/kernels/kernels.hpp"
 #include "orbita/sph/gas_state.hpp"
@@ -50,6 +51,22 @@ DensitySum density_sum(const GasState& s, double xi, double yi, double zi, doubl
   }
   const double norm = Kern::sigma * kernels::inverse_power<Dim>(hi);
   return {rho * norm, -dr * norm * hi, nn};
+}
+
+// zeta_i / Omega_i of softened self-gravity's grad-h term (grad_h.hpp) at particle i's converged
+// h, rho and Omega, over the candidates of its density sum (itself among them, at r = 0).
+template <class K>
+double gravity_zeta(const GasState& s, std::uint32_t i, const Candidates& c) {
+  using SG = kernels::SoftenedGravity<K>;
+  const double h = s.h[i], r2max = K::radius * K::radius * h * h;
+  double sum = 0;
+  const std::size_t nc = c.size();
+  for (std::size_t k = 0; k < nc; ++k) {
+    const double dx = c.x[k] - s.x[i], dy = c.y[k] - s.y[i], dz = c.z[k] - s.z[i];
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    if (r2 < r2max) sum += s.m[c.j[k]] * SG::dphidh(std::sqrt(r2), h);
+  }
+  return h / (3.0 * s.rho[i]) * sum / s.omega[i];
 }
 
 }  // namespace orbita::sph

@@ -176,6 +176,7 @@ typename HydroImpl<K, Dim>::HSolve HydroImpl<K, Dim>::solve_h(GasState& s, std::
       s.h[i] = h;
       s.rho[i] = sm.rho;
       s.omega[i] = 1.0 + h / (Dim * sm.rho) * sm.drhodh;
+      if (opt_.gravity_zeta) s.zeta[i] = gravity_zeta<K>(s, i, c);
       return HSolve::converged;
     }
     h = hnew;

@@ -6,7 +6,7 @@ namespace orbita::sph {
 #define ORBITA_GAS_ARRAYS(F)                                                            \
   F(x) F(y) F(z) F(vx) F(vy) F(vz) F(ax) F(ay) F(az) F(m) F(h) F(u) F(rho) F(P) F(cs)  \
   F(omega) F(dudt) F(dhdt) F(divv) F(divv_prev) F(vsig) F(alpha) F(vhx) F(vhy) F(vhz)  \
-  F(uh) F(dt_stable)
+  F(uh) F(dt_stable) F(zeta)
 // clang-format on
 
 std::vector<std::pair<const char*, std::vector<double>*>> GasState::named_arrays() {

@@ -22,6 +22,9 @@ struct GasState {
   std::vector<double> divv, divv_prev,
       vsig;                   // velocity divergence, its previous value, max signal speed
   std::vector<double> alpha;  // per-particle artificial-viscosity parameter
+  // grad-h term zeta/Omega of softened self-gravity (grad_h.hpp), from the density pass when
+  // SphOptions::gravity_zeta; 0 otherwise. Inactive particles keep their last value.
+  std::vector<double> zeta;
   // Leapfrog work arrays: half-step velocity and energy.
   std::vector<double> vhx, vhy, vhz, uh;
   // Individual time steps (integrator.hpp). dt_stable: the particle's largest allowed step at

@@ -48,6 +48,10 @@ struct SphOptions {
   double alpha_u = 1.0;
   Eos eos;                       // [eos]
   IntegratorOptions integrator;  // [integrator]
+  // Set by the driver when self-gravity uses the grad-h term (adaptive h, kernel softening):
+  // the density pass also sums zeta_i/Omega_i (grad_h.hpp) into GasState::zeta, at the h it
+  // converges to, over the same neighbours.
+  bool gravity_zeta = false;
 };
 
 // Reads [sph], [eos] and [integrator] from the scene root.
