@@ -6,8 +6,6 @@
 
 namespace orbita::galaxy {
 
-namespace {}
-
 double exponential_surface_density(double M, double Rd, double R) {
   return M / (2 * std::numbers::pi * Rd * Rd) * std::exp(-R / Rd);
 }

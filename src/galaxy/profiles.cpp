@@ -6,8 +6,6 @@
 
 namespace orbita::galaxy {
 
-namespace {}
-
 RadialFunction model_density(const gravity::MassModel& m) {
   return [m](double r) { return gravity::density(m, Vec3(r, 0, 0)); };
 }

@@ -25,10 +25,6 @@ bool wants_gravity_zeta(const GravityOptions& g, const sph::SphOptions& so) {
          so.h_mode == sph::HMode::adaptive;
 }
 
-bool SelfGravity::grad_h() const {
-  return grad_h_;
-}
-
 gravity::GasView SelfGravity::sources(const sph::GasState& gas,
                                       const std::vector<double>* zeta) const {
   if (!with_collisionless()) return gravity::GasView::of(gas.x, gas.y, gas.z, gas.m, gas.h, zeta);
@@ -60,7 +56,7 @@ void SelfGravity::solve(const gravity::GasView& v, const gravity::GasOutput& out
 void SelfGravity::accelerate(sph::GasState& gas) {
   const std::uint8_t* active = active_mask(gas);
   const std::size_t n = gas.size();
-  const bool gh = grad_h() && n > 0;
+  const bool gh = grad_h_ && n > 0;
   // The grad-h factors zeta/Omega come from the density pass (SphOptions::gravity_zeta); the
   // inactive particles keep those of their last evaluation, like their Omega and rho.
   const gravity::GasView gv = sources(gas, gh ? &gas.zeta : nullptr);
@@ -111,9 +107,5 @@ void SelfGravity::add_potential(const sph::GasState& g, Conserved& c) const {
     c.potential -= 0.5 * p.m[i] * self;
   }
 }
-
-void SelfGravity::save(State&) const {}  // zeta is a gas array (sph_zeta)
-
-void SelfGravity::restore(const State&) {}
 
 }  // namespace orbita::sim

@@ -22,27 +22,24 @@ bool wants_gravity_zeta(const GravityOptions& g, const sph::SphOptions& so);
 
 class SelfGravity final : public Operator {
  public:
-  // `gas` is the driver's (its ids give the stored factors their particles); `coll` its
-  // collisionless particles (may be null or empty).
+  // `gas` is the driver's (the collisionless solve reads it); `coll` its collisionless
+  // particles (may be null or empty). The grad-h factors are the gas array zeta, checkpointed
+  // with the gas: nothing of its own to save.
   SelfGravity(const GravityOptions& g, const sph::SphOptions& so, const sph::GasState& gas,
               CollisionlessSet* coll, PhaseTimers& timers);
   const char* name() const override { return "self-gravity"; }
   void accelerate(sph::GasState& gas) override;
   void accelerate(CollisionlessSet& c) override;
   void add_potential(const sph::GasState& gas, Conserved& c) const override;
-  // Nothing of its own: the grad-h factors are the gas array zeta.
-  void save(State& st) const override;
-  void restore(const State& st) override;
 
  private:
-  bool grad_h() const;
   bool with_collisionless() const { return coll_ && !coll_->empty(); }
   // Sources: the gas, then the collisionless particles (copied into src_ when there are any).
   gravity::GasView sources(const sph::GasState& gas, const std::vector<double>* zeta) const;
   void solve(const gravity::GasView& v, const gravity::GasOutput& out) const;
 
   GravityOptions opt_;
-  bool grad_h_;
+  bool grad_h_;  // the grad-h term, from the density pass (wants_gravity_zeta)
   const sph::GasState& gas_;
   CollisionlessSet* coll_;
   PhaseTimers& timers_;
