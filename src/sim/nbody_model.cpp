@@ -1,9 +1,11 @@
 // The N-body-only model: point masses moved by an nbody::Integrator.
 #include <memory>
+#include <optional>
 
 #include "orbita/core/errors.hpp"
 #include "orbita/nbody/integrator.hpp"
 #include "orbita/sim/diagnostics.hpp"
+#include "orbita/sim/health_check.hpp"
 #include "orbita/sim/model.hpp"
 
 namespace orbita::sim {
@@ -20,7 +22,8 @@ class NBodyModel final : public Model {
   double time() const override { return integrator_->time(); }
   double dt() const override { return dt_last_; }
   void step(double t_max) override {
-    auto s = timers_.scope("nbody step");
+    // Not timed per step: two clock reads would be ~10 % of a planetary system's step, and the
+    // run's summary already gives the loop's time (the only phase here).
     const double t0 = integrator_->time();
     integrator_->step_toward(t_max);
     dt_last_ = integrator_->time() - t0;
@@ -28,6 +31,13 @@ class NBodyModel final : public Model {
     updates_ += initial_.size();
   }
   PointMasses bodies() const override { return synchronised(); }
+  // The per-step check looks at the integrator's own arrays: synchronising every step would
+  // cost as much as an output every step (with a corrector, ~20 steps' worth). Only a bad
+  // internal state is synchronised, to name the body and field.
+  std::optional<Fault> find_fault() const override {
+    if (integrator_->state_finite()) return std::nullopt;
+    return sim::find_fault(GasParticles{}, synchronised());
+  }
   Conserved diagnostics() const override {
     Conserved d = point_mass_diagnostics(synchronised());
     d.time = time();

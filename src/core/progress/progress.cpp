@@ -32,13 +32,24 @@ Progress Progress::counting(std::string label, std::string unit, std::size_t tot
 }
 
 void Progress::update(std::uint64_t step, double t, const std::string& extra) {
+  // The clock is read every stride_-th call, the stride doubling while reads come less than a
+  // millisecond apart and halving when they come more than 10 ms apart: a step of a few hundred
+  // ns is then not slowed by a clock read each (interval 0: every call reads), and with the stride
+  // capped at 256 a run whose steps turn slow is late with its line by at most 256 steps.
+  if (interval_ > 0 && started_ && --countdown_ != 0) return;
   const auto now = std::chrono::steady_clock::now();
   if (!started_) {
     started_ = true;
-    start_ = last_ = now;
+    start_ = last_ = last_read_ = now;
     t_start_ = t;
+    countdown_ = stride_;
     return;
   }
+  const auto gap = now - last_read_;
+  if (gap < std::chrono::milliseconds(1) && stride_ < kMaxStride) stride_ *= 2;
+  if (gap > std::chrono::milliseconds(10) && stride_ > 1) stride_ /= 2;
+  last_read_ = now;
+  countdown_ = stride_;
   if (std::chrono::duration<double>(now - last_).count() < interval_) return;
   last_ = now;
   print(step, t, extra, false);

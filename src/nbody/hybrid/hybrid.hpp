@@ -30,6 +30,7 @@
 // (they need a splitting that does not change from step to step).
 #include <vector>
 
+#include "common/finite.hpp"
 #include "democratic_split.hpp"
 #include "encounter_drift.hpp"
 #include "encounters.hpp"
@@ -45,6 +46,9 @@ class Hybrid final : public Integrator {
   void step() override;
   double time() const override { return t0_ + static_cast<double>(steps_) * opts_.dt; }
   PointMasses synchronised() const override;
+  bool state_finite() const override {
+    return all_finite(s_.sys.m) && all_finite(s_.Q) && all_finite(s_.V);
+  }
   std::vector<Event> take_events() override;
   std::map<std::string, std::vector<double>> save() const override;
   void restore(const std::map<std::string, std::vector<double>>& state,

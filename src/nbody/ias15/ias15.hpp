@@ -9,6 +9,7 @@
 #include <array>
 #include <vector>
 
+#include "common/finite.hpp"
 #include "common/flat_system.hpp"
 #include "orbita/nbody/integrator.hpp"
 
@@ -24,6 +25,9 @@ class Ias15 final : public Integrator {
   void step_toward(double t_max) override;
   double time() const override { return t_; }
   PointMasses synchronised() const override;
+  bool state_finite() const override {
+    return all_finite(sys_.m) && all_finite(x0_) && all_finite(v0_);
+  }
   std::map<std::string, std::vector<double>> save() const override;
   void restore(const std::map<std::string, std::vector<double>>& state,
                const PointMasses& bodies) override;

@@ -5,6 +5,7 @@
 // line instead of a Kepler orbit.
 #include <vector>
 
+#include "common/finite.hpp"
 #include "common/flat_system.hpp"
 #include "orbita/nbody/integrator.hpp"
 
@@ -18,6 +19,9 @@ class Leapfrog final : public Integrator {
   void step() override;
   double time() const override { return t0_ + static_cast<double>(steps_) * dt_; }
   PointMasses synchronised() const override;
+  bool state_finite() const override {
+    return all_finite(sys_.m) && all_finite(x_) && all_finite(v_);
+  }
   std::map<std::string, std::vector<double>> save() const override;
   void restore(const std::map<std::string, std::vector<double>>& state,
                const PointMasses& bodies) override;

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <vector>
 
+#include "common/finite.hpp"
 #include "common/flat_system.hpp"
 #include "orbita/nbody/integrator.hpp"
 
@@ -25,6 +26,9 @@ class WisdomHolman final : public Integrator {
   void step() override;
   double time() const override { return t0_ + static_cast<double>(steps_) * dt_; }
   PointMasses synchronised() const override;
+  bool state_finite() const override {
+    return all_finite(sys_.m) && all_finite(x_) && all_finite(v_);
+  }
   void synchronised_into(PointMasses& out) const override;
   std::map<std::string, std::vector<double>> save() const override;
   void restore(const std::map<std::string, std::vector<double>>& state,

@@ -2,6 +2,7 @@
 // Progress line for long runs: step, simulated time, steps/s and ETA. On a terminal it redraws
 // one line; otherwise it prints a line every `interval` seconds (logs stay readable).
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <string>
 
@@ -29,7 +30,9 @@ class Progress {
   std::FILE* out_;
   double interval_;
   bool tty_;
-  std::chrono::steady_clock::time_point start_, last_;
+  std::chrono::steady_clock::time_point start_, last_, last_read_;
+  static constexpr std::uint32_t kMaxStride = 256;
+  std::uint32_t stride_ = 1, countdown_ = 1;  // calls between clock reads, calls left
   double t_start_ = 0.0;
   bool started_ = false;
 };

@@ -53,6 +53,11 @@ class Integrator {
   // The same into `out`, reusing its storage: for an output every step, an integrator that
   // overrides this allocates nothing once `out` holds these bodies. Default: out = synchronised().
   virtual void synchronised_into(PointMasses& out) const { out = synchronised(); }
+  // Whether the internal state (masses, coordinates) is all finite: the run's per-step health
+  // check. A bad value propagates to every later state, so this looks at the integrator's own
+  // arrays and costs a pass over them; only when it fails does the run synchronise to name the
+  // body. Default: synchronises (correct, but as dear as an output).
+  virtual bool state_finite() const;
   // Collisions, ejections and encounters since the last call.
   virtual std::vector<Event> take_events() { return {}; }
   virtual void set_external_force(ExternalForce f) { external_ = std::move(f); }
