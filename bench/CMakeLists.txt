@@ -17,3 +17,7 @@ orbita_bench(sim DEPS orbita::sim)
 orbita_bench(galaxy DEPS orbita::gravity)
 # The column, slice and grid maps: VTK-free, so built with or without ORBITA_WITH_RENDER.
 orbita_bench(render DEPS orbita::maps)
+# Cost per particle-step against N, drawn with the charts of orbita::render.
+if(ORBITA_WITH_RENDER)
+  orbita_bench(scaling DEPS orbita::sim orbita::render)
+endif()

@@ -1,8 +1,8 @@
 // N-body timings (a timed driver, not a unit test): Wisdom-Holman on the outer solar system, and
 // scaling with the number of planets and of test particles. Prints ns per step and per body-step.
 //   bench_nbody [steps]     (default 1e6 steps for the outer solar system)
-// Reference figures on the development machine: targets 0.45 s (output every 1000 steps)
-// and 0.75 s (output every step) for 1e6 steps; REBOUND WHFast 0.54 s and 0.90 s.
+// Targets (issue 4): 0.45 s (output every 1000 steps) and 0.75 s (output every step) for 1e6
+// steps. Peers are compared by whole runs timed in the same hour (docs/nbody.md, Performance).
 #include <omp.h>
 
 #include <chrono>
@@ -153,7 +153,7 @@ void bench_outer_solar_system(long steps, double& sink) {
     // steps.
     std::printf("%-34s one synchronised output costs %.2f steps\n", "", (t1 - t1000) / t1000);
   }
-  std::printf("targets: 0.45 s / 0.75 s; REBOUND WHFast on this machine: 0.54 s / 0.90 s\n\n");
+  std::printf("targets: 0.45 s / 0.75 s (compare peers in the same hour: docs/nbody.md)\n\n");
 }
 
 void bench_planet_scaling(double& sink) {
