@@ -235,6 +235,60 @@ TEST(NeighbourTree, RefitKeepsOrderAndGivesTightLeafBoxes) {
   EXPECT_THROW(t.refit(c.x.data(), c.y.data(), c.z.data(), c.x.size() - 1), RunError);
 }
 
+// adopt() over arrays already in tree order is the build: the same layout, identity order and
+// the same boxes to the bit (for any count, leaf size and box), so a substep's tree does not
+// depend on earlier builds; over arrays in any other order it still answers exactly.
+TEST(NeighbourTree, AdoptOverTreeOrderedArraysIsTheBuild) {
+  const Box periodic{{0, 0, 0}, {1, 1, 1}, {true, true, true}};
+  const Box open{{0, 0, 0}, {1, 1, 1}, {false, false, false}};
+  for (const Box& box : {periodic, open})
+    for (const std::size_t n :
+         {std::size_t{1}, std::size_t{17}, std::size_t{1000}, std::size_t{50001}})
+      for (const int leaf : {1, 16}) {
+        SCOPED_TRACE("n " + std::to_string(n) + ", leaf " + std::to_string(leaf));
+        const Cloud c = make_cloud(n, 21, box);
+        NeighbourTree built;
+        built.build(c.x.data(), c.y.data(), c.z.data(), n, box, leaf);
+        Cloud sorted;
+        for (const std::uint32_t i : built.order()) {
+          sorted.x.push_back(c.x[i]);
+          sorted.y.push_back(c.y[i]);
+          sorted.z.push_back(c.z[i]);
+        }
+        NeighbourTree adopted;
+        adopted.adopt(sorted.x.data(), sorted.y.data(), sorted.z.data(), n, box, leaf);
+        ASSERT_EQ(adopted.node_count(), built.node_count());
+        ASSERT_EQ(adopted.leaves(), built.leaves());
+        for (std::size_t k = 0; k < n; ++k) ASSERT_EQ(adopted.order()[k], k);
+        for (std::size_t i = 0; i < built.node_count(); ++i) {
+          const auto &a = adopted.node(i), &b = built.node(i);
+          ASSERT_EQ(a.start, b.start) << "node " << i;
+          ASSERT_EQ(a.count, b.count) << "node " << i;
+          ASSERT_EQ(a.right, b.right) << "node " << i;
+          for (int d = 0; d < 3; ++d) {
+            ASSERT_EQ(a.lo[d], b.lo[d]) << "node " << i;
+            ASSERT_EQ(a.hi[d], b.hi[d]) << "node " << i;
+            ASSERT_EQ(a.centre[d], b.centre[d]) << "node " << i;
+            ASSERT_EQ(a.half[d], b.half[d]) << "node " << i;
+          }
+        }
+      }
+  // Unsorted input: loose boxes, exact answers.
+  Cloud c = make_cloud(3000, 22, periodic);
+  NeighbourTree t;
+  t.adopt(c.x.data(), c.y.data(), c.z.data(), c.x.size(), periodic);
+  t.update_hmax(c.h.data());
+  Candidates cand;
+  for (std::size_t l = 0; l < t.leaves().size(); l += 7) {
+    const auto& leaf = t.node(t.leaves()[l]);
+    t.gather(l, 2.0 * leaf.hmax, 0.0, cand);
+    std::set<std::uint32_t> found(cand.j.begin(), cand.j.end());
+    for (std::uint32_t k = leaf.start; k < leaf.start + leaf.count; ++k)
+      for (const std::uint32_t j : brute(c, periodic, k, 2.0, false))
+        ASSERT_TRUE(found.count(j)) << "leaf " << l << " particle " << k << " misses " << j;
+  }
+}
+
 TEST(NeighbourTree, PointQueryFindsEveryKernelReachingThePoint) {
   const Box box{{0, 0, 0}, {1, 1, 1}, {true, true, true}};
   const Cloud c = make_cloud(2000, 5, box);

@@ -59,16 +59,27 @@ void HydroImpl<K, Dim>::density(GasState& s) {
   }
 }
 
-// Rebuilds the tree over all particles and permutes every array of `s` into its order (ids and
-// the integer arrays travel along), so that neighbours are close in memory.
+// When every particle is active (global steps, and the end of every block of individual steps)
+// the tree is rebuilt over all particles and every array of `s` permuted into its order (ids and
+// the integer arrays travel along), so that neighbours are close in memory. A substep with
+// inactive particles keeps the order of that rebuild and only refits the boxes
+// (NeighbourTree::adopt): O(N) with no selection and no permutation of the ~30 arrays. The
+// rule depends on the state alone, and checkpoints are taken at block ends (all active), so a
+// restarted run meets the same trees.
 template <class K, int Dim>
 void HydroImpl<K, Dim>::sort_into_tree_order(GasState& s) {
   auto t = timers_.scope("tree");
   const std::size_t n = s.size();
-  tree_.build(s.x.data(), s.y.data(), s.z.data(), n, box_);
-  s.permute(tree_.order());
-  tree_.set_identity_order();
   if (s.active.size() != n) s.active.assign(n, 1);
+  const bool all_active =
+      std::all_of(s.active.begin(), s.active.end(), [](std::uint8_t a) { return a != 0; });
+  if (all_active) {
+    tree_.build(s.x.data(), s.y.data(), s.z.data(), n, box_);
+    s.permute(tree_.order());
+    tree_.set_identity_order();
+  } else {
+    tree_.adopt(s.x.data(), s.y.data(), s.z.data(), n, box_);
+  }
   mark_active_leaves(s);
 }
 

@@ -60,10 +60,15 @@ class NeighbourTree {
   // with no selection: for the substeps of individual time steps, where particles move a small
   // fraction of a leaf. Queries stay exact; boxes grow as particles drift (a particle wrapped
   // across a periodic boundary stretches its leaf over the box), so rebuild every full step.
-  // Not yet called by the solver, which rebuilds at every density pass: a refit tree orders the
-  // candidates differently from a rebuilt one, and bit-identical restart needs a rule both runs
-  // share.
   void refit(const double* x, const double* y, const double* z, std::size_t n);
+  // The tree over n points taken in the order given (order() is the identity), with the layout a
+  // build gives (it follows from the counts alone) and tight boxes: what build() returns after
+  // the caller permuted its arrays into tree order, without the median selection and with no
+  // state from earlier builds, so a restarted run gets the same tree from the same arrays. O(N).
+  // The solver's substeps use it (hydro_density.hpp): particles stay in the order of the last
+  // build, which a substep's small moves barely spoil.
+  void adopt(const double* x, const double* y, const double* z, std::size_t n, const Box& box,
+             int leaf_size = 16);
   // Declares that the caller permuted its arrays into tree order: indices become positions.
   void set_identity_order();
   // Sets per-node hmax from h, indexed like the arrays given to build (original order).
@@ -92,6 +97,8 @@ class NeighbourTree {
   void set_box(Node& nd, std::uint32_t start, std::uint32_t count) const;
   void build_node(std::size_t node, std::size_t leaf, std::uint32_t start, std::uint32_t count,
                   std::uint32_t leaf_size);
+  void layout_node(std::size_t node, std::size_t leaf, std::uint32_t start, std::uint32_t count,
+                   std::uint32_t leaf_size);
   void push_leaf(const Node& n, const double shift[3], Candidates& out) const;
   template <class Accept>
   void walk(const double glo[3], const double ghi[3], Accept&& accept, Candidates& out) const;
