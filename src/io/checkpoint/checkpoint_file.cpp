@@ -16,6 +16,8 @@ namespace {
 
 constexpr std::uint64_t kFnvOffset = 14695981039346656037ull;
 constexpr std::uint64_t kFnvPrime = 1099511628211ull;
+// Values made at a time for the checksum of a made (not stored) checkpoint array.
+constexpr std::size_t kMadeBlock = 65536;
 
 void fnv1a(std::uint64_t& h, const void* data, std::size_t n) {
   const auto* p = static_cast<const unsigned char*>(data);
@@ -44,11 +46,14 @@ std::string checkpoint_checksum(const CheckpointState& state) {
 
 std::string checkpoint_checksum(const CheckpointView& state) {
   std::uint64_t h = kFnvOffset;
+  std::vector<double> scratch;
   for (const auto& [name, values] : state) {
     fnv1a(h, name.data(), name.size() + 1);  // with the terminating zero: names stay apart
     const std::uint64_t n = values.size();
     fnv1a(h, &n, sizeof n);
-    fnv1a(h, values.data(), values.size() * sizeof(double));
+    values.for_each_block(kMadeBlock, scratch, [&h](std::size_t, std::span<const double> v) {
+      fnv1a(h, v.data(), v.size() * sizeof(double));
+    });
   }
   return fmt::format("fnv1a64:{:016x}", h);
 }
@@ -58,7 +63,17 @@ void write_checkpoint_group(const h5::Group& root, const CheckpointView& state) 
   ck.attr("description",
           std::string("Integrator state for bit-identical restart (orbita run --resume)"));
   ck.attr("checksum", checkpoint_checksum(state));
-  for (const auto& [k, v] : state) ck.write(k, {v.size()}, v.data());
+  for (const auto& [k, v] : state) {
+    if (v.data() || v.size() == 0) {
+      ck.write(k, {v.size()}, v.data());
+    } else {
+      const CheckpointArray& a = v;
+      ck.write_rows(k, {v.size()},
+                    h5::Group::DoubleRows([&a](hsize_t first, hsize_t count, double* out) {
+                      a.copy(first, std::span<double>(out, count));
+                    }));
+    }
+  }
 }
 
 Checkpoint read_checkpoint(const std::filesystem::path& path) {

@@ -1,4 +1,6 @@
 // HDF5 datasets: fixed-size numeric arrays (chunked + compressed when large) and string lists.
+#include <algorithm>
+#include <functional>
 #include <numeric>
 
 #include "h5/h5.hpp"
@@ -10,11 +12,14 @@ namespace {
 
 constexpr hsize_t kCompressAbove = 4096;  // elements; small datasets stay contiguous
 
-hid_t write_numeric(const Group& g, const std::string& name, const std::vector<hsize_t>& dims,
-                    hid_t type, const void* data) {
+// A new dataset g/name (replacing one of that name) of `dims`, chunked and compressed when large;
+// `block_rows` is set to the rows of one chunk (all rows when contiguous).
+Handle create_numeric(const Group& g, const std::string& name, const std::vector<hsize_t>& dims,
+                      hid_t type, hsize_t& block_rows) {
   Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
   const hsize_t n = std::accumulate(dims.begin(), dims.end(), hsize_t{1}, std::multiplies<>());
   Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  block_rows = dims.empty() ? 1 : dims[0];
   if (n > kCompressAbove) {
     std::vector<hsize_t> chunk = dims;
     const hsize_t row = n / dims[0];
@@ -22,15 +27,56 @@ hid_t write_numeric(const Group& g, const std::string& name, const std::vector<h
     H5Pset_chunk(dcpl.id(), static_cast<int>(chunk.size()), chunk.data());
     H5Pset_shuffle(dcpl.id());
     H5Pset_deflate(dcpl.id(), 4);
+    block_rows = chunk[0];
   }
   if (H5Lexists(g.id(), name.c_str(), H5P_DEFAULT) > 0)
     H5Ldelete(g.id(), name.c_str(), H5P_DEFAULT);
   Handle d(H5Dcreate2(g.id(), name.c_str(), type, space.id(), H5P_DEFAULT, dcpl.id(), H5P_DEFAULT),
            H5Dclose);
   if (!d) g.fail("cannot create dataset " + name);
+  return d;
+}
+
+hid_t write_numeric(const Group& g, const std::string& name, const std::vector<hsize_t>& dims,
+                    hid_t type, const void* data) {
+  hsize_t block_rows = 0;
+  const Handle d = create_numeric(g, name, dims, type, block_rows);
+  const hsize_t n = std::accumulate(dims.begin(), dims.end(), hsize_t{1}, std::multiplies<>());
   if (n > 0 && H5Dwrite(d.id(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
     g.fail("cannot write dataset " + name);
   return 0;
+}
+
+// write_numeric from rows made one chunk at a time (Group::write_rows).
+template <class T>
+void write_numeric_rows(const Group& g, const std::string& name, const std::vector<hsize_t>& dims,
+                        hid_t type, const std::function<void(hsize_t, hsize_t, T*)>& rows) {
+  hsize_t block_rows = 0;
+  const Handle d = create_numeric(g, name, dims, type, block_rows);
+  const hsize_t n = std::accumulate(dims.begin(), dims.end(), hsize_t{1}, std::multiplies<>());
+  if (n == 0) return;
+  if (dims.empty()) {  // a scalar: one value
+    T v{};
+    rows(0, 1, &v);
+    if (H5Dwrite(d.id(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, &v) < 0)
+      g.fail("cannot write dataset " + name);
+    return;
+  }
+  const hsize_t row = n / dims[0];
+  std::vector<T> buf(static_cast<std::size_t>(block_rows * row));
+  Handle file_space(H5Dget_space(d.id()), H5Sclose);
+  std::vector<hsize_t> start(dims.size(), 0), count = dims;
+  for (hsize_t first = 0; first < dims[0]; first += block_rows) {
+    start[0] = first;
+    count[0] = std::min(block_rows, dims[0] - first);
+    rows(first, count[0], buf.data());
+    Handle mem_space(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr),
+                     H5Sclose);
+    if (H5Sselect_hyperslab(file_space.id(), H5S_SELECT_SET, start.data(), nullptr, count.data(),
+                            nullptr) < 0 ||
+        H5Dwrite(d.id(), type, mem_space.id(), file_space.id(), H5P_DEFAULT, buf.data()) < 0)
+      g.fail("cannot write dataset " + name);
+  }
 }
 
 // Refuses a dataset that claims more elements than its file could hold: a damaged or hostile
@@ -71,6 +117,16 @@ hid_t Group::write(const std::string& name, const std::vector<hsize_t>& dims,
 hid_t Group::write(const std::string& name, const std::vector<hsize_t>& dims,
                    const std::uint64_t* data) const {
   return write_numeric(*this, name, dims, H5T_NATIVE_UINT64, data);
+}
+
+void Group::write_rows(const std::string& name, const std::vector<hsize_t>& dims,
+                       const DoubleRows& rows) const {
+  write_numeric_rows<double>(*this, name, dims, H5T_NATIVE_DOUBLE, rows);
+}
+
+void Group::write_rows(const std::string& name, const std::vector<hsize_t>& dims,
+                       const U64Rows& rows) const {
+  write_numeric_rows<std::uint64_t>(*this, name, dims, H5T_NATIVE_UINT64, rows);
 }
 
 void Group::write_strings(const std::string& name, const std::vector<std::string>& v) const {

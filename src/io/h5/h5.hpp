@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -99,6 +100,15 @@ class Group {
   hid_t write(const std::string& name, const std::vector<hsize_t>& dims, const double* data) const;
   hid_t write(const std::string& name, const std::vector<hsize_t>& dims,
               const std::uint64_t* data) const;
+  // The same dataset written in blocks of whole chunks, without the array in memory:
+  // rows(first, count, out) puts rows [first, first + count) (row-major, dims[1..] per row) into
+  // out. The file holds the same values, chunking and compression as write() of the whole array.
+  using DoubleRows = std::function<void(hsize_t first, hsize_t count, double* out)>;
+  using U64Rows = std::function<void(hsize_t first, hsize_t count, std::uint64_t* out)>;
+  void write_rows(const std::string& name, const std::vector<hsize_t>& dims,
+                  const DoubleRows& rows) const;
+  void write_rows(const std::string& name, const std::vector<hsize_t>& dims,
+                  const U64Rows& rows) const;
   void write_strings(const std::string& name, const std::vector<std::string>& v) const;
   std::vector<double> read_doubles(const std::string& name,
                                    std::vector<hsize_t>* dims = nullptr) const;

@@ -13,13 +13,17 @@ namespace orbita::io {
 
 namespace {
 
+// A field's rows are made one chunk at a time (h5::Group::write_rows): writing a snapshot holds
+// no copy of a particle array.
 void write_field(const h5::Group& g, const FieldView& f, std::size_t n, const UnitSystem& u) {
-  std::vector<double> buf(n * static_cast<std::size_t>(f.components));
-  for (std::size_t i = 0; i < n; ++i)
-    for (int c = 0; c < f.components; ++c) buf[i * f.components + c] = f.at(i, c);
+  const int c = f.components;
   std::vector<hsize_t> dims{n};
-  if (f.components > 1) dims.push_back(static_cast<hsize_t>(f.components));
-  g.write(f.info.name, dims, buf.data());
+  if (c > 1) dims.push_back(static_cast<hsize_t>(c));
+  g.write_rows(f.info.name, dims,
+               h5::Group::DoubleRows([&f, c](hsize_t first, hsize_t count, double* out) {
+                 for (hsize_t i = first; i < first + count; ++i)
+                   for (int k = 0; k < c; ++k) *out++ = f.at(i, k);
+               }));
   write_dataset_units(g, f.info.name, f.info.dim, f.info.description, u);
 }
 
@@ -27,9 +31,11 @@ void write_group(const h5::Group& root, const char* name, const ParticleGroupVie
                  const std::vector<std::string>& names, const UnitSystem& u) {
   h5::Group g = root.create_group(name);
   const std::size_t n = v.count;
-  std::vector<std::uint64_t> ids(v.ids, v.ids + (v.ids ? n : 0));
-  ids.resize(n);
-  g.write("ParticleIDs", {n}, ids.data());
+  const std::uint64_t* ids = v.ids;  // none: written as zeros
+  g.write_rows("ParticleIDs", {n},
+               h5::Group::U64Rows([ids](hsize_t first, hsize_t count, std::uint64_t* out) {
+                 for (hsize_t i = first; i < first + count; ++i) *out++ = ids ? ids[i] : 0;
+               }));
   g.dataset_attr("ParticleIDs", "units", "1");
   g.dataset_attr("ParticleIDs", "description", "Unique particle identifier");
   for (const auto& f : v.fields) write_field(g, f, n, u);

@@ -63,6 +63,13 @@ BodySet bodies_from_rows(const std::vector<double>& rows, const PointMasses& ini
   return b;
 }
 
+// Ids as the doubles a checkpoint stores, made block by block when written (no full copy).
+io::CheckpointArray ids_as_doubles(const std::vector<std::uint64_t>& id) {
+  return io::CheckpointArray(id.size(), [&id](std::size_t first, std::span<double> out) {
+    for (std::size_t k = 0; k < out.size(); ++k) out[k] = static_cast<double>(id[first + k]);
+  });
+}
+
 // The collisionless particles' arrays that outlive a step, by checkpoint name.
 std::vector<std::pair<const char*, std::vector<double>*>> collisionless_arrays(
     CollisionlessSet& c) {
@@ -81,13 +88,15 @@ State GasSystem::save() const {
 StateSnapshot GasSystem::save_snapshot() const {
   StateSnapshot s;
   State& st = s.owned;
-  for (const auto& [name, a] : gas_.named_arrays()) s.borrowed[std::string("sph_") + name] = a;
-  st["sph_id"] = std::vector<double>(gas_.id.begin(), gas_.id.end());
+  for (const auto& [name, a] : gas_.named_arrays())
+    s.borrowed[std::string("sph_") + name] = std::span<const double>(*a);
+  s.borrowed["sph_id"] = ids_as_doubles(gas_.id);
   st["clock"] = {time_, static_cast<double>(steps_), hydro_->global_h()};
   if (bodies_.size() > 0 || ledger_) st["bodies"] = body_rows(bodies_);
   if (!coll_->empty()) {
-    for (const auto& [name, a] : collisionless_arrays(*coll_)) s.borrowed[name] = a;
-    st["coll_id"] = std::vector<double>(coll_->p.id.begin(), coll_->p.id.end());
+    for (const auto& [name, a] : collisionless_arrays(*coll_))
+      s.borrowed[name] = std::span<const double>(*a);
+    s.borrowed["coll_id"] = ids_as_doubles(coll_->p.id);
     st["coll_star"] = std::vector<double>(coll_->star.begin(), coll_->star.end());
   }
   for (const auto& op : operators_) op->save(st);

@@ -3,16 +3,15 @@
 
 namespace orbita::sim {
 
-std::map<std::string, std::span<const double>> StateSnapshot::view() const {
-  std::map<std::string, std::span<const double>> v;
-  for (const auto& [name, a] : borrowed) v[name] = std::span<const double>(*a);
+io::CheckpointView StateSnapshot::view() const {
+  io::CheckpointView v = borrowed;
   for (const auto& [name, a] : owned) v[name] = std::span<const double>(a);
   return v;
 }
 
 State StateSnapshot::materialise() const {
   State st;
-  for (const auto& [name, a] : view()) st[name].assign(a.begin(), a.end());
+  for (const auto& [name, a] : view()) st[name] = a.materialise();
   return st;
 }
 

@@ -10,12 +10,14 @@
 #include <string>
 #include <vector>
 
+#include "orbita/io/checkpoint_array.hpp"
+
 namespace orbita::io {
 
 using CheckpointState = std::map<std::string, std::vector<double>>;
-// What is written: every dataset by name, as a view (of a model's own arrays, so that writing a
-// checkpoint copies no particle data).
-using CheckpointView = std::map<std::string, std::span<const double>>;
+// What is written: every dataset by name, as a view of a model's own arrays or as values made
+// block by block (checkpoint_array.hpp), so that writing a checkpoint copies no particle data.
+using CheckpointView = std::map<std::string, CheckpointArray>;
 CheckpointView view_of(const CheckpointState& state);
 
 // FNV-1a (64 bit) over every dataset in name order: its name, its length and its values' bytes.
