@@ -1,6 +1,7 @@
 #include "orbita/galaxy/frame.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace orbita::galaxy {
 using sph::GasState;
@@ -82,8 +83,12 @@ void append(sph::InitialConditions& a, const sph::InitialConditions& b) {
   const std::size_t n0 = g.size(), nb = b.gas.size();
   g.resize(n0 + nb);
   // Every named double array and the ids; the integer timestep arrays are filled by resize().
+  // Both sets of initial conditions have the same arrays in use (setups leave the optional ones
+  // empty).
   auto dst = g.named_arrays();
   const auto src = b.gas.named_arrays();
+  if (dst.size() != src.size())
+    throw std::logic_error("append: the gas of the two initial conditions has other arrays");
   for (std::size_t k = 0; k < dst.size(); ++k)
     std::copy(src[k].second->begin(), src[k].second->end(), dst[k].second->begin() + n0);
   std::copy(b.gas.id.begin(), b.gas.id.end(), g.id.begin() + n0);

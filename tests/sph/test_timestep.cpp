@@ -27,7 +27,7 @@ GasState one_particle(double h, double c, double vsig, double alpha, double a) {
   s.h[0] = h;
   s.cs[0] = c;
   s.vsig[0] = vsig;
-  s.alpha[0] = alpha;
+  s.alpha.assign(1, alpha);  // per particle, as with a viscosity switch
   s.ax[0] = a;
   return s;
 }
@@ -42,6 +42,11 @@ TEST(Timestep, CourantFloorAlphaFactorAndForceLimit) {
   // alpha = 2 halves the Courant step; alpha below 1 leaves it.
   EXPECT_DOUBLE_EQ(stable_timestep(o, one_particle(0.1, 2.0, 5.0, 2.0, 0.0)), 0.3 * 0.1 / 10.0);
   EXPECT_DOUBLE_EQ(stable_timestep(o, one_particle(0.1, 2.0, 5.0, 0.5, 0.0)), 0.3 * 0.1 / 5.0);
+  // Without per-particle values (no switch) every particle has o.alpha.
+  GasState common = one_particle(0.1, 2.0, 5.0, 0.0, 0.0);
+  common.alpha.clear();
+  o.alpha = 2.0;
+  EXPECT_DOUBLE_EQ(stable_timestep(o, common), 0.3 * 0.1 / 10.0);
   // A large acceleration: C_force sqrt(h / |a|) wins.
   EXPECT_DOUBLE_EQ(stable_timestep(o, one_particle(0.1, 2.0, 5.0, 0.0, 1e4)),
                    0.25 * std::sqrt(0.1 / 1e4));

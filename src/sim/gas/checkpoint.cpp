@@ -91,6 +91,12 @@ StateSnapshot GasSystem::save_snapshot() const {
   for (const auto& [name, a] : gas_.named_arrays())
     s.borrowed[std::string("sph_") + name] = std::span<const double>(*a);
   s.borrowed["sph_id"] = ids_as_doubles(gas_.id);
+  // The optional arrays the run does not use, as they would hold (so that a checkpoint is the
+  // same whichever arrays a run keeps): every particle's alpha, and no grad-h term.
+  const std::size_t n = gas_.size();
+  if (gas_.alpha.empty())
+    s.borrowed["sph_alpha"] = io::CheckpointArray::constant(n, options().alpha);
+  if (gas_.zeta.empty()) s.borrowed["sph_zeta"] = io::CheckpointArray::constant(n, 0.0);
   st["clock"] = {time_, static_cast<double>(steps_), hydro_->global_h()};
   if (bodies_.size() > 0 || ledger_) st["bodies"] = body_rows(bodies_);
   if (!coll_->empty()) {
@@ -107,6 +113,8 @@ void GasSystem::restore(const State& st) {
   const std::vector<double>& ids = entry(st, "sph_id");
   gas_.resize(ids.size());
   for (std::size_t i = 0; i < ids.size(); ++i) gas_.id[i] = static_cast<std::uint64_t>(ids[i]);
+  // The arrays in use; a checkpoint's entries of optional arrays this run does not use (alpha
+  // without a viscosity switch, zeta without the grad-h term) hold their implied values.
   for (auto& [name, a] : gas_.named_arrays()) {
     const std::string key = std::string("sph_") + name;
     if (key == "sph_zeta" && !st.count(key)) {

@@ -14,8 +14,18 @@ void GasSystem::initialise() {
   // The lecture's h = h0/<rho>^(1/d) needs <rho>: iterated to a fixed point from the setup's h.
   if (o.h_mode == sph::HMode::global && gas_.size() > 0)
     for (int k = 0; k < 4; ++k) hydro_->density(gas_);
-  const double alpha = o.av_switch != sph::ViscositySwitch::none ? o.alpha_min : o.alpha;
-  std::fill(gas_.alpha.begin(), gas_.alpha.end(), alpha);
+  // Per-particle alpha only when a switch evolves it (from alpha_min); without, every particle
+  // has o.alpha and GasState::alpha stays empty.
+  if (o.av_switch != sph::ViscositySwitch::none) {
+    gas_.alpha.assign(gas_.size(), o.alpha_min);
+  } else {
+    gas_.alpha.clear();
+    gas_.alpha.shrink_to_fit();
+  }
+  if (!o.gravity_zeta) {  // the density pass sizes it when used
+    gas_.zeta.clear();
+    gas_.zeta.shrink_to_fit();
+  }
   evaluate();
   gas_.divv_prev = gas_.divv;
   stable_steps(true);

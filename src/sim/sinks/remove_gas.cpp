@@ -17,12 +17,12 @@ void remove_gas(sph::GasState& g, const std::vector<char>& remove) {
   }
   g.id.resize(k);
   for (const auto& [name, a] : arrays) a->resize(k);
-  // The integrator's flags (all 1 between steps) and block clocks (meaningless between steps)
-  // only need the new length.
+  // The integrator's flags (all 1 between steps) and block clocks (meaningless between steps,
+  // empty with global steps) only need the new length.
   g.active.assign(k, 1);
-  g.bin.assign(k, 0);
-  g.tick_begin.assign(k, 0);
-  g.tick_end.assign(k, 0);
+  if (!g.bin.empty()) g.bin.assign(k, 0);
+  if (!g.tick_begin.empty()) g.tick_begin.assign(k, 0);
+  if (!g.tick_end.empty()) g.tick_end.assign(k, 0);
 }
 
 }  // namespace orbita::sim

@@ -21,6 +21,7 @@ void HydroImpl<K, Dim>::density(GasState& s) {
   const std::size_t n = s.size();
   sort_into_tree_order(s);
   auto t = timers_.scope("density");
+  if (opt_.gravity_zeta && s.zeta.size() != n) s.zeta.assign(n, 0.0);  // the first pass
   const bool global = opt_.h_mode == HMode::global;
   double mmean = 0;
   if (global) {

@@ -50,8 +50,9 @@ void HydroImpl<K, Dim>::force_leaf(GasState& s, std::size_t l, Candidates& c, st
   const std::size_t nc = c.size();
   for (std::uint32_t i = node.start; i < node.start + node.count; ++i) {
     if (!s.active[i]) continue;
-    const PairParticle pi{s.x[i],   s.y[i],  s.z[i], s.vx[i], s.vy[i],   s.vz[i],   s.h[i],
-                          s.rho[i], s.cs[i], s.P[i], s.u[i],  pterm_[i], s.alpha[i]};
+    const double alpha_i = viscosity_alpha(opt_, s, i);
+    const PairParticle pi{s.x[i],   s.y[i],  s.z[i], s.vx[i], s.vy[i],   s.vz[i], s.h[i],
+                          s.rho[i], s.cs[i], s.P[i], s.u[i],  pterm_[i], alpha_i};
     double capi = INFINITY;  // limiter: min over neighbours of dt_stable_j
     nb.clear();
     const double r2i = R * R * pi.h * pi.h;

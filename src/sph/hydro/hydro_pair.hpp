@@ -75,7 +75,9 @@ inline void add_pair(PairSums& a, const PairParticle& i, const GasState& s, std:
   a.vsig = std::max(a.vsig, signal_speed(w, i.c, s.cs[j], o.beta));
   if (o.viscosity) {
     const double rhobar = 0.5 * (i.rho + s.rho[j]);
-    const double Pij = viscous_pi(w, i.c, s.cs[j], 0.5 * (i.alpha + s.alpha[j]), o.beta, rhobar);
+    // Without per-particle values every alpha is i's: 0.5 (a + a) = a exactly.
+    const double alpha_ij = s.alpha.empty() ? i.alpha : 0.5 * (i.alpha + s.alpha[j]);
+    const double Pij = viscous_pi(w, i.c, s.cs[j], alpha_ij, o.beta, rhobar);
     fpair += Pij * Fbar;
     a.dv += 0.5 * mj * Pij * vdx * Fbar;
     if (o.conductivity)

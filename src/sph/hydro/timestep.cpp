@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace orbita::sph {
 
@@ -25,15 +27,25 @@ void update_alpha(const SphOptions& o, GasState& s, std::size_t i, double dt) {
   s.divv_prev[i] = s.divv[i];
 }
 
+// A switch evolves GasState::alpha, which its owner sized.
+void check_alpha(const GasState& s) {
+  if (s.alpha.size() != s.size())
+    throw std::logic_error("viscosity switch: GasState::alpha holds " +
+                           std::to_string(s.alpha.size()) + " values for " +
+                           std::to_string(s.size()) + " particles");
+}
+
 }  // namespace
 
 void update_viscosity_switch(const SphOptions& o, GasState& s, double dt) {
   if (o.av_switch == ViscositySwitch::none || dt <= 0) return;
+  check_alpha(s);
   for (std::size_t i = 0; i < s.size(); ++i) update_alpha(o, s, i, dt);
 }
 
 void update_viscosity_switch(const SphOptions& o, GasState& s, const std::vector<double>& dt) {
   if (o.av_switch == ViscositySwitch::none) return;
+  check_alpha(s);
   for (std::size_t i = 0; i < s.size(); ++i)
     if (s.active[i] && dt[i] > 0) update_alpha(o, s, i, dt[i]);
 }

@@ -5,36 +5,46 @@ namespace orbita::sph {
 // clang-format off
 #define ORBITA_GAS_ARRAYS(F)                                                            \
   F(x) F(y) F(z) F(vx) F(vy) F(vz) F(ax) F(ay) F(az) F(m) F(h) F(u) F(rho) F(P) F(cs)  \
-  F(omega) F(dudt) F(dhdt) F(divv) F(divv_prev) F(vsig) F(alpha) F(vhx) F(vhy) F(vhz)  \
-  F(uh) F(dt_stable) F(zeta)
+  F(omega) F(dudt) F(dhdt) F(divv) F(divv_prev) F(vsig) F(vhx) F(vhy) F(vhz) F(uh)     \
+  F(dt_stable)
 // clang-format on
 
-std::vector<std::pair<const char*, std::vector<double>*>> GasState::named_arrays() {
-#define ORBITA_ENTRY(name) {#name, &name},
-  return {ORBITA_GAS_ARRAYS(ORBITA_ENTRY)};
+namespace {
+// The arrays in use of s (GasState or const GasState), V the array type with its constness.
+template <class V, class S>
+std::vector<std::pair<const char*, V*>> arrays_in_use(S& s) {
+#define ORBITA_ENTRY(name) {#name, &s.name},
+  std::vector<std::pair<const char*, V*>> a{ORBITA_GAS_ARRAYS(ORBITA_ENTRY)};
 #undef ORBITA_ENTRY
+  if (!s.alpha.empty()) a.emplace_back("alpha", &s.alpha);
+  if (!s.zeta.empty()) a.emplace_back("zeta", &s.zeta);
+  return a;
+}
+}  // namespace
+
+std::vector<std::pair<const char*, std::vector<double>*>> GasState::named_arrays() {
+  return arrays_in_use<std::vector<double>>(*this);
 }
 
 std::vector<std::pair<const char*, const std::vector<double>*>> GasState::named_arrays() const {
-#define ORBITA_ENTRY(name) {#name, &name},
-  return {ORBITA_GAS_ARRAYS(ORBITA_ENTRY)};
-#undef ORBITA_ENTRY
+  return arrays_in_use<const std::vector<double>>(*this);
 }
 
 void GasState::resize(std::size_t n) {
   id.resize(n);
   for (auto& [name, a] : named_arrays()) a->resize(n, 0.0);
   active.resize(n, 1);
-  bin.resize(n, 0);
-  tick_begin.resize(n, 0);
-  tick_end.resize(n, 0);
+  if (!bin.empty()) bin.resize(n, 0);
+  if (!tick_begin.empty()) tick_begin.resize(n, 0);
+  if (!tick_end.empty()) tick_end.resize(n, 0);
 }
 
 namespace {
 template <class T>
 void permute_array(std::vector<T>& a, const std::vector<std::uint32_t>& order) {
-  // Arrays someone left at another length (e.g. code that resizes only named_arrays()) are
-  // dropped: their owner (the integrator) re-creates them at the next block start.
+  // Arrays not in use stay empty; arrays someone left at another length (e.g. code that resizes
+  // only named_arrays()) are dropped: their owner (the integrator) re-creates them at the next
+  // block start.
   if (a.size() != order.size()) {
     a.clear();
     return;
@@ -47,12 +57,15 @@ void permute_array(std::vector<T>& a, const std::vector<std::uint32_t>& order) {
 
 void GasState::permute(const std::vector<std::uint32_t>& order) {
   const std::size_t n = order.size();
-  std::vector<double> tmp(n);
-  for (auto& [name, a] : named_arrays()) {
-    const auto& src = *a;
-    for (std::size_t k = 0; k < n; ++k) tmp[k] = src[order[k]];
-    a->swap(tmp);
-  }
+  {
+    // One temporary for all the double arrays: each takes it over and hands its old buffer on.
+    std::vector<double> tmp(n);
+    for (auto& [name, a] : named_arrays()) {
+      const auto& src = *a;
+      for (std::size_t k = 0; k < n; ++k) tmp[k] = src[order[k]];
+      a->swap(tmp);
+    }
+  }  // freed before the integer arrays take theirs
   permute_array(id, order);
   permute_array(active, order);
   permute_array(bin, order);
