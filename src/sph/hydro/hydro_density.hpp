@@ -68,7 +68,7 @@ void HydroImpl<K, Dim>::sort_into_tree_order(GasState& s) {
   const std::size_t n = s.size();
   tree_.build(s.x.data(), s.y.data(), s.z.data(), n, box_);
   s.permute(tree_.order());
-  tree_.set_identity_order();
+  tree_.set_identity_order(s.x.data(), s.y.data(), s.z.data());
   if (s.active.size() != n) s.active.assign(n, 1);
   mark_active_leaves(s);
 }

@@ -35,9 +35,9 @@ std::size_t NeighbourTree::subtree_size(std::uint32_t count, std::uint32_t leaf_
 void NeighbourTree::build(const double* x, const double* y, const double* z, std::size_t n,
                           const Box& box, int leaf_size) {
   box_ = box;
+  pos_[0] = x, pos_[1] = y, pos_[2] = z;
   const std::uint32_t L = static_cast<std::uint32_t>(std::max(1, leaf_size));
   const auto count = static_cast<std::uint32_t>(n);
-  points_.resize(n);
   order_.resize(n);
   nodes_.assign(n > 0 ? subtree_size(count, L, 1) : 0, Node{});
   leaves_.assign(n > 0 ? subtree_size(count, L, 0) : 0, 0u);
@@ -45,23 +45,22 @@ void NeighbourTree::build(const double* x, const double* y, const double* z, std
 #pragma omp parallel if (n > kTaskMin)
   {
 #pragma omp for schedule(static)
-    for (std::size_t k = 0; k < n; ++k)
-      points_[k] = Point{{x[k], y[k], z[k]}, static_cast<std::uint32_t>(k)};
+    for (std::size_t k = 0; k < n; ++k) order_[k] = static_cast<std::uint32_t>(k);
 #pragma omp single
     build_node(0, 0, 0, count, L);
-#pragma omp for schedule(static)
-    for (std::size_t k = 0; k < n; ++k) order_[k] = points_[k].index;
   }
 }
 
 // Tight box of tree slots [start, start + count), with its cached centre and half-widths.
 void NeighbourTree::set_box(Node& nd, std::uint32_t start, std::uint32_t count) const {
   double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-  for (std::uint32_t k = start; k < start + count; ++k)
+  for (std::uint32_t k = start; k < start + count; ++k) {
+    const std::uint32_t i = order_[k];
     for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], points_[k].x[a]);
-      hi[a] = std::max(hi[a], points_[k].x[a]);
+      lo[a] = std::min(lo[a], pos_[a][i]);
+      hi[a] = std::max(hi[a], pos_[a][i]);
     }
+  }
   for (int a = 0; a < 3; ++a) {
     nd.lo[a] = lo[a];
     nd.hi[a] = hi[a];
@@ -79,7 +78,7 @@ void NeighbourTree::build_node(std::size_t ni, std::size_t leaf, std::uint32_t s
   nd.right = -1;
   const double* lo = nd.lo;
   const double* hi = nd.hi;
-  const auto first = points_.begin() + start, last = first + count;
+  const auto first = order_.begin() + start, last = first + count;
   if (count <= leaf_size) {
     leaves_[leaf] = static_cast<std::uint32_t>(ni);
     return;
@@ -88,8 +87,11 @@ void NeighbourTree::build_node(std::size_t ni, std::size_t leaf, std::uint32_t s
   for (int a = 1; a < 3; ++a)
     if (hi[a] - lo[a] > hi[axis] - lo[axis]) axis = a;
   const std::uint32_t half = count / 2;
+  // The median split on the index array alone: the same comparisons, so the same selection, as
+  // on records of position and index, without a copy of the positions.
+  const double* p = pos_[axis];
   std::nth_element(first, first + half, last,
-                   [axis](const Point& p, const Point& q) { return p.x[axis] < q.x[axis]; });
+                   [p](std::uint32_t i, std::uint32_t j) { return p[i] < p[j]; });
   // Pre-order layout: the left child follows its parent, the right child follows the left
   // subtree; leaves are numbered left to right.
   const std::size_t right = ni + 1 + subtree_size(half, leaf_size, 1);
@@ -110,21 +112,12 @@ void NeighbourTree::refit(const double* x, const double* y, const double* z, std
   if (n != order_.size())
     throw RunError("NeighbourTree::refit: " + std::to_string(n) + " points for a tree of " +
                    std::to_string(order_.size()));
+  pos_[0] = x, pos_[1] = y, pos_[2] = z;
   const std::size_t nl = leaves_.size();
-#pragma omp parallel if (n > kTaskMin)
-  {
-#pragma omp for schedule(static)
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::uint32_t i = order_[k];
-      points_[k].x[0] = x[i];
-      points_[k].x[1] = y[i];
-      points_[k].x[2] = z[i];
-    }
-#pragma omp for schedule(static)
-    for (std::size_t l = 0; l < nl; ++l) {
-      Node& nd = nodes_[leaves_[l]];
-      set_box(nd, nd.start, nd.count);
-    }
+#pragma omp parallel for schedule(static) if (n > kTaskMin)
+  for (std::size_t l = 0; l < nl; ++l) {
+    Node& nd = nodes_[leaves_[l]];
+    set_box(nd, nd.start, nd.count);
   }
   // Pre-order: a reverse sweep meets both children before their parent.
   for (std::size_t i = nodes_.size(); i-- > 0;) {
@@ -141,8 +134,9 @@ void NeighbourTree::refit(const double* x, const double* y, const double* z, std
   }
 }
 
-void NeighbourTree::set_identity_order() {
+void NeighbourTree::set_identity_order(const double* x, const double* y, const double* z) {
   std::iota(order_.begin(), order_.end(), 0u);
+  pos_[0] = x, pos_[1] = y, pos_[2] = z;
 }
 
 void NeighbourTree::update_hmax(const double* h) {
@@ -162,9 +156,10 @@ void NeighbourTree::update_hmax(const double* h) {
 }
 
 void NeighbourTree::push_leaf(const Node& n, const double shift[3], Candidates& out) const {
-  for (std::uint32_t k = n.start; k < n.start + n.count; ++k)
-    out.push(points_[k].x[0] + shift[0], points_[k].x[1] + shift[1], points_[k].x[2] + shift[2],
-             order_[k]);
+  for (std::uint32_t k = n.start; k < n.start + n.count; ++k) {
+    const std::uint32_t i = order_[k];
+    out.push(pos_[0][i] + shift[0], pos_[1][i] + shift[1], pos_[2][i] + shift[2], i);
+  }
 }
 
 template <class Accept>

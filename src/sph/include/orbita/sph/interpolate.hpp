@@ -23,7 +23,7 @@ struct Interpolated {
 
 class Interpolator {
  public:
-  // The arrays must outlive the interpolator (they are not copied, except positions).
+  // The arrays must outlive the interpolator unchanged (they are not copied).
   Interpolator(kernels::KernelKind kernel, int dim, const double* x, const double* y,
                const double* z, const double* m, const double* rho, const double* h, std::size_t n,
                const Box& box = Box{{0, 0, 0}, {0, 0, 0}, {false, false, false}});

@@ -8,9 +8,12 @@
 // Two gather criteria:
 //   gather    : nodes within `radius` of the leaf box (density: |r_ij| < R h_i),
 //   symmetric : nodes within max(radius, R hmax_node) (forces: |r_ij| < R max(h_i, h_j)).
-// Build cost O(N log N): median splits (std::nth_element) on contiguous position records, the
-// subtrees above ~32k points built as OpenMP tasks into a node array whose layout follows from
-// the point counts alone (subtree_size), so the result does not depend on the thread count.
+// Build cost O(N log N): median splits (std::nth_element) on the index array, the subtrees above
+// ~32k points built as OpenMP tasks into a node array whose layout follows from the point counts
+// alone (subtree_size), so the result does not depend on the thread count.
+// The tree holds no copy of the positions (only the index array and the nodes): queries read
+// them from the arrays given to build(), refit() or set_identity_order(), which must outlive the
+// queries unchanged.
 // Each query visits O(neighbours) nodes at fixed neighbour number.
 // Extra (halo) particles are simply appended to the arrays passed to build().
 #include <cstdint>
@@ -49,14 +52,16 @@ class NeighbourTree {
     std::int32_t right = -1;  // index of the right child; left child is this + 1; -1 = leaf
   };
 
-  // Builds the tree over n points. order()[k] is the particle stored at tree position k.
+  // Builds the tree over n points (the arrays are kept, not copied: see above). order()[k] is
+  // the particle stored at tree position k.
   void build(const double* x, const double* y, const double* z, std::size_t n, const Box& box,
              int leaf_size = 16);
   // Nodes (internal = 1) or leaves (internal = 0) of the subtree over `count` points split at
   // the median until at most leaf_size remain.
   static std::size_t subtree_size(std::uint32_t count, std::uint32_t leaf_size, int internal);
   // Keeps the topology and tree order of the last build and recomputes every node's box from
-  // moved positions (indexed like the arrays given to build; the same n, else RunError). O(N)
+  // moved positions (indexed like the arrays given to build; the same n, else RunError; queries
+  // then read these arrays). O(N)
   // with no selection: for the substeps of individual time steps, where particles move a small
   // fraction of a leaf. Queries stay exact; boxes grow as particles drift (a particle wrapped
   // across a periodic boundary stretches its leaf over the box), so rebuild every full step.
@@ -64,8 +69,9 @@ class NeighbourTree {
   // candidates differently from a rebuilt one, and bit-identical restart needs a rule both runs
   // share.
   void refit(const double* x, const double* y, const double* z, std::size_t n);
-  // Declares that the caller permuted its arrays into tree order: indices become positions.
-  void set_identity_order();
+  // Declares that the caller permuted its arrays into tree order: indices become positions, and
+  // queries read the positions from x, y, z (the permuted arrays).
+  void set_identity_order(const double* x, const double* y, const double* z);
   // Sets per-node hmax from h, indexed like the arrays given to build (original order).
   void update_hmax(const double* h);
 
@@ -84,11 +90,6 @@ class NeighbourTree {
                     Candidates& out) const;
 
  private:
-  // Position and particle index of tree slot k (AoS: the build partitions these in place).
-  struct Point {
-    double x[3];
-    std::uint32_t index;
-  };
   void set_box(Node& nd, std::uint32_t start, std::uint32_t count) const;
   void build_node(std::size_t node, std::size_t leaf, std::uint32_t start, std::uint32_t count,
                   std::uint32_t leaf_size);
@@ -100,7 +101,7 @@ class NeighbourTree {
   std::vector<Node> nodes_;
   std::vector<std::uint32_t> leaves_;
   std::vector<std::uint32_t> order_;
-  std::vector<Point> points_;  // positions in tree order
+  const double* pos_[3] = {nullptr, nullptr, nullptr};  // the caller's positions, by index
 };
 
 }  // namespace orbita::sph
