@@ -48,28 +48,70 @@ Tree::Tree(const GasView& src, const TreeOptions& opts) : opts_(opts), source_(s
   const double side = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-300});
   const double scale = ((1u << kMortonLevels) - 1) / side;
 
-  std::vector<std::uint64_t> key(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto q = [&](double v, int a) { return static_cast<std::uint64_t>((v - lo[a]) * scale); };
-    key[i] = spread3(q(src.x[i], 0)) << 2 | spread3(q(src.y[i], 1)) << 1 | spread3(q(src.z[i], 2));
-  }
-  order_.resize(n);
-  std::iota(order_.begin(), order_.end(), 0u);
-  std::sort(order_.begin(), order_.end(),
-            [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
-
   std::vector<std::uint64_t> sorted(n);
+  {
+    std::vector<std::uint64_t> key(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto q = [&](double v, int a) {
+        return static_cast<std::uint64_t>((v - lo[a]) * scale);
+      };
+      key[i] =
+          spread3(q(src.x[i], 0)) << 2 | spread3(q(src.y[i], 1)) << 1 | spread3(q(src.z[i], 2));
+    }
+    order_.resize(n);
+    std::iota(order_.begin(), order_.end(), 0u);
+    std::sort(order_.begin(), order_.end(),
+              [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+    for (std::size_t k = 0; k < n; ++k) sorted[k] = key[order_[k]];
+  }  // the keys in particle order are freed before the tree's arrays are made
+
   x_.resize(n), y_.resize(n), z_.resize(n), m_.resize(n), h_.resize(n);
   has_zeta_ = src.zeta != nullptr;
   if (has_zeta_) zeta_.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t i = order_[k];
-    sorted[k] = key[i];
     x_[k] = src.x[i], y_[k] = src.y[i], z_[k] = src.z[i], m_[k] = src.m[i], h_[k] = src.h[i];
     if (has_zeta_) zeta_[k] = src.zeta[i];
   }
-  nodes_.reserve(2 * n / std::max(1, opts_.leaf_size) + 16);
+  // Room for exactly the nodes the build makes: a growing array would hold its old and new
+  // copies at once.
+  nodes_.reserve(count_nodes(0, static_cast<std::uint32_t>(n), 0, sorted));
   build(0, static_cast<std::uint32_t>(n), 0, sorted);
+}
+
+namespace {
+
+// The octant of each child: the keys of [begin, end) are sorted, so a child is the key range
+// whose octant at `level` is `oct`. Calls child(first, stop) for each non-empty one, in order.
+template <class Child>
+void for_each_octant(std::uint32_t begin, std::uint32_t end, int level,
+                     const std::vector<std::uint64_t>& keys, Child&& child) {
+  const int shift = 3 * (kMortonLevels - 1 - level);
+  std::uint32_t first = begin;
+  for (std::uint64_t oct = 0; oct < 8 && first < end; ++oct) {
+    const auto stop = static_cast<std::uint32_t>(
+        std::partition_point(keys.begin() + first, keys.begin() + end,
+                             [&](std::uint64_t k) { return ((k >> shift) & 7) <= oct; }) -
+        keys.begin());
+    if (stop > first) child(first, stop);
+    first = stop;
+  }
+}
+
+}  // namespace
+
+bool Tree::is_leaf(std::uint32_t begin, std::uint32_t end, int level) const {
+  return end - begin <= static_cast<std::uint32_t>(opts_.leaf_size) || level == kMortonLevels;
+}
+
+std::size_t Tree::count_nodes(std::uint32_t begin, std::uint32_t end, int level,
+                              const std::vector<std::uint64_t>& keys) const {
+  if (is_leaf(begin, end, level)) return 1;
+  std::size_t count = 1;
+  for_each_octant(begin, end, level, keys, [&](std::uint32_t first, std::uint32_t stop) {
+    count += count_nodes(first, stop, level + 1, keys);
+  });
+  return count;
 }
 
 std::int32_t Tree::build(std::uint32_t begin, std::uint32_t end, int level,
@@ -78,24 +120,16 @@ std::int32_t Tree::build(std::uint32_t begin, std::uint32_t end, int level,
   nodes_.emplace_back();
   nodes_[idx].begin = begin;
   nodes_[idx].end = end;
-  const bool leaf =
-      end - begin <= static_cast<std::uint32_t>(opts_.leaf_size) || level == kMortonLevels;
+  const bool leaf = is_leaf(begin, end, level);
   nodes_[idx].leaf = leaf;
   if (leaf) {
     summarise_leaf(nodes_[idx]);
   } else {
-    // The children are built first (nodes_ may grow, so the parent is addressed by index).
-    const int shift = 3 * (kMortonLevels - 1 - level);
-    std::uint32_t first = begin;
+    // The children are built first (the parent is addressed by index).
     std::vector<std::int32_t> children;
-    for (std::uint64_t oct = 0; oct < 8 && first < end; ++oct) {
-      const auto stop = static_cast<std::uint32_t>(
-          std::partition_point(keys.begin() + first, keys.begin() + end,
-                               [&](std::uint64_t k) { return ((k >> shift) & 7) <= oct; }) -
-          keys.begin());
-      if (stop > first) children.push_back(build(first, stop, level + 1, keys));
-      first = stop;
-    }
+    for_each_octant(begin, end, level, keys, [&](std::uint32_t first, std::uint32_t stop) {
+      children.push_back(build(first, stop, level + 1, keys));
+    });
     summarise_parent(nodes_[idx], children);
   }
   Node& node = nodes_[idx];

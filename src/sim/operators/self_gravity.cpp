@@ -94,8 +94,9 @@ void SelfGravity::accelerate(CollisionlessSet& c) {
 
 void SelfGravity::add_potential(const sph::GasState& g, Conserved& c) const {
   const gravity::GasView gv = sources(g, nullptr);
-  std::vector<double> ax, ay, az, phi;
-  solve(gv, gravity::GasOutput::of(gv.n, ax, ay, az, &phi));
+  // The accelerations go to the scratch of accelerate() (unused between evaluations).
+  std::vector<double> phi;
+  solve(gv, gravity::GasOutput::of(gv.n, gx_, gy_, gz_, &phi));
   c.potential += gravity::potential_energy(gv, phi.data());
   if (!with_collisionless()) return;
   // A collisionless particle's fixed softening makes its self term a constant, left out of its

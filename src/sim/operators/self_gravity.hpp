@@ -43,7 +43,9 @@ class SelfGravity final : public Operator {
   const sph::GasState& gas_;
   CollisionlessSet* coll_;
   PhaseTimers& timers_;
-  std::vector<double> gx_, gy_, gz_;  // scratch in the gas order of the last call
+  // Scratch in the gas order of the last call: accelerate(gas) fills it, accelerate(coll) reads
+  // the collisionless part; add_potential() reuses it for the accelerations it does not need.
+  mutable std::vector<double> gx_, gy_, gz_;
   // Joined sources and targets (gas + collisionless): positions, masses, softenings, zeta, mask.
   mutable std::vector<double> sx_, sy_, sz_, sm_, sh_, szeta_;
   std::vector<std::uint8_t> mask_;

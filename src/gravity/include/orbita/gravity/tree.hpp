@@ -66,6 +66,10 @@ class Tree {
  private:
   std::int32_t build(std::uint32_t begin, std::uint32_t end, int level,
                      const std::vector<std::uint64_t>& keys);
+  // The nodes build() makes over [begin, end) (for an exact reservation).
+  std::size_t count_nodes(std::uint32_t begin, std::uint32_t end, int level,
+                          const std::vector<std::uint64_t>& keys) const;
+  bool is_leaf(std::uint32_t begin, std::uint32_t end, int level) const;
   void summarise_leaf(Node& node) const;
   void summarise_parent(Node& node, const std::vector<std::int32_t>& children) const;
   void finish_node(Node& node) const;
