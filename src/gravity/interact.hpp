@@ -32,16 +32,19 @@ struct SourceList {
   std::vector<double> x, y, z, m, h, zeta;
   std::size_t n = 0;
   void clear() { n = 0; }
+  // Sources b..e-1 of the arrays, or, with `order`, sources order[b..e-1].
   void append(const double* px, const double* py, const double* pz, const double* pm,
-              const double* ph, const double* pzeta, std::size_t b, std::size_t e) {
+              const double* ph, const double* pzeta, std::size_t b, std::size_t e,
+              const std::uint32_t* order = nullptr) {
     const std::size_t add = e - b;
     if (x.size() < n + add) {
       const std::size_t cap = 2 * (n + add);
       for (auto* v : {&x, &y, &z, &m, &h, &zeta}) v->resize(cap);
     }
     for (std::size_t k = b; k < e; ++k, ++n) {
-      x[n] = px[k], y[n] = py[k], z[n] = pz[k], m[n] = pm[k], h[n] = ph[k];
-      zeta[n] = pzeta ? pzeta[k] : 0.0;
+      const std::size_t i = order ? order[k] : k;
+      x[n] = px[i], y[n] = py[i], z[n] = pz[i], m[n] = pm[i], h[n] = ph[i];
+      zeta[n] = pzeta ? pzeta[i] : 0.0;
     }
   }
 };

@@ -63,16 +63,8 @@ Tree::Tree(const GasView& src, const TreeOptions& opts) : opts_(opts), source_(s
     std::sort(order_.begin(), order_.end(),
               [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
     for (std::size_t k = 0; k < n; ++k) sorted[k] = key[order_[k]];
-  }  // the keys in particle order are freed before the tree's arrays are made
+  }  // the keys in particle order are freed before the nodes are made
 
-  x_.resize(n), y_.resize(n), z_.resize(n), m_.resize(n), h_.resize(n);
-  has_zeta_ = src.zeta != nullptr;
-  if (has_zeta_) zeta_.resize(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::uint32_t i = order_[k];
-    x_[k] = src.x[i], y_[k] = src.y[i], z_[k] = src.z[i], m_[k] = src.m[i], h_[k] = src.h[i];
-    if (has_zeta_) zeta_[k] = src.zeta[i];
-  }
   // Room for exactly the nodes the build makes: a growing array would hold its old and new
   // copies at once.
   nodes_.reserve(count_nodes(0, static_cast<std::uint32_t>(n), 0, sorted));
@@ -144,13 +136,14 @@ void Tree::summarise_leaf(Node& node) const {
   for (int a = 0; a < 3; ++a) lo[a] = std::numeric_limits<double>::infinity(), hi[a] = -lo[a];
   double mx[3] = {0, 0, 0}, mass = 0, hmax = 0;
   for (std::uint32_t k = node.begin; k < node.end; ++k) {
-    const double p[3] = {x_[k], y_[k], z_[k]};
+    const double p[3] = {x(k), y(k), z(k)};
+    const double mk = m(k);
     for (int a = 0; a < 3; ++a) {
       lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
-      mx[a] += m_[k] * p[a];
+      mx[a] += mk * p[a];
     }
-    mass += m_[k];
-    hmax = std::max(hmax, h_[k]);
+    mass += mk;
+    hmax = std::max(hmax, h(k));
   }
   node.mass = mass;
   node.hmax = hmax;
@@ -158,14 +151,15 @@ void Tree::summarise_leaf(Node& node) const {
   for (int a = 0; a < 3; ++a) node.com[a] = mass > 0 ? mx[a] / mass : 0.5 * (lo[a] + hi[a]);
   double q[6] = {0, 0, 0, 0, 0, 0};
   for (std::uint32_t k = node.begin; k < node.end; ++k) {
-    const double d[3] = {x_[k] - node.com[0], y_[k] - node.com[1], z_[k] - node.com[2]};
+    const double d[3] = {x(k) - node.com[0], y(k) - node.com[1], z(k) - node.com[2]};
+    const double mk = m(k);
     const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-    q[0] += m_[k] * (3 * d[0] * d[0] - d2);
-    q[1] += m_[k] * 3 * d[0] * d[1];
-    q[2] += m_[k] * 3 * d[0] * d[2];
-    q[3] += m_[k] * (3 * d[1] * d[1] - d2);
-    q[4] += m_[k] * 3 * d[1] * d[2];
-    q[5] += m_[k] * (3 * d[2] * d[2] - d2);
+    q[0] += mk * (3 * d[0] * d[0] - d2);
+    q[1] += mk * 3 * d[0] * d[1];
+    q[2] += mk * 3 * d[0] * d[2];
+    q[3] += mk * (3 * d[1] * d[1] - d2);
+    q[4] += mk * 3 * d[1] * d[2];
+    q[5] += mk * (3 * d[2] * d[2] - d2);
   }
   std::copy(q, q + 6, node.quad);
 }

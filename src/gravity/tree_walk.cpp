@@ -63,8 +63,8 @@ void build_lists(const Tree& src, const Node& g, double support, Lists& L) {
       L.nodes.append(s.com, s.mass, s.quad);
       i = s.next;
     } else if (s.leaf) {
-      (near ? L.near : L.far)
-          .append(src.x(), src.y(), src.z(), src.m(), src.h(), src.zeta(), s.begin, s.end);
+      const GasView& v = src.sources();
+      (near ? L.near : L.far).append(v.x, v.y, v.z, v.m, v.h, v.zeta, s.begin, s.end, src.order());
       i = s.next;
     } else {
       ++i;
@@ -87,7 +87,7 @@ void walk(const S& soft, const Tree& src, const Tree& tgt, const GasOutput& out)
     }
     groups.resize(kept);
   }
-  const bool grad_h = o.grad_h && src.zeta() != nullptr && tgt.zeta() != nullptr;
+  const bool grad_h = o.grad_h && src.has_zeta() && tgt.has_zeta();
   const Want want{out.phi != nullptr, grad_h};
   const double G = o.G;
   // A few groups (a substep with few active particles) are not worth a parallel region.
@@ -101,8 +101,7 @@ void walk(const S& soft, const Tree& src, const Tree& tgt, const GasOutput& out)
       for (std::uint32_t k = g.begin; k < g.end; ++k) {
         const std::uint32_t i = tgt.original(k);
         if (!out.wants(i)) continue;
-        const detail::Target t{tgt.x()[k], tgt.y()[k], tgt.z()[k], tgt.h()[k],
-                               grad_h ? tgt.zeta()[k] : 0.0};
+        const detail::Target t{tgt.x(k), tgt.y(k), tgt.z(k), tgt.h(k), grad_h ? tgt.zeta(k) : 0.0};
         detail::Accum acc;
         detail::newton_pairs(L.far, t, soft.support, acc);
         if (soft.support > 0) {

@@ -22,13 +22,13 @@ TEST(TreeStructure, NodesHoldConsistentMultipolesAndBoxes) {
   for (const Node& nd : nodes) {
     double m = 0, c[3] = {0, 0, 0}, hmax = 0;
     for (std::uint32_t k = nd.begin; k < nd.end; ++k) {
-      const double p[3] = {t.x()[k], t.y()[k], t.z()[k]};
+      const double p[3] = {t.x(k), t.y(k), t.z(k)};
       for (int a = 0; a < 3; ++a) {
         EXPECT_GE(p[a], nd.lo[a]);
         EXPECT_LE(p[a], nd.hi[a]);
-        c[a] += t.m()[k] * p[a];
+        c[a] += t.m(k) * p[a];
       }
-      m += t.m()[k], hmax = std::max(hmax, t.h()[k]);
+      m += t.m(k), hmax = std::max(hmax, t.h(k));
       if (nd.leaf) ++seen[t.original(k)];
     }
     // Bottom-up sums vs direct sums over the node's particles: rounding only.

@@ -1,7 +1,8 @@
 #pragma once
 // Barnes-Hut octree over gas particles (Barnes & Hut 1986, Nature 324, 446), with multipoles to
-// quadrupole order about each node's centre of mass. Built from a GasView, owns a Morton-ordered
-// copy of the particles, no global state; rebuild it whenever particles move.
+// quadrupole order about each node's centre of mass. Built from a GasView, whose arrays it reads
+// through its Morton order (it holds no copy of them: they must outlive it unchanged); no global
+// state; rebuild it whenever particles move.
 #include <cstdint>
 #include <vector>
 
@@ -38,19 +39,23 @@ class Tree {
   // Builds the tree over `sources`. The accuracy parameter opts.theta is baked into Node::rcrit.
   Tree(const GasView& sources, const TreeOptions& opts);
 
-  std::size_t size() const { return x_.size(); }
+  std::size_t size() const { return order_.size(); }
   const std::vector<Node>& nodes() const { return nodes_; }
   // Original index of the particle at tree position k.
   std::uint32_t original(std::size_t k) const { return order_[k]; }
   const TreeOptions& options() const { return opts_; }
 
-  // Particle arrays in tree (Morton) order.
-  const double* x() const { return x_.data(); }
-  const double* y() const { return y_.data(); }
-  const double* z() const { return z_.data(); }
-  const double* m() const { return m_.data(); }
-  const double* h() const { return h_.data(); }
-  const double* zeta() const { return has_zeta_ ? zeta_.data() : nullptr; }
+  // The sources' arrays (indexed by original index; zeta may be null) and the particle at each
+  // tree position: source k in tree (Morton) order is x()[order()[k]].
+  const GasView& sources() const { return source_; }
+  const std::uint32_t* order() const { return order_.data(); }
+  double x(std::size_t k) const { return source_.x[order_[k]]; }
+  double y(std::size_t k) const { return source_.y[order_[k]]; }
+  double z(std::size_t k) const { return source_.z[order_[k]]; }
+  double m(std::size_t k) const { return source_.m[order_[k]]; }
+  double h(std::size_t k) const { return source_.h[order_[k]]; }
+  bool has_zeta() const { return source_.zeta != nullptr; }
+  double zeta(std::size_t k) const { return source_.zeta[order_[k]]; }
 
   // Gravitational acceleration and potential at every particle of `targets` from all sources of
   // this tree (targets may be the sources themselves: pass the same view). Overwrites `out`.
@@ -75,11 +80,10 @@ class Tree {
   void finish_node(Node& node) const;
 
   TreeOptions opts_;
-  GasView source_;  // the view the tree was built from (identifies targets == sources)
+  GasView source_;  // the view the tree was built from (its particles; identifies targets ==
+                    // sources)
   std::vector<Node> nodes_;
   std::vector<std::uint32_t> order_;
-  std::vector<double> x_, y_, z_, m_, h_, zeta_;
-  bool has_zeta_ = false;
 };
 
 }  // namespace orbita::gravity
