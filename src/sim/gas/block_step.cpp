@@ -147,7 +147,7 @@ void GasSystem::block_substep(std::uint64_t t, std::uint64_t next, double tick) 
   }
   kick_operators(0.5 * dts);
   hydro_->update_viscosity(gas_, work_);
-  stable_steps(false);  // own step + limiter for the active; cap_ for their neighbours
+  stable_steps(false);  // own step + limiter for the active; caps for their neighbours
 }
 
 // At tick t inside the block: new bins for the particles whose step ended, and the wake-up of
@@ -162,17 +162,18 @@ void GasSystem::block_rebin(std::uint64_t t, std::uint64_t N, double tick, int t
     while (b < c.bin[i] && t % (N >> b) != 0) ++b;
     start_collisionless_step(i, b, t, N, tick);
   }
+  const std::vector<double>& cap = limiter_caps();
   for (std::size_t i = 0; i < gas_.size(); ++i) {
     if (gas_.active[i]) {
       // Smaller steps at any step end; a larger step only when t is a multiple of it.
       int b = bin_for(gas_.dt_stable[i], T, 0, top);
       while (b < gas_.bin[i] && t % (N >> b) != 0) ++b;
       start_particle_step(i, b, t, N, tick);
-    } else if (cap_[i] < gas_.dt_stable[i]) {
+    } else if (cap[i] < gas_.dt_stable[i]) {
       // Woken by a neighbour: end at the next multiple of the shorter step, and correct the half
       // kick so that the step is a symmetric KDK over its actual length t_end - t_0.
-      gas_.dt_stable[i] = cap_[i];
-      const int b = bin_for(cap_[i], T, gas_.bin[i], top);
+      gas_.dt_stable[i] = cap[i];
+      const int b = bin_for(cap[i], T, gas_.bin[i], top);
       const std::uint64_t L = N >> b;
       const std::uint64_t end = (t / L + 1) * L;
       if (end < gas_.tick_end[i]) {

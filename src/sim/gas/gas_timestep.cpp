@@ -47,17 +47,29 @@ void GasSystem::stable_steps(bool separate_pass) {
   if (gas_.dt_stable.size() != n) gas_.dt_stable.assign(n, INFINITY);
   for (std::size_t i = 0; i < n; ++i)
     if (gas_.active[i]) gas_.dt_stable[i] = work_[i];
+  release(work_);  // not held through the next evaluation (the memory peak)
   if (!o.integrator.individual_timesteps) return;
   // Saitoh & Makino (2009): dt_i <= 2^bin_difference dt_j for all neighbours j. cap_ keeps the
   // caps of the inactive neighbours, which the block uses to wake them. Within a block the caps
   // come from the force loop (one step late for the operators' forces); at the start
   // (initialise, refresh) from a separate pass over the fresh steps.
-  if (separate_pass || hydro_->limiter_caps().size() != n)
-    hydro_->limit_timesteps(gas_, std::ldexp(1.0, o.integrator.bin_difference), cap_);
+  caps_from_forces_ = !separate_pass && hydro_->limiter_caps().size() == n;
+  if (caps_from_forces_)
+    release(cap_);  // read in place until the next evaluation (no copy)
   else
-    cap_ = hydro_->limiter_caps();
+    hydro_->limit_timesteps(gas_, std::ldexp(1.0, o.integrator.bin_difference), cap_);
+  const std::vector<double>& cap = limiter_caps();
   for (std::size_t i = 0; i < n; ++i)
-    if (gas_.active[i]) gas_.dt_stable[i] = std::min(gas_.dt_stable[i], cap_[i]);
+    if (gas_.active[i]) gas_.dt_stable[i] = std::min(gas_.dt_stable[i], cap[i]);
+}
+
+const std::vector<double>& GasSystem::limiter_caps() const {
+  return caps_from_forces_ ? hydro_->limiter_caps() : cap_;
+}
+
+void GasSystem::release(std::vector<double>& scratch) {
+  scratch.clear();
+  scratch.shrink_to_fit();
 }
 
 double GasSystem::operator_timestep() const {

@@ -35,6 +35,9 @@ void HydroImpl<K, Dim>::forces(GasState& s) {
       if (leaf_active_[l]) force_leaf(s, l, c, count, nb);
   }
   force_interactions_ = count;
+  // Not held through what follows (self-gravity, outputs): the memory peak.
+  pterm_.clear();
+  pterm_.shrink_to_fit();
 }
 
 template <class K, int Dim>

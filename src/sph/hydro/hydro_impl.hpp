@@ -73,7 +73,7 @@ class HydroImpl final : public Hydro {
   Box box_;
   NeighbourTree tree_;
   PhaseTimers timers_;
-  std::vector<double> pterm_;
+  std::vector<double> pterm_;  // forces() scratch, released at its end
   std::vector<std::uint8_t> leaf_active_;
   std::vector<double> caps_;
   double h_global_ = 0;

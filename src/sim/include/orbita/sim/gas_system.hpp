@@ -113,6 +113,8 @@ class GasSystem {
   void refresh();
   void stable_steps(bool separate_pass);
   double block_dt() const;
+  const std::vector<double>& limiter_caps() const;  // the caps of the last stable_steps()
+  static void release(std::vector<double>& scratch);
   double operator_timestep() const;
   void after_step();
   void check_finite() const;
@@ -129,7 +131,10 @@ class GasSystem {
   double time_ = 0;
   std::uint64_t steps_ = 0, substeps_ = 0, particle_updates_ = 0;
   std::vector<std::uint64_t> histogram_;
-  std::vector<double> work_, cap_;  // scratch: per-particle steps, limiter caps
+  // Scratch: per-particle steps, released after each use; the limiter caps of the last
+  // stable_steps(), the force loop's (Hydro::limiter_caps, read in place) or a separate pass's.
+  std::vector<double> work_, cap_;
+  bool caps_from_forces_ = false;
   std::vector<std::string> messages_;
 };
 
