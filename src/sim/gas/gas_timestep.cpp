@@ -14,8 +14,18 @@ void GasSystem::initialise() {
   // The lecture's h = h0/<rho>^(1/d) needs <rho>: iterated to a fixed point from the setup's h.
   if (o.h_mode == sph::HMode::global && gas_.size() > 0)
     for (int k = 0; k < 4; ++k) hydro_->density(gas_);
-  const double alpha = o.av_switch != sph::ViscositySwitch::none ? o.alpha_min : o.alpha;
-  std::fill(gas_.alpha.begin(), gas_.alpha.end(), alpha);
+  // Per-particle alpha only when a switch evolves it (from alpha_min); without, every particle
+  // has o.alpha and GasState::alpha stays empty.
+  if (o.av_switch != sph::ViscositySwitch::none) {
+    gas_.alpha.assign(gas_.size(), o.alpha_min);
+  } else {
+    gas_.alpha.clear();
+    gas_.alpha.shrink_to_fit();
+  }
+  if (!o.gravity_zeta) {  // the density pass sizes it when used
+    gas_.zeta.clear();
+    gas_.zeta.shrink_to_fit();
+  }
   evaluate();
   gas_.divv_prev = gas_.divv;
   stable_steps(true);
@@ -37,17 +47,29 @@ void GasSystem::stable_steps(bool separate_pass) {
   if (gas_.dt_stable.size() != n) gas_.dt_stable.assign(n, INFINITY);
   for (std::size_t i = 0; i < n; ++i)
     if (gas_.active[i]) gas_.dt_stable[i] = work_[i];
+  release(work_);  // not held through the next evaluation (the memory peak)
   if (!o.integrator.individual_timesteps) return;
   // Saitoh & Makino (2009): dt_i <= 2^bin_difference dt_j for all neighbours j. cap_ keeps the
   // caps of the inactive neighbours, which the block uses to wake them. Within a block the caps
   // come from the force loop (one step late for the operators' forces); at the start
   // (initialise, refresh) from a separate pass over the fresh steps.
-  if (separate_pass || hydro_->limiter_caps().size() != n)
-    hydro_->limit_timesteps(gas_, std::ldexp(1.0, o.integrator.bin_difference), cap_);
+  caps_from_forces_ = !separate_pass && hydro_->limiter_caps().size() == n;
+  if (caps_from_forces_)
+    release(cap_);  // read in place until the next evaluation (no copy)
   else
-    cap_ = hydro_->limiter_caps();
+    hydro_->limit_timesteps(gas_, std::ldexp(1.0, o.integrator.bin_difference), cap_);
+  const std::vector<double>& cap = limiter_caps();
   for (std::size_t i = 0; i < n; ++i)
-    if (gas_.active[i]) gas_.dt_stable[i] = std::min(gas_.dt_stable[i], cap_[i]);
+    if (gas_.active[i]) gas_.dt_stable[i] = std::min(gas_.dt_stable[i], cap[i]);
+}
+
+const std::vector<double>& GasSystem::limiter_caps() const {
+  return caps_from_forces_ ? hydro_->limiter_caps() : cap_;
+}
+
+void GasSystem::release(std::vector<double>& scratch) {
+  scratch.clear();
+  scratch.shrink_to_fit();
 }
 
 double GasSystem::operator_timestep() const {

@@ -21,6 +21,7 @@ void HydroImpl<K, Dim>::density(GasState& s) {
   const std::size_t n = s.size();
   sort_into_tree_order(s);
   auto t = timers_.scope("density");
+  if (opt_.gravity_zeta && s.zeta.size() != n) s.zeta.assign(n, 0.0);  // the first pass
   const bool global = opt_.h_mode == HMode::global;
   double mmean = 0;
   if (global) {
@@ -76,7 +77,7 @@ void HydroImpl<K, Dim>::sort_into_tree_order(GasState& s) {
   if (all_active) {
     tree_.build(s.x.data(), s.y.data(), s.z.data(), n, box_);
     s.permute(tree_.order());
-    tree_.set_identity_order();
+    tree_.set_identity_order(s.x.data(), s.y.data(), s.z.data());
   } else {
     tree_.adopt(s.x.data(), s.y.data(), s.z.data(), n, box_);
   }

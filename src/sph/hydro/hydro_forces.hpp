@@ -35,6 +35,9 @@ void HydroImpl<K, Dim>::forces(GasState& s) {
       if (leaf_active_[l]) force_leaf(s, l, c, count, nb);
   }
   force_interactions_ = count;
+  // Not held through what follows (self-gravity, outputs): the memory peak.
+  pterm_.clear();
+  pterm_.shrink_to_fit();
 }
 
 template <class K, int Dim>
@@ -50,8 +53,9 @@ void HydroImpl<K, Dim>::force_leaf(GasState& s, std::size_t l, Candidates& c, st
   const std::size_t nc = c.size();
   for (std::uint32_t i = node.start; i < node.start + node.count; ++i) {
     if (!s.active[i]) continue;
-    const PairParticle pi{s.x[i],   s.y[i],  s.z[i], s.vx[i], s.vy[i],   s.vz[i],   s.h[i],
-                          s.rho[i], s.cs[i], s.P[i], s.u[i],  pterm_[i], s.alpha[i]};
+    const double alpha_i = viscosity_alpha(opt_, s, i);
+    const PairParticle pi{s.x[i],   s.y[i],  s.z[i], s.vx[i], s.vy[i],   s.vz[i], s.h[i],
+                          s.rho[i], s.cs[i], s.P[i], s.u[i],  pterm_[i], alpha_i};
     double capi = INFINITY;  // limiter: min over neighbours of dt_stable_j
     nb.clear();
     const double r2i = R * R * pi.h * pi.h;

@@ -32,7 +32,6 @@ void NeighbourTree::adopt(const double* x, const double* y, const double* z, std
   box_ = box;
   const std::uint32_t L = static_cast<std::uint32_t>(std::max(1, leaf_size));
   const auto count = static_cast<std::uint32_t>(n);
-  points_.resize(n);
   order_.resize(n);
   std::iota(order_.begin(), order_.end(), 0u);
   nodes_.assign(n > 0 ? subtree_size(count, L, 1) : 0, Node{});
