@@ -55,9 +55,9 @@ class Integrator {
   virtual void synchronised_into(PointMasses& out) const { out = synchronised(); }
   // Whether the internal state (masses, coordinates) is all finite: the run's per-step health
   // check. A bad value propagates to every later state, so this looks at the integrator's own
-  // arrays and costs a pass over them; only when it fails does the run synchronise to name the
-  // body. Default: synchronises (correct, but as dear as an output).
-  virtual bool state_finite() const;
+  // arrays (common/finite.hpp) and costs a pass over them; only when it fails does the run
+  // synchronise to name the body.
+  virtual bool state_finite() const = 0;
   // Collisions, ejections and encounters since the last call.
   virtual std::vector<Event> take_events() { return {}; }
   virtual void set_external_force(ExternalForce f) { external_ = std::move(f); }
