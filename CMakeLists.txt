@@ -19,6 +19,7 @@ set(ORBITA_SANITIZE "" CACHE STRING
     "Sanitizers to instrument the libraries and executables with, e.g. address,undefined")
 option(ORBITA_UNITY "Compile each simulator library in batches of 8 sources (unity build)" OFF)
 option(ORBITA_WERROR "Turn compiler warnings into errors (scripts/test.sh and CI set it)" OFF)
+option(ORBITA_WITH_MPI "Run on several MPI ranks under mpirun (OpenMPI, when found)" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(OrbitaTargets)
@@ -30,6 +31,15 @@ find_package(toml11 REQUIRED)
 find_package(CLI11 REQUIRED)
 set(HDF5_PREFER_PARALLEL FALSE)
 find_package(HDF5 REQUIRED COMPONENTS C)
+# MPI (Debian's libopenmpi-dev): only src/parallel sees it. The serial HDF5 stays the one HDF5 in
+# the process; MPI adds no HDF5 of its own.
+if(ORBITA_WITH_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(NOT MPI_CXX_FOUND)
+    message(WARNING "MPI not found: orbita runs on one rank (install libopenmpi-dev)")
+    set(ORBITA_WITH_MPI OFF)
+  endif()
+endif()
 
 add_subdirectory(src)
 # Rendering: the VTK-free maps always, the VTK/OSMesa pictures on request.

@@ -86,3 +86,13 @@ foreach(corpus IN ITEMS scenes snapshots)
   set_tests_properties(Fuzz.${first}${rest} PROPERTIES LABELS "fuzz;sanitize" ENVIRONMENT "${fuzz_env}"
                        TIMEOUT 600 PROCESSORS 2)
 endforeach()
+
+# The gas driver on several MPI ranks (label `mpi`): orbita under mpirun against one rank.
+if(ORBITA_WITH_MPI AND TARGET orbita)
+  foreach(t sedov_ranks restart_ranks refusals)
+    add_test(NAME Mpi.${t}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/${t}.sh $<TARGET_FILE:orbita>
+                     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mpi_work/${t})
+    set_tests_properties(Mpi.${t} PROPERTIES LABELS "mpi" RUN_SERIAL TRUE)
+  endforeach()
+endif()

@@ -9,12 +9,14 @@
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
+#include <cstdio>
 #include <exception>
 #include <new>
 #include <string>
 
 #include "commands.hpp"
 #include "orbita/core/errors.hpp"
+#include "orbita/parallel/world.hpp"
 #include "orbita/sim/run.hpp"
 #include "render_command.hpp"
 
@@ -150,11 +152,22 @@ int cli_main(int argc, char** argv) {
     return kExitBadInput;
   }
 
+  // `orbita run` under mpirun: the MPI world (initialised here, finalised when it goes). A rank
+  // that fails ends every rank (others would wait for it in their next collective).
+  std::shared_ptr<const orbita::par::Comm> comm;
+  auto failed = [&comm](int code) {
+    if (comm && comm->size() > 1) {
+      std::fflush(stderr);
+      comm->abort(code);
+    }
+    return code;
+  };
   try {
     if (*run_cmd) {
       install_run_signal_handlers();
       run.stop = &g_stop_requested;
-      return run_command(run);
+      comm = orbita::par::world_comm();
+      return run_command(run, comm);
     }
     if (*check_cmd) return check_command(check);
     if (*info_cmd) return info_command(info_file);
@@ -169,16 +182,16 @@ int cli_main(int argc, char** argv) {
     return kExitOk;
   } catch (const orbita::InputError& e) {
     fmt::print(stderr, "orbita: error: {}\n", e.what());
-    return kExitBadInput;
+    return failed(kExitBadInput);
   } catch (const std::bad_alloc&) {
     fmt::print(stderr, "orbita: run failed: out of memory\n");
-    return kExitFailure;
+    return failed(kExitFailure);
   } catch (const std::exception& e) {
     fmt::print(stderr, "orbita: run failed: {}\n", e.what());
-    return kExitFailure;
+    return failed(kExitFailure);
   } catch (...) {
     fmt::print(stderr, "orbita: run failed: unknown exception\n");
-    return kExitFailure;
+    return failed(kExitFailure);
   }
   return kExitOk;
 }

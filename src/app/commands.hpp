@@ -1,4 +1,7 @@
 #pragma once
+#include <memory>
+
+#include "orbita/core/comm.hpp"
 // The orbita subcommands. Each returns an exit code; exceptions are turned into messages in main.
 #include <atomic>
 #include <filesystem>
@@ -15,7 +18,8 @@ struct RunArgs {
   bool resume = false;
   const std::atomic<bool>* stop = nullptr;
 };
-int run_command(const RunArgs& a);
+// On several ranks (`comm`: mpirun) rank 0 prints and writes; the others run silently.
+int run_command(const RunArgs& a, std::shared_ptr<const par::Comm> comm);
 
 struct CheckArgs {
   std::filesystem::path scene;

@@ -51,6 +51,7 @@ RunSummary run(Scene& scene, const RunControl& control) {
   const RunOptions& opt = scene.run;
   const OutputOptions& output = scene.output;
   Model& model = *scene.model;
+  const par::Comm& comm = *scene.comm;
   const auto dir = control.out_override.empty() ? output.dir : control.out_override;
   check_output_dir(dir, output, control);
   for (const auto& note : scene.notes) fmt::print(control.log, "orbita: {}\n", note);
@@ -98,12 +99,13 @@ RunSummary run(Scene& scene, const RunControl& control) {
     else
       out.check_energy(step);
     if (model.time() >= t_next - eps) snapshot();
-    if (wall.due()) out.checkpoint_file(step);
+    // Decisions from the clock or a signal are rank 0's, so that every rank takes them.
+    if (comm.root_says(wall.due())) out.checkpoint_file(step);
     for (const auto& m : model.take_messages())
       std::fprintf(control.log, "%s[t = %.6g] %s\n", progress.is_terminal() ? "\r\033[K" : "",
                    model.time(), m.c_str());
     progress.update(step, model.time());
-    if (control.stop && control.stop->load()) {
+    if (comm.root_says(control.stop && control.stop->load())) {
       if (model.time() != t_last_snapshot) snapshot();
       // Snapshots without their checkpoint (output.checkpoint = false): a checkpoint file.
       if (!out.last_checkpoint() || out.last_checkpoint()->step != step) out.checkpoint_file(step);

@@ -11,6 +11,10 @@ namespace orbita::sim {
 
 std::unique_ptr<Model> make_model(Section root, ModelContext& ctx) {
   if (root.has("sph") || root.has("setup")) return make_gas_model(make_gas_system(root, &ctx));
+  if (ctx.comm && ctx.comm->size() > 1)
+    throw InputError(
+        "N-body scenes (no [sph] or [setup]) run on one rank: start orbita without "
+        "mpirun (they are fast there: see docs/nbody.md)");
   return make_nbody_model(root);
 }
 
@@ -34,8 +38,10 @@ void continue_from_file(Scene& s, ModelContext& ctx) {
 
 }  // namespace
 
-Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides,
+                 std::shared_ptr<const par::Comm> comm) {
   Scene s{file, file.stem().string(), Config::load(file), {}, {}, {}, nullptr, {}};
+  if (comm) s.comm = comm;
   for (const auto& o : overrides) s.config.set(o);
   Section root = s.config.root();
   // Reading goes on past a problem, so that one run names them all; it stops only at a problem
@@ -43,6 +49,7 @@ Scene load_scene(const std::filesystem::path& file, const std::vector<std::strin
   bool complete = true;
   ModelContext ctx;
   ctx.scene_dir = file.parent_path();
+  if (s.comm->size() > 1) ctx.comm = s.comm;
   try {
     root.string("title", s.name);
     root.string("description", "");

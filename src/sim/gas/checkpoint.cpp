@@ -3,6 +3,10 @@
 // are rebuilt at each block start.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
+#include "distributed/distribution.hpp"
 #include "orbita/core/errors.hpp"
 #include "orbita/sim/gas_system.hpp"
 
@@ -131,6 +135,11 @@ void GasSystem::restore(const State& st) {
     if (a->size() != ids.size())
       throw InputError(fmt::format("checkpoint array 'sph_{}' has the wrong length", name));
   }
+  if (dist_) {
+    static const std::vector<double> none;
+    const auto it = st.find("mpi_counts");
+    dist_->keep_restored_share(gas_, it == st.end() ? none : it->second);
+  }
   const std::vector<double>& clock = entry(st, "clock");
   if (clock.size() != 3) throw InputError("checkpoint clock is malformed");
   time_ = clock[0];
@@ -141,6 +150,9 @@ void GasSystem::restore(const State& st) {
   for (auto& op : operators_) op->restore(st);
   // The derivatives (a, du/dt, ...) were restored with the state: no re-evaluation, the next
   // step continues bit for bit.
+  if (dist_)
+    dt_all_ = dist_->comm().min(
+        std::min(gas_.size() > 0 ? hydro_->timestep(gas_) : INFINITY, operator_timestep()));
 }
 
 void GasSystem::restore_collisionless(const State& st) {

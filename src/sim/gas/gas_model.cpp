@@ -1,6 +1,7 @@
 // The Model face of the gas driver (run.hpp steps it and writes its outputs).
 #include <memory>
 
+#include "distributed/distributed_model.hpp"
 #include "orbita/sim/gas_system.hpp"
 #include "orbita/sim/model.hpp"
 
@@ -43,6 +44,7 @@ class GasModel final : public Model {
 }  // namespace
 
 std::unique_ptr<Model> make_gas_model(std::unique_ptr<GasSystem> sys) {
+  if (sys->distribution()) return make_distributed_gas_model(std::move(sys));
   return std::make_unique<GasModel>(std::move(sys));
 }
 

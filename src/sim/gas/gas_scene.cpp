@@ -113,7 +113,8 @@ std::unique_ptr<GasSystem> make_file_system(Section root, Section setup, GasPhys
   mc.origin_parameters = std::move(fs.origin_parameters);
   mc.has_points = bodies.size() > 0;
   mc.messages = std::move(fs.messages);
-  return std::make_unique<GasSystem>(physics, std::move(fs.ic), std::move(bodies));
+  return std::make_unique<GasSystem>(physics, std::move(fs.ic), std::move(bodies),
+                                     std::vector<std::unique_ptr<Operator>>{}, mc.comm);
 }
 
 }  // namespace
@@ -146,7 +147,9 @@ std::unique_ptr<GasSystem> make_gas_system(Section root, ModelContext* model_ctx
   if (type == sph::SetupType::file)
     return make_file_system(root, setup, physics, has_bodies, std::move(bodies), model_ctx);
   sph::InitialConditions ic = make_setup(setup, physics, ctx);
-  return std::make_unique<GasSystem>(physics, std::move(ic), std::move(bodies));
+  return std::make_unique<GasSystem>(physics, std::move(ic), std::move(bodies),
+                                     std::vector<std::unique_ptr<Operator>>{},
+                                     model_ctx ? model_ctx->comm : nullptr);
 }
 
 }  // namespace orbita::sim

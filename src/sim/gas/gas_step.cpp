@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "distributed/distribution.hpp"
 #include "kdk.hpp"
 #include "orbita/core/errors.hpp"
 #include "orbita/sim/gas_system.hpp"
@@ -12,7 +13,9 @@
 namespace orbita::sim {
 
 void GasSystem::evaluate() {
-  if (gas_.size() > 0) {
+  if (dist_) {
+    dist_->density_and_forces(gas_, *hydro_);  // with the other ranks' particles near ours
+  } else if (gas_.size() > 0) {
     hydro_->density(gas_);  // permutes the gas into tree order: every array travels with it
     hydro_->forces(gas_);
   }

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "distributed/distribution.hpp"
 #include "operators/accretion.hpp"
 #include "operators/external_operator.hpp"
 #include "operators/leapfrog_bodies.hpp"
@@ -62,13 +63,20 @@ BodySet make_bodies(PointMasses points, const std::optional<GravityOptions>& g) 
 }  // namespace
 
 GasSystem::GasSystem(const GasPhysics& physics, sph::InitialConditions ic, PointMasses bodies,
-                     std::vector<std::unique_ptr<Operator>> extra)
+                     std::vector<std::unique_ptr<Operator>> extra,
+                     std::shared_ptr<const par::Comm> comm)
     : hydro_(sph::make_hydro(hydro_options(physics, ic.dim), ic.box)),
       gas_(std::move(ic.gas)),
       coll_(std::make_unique<CollisionlessSet>(CollisionlessSet::from(
           ic.dark_matter, ic.stars, physics.gravity ? physics.gravity->step_accuracy : 0.025))) {
   if (gas_.size() == 0 && coll_->empty()) throw InputError("the setup produced no particles");
   check_box(physics, ic, bodies.size() + coll_->size());
+  if (comm && comm->size() > 1) {
+    dist::check_distributable(physics, bodies.size(), coll_->size());
+    if (!extra.empty()) throw InputError("extra operators cannot run on several MPI ranks yet");
+    dist_ = std::make_unique<dist::Distribution>(std::move(comm), ic.box, ic.dim);
+    dist_->keep_share(gas_);
+  }
   check_collisionless(physics, *coll_, bodies.size());
   bodies_ = make_bodies(std::move(bodies), physics.gravity);
   if (!physics.external.empty())
@@ -142,7 +150,7 @@ void GasSystem::run_to(double t_end) {
 void GasSystem::after_step() {
   Change c;
   for (auto& op : operators_) c |= op->after_step(gas_, time_, messages_);
-  if (gas_.size() == 0 && coll_->empty())
+  if (gas_.size() == 0 && coll_->empty() && !dist_)
     throw RunError(fmt::format("all gas was accreted by t = {}", time_));
   if (c.body_masses)
     for (auto& op : operators_) op->bodies_changed(time_);
@@ -173,6 +181,22 @@ Conserved GasSystem::conserved() const {
   c.dt = next_dt();
   std::fill(coll_->p.phi.begin(), coll_->p.phi.end(), 0.0);  // the operators add theirs
   for (const auto& op : operators_) op->add_potential(gas_, c);
+  if (dist_) {  // the sums of every rank, in rank order
+    double v[10] = {c.kinetic,
+                    c.potential,
+                    c.thermal,
+                    c.mass,
+                    c.momentum.x(),
+                    c.momentum.y(),
+                    c.momentum.z(),
+                    c.angular_momentum.x(),
+                    c.angular_momentum.y(),
+                    c.angular_momentum.z()};
+    dist_->comm().sum_ordered(v);
+    c.kinetic = v[0], c.potential = v[1], c.thermal = v[2], c.mass = v[3];
+    c.momentum = {v[4], v[5], v[6]};
+    c.angular_momentum = {v[7], v[8], v[9]};
+  }
   return c;
 }
 
@@ -192,6 +216,7 @@ Domain GasSystem::domain() const {
     for (std::size_t i = 0; i < gas_.size(); ++i)
       lo = std::min(lo, x[a][i]), hi = std::max(hi, x[a][i]);
     for (double v : *cx[a]) lo = std::min(lo, v), hi = std::max(hi, v);
+    if (dist_) lo = -dist_->comm().max(-lo), hi = dist_->comm().max(hi);
     if (lo <= hi) d.lo[a] = lo, d.hi[a] = hi;
   }
   return d;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "distributed/distribution.hpp"
 #include "orbita/sim/gas_system.hpp"
 
 namespace orbita::sim {
@@ -42,6 +43,15 @@ void GasSystem::stable_steps(bool separate_pass) {
   const sph::SphOptions& o = hydro_->options();
   const std::size_t n = gas_.size();
   coll_->update_steps();
+  if (dist_) {
+    // Every rank's step, one reduction per step (block_dt() is then local and const).
+    hydro_->particle_timesteps(gas_, work_);
+    gas_.dt_stable = work_;
+    release(work_);
+    double dt = std::min(gas_.size() > 0 ? hydro_->timestep(gas_) : INFINITY, operator_timestep());
+    dt_all_ = dist_->comm().min(dt);
+    return;
+  }
   if (n == 0) return;
   hydro_->particle_timesteps(gas_, work_);
   if (gas_.dt_stable.size() != n) gas_.dt_stable.assign(n, INFINITY);
@@ -80,6 +90,7 @@ double GasSystem::operator_timestep() const {
 
 double GasSystem::block_dt() const {
   const sph::SphOptions& o = hydro_->options();
+  if (dist_) return dt_all_;  // global steps (distribution.hpp), reduced in stable_steps()
   const double coll_lo = coll_->min_step();
   if (!o.integrator.individual_timesteps) {
     const double gas = gas_.size() > 0 ? hydro_->timestep(gas_) : INFINITY;

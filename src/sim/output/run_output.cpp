@@ -88,7 +88,12 @@ std::string CheckpointRef::describe() const {
 }
 
 RunOutput::RunOutput(Scene& s, std::filesystem::path dir, bool resume, std::FILE* log)
-    : scene_(s), dir_(std::move(dir)), log_(log), initial_ids_(s.model->bodies().id) {
+    : scene_(s),
+      dir_(std::move(dir)),
+      log_(log),
+      writes_(s.comm->root()),
+      initial_ids_(s.model->bodies().id) {
+  if (!writes_) return;  // the other ranks gather to rank 0, which writes
   const auto path = dir_ / "timeseries.h5";
   const auto bodies = s.model->bodies();
   const double t = s.model->time();
@@ -157,7 +162,7 @@ void RunOutput::snapshot(std::uint64_t step) {
   const auto path = io::snapshot_path(dir_, next_index_);
   flush();  // first: the time series always reaches the newest checkpoint
   try {
-    io::write_snapshot(path, c);
+    if (writes_) io::write_snapshot(path, c);
   } catch (const std::exception& e) {
     write_failed(path, e);
   }
@@ -169,12 +174,15 @@ void RunOutput::checkpoint_file(std::uint64_t step) {
   const auto path = io::checkpoint_file_path(dir_, step);
   const double t = scene_.model->time();
   flush();
+  const StateSnapshot state = checkpoint_state(step);  // collective on several ranks
+  last_checkpoint_ = CheckpointRef{path, t, step};
+  if (!writes_) return;
   try {
-    io::write_checkpoint_file(path, t, step, checkpoint_state(step).view());
+    io::write_checkpoint_file(path, t, step, state.view());
   } catch (const std::exception& e) {
+    last_checkpoint_.reset();
     write_failed(path, e);
   }
-  last_checkpoint_ = CheckpointRef{path, t, step};
   // Keep this one and the one before it (the list is in step order); files after it are of an
   // abandoned future (a run resumed from an earlier state).
   const auto files = io::list_checkpoint_files(dir_);
@@ -187,13 +195,13 @@ void RunOutput::checkpoint_file(std::uint64_t step) {
 void RunOutput::row(std::uint64_t step) {
   const Conserved d = scene_.model->diagnostics();
   if (!std::isfinite(d.total())) fail(step, "non-finite energy (the run has diverged)");
-  try {
-    series_->append(d);
-    if (!initial_ids_.empty())
-      series_->append(orbits_row(d.time, scene_.model->bodies(), initial_ids_));
-  } catch (const std::exception& e) {
-    write_failed(dir_ / "timeseries.h5", e);
-  }
+  if (series_) try {
+      series_->append(d);
+      if (!initial_ids_.empty())
+        series_->append(orbits_row(d.time, scene_.model->bodies(), initial_ids_));
+    } catch (const std::exception& e) {
+      write_failed(dir_ / "timeseries.h5", e);
+    }
   energy(step, d.total());
 }
 
@@ -228,7 +236,8 @@ void RunOutput::fail(std::uint64_t step, const std::string& what) {
   const auto path = dir_ / "failed_state.h5";
   std::string saved;
   try {
-    io::write_snapshot(path, content_of(scene_, step, next_index_, particles));
+    const io::SnapshotContent c = content_of(scene_, step, next_index_, particles);
+    if (writes_) io::write_snapshot(path, c);
     saved = "the failed state is in " + path.string();
   } catch (const std::exception& e) {
     saved = std::string("the failed state could not be written: ") + e.what();
@@ -246,6 +255,7 @@ void RunOutput::write_failed(const std::filesystem::path& file, const std::excep
 }
 
 void RunOutput::flush() {
+  if (!series_) return;
   try {
     series_->flush();
   } catch (const std::exception& e) {

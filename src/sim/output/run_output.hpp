@@ -61,6 +61,7 @@ class RunOutput {
   Scene& scene_;
   std::filesystem::path dir_;
   std::FILE* log_;
+  bool writes_;  // rank 0 (every output is gathered there)
   std::vector<std::uint64_t> initial_ids_;
   std::unique_ptr<io::TimeseriesWriter> series_;
   bool fresh_series_ = false;

@@ -72,8 +72,9 @@ void HydroImpl<K, Dim>::sort_into_tree_order(GasState& s) {
   auto t = timers_.scope("tree");
   const std::size_t n = s.size();
   if (s.active.size() != n) s.active.assign(n, 1);
-  const bool all_active =
-      std::all_of(s.active.begin(), s.active.end(), [](std::uint8_t a) { return a != 0; });
+  // Ghosts (copies from other ranks, sph/gas_state.hpp) are never active and do not count.
+  bool all_active = true;
+  for (std::size_t i = 0; i < n && all_active; ++i) all_active = s.active[i] || s.is_ghost(i);
   if (all_active) {
     tree_.build(s.x.data(), s.y.data(), s.z.data(), n, box_);
     s.permute(tree_.order());

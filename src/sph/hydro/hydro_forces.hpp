@@ -15,6 +15,8 @@ template <class K, int Dim>
 void HydroImpl<K, Dim>::forces(GasState& s) {
   auto t = timers_.scope("forces");
   const std::size_t n = s.size();
+  // The ghosts' h arrive from their ranks after density() (unchanged on one rank).
+  if (!s.halo.empty()) tree_.update_hmax(s.h.data());
   pterm_.resize(n);
   // Limiter caps gathered in the force loop (individual time steps only).
   const bool limit = opt_.integrator.individual_timesteps && s.dt_stable.size() == n;

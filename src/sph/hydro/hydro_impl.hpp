@@ -46,6 +46,7 @@ class HydroImpl final : public Hydro {
   const PhaseTimers& timers() const override { return timers_; }
   const SphOptions& options() const override { return opt_; }
   const Box& box() const override { return box_; }
+  double support_radius() const override { return R; }
   double global_h() const override { return h_global_; }
   void set_global_h(double h) override { h_global_ = h; }
 

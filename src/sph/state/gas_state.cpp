@@ -37,6 +37,7 @@ void GasState::resize(std::size_t n) {
   if (!bin.empty()) bin.resize(n, 0);
   if (!tick_begin.empty()) tick_begin.resize(n, 0);
   if (!tick_end.empty()) tick_end.resize(n, 0);
+  if (!halo.empty()) halo.resize(n, kHaloNone);
 }
 
 namespace {
@@ -71,6 +72,7 @@ void GasState::permute(const std::vector<std::uint32_t>& order) {
   permute_array(bin, order);
   permute_array(tick_begin, order);
   permute_array(tick_end, order);
+  permute_array(halo, order);
 }
 
 GasParticles GasState::output_fields() const {

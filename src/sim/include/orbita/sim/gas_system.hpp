@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "orbita/core/comm.hpp"
 #include "orbita/core/conserved.hpp"
 #include "orbita/core/domain.hpp"
 #include "orbita/core/timer.hpp"
@@ -39,13 +40,21 @@
 namespace orbita::sim {
 
 struct AccretionLedger;
+namespace dist {
+class Distribution;
+}
 
 class GasSystem {
  public:
   // Builds the operators the physics names (then `extra` ones, in order), computes density,
   // forces and stable steps. Throws InputError for combinations the physics cannot run.
+  // On several ranks (`comm`, every rank given the same `ic`) each rank keeps and advances the
+  // particles of its part of space (distributed/distribution.hpp); gas(), save() and the
+  // per-particle counts are then this rank's, while time steps, conserved() and domain() are
+  // the whole system's (collective: every rank calls them in the same order).
   GasSystem(const GasPhysics& physics, sph::InitialConditions ic, PointMasses bodies = {},
-            std::vector<std::unique_ptr<Operator>> extra = {});
+            std::vector<std::unique_ptr<Operator>> extra = {},
+            std::shared_ptr<const par::Comm> comm = nullptr);
   ~GasSystem();
   // Operators hold references into this object.
   GasSystem(const GasSystem&) = delete;
@@ -85,7 +94,12 @@ class GasSystem {
   std::uint64_t particle_updates() const { return particle_updates_; }
   const std::vector<std::uint64_t>& bin_histogram() const { return histogram_; }
 
-  // Checkpoint: restore(save()) continues bit-identically.
+  // Null on one rank.
+  const dist::Distribution* distribution() const { return dist_.get(); }
+
+  // Checkpoint: restore(save()) continues bit-identically. On several ranks save() is this
+  // rank's part and restore() takes a whole checkpoint (with 'mpi_counts' from the gather,
+  // distributed_model.cpp) and keeps this rank's particles.
   State save() const;
   // The same checkpoint as views of the particle arrays (no copy), for writing.
   StateSnapshot save_snapshot() const;
@@ -121,6 +135,8 @@ class GasSystem {
   void restore_collisionless(const State& st);
 
   std::unique_ptr<sph::Hydro> hydro_;
+  std::unique_ptr<dist::Distribution> dist_;  // several ranks only
+  double dt_all_ = 0;                         // with dist_: the step, reduced over the ranks
   sph::GasState gas_;
   BodySet bodies_;
   // Owned through a pointer so that const diagnostics can refresh its Potentials (output only).

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "orbita/core/collisionless.hpp"
+#include "orbita/core/comm.hpp"
 #include "orbita/core/config.hpp"
 #include "orbita/core/conserved.hpp"
 #include "orbita/core/domain.hpp"
@@ -80,6 +81,8 @@ struct ModelContext {
   std::map<std::string, std::string> origin_parameters;
   bool has_points = false;
   std::vector<std::string> messages;
+  // The ranks the run is on (null: one); every rank builds the same set-up, then keeps its part.
+  std::shared_ptr<const par::Comm> comm;
 };
 
 // Builds the model a scene describes (reads its keys; unknown keys are caught by Config::finish):
@@ -90,6 +93,8 @@ std::unique_ptr<Model> make_nbody_model(Section root);
 // The gas driver a gas scene describes, and the Model around one. Without a context a file
 // setup's path is relative to the working directory.
 std::unique_ptr<GasSystem> make_gas_system(Section root, ModelContext* ctx = nullptr);
+// On several ranks (sys->distribution()) the Model gathers: outputs and checkpoints to rank 0,
+// diagnostics and counts over every rank (distributed/distributed_model.cpp).
 std::unique_ptr<Model> make_gas_model(std::unique_ptr<GasSystem> sys);
 
 }  // namespace orbita::sim

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "orbita/core/comm.hpp"
 #include "orbita/core/config.hpp"
 #include "orbita/core/errors.hpp"
 #include "orbita/core/units.hpp"
@@ -44,11 +45,16 @@ struct Scene {
   std::unique_ptr<Model> model;
   std::vector<std::string>
       notes;  // what loading assumed (a file setup's units, ...): logged by run
+  // The ranks it runs on (one unless `orbita run` was started by mpirun): rank 0 writes.
+  std::shared_ptr<const par::Comm> comm = par::serial_comm();
 };
 
 // Reads the scene, applies the overrides ("key=value"), builds the model and checks that no key
 // is unknown. Throws InputError (ConfigError, FileError) for bad input.
-Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides);
+// On several ranks (`comm`) every rank loads the scene and builds the same set-up, then keeps its
+// part (gas_system.hpp).
+Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides,
+                 std::shared_ptr<const par::Comm> comm = nullptr);
 
 struct RunControl {
   std::filesystem::path out_override;  // --out

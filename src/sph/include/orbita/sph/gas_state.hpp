@@ -46,6 +46,15 @@ struct GasState {
   // current step running from tick_begin to tick_end. Meaningless between Integrator::step calls.
   std::vector<std::uint8_t> bin;
   std::vector<std::uint64_t> tick_begin, tick_end;
+  // Optional, runs on several ranks only (sim/distributed/halo.hpp), between a halo's arrival and
+  // its removal within one evaluation: kHaloGhost | k for the k-th copy received from another
+  // rank (a ghost: never active, read as a neighbour only), k < kHaloGhost for an own particle
+  // that is the k-th one sent, kHaloNone for the rest. Empty otherwise.
+  static constexpr std::uint32_t kHaloGhost = 0x80000000u, kHaloNone = 0xFFFFFFFFu;
+  std::vector<std::uint32_t> halo;
+  bool is_ghost(std::size_t i) const {
+    return !halo.empty() && halo[i] != kHaloNone && (halo[i] & kHaloGhost) != 0;
+  }
 
   std::size_t size() const { return m.size(); }
   // Resizes every array in use (the optional ones only when not empty); new elements are 0, and

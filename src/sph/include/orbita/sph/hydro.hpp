@@ -52,6 +52,8 @@ class Hydro {
   virtual const PhaseTimers& timers() const = 0;
   virtual const SphOptions& options() const = 0;
   virtual const Box& box() const = 0;
+  // The kernel's support in units of h (2 for the cubic spline).
+  virtual double support_radius() const = 0;
   // Global-h mode: the current common smoothing length.
   virtual double global_h() const = 0;
   virtual void set_global_h(double h) = 0;

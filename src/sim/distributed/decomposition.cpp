@@ -1,0 +1,67 @@
+// Morton frame, key buckets and the ranks' ranges (decomposition.hpp).
+#include "decomposition.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace orbita::sim::dist {
+
+namespace {
+constexpr int kBucketBits = 16;
+}
+
+MortonFrame morton_frame(const sph::GasState& s, const sph::Box& box, int dim,
+                         const par::Comm& comm, bool replicated) {
+  MortonFrame f;
+  f.dim = dim;
+  const std::vector<double>* x[3] = {&s.x, &s.y, &s.z};
+  double ext[6];  // -lo, hi per axis: one max reduction
+  for (int a = 0; a < 3; ++a) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (!s.is_ghost(i)) lo = std::min(lo, (*x[a])[i]), hi = std::max(hi, (*x[a])[i]);
+    ext[2 * a] = -lo, ext[2 * a + 1] = hi;
+  }
+  if (!replicated) comm.max(ext);
+  for (int a = 0; a < 3; ++a) {
+    if (box.periodic[a]) {
+      f.lo[a] = box.lo[a], f.span[a] = box.length(a);
+      continue;
+    }
+    const double lo = -ext[2 * a], hi = ext[2 * a + 1];
+    f.lo[a] = std::isfinite(lo) ? lo : 0.0;
+    const double span = std::isfinite(hi - lo) ? hi - lo : 0.0;
+    // A little wider than the extent, so that the highest particle has a cell below the top.
+    f.span[a] = span > 0 ? span * (1 + 1e-9) : 1.0;
+  }
+  return f;
+}
+
+std::vector<int> owners(const sph::GasState& s, const MortonFrame& f, const par::Comm& comm,
+                        bool replicated) {
+  const std::size_t nb = std::size_t{1} << kBucketBits;
+  const int shift = f.total_bits() - kBucketBits;
+  std::vector<std::uint32_t> bucket(s.size());
+  std::vector<double> count(nb, 0.0);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    bucket[i] = static_cast<std::uint32_t>(f.key(s.x[i], s.y[i], s.z[i]) >> shift);
+    count[bucket[i]] += 1;
+  }
+  if (!replicated) comm.sum_exact(count);
+  double total = 0;
+  for (double c : count) total += c;
+  // Bucket b goes to the rank whose share holds its middle particle.
+  const int p = comm.size();
+  std::vector<int> rank_of(nb, 0);
+  double before = 0;
+  for (std::size_t b = 0; b < nb; ++b) {
+    const double mid = before + 0.5 * count[b];
+    rank_of[b] = total > 0 ? std::min(p - 1, static_cast<int>(p * mid / total)) : 0;
+    before += count[b];
+  }
+  std::vector<int> owner(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) owner[i] = rank_of[bucket[i]];
+  return owner;
+}
+
+}  // namespace orbita::sim::dist

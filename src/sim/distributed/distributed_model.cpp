@@ -1,0 +1,104 @@
+// The gathering Model of a distributed gas driver (distributed_model.hpp).
+#include "distributed_model.hpp"
+
+#include <cstring>
+
+#include "distribution.hpp"
+#include "orbita/sim/gas_system.hpp"
+
+namespace orbita::sim {
+
+namespace {
+
+constexpr std::size_t kFields = 15;  // id bits and the 14 output fields of GasParticles
+
+class DistributedGasModel final : public Model {
+ public:
+  explicit DistributedGasModel(std::unique_ptr<GasSystem> sys)
+      : sys_(std::move(sys)), comm_(sys_->distribution()->comm()) {}
+
+  double time() const override { return sys_->time(); }
+  double dt() const override { return sys_->next_dt(); }
+  void step(double t_max) override { sys_->step(t_max); }
+  GasParticles gas() const override;
+  PointMasses bodies() const override { return sys_->bodies(); }
+  std::optional<Fault> find_fault() const override {
+    auto f = sim::find_fault(gas_fields_of(sys_->gas()), sys_->bodies());
+    if (!comm_.any(f.has_value())) return std::nullopt;
+    if (f) return f;
+    Fault other;
+    other.field = "state (on another MPI rank)";
+    other.value = NAN;
+    return other;
+  }
+  Domain domain() const override { return sys_->domain(); }
+  Conserved diagnostics() const override { return sys_->conserved(); }
+  std::vector<std::string> take_messages() override { return sys_->take_messages(); }
+  const PhaseTimers& timers() const override { return sys_->timers(); }
+  std::uint64_t particle_steps() const override { return comm_.sum(sys_->particle_updates()); }
+  std::size_t particle_count() const override { return comm_.sum(sys_->gas().size()); }
+  State save() const override { return save_snapshot().owned; }
+  StateSnapshot save_snapshot() const override;
+  void restore(const State& s) override { sys_->restore(s); }
+
+ private:
+  std::unique_ptr<GasSystem> sys_;
+  const par::Comm& comm_;
+};
+
+GasParticles DistributedGasModel::gas() const {
+  const sph::GasState& s = sys_->gas();
+  std::vector<double> mine;
+  mine.reserve(s.size() * kFields);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    double id;
+    std::memcpy(&id, &s.id[i], sizeof id);
+    const double row[kFields] = {id,      s.x[i],  s.y[i],   s.z[i],  s.vx[i],
+                                 s.vy[i], s.vz[i], s.ax[i],  s.ay[i], s.az[i],
+                                 s.m[i],  s.h[i],  s.rho[i], s.P[i],  s.u[i]};
+    mine.insert(mine.end(), row, row + kFields);
+  }
+  std::vector<double> all;
+  std::vector<int> counts;
+  comm_.gather(mine, all, counts);
+  GasParticles g;
+  const std::size_t n = all.size() / kFields;
+  g.resize(n);
+  std::vector<double>* f[14] = {&g.x,  &g.y,  &g.z, &g.vx, &g.vy,  &g.vz, &g.ax,
+                                &g.ay, &g.az, &g.m, &g.h,  &g.rho, &g.P,  &g.u};
+  for (std::size_t k = 0; k < n; ++k) {
+    const double* r = &all[k * kFields];
+    std::memcpy(&g.id[k], &r[0], sizeof r[0]);
+    for (std::size_t c = 0; c < 14; ++c) (*f[c])[k] = r[1 + c];
+  }
+  return g;
+}
+
+// Every rank's particle arrays concatenated in rank order on rank 0 (the other entries are the
+// same on every rank: rank 0's), with the particles per rank as 'mpi_counts'.
+StateSnapshot DistributedGasModel::save_snapshot() const {
+  const State local = sys_->save();
+  StateSnapshot out;
+  std::vector<double> all;
+  std::vector<int> counts;
+  for (const auto& [key, values] : local) {
+    if (key.rfind("sph_", 0) != 0) {
+      if (comm_.root()) out.owned[key] = values;
+      continue;
+    }
+    comm_.gather(values, all, counts);
+    if (comm_.root()) out.owned[key] = std::move(all);
+  }
+  double n = static_cast<double>(sys_->gas().size());
+  comm_.gather(std::span<const double>(&n, 1), all, counts);
+  if (comm_.root()) out.owned["mpi_counts"] = std::move(all);
+  return out;
+}
+
+}  // namespace
+
+std::unique_ptr<Model> make_distributed_gas_model(std::unique_ptr<GasSystem> sys) {
+  return std::make_unique<DistributedGasModel>(std::move(sys));
+}
+
+}  // namespace orbita::sim

@@ -1,0 +1,113 @@
+// The distributed evaluation (distribution.hpp).
+#include "distribution.hpp"
+
+#include <string>
+
+#include "decomposition.hpp"
+#include "orbita/core/errors.hpp"
+#include "particle_rows.hpp"
+
+namespace orbita::sim::dist {
+
+namespace {
+constexpr double kHaloFactor = 1.2;  // h headroom of a halo (halo.hpp), x1.5 per widening
+constexpr int kMaxRounds = 6;
+}  // namespace
+
+void check_distributable(const GasPhysics& p, std::size_t n_bodies, std::size_t n_collisionless) {
+  auto refuse = [](const std::string& what) {
+    throw InputError(what +
+                     " cannot run on several MPI ranks yet: run it on one rank (without "
+                     "mpirun)");
+  };
+  if (p.gravity && p.gravity->enabled) refuse("self-gravity ([gravity] enabled = true)");
+  if (n_bodies > 0 || p.gravity) refuse("point masses ([[bodies]], [gravity])");
+  if (p.sinks) refuse("sinks ([sinks])");
+  if (n_collisionless > 0) refuse("collisionless particles (dark matter, stars)");
+  if (p.sph.integrator.individual_timesteps)
+    refuse("individual time steps ([integrator] individual_timesteps = true)");
+  if (p.sph.h_mode == sph::HMode::global) refuse("the global smoothing length ([sph] h_mode)");
+}
+
+Distribution::Distribution(std::shared_ptr<const par::Comm> comm, const sph::Box& box, int dim)
+    : comm_(std::move(comm)), box_(box), dim_(dim) {}
+
+void Distribution::keep_share(sph::GasState& s) const {
+  const MortonFrame f = morton_frame(s, box_, dim_, *comm_, true);
+  const std::vector<int> owner = owners(s, f, *comm_, true);
+  std::vector<std::uint8_t> keep(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) keep[i] = owner[i] == comm_->rank() ? 1 : 0;
+  compact(s, keep);
+}
+
+void Distribution::keep_restored_share(sph::GasState& s, const std::vector<double>& counts) const {
+  if (counts.size() != static_cast<std::size_t>(comm_->size())) return keep_share(s);
+  std::size_t begin = 0, total = 0;
+  for (std::size_t r = 0; r < counts.size(); ++r) {
+    if (static_cast<int>(r) == comm_->rank()) begin = total;
+    total += static_cast<std::size_t>(counts[r]);
+  }
+  if (total != s.size()) throw InputError("checkpoint 'mpi_counts' does not sum to its particles");
+  const std::size_t mine =
+      static_cast<std::size_t>(counts[static_cast<std::size_t>(comm_->rank())]);
+  std::vector<std::uint8_t> keep(s.size(), 0);
+  for (std::size_t i = begin; i < begin + mine; ++i) keep[i] = 1;
+  compact(s, keep);
+}
+
+void Distribution::migrate(sph::GasState& s) {
+  const MortonFrame f = morton_frame(s, box_, dim_, *comm_, false);
+  const std::vector<int> owner = owners(s, f, *comm_, false);
+  const int me = comm_->rank();
+  std::vector<std::vector<double>> send(static_cast<std::size_t>(comm_->size())), recv;
+  std::vector<std::uint8_t> keep(s.size(), 1);
+  stats_.migrated = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (owner[i] == me) continue;
+    keep[i] = 0;
+    append_row(s, i, send[static_cast<std::size_t>(owner[i])]);
+    ++stats_.migrated;
+  }
+  for (const auto& m : send) stats_.doubles_sent += m.size();
+  compact(s, keep);
+  comm_->exchange(send, recv);
+  for (const auto& rows : recv) append_particles(s, rows);
+}
+
+void Distribution::density_and_forces(sph::GasState& s, sph::Hydro& hydro) {
+  stats_ = {};
+  {
+    auto t = hydro.timers().scope("migrate");
+    migrate(s);
+  }
+  const MortonFrame f = morton_frame(s, box_, dim_, *comm_, false);
+  double factor = kHaloFactor;
+  for (int round = 1;; ++round) {
+    s.active.assign(s.size(), 1);
+    {
+      auto t = hydro.timers().scope("halo");
+      halo_.attach(s, *comm_, box_, f, hydro.support_radius(), factor);
+    }
+    hydro.density(s);
+    stats_.halo_rounds = round;
+    auto t = hydro.timers().scope("halo");
+    if (halo_.covers(s, *comm_)) break;
+    if (round == kMaxRounds)
+      throw RunError("the SPH halo did not cover the smoothing lengths after " +
+                     std::to_string(round) + " widenings");
+    halo_.detach(s);
+    factor *= 1.5;
+  }
+  {
+    auto t = hydro.timers().scope("halo");
+    halo_.refresh(s, *comm_);
+  }
+  hydro.forces(s);
+  stats_.ghosts = halo_.ghosts();
+  stats_.copies_sent = halo_.copies_sent();
+  stats_.doubles_sent += halo_.copies_sent() * (row_length(s) + 6);
+  halo_.detach(s);
+  s.active.assign(s.size(), 1);
+}
+
+}  // namespace orbita::sim::dist

@@ -1,0 +1,57 @@
+#pragma once
+// The gas driver on several ranks (gas_system.hpp): each rank owns the particles of its range of
+// Morton keys (decomposition.hpp) and evaluates them with a halo of the others' (halo.hpp).
+// Particles migrate to their new owner at every evaluation. Point masses, self-gravity,
+// collisionless particles, sinks, individual time steps and the global h are not distributed
+// yet: check_distributable() refuses them by name.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "halo.hpp"
+#include "orbita/core/comm.hpp"
+#include "orbita/sim/gas_physics.hpp"
+#include "orbita/sph/hydro.hpp"
+
+namespace orbita::sim::dist {
+
+// Throws InputError naming the first physics the distributed driver does not support.
+void check_distributable(const GasPhysics& p, std::size_t n_bodies, std::size_t n_collisionless);
+
+// What the last evaluation exchanged (this rank's figures).
+struct ExchangeStats {
+  std::uint64_t migrated = 0;     // own particles sent to another rank
+  std::uint64_t ghosts = 0;       // copies received
+  std::uint64_t copies_sent = 0;  // copies sent, summed over destinations
+  std::uint64_t doubles_sent = 0;
+  int halo_rounds = 0;  // attach + density passes (1 unless a halo had to widen)
+};
+
+class Distribution {
+ public:
+  Distribution(std::shared_ptr<const par::Comm> comm, const sph::Box& box, int dim);
+  const par::Comm& comm() const { return *comm_; }
+
+  // s holds every particle, the same on every rank (a set-up's): keeps this rank's.
+  void keep_share(sph::GasState& s) const;
+  // s holds a whole checkpoint's particles: keeps the block written by this rank when the
+  // checkpoint was written by as many ranks (`counts`, per rank; so that the run continues bit
+  // for bit), else this rank's share of the decomposition.
+  void keep_restored_share(sph::GasState& s, const std::vector<double>& counts) const;
+  // Density and forces of the own particles: migration to the owners, the halo (widened until
+  // it covers every kernel support), the density pass, the ghosts' refresh, the forces, and the
+  // halo's removal. s ends with own particles only, in the hydro's tree order.
+  void density_and_forces(sph::GasState& s, sph::Hydro& hydro);
+  const ExchangeStats& stats() const { return stats_; }
+
+ private:
+  void migrate(sph::GasState& s);
+
+  std::shared_ptr<const par::Comm> comm_;
+  sph::Box box_;
+  int dim_;
+  Halo halo_;
+  ExchangeStats stats_;
+};
+
+}  // namespace orbita::sim::dist

@@ -1,0 +1,48 @@
+#pragma once
+// The halo of one evaluation: copies (ghosts) of other ranks' particles that this rank's
+// particles interact with, appended to the gas state and removed after the forces.
+//
+// Each rank describes where its particles are as boxes, one per occupied Morton cell of level 3
+// (8^dim cells), with a reach of `factor` R h_max of the cell (R the kernel support in h). A
+// particle is sent to another rank when its distance to one of that rank's boxes (minimum image
+// on periodic axes) is below the larger of the box's reach and its own cell's. The copy then
+// holds every neighbour a particle of the box needs while no h grows past `factor` times its
+// cell's h_max of the attach, in the density pass (|r| < R h_i) and in the forces
+// (|r| < R max(h_i, h_j)); covers() checks that after the density pass.
+#include <cstdint>
+#include <vector>
+
+#include "morton.hpp"
+#include "orbita/core/comm.hpp"
+#include "orbita/sph/box.hpp"
+#include "orbita/sph/gas_state.hpp"
+
+namespace orbita::sim::dist {
+
+class Halo {
+ public:
+  // s holds only own particles (halo empty); afterwards the ghosts follow them, inactive.
+  void attach(sph::GasState& s, const par::Comm& comm, const sph::Box& box, const MortonFrame& f,
+              double R, double factor);
+  // Collective: true on every rank when no own h outgrew its cell's reach.
+  bool covers(const sph::GasState& s, const par::Comm& comm) const;
+  // Collective: the ghosts' h, rho, Omega, P, c_s, u (and zeta, alpha when used) from their
+  // owners, after the density pass (which permutes s: halo[] finds the particles again).
+  void refresh(sph::GasState& s, const par::Comm& comm) const;
+  // Removes the ghosts; the own particles keep their order.
+  void detach(sph::GasState& s) const;
+
+  std::size_t ghosts() const { return n_ghosts_; }
+  std::size_t sent() const { return n_sent_; }  // own particles sent (once or more)
+  std::size_t copies_sent() const;              // summed over destinations
+
+ private:
+  MortonFrame frame_;
+  double factor_ = 1;
+  std::vector<double> cell_hmax_;                      // per level-3 cell, at attach
+  std::vector<std::vector<std::uint32_t>> send_list_;  // per rank: sent-table indices, in order
+  std::vector<std::size_t> recv_begin_;                // per rank: its first ghost's number
+  std::size_t n_ghosts_ = 0, n_sent_ = 0;
+};
+
+}  // namespace orbita::sim::dist

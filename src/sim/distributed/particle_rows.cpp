@@ -1,0 +1,69 @@
+// Packing gas particles into rows of doubles and back (particle_rows.hpp).
+#include "particle_rows.hpp"
+
+#include <cstring>
+
+#include "orbita/core/errors.hpp"
+
+namespace orbita::sim::dist {
+
+namespace {
+
+double id_bits(std::uint64_t id) {
+  double d;
+  std::memcpy(&d, &id, sizeof d);
+  return d;
+}
+
+std::uint64_t id_of(double d) {
+  std::uint64_t id;
+  std::memcpy(&id, &d, sizeof id);
+  return id;
+}
+
+}  // namespace
+
+std::size_t row_length(const sph::GasState& s) {
+  return 1 + s.named_arrays().size();
+}
+
+void append_row(const sph::GasState& s, std::size_t i, std::vector<double>& out) {
+  out.push_back(id_bits(s.id[i]));
+  for (const auto& [name, a] : s.named_arrays()) out.push_back((*a)[i]);
+}
+
+void append_particles(sph::GasState& s, const std::vector<double>& rows) {
+  const std::size_t len = row_length(s), n0 = s.size();
+  if (rows.size() % len) throw RunError("a message of gas particles has a partial row");
+  const std::size_t add = rows.size() / len;
+  s.resize(n0 + add);
+  auto arrays = s.named_arrays();
+  for (std::size_t k = 0; k < add; ++k) {
+    const double* r = &rows[k * len];
+    s.id[n0 + k] = id_of(r[0]);
+    for (std::size_t f = 0; f < arrays.size(); ++f) (*arrays[f].second)[n0 + k] = r[1 + f];
+  }
+}
+
+namespace {
+template <class T>
+void compact_array(std::vector<T>& a, const std::vector<std::uint8_t>& keep) {
+  if (a.size() != keep.size()) return;
+  std::size_t w = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (keep[i]) a[w++] = a[i];
+  a.resize(w);
+}
+}  // namespace
+
+void compact(sph::GasState& s, const std::vector<std::uint8_t>& keep) {
+  for (auto& [name, a] : s.named_arrays()) compact_array(*a, keep);
+  compact_array(s.id, keep);
+  compact_array(s.active, keep);
+  compact_array(s.bin, keep);
+  compact_array(s.tick_begin, keep);
+  compact_array(s.tick_end, keep);
+  compact_array(s.halo, keep);
+}
+
+}  // namespace orbita::sim::dist

@@ -1,0 +1,18 @@
+#pragma once
+// Gas particles as rows of doubles for messages between ranks: the id's bits, then every double
+// array in use (GasState::named_arrays, the same list on every rank of a run).
+#include <cstddef>
+#include <vector>
+
+#include "orbita/sph/gas_state.hpp"
+
+namespace orbita::sim::dist {
+
+std::size_t row_length(const sph::GasState& s);
+void append_row(const sph::GasState& s, std::size_t i, std::vector<double>& out);
+// Appends the rows of `rows` (whole rows of row_length(s)) as new particles of s.
+void append_particles(sph::GasState& s, const std::vector<double>& rows);
+// Removes the particles with keep[i] == 0, the others keeping their order.
+void compact(sph::GasState& s, const std::vector<std::uint8_t>& keep);
+
+}  // namespace orbita::sim::dist
