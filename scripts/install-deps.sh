@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev
   libtoml11-dev libcli11-dev libfmt-dev
   ffmpeg python3-h5py python3-numpy
+  libopenmpi-dev openmpi-bin
   clang-format-14
 )
 

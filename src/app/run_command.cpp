@@ -53,12 +53,14 @@ int run_command(const RunArgs& a, std::shared_ptr<const par::Comm> comm) {
   control.resume = a.resume;
   control.stop = a.stop;
   const sim::RunSummary s = sim::run(scene, control);
+  const std::string exchange = scene.model->exchange_summary();  // collective
   if (!scene.comm->root()) return 0;
   fmt::print(stderr, "orbita: {} steps to t = {:.6g} ({:.6g} {}) in {:.2f} s; {} snapshots\n",
              s.steps, s.time, scene.units.display_time(s.time), scene.units.display_time_label,
              s.wall_seconds, s.snapshots);
   fmt::print(stderr, "orbita: max |dE/E0| = {:.3e} over the time series\n", s.energy_error);
   print_cost(s, resident0, ranks);
+  if (!exchange.empty()) fmt::print(stderr, "orbita: {}\n", exchange);
   for (const auto& [name, secs] : scene.model->timers().phases())
     fmt::print(stderr, "orbita:   {:<16} {:8.3f} s\n", name, secs);
   fmt::print("{}\n", (s.out_dir / "timeseries.h5").string());

@@ -12,3 +12,11 @@ ranks 2 "$scene" "${args[@]}" --out "$work/r2again"
 compare "$work/r1/snapshot_0001.h5" "$work/r2/snapshot_0001.h5" --tol 1e-12
 compare "$work/r1/snapshot_0001.h5" "$work/r3/snapshot_0001.h5" --tol 1e-12
 compare "$work/r2/snapshot_0001.h5" "$work/r2again/snapshot_0001.h5" --exact
+# 2D, periodic, quintic kernel, Cullen-Dehnen switch, shear flows at +-0.5 carrying particles
+# across rank borders (tens migrate per step): 1 against 3 ranks within 1e-10 (measured 3e-11 in
+# the accelerations, which are small differences of pressure terms; positions, density and h
+# agree to 1e-14).
+kh="$src/scenes/kelvin_helmholtz.toml"
+ranks 1 "$kh" "${args[@]}" --out "$work/kh1"
+ranks 3 "$kh" "${args[@]}" --out "$work/kh3"
+compare "$work/kh1/snapshot_0001.h5" "$work/kh3/snapshot_0001.h5" --tol 1e-10

@@ -1,6 +1,9 @@
 // The gathering Model of a distributed gas driver (distributed_model.hpp).
 #include "distributed_model.hpp"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cstring>
 
 #include "distribution.hpp"
@@ -37,6 +40,7 @@ class DistributedGasModel final : public Model {
   const PhaseTimers& timers() const override { return sys_->timers(); }
   std::uint64_t particle_steps() const override { return comm_.sum(sys_->particle_updates()); }
   std::size_t particle_count() const override { return comm_.sum(sys_->gas().size()); }
+  std::string exchange_summary() const override;
   State save() const override { return save_snapshot().owned; }
   StateSnapshot save_snapshot() const override;
   void restore(const State& s) override { sys_->restore(s); }
@@ -93,6 +97,22 @@ StateSnapshot DistributedGasModel::save_snapshot() const {
   comm_.gather(std::span<const double>(&n, 1), all, counts);
   if (comm_.root()) out.owned["mpi_counts"] = std::move(all);
   return out;
+}
+
+// Summed over the ranks: the halo fraction (ghosts per own particle), the volume sent and the
+// particles that changed rank in the last evaluation.
+std::string DistributedGasModel::exchange_summary() const {
+  const dist::ExchangeStats& st = sys_->distribution()->stats();
+  double v[5] = {static_cast<double>(sys_->gas().size()), static_cast<double>(st.ghosts),
+                 static_cast<double>(st.doubles_sent), static_cast<double>(st.migrated),
+                 static_cast<double>(st.halo_rounds)};
+  comm_.sum_exact(std::span<double>(v, 4));
+  v[4] = comm_.max(v[4]);
+  return fmt::format(
+      "last step on {} ranks: {:.0f} ghosts for {:.0f} particles (halo fraction {:.3f}), "
+      "{:.3g} MB sent ({:.0f} B per particle), {:.0f} particles migrated, {:.0f} halo pass(es)",
+      comm_.size(), v[1], v[0], v[1] / std::max(v[0], 1.0), v[2] * 8 / 1e6,
+      v[2] * 8 / std::max(v[0], 1.0), v[3], v[4]);
 }
 
 }  // namespace

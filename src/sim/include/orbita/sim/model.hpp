@@ -55,6 +55,9 @@ class Model {
   // Particle updates so far: the particles advanced, summed over steps (with individual time
   // steps, the active ones of each substep), for the run's particle-steps per second.
   virtual std::uint64_t particle_steps() const = 0;
+  // On several ranks, what the last step exchanged between them (one line; collective: every
+  // rank calls it); empty on one rank.
+  virtual std::string exchange_summary() const { return {}; }
   // Particles of every kind (gas, collisionless, point masses) now.
   virtual std::size_t particle_count() const { return bodies().size(); }
 

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Strong scaling of the distributed gas driver (docs/scaling.md): Sedov at N^3 particles for
+# STEPS steps, on 1 rank x 1 thread, 1 rank x 2 threads and 2 ranks x 1 thread, then the
+# exchange volumes on 2, 4 and 8 ranks (oversubscribed: volumes, not times). Prints each run's
+# particle-steps per second (orbita's own cost line, steps only, outputs included) and the
+# efficiency rate(2 ranks) / (2 rate(1 rank x 1 thread)). Time it on an otherwise idle machine.
+# Usage: bench/mpi/strong_scaling.sh [ORBITA] [N] [STEPS]     (defaults build/orbita 64 5)
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+orbita="${1:-$root/build/orbita}"
+n="${2:-64}"
+steps="${3:-5}"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+args=("$root/scenes/sedov.toml" --set "setup.n_particles=$((n * n * n))"
+  --set "run.max_steps=$steps" --set output.snapshot_every=1 --set output.checkpoint=false)
+mpi=(mpirun --allow-run-as-root --oversubscribe --bind-to none)
+rate() { sed -n 's/^orbita: \([0-9.e+]*\) particle-steps per second.*/\1/p' "$1"; }
+run() {  # label ranks threads
+  local log="$work/$1.log"
+  if [ "$2" -eq 1 ]; then
+    OMP_NUM_THREADS="$3" "$orbita" run "${args[@]}" --out "$work/$1" > "$log" 2>&1
+  else
+    "${mpi[@]}" -np "$2" -x OMP_NUM_THREADS="$3" "$orbita" run "${args[@]}" --out "$work/$1" \
+      > "$log" 2>&1
+  fi
+  printf '%-22s %10s particle-steps/s   %s\n' "$1" "$(rate "$log")" \
+    "$(grep -o 'halo fraction [0-9.]*' "$log" || true)"
+}
+echo "Sedov ${n}^3 = $((n * n * n)) particles, $steps steps"
+run 1rank_x_1thread 1 1
+run 1rank_x_2threads 1 2
+run 2ranks_x_1thread 2 1
+r11="$(rate "$work/1rank_x_1thread.log")"
+r12="$(rate "$work/1rank_x_2threads.log")"
+r21="$(rate "$work/2ranks_x_1thread.log")"
+awk -v a="$r11" -v b="$r12" -v c="$r21" 'BEGIN {
+  printf "strong-scaling efficiency, 2 ranks vs 1 (1 thread each): %.3f\n", c / (2 * a)
+  printf "2 ranks x 1 thread vs 1 rank x 2 threads: %.3f of its rate\n", c / b }'
+echo "exchange volumes (oversubscribed), last step:"
+for p in 2 4 8; do
+  "${mpi[@]}" -np "$p" -x OMP_NUM_THREADS=1 "$orbita" run "${args[@]}" --set run.max_steps=2 \
+    --out "$work/v$p" > "$work/v$p.log" 2>&1
+  grep "last step on" "$work/v$p.log" | sed 's/^orbita: /  /'
+done
