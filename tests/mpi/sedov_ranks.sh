@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Sedov (32^3, adaptive h, global steps) for 20 steps on 1, 2 and 3 ranks: the same particles,
-# ids and mass exactly, every field within 1e-12 relative (measured: ~5e-15, the round-off of
-# summing each density and force over neighbours in another order), and two runs on 2 ranks bit
-# for bit the same.
+# Sedov (32^3, adaptive h) on 1, 2 and 3 ranks, global steps (20 steps) and individual steps (to
+# t = 0.01: one block of 30 substeps): the same particles, ids and mass exactly, every field
+# within 1e-12 relative (measured: ~5e-15 and ~2e-14, the round-off of summing each density and
+# force over neighbours in another order), and two runs on 2 ranks bit for bit the same.
 # Usage: sedov_ranks.sh ORBITA SOURCE_DIR WORK_DIR
 source "$(dirname "$0")/common.sh"
 scene="$src/scenes/sedov.toml"
@@ -12,6 +12,10 @@ ranks 2 "$scene" "${args[@]}" --out "$work/r2again"
 compare "$work/r1/snapshot_0001.h5" "$work/r2/snapshot_0001.h5" --tol 1e-12
 compare "$work/r1/snapshot_0001.h5" "$work/r3/snapshot_0001.h5" --tol 1e-12
 compare "$work/r2/snapshot_0001.h5" "$work/r2again/snapshot_0001.h5" --exact
+ind=(--set integrator.individual_timesteps=true --set run.t_end=0.01 --set output.snapshot_every=1)
+for n in 1 2 3; do ranks "$n" "$scene" "${ind[@]}" --out "$work/ind$n"; done
+compare "$work/ind1/snapshot_0001.h5" "$work/ind2/snapshot_0001.h5" --tol 1e-12
+compare "$work/ind1/snapshot_0001.h5" "$work/ind3/snapshot_0001.h5" --tol 1e-12
 # 2D, periodic, quintic kernel, Cullen-Dehnen switch, shear flows at +-0.5 carrying particles
 # across rank borders (tens migrate per step): 1 against 3 ranks within 1e-10 (measured 3e-11 in
 # the accelerations, which are small differences of pressure terms; positions, density and h

@@ -20,17 +20,15 @@ void check_distributable(const GasPhysics& p, std::size_t n_bodies, std::size_t 
                      " cannot run on several MPI ranks yet: run it on one rank (without "
                      "mpirun)");
   };
-  if (p.gravity && p.gravity->enabled) refuse("self-gravity ([gravity] enabled = true)");
-  if (n_bodies > 0 || p.gravity) refuse("point masses ([[bodies]], [gravity])");
+  if (n_bodies > 0) refuse("point masses ([[bodies]])");
   if (p.sinks) refuse("sinks ([sinks])");
   if (n_collisionless > 0) refuse("collisionless particles (dark matter, stars)");
-  if (p.sph.integrator.individual_timesteps)
-    refuse("individual time steps ([integrator] individual_timesteps = true)");
   if (p.sph.h_mode == sph::HMode::global) refuse("the global smoothing length ([sph] h_mode)");
 }
 
-Distribution::Distribution(std::shared_ptr<const par::Comm> comm, const sph::Box& box, int dim)
-    : comm_(std::move(comm)), box_(box), dim_(dim) {}
+Distribution::Distribution(std::shared_ptr<const par::Comm> comm, const sph::Box& box, int dim,
+                           bool clocks)
+    : comm_(std::move(comm)), box_(box), dim_(dim), clocks_(clocks) {}
 
 void Distribution::keep_share(sph::GasState& s) const {
   const MortonFrame f = morton_frame(s, box_, dim_, *comm_, true);
@@ -65,13 +63,13 @@ void Distribution::migrate(sph::GasState& s) {
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (owner[i] == me) continue;
     keep[i] = 0;
-    append_row(s, i, send[static_cast<std::size_t>(owner[i])]);
+    append_row(s, i, clocks_, send[static_cast<std::size_t>(owner[i])]);
     ++stats_.migrated;
   }
   for (const auto& m : send) stats_.doubles_sent += m.size();
   compact(s, keep);
   comm_->exchange(send, recv);
-  for (const auto& rows : recv) append_particles(s, rows);
+  for (const auto& rows : recv) append_particles(s, rows, clocks_);
 }
 
 void Distribution::density_and_forces(sph::GasState& s, sph::Hydro& hydro) {
@@ -83,7 +81,6 @@ void Distribution::density_and_forces(sph::GasState& s, sph::Hydro& hydro) {
   const MortonFrame f = morton_frame(s, box_, dim_, *comm_, false);
   double factor = kHaloFactor;
   for (int round = 1;; ++round) {
-    s.active.assign(s.size(), 1);
     {
       auto t = hydro.timers().scope("halo");
       halo_.attach(s, *comm_, box_, f, hydro.support_radius(), factor);
@@ -105,9 +102,27 @@ void Distribution::density_and_forces(sph::GasState& s, sph::Hydro& hydro) {
   hydro.forces(s);
   stats_.ghosts = halo_.ghosts();
   stats_.copies_sent = halo_.copies_sent();
-  stats_.doubles_sent += halo_.copies_sent() * (row_length(s) + 6);
-  halo_.detach(s);
-  s.active.assign(s.size(), 1);
+  stats_.doubles_sent += halo_.copies_sent() * (row_length(s, false) + 6);
+  auto t = hydro.timers().scope("halo");
+  caps_.clear();
+  if (hydro.limiter_caps().size() == s.size()) {
+    caps_ = hydro.limiter_caps();
+    halo_.return_min(s, *comm_, caps_);
+    halo_.detach(s, &caps_);
+  } else {
+    halo_.detach(s);
+  }
+}
+
+void Distribution::limiter_pass(sph::GasState& s, sph::Hydro& hydro, double factor,
+                                std::vector<double>& cap) {
+  auto t = hydro.timers().scope("limiter");
+  const MortonFrame f = morton_frame(s, box_, dim_, *comm_, false);
+  halo_.attach(s, *comm_, box_, f, hydro.support_radius(), kHaloFactor);
+  hydro.index(s);
+  hydro.limit_timesteps(s, factor, cap);
+  halo_.return_min(s, *comm_, cap);
+  halo_.detach(s, &cap);
 }
 
 }  // namespace orbita::sim::dist

@@ -1,9 +1,11 @@
 #pragma once
 // The gas driver on several ranks (gas_system.hpp): each rank owns the particles of its range of
 // Morton keys (decomposition.hpp) and evaluates them with a halo of the others' (halo.hpp).
-// Particles migrate to their new owner at every evaluation. Point masses, self-gravity,
-// collisionless particles, sinks, individual time steps and the global h are not distributed
-// yet: check_distributable() refuses them by name.
+// Particles migrate to their new owner at every evaluation. With individual time steps the
+// ghosts are every neighbour (active or not, at its predicted state), and the limiter caps found
+// for ghosts go back to their owners. Self-gravity is in its operator (self_gravity.hpp). Point
+// masses, collisionless particles, sinks and the global h are not distributed yet:
+// check_distributable() refuses them by name.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -29,7 +31,8 @@ struct ExchangeStats {
 
 class Distribution {
  public:
-  Distribution(std::shared_ptr<const par::Comm> comm, const sph::Box& box, int dim);
+  // `clocks`: individual time steps (the block clocks travel with migrating particles).
+  Distribution(std::shared_ptr<const par::Comm> comm, const sph::Box& box, int dim, bool clocks);
   const par::Comm& comm() const { return *comm_; }
 
   // s holds every particle, the same on every rank (a set-up's): keeps this rank's.
@@ -42,6 +45,12 @@ class Distribution {
   // it covers every kernel support), the density pass, the ghosts' refresh, the forces, and the
   // halo's removal. s ends with own particles only, in the hydro's tree order.
   void density_and_forces(sph::GasState& s, sph::Hydro& hydro);
+  // With individual time steps: the limiter caps of the last forces() for the own particles,
+  // with those other ranks found for them (Hydro::limiter_caps; empty otherwise).
+  const std::vector<double>& force_caps() const { return caps_; }
+  // Hydro::limit_timesteps over the own particles and a fresh halo (their dt_stable as now):
+  // cap for the own particles, the other ranks' caps included. Permutes s into tree order.
+  void limiter_pass(sph::GasState& s, sph::Hydro& hydro, double factor, std::vector<double>& cap);
   const ExchangeStats& stats() const { return stats_; }
 
  private:
@@ -50,7 +59,9 @@ class Distribution {
   std::shared_ptr<const par::Comm> comm_;
   sph::Box box_;
   int dim_;
+  bool clocks_;
   Halo halo_;
+  std::vector<double> caps_;
   ExchangeStats stats_;
 };
 

@@ -116,7 +116,7 @@ void Halo::attach(sph::GasState& s, const par::Comm& comm, const sph::Box& box,
       last = r;
       if (s.halo[i] == sph::GasState::kHaloNone) s.halo[i] = static_cast<std::uint32_t>(n_sent_++);
       send_list_[static_cast<std::size_t>(r)].push_back(s.halo[i]);
-      append_row(s, i, send[static_cast<std::size_t>(r)]);
+      append_row(s, i, false, send[static_cast<std::size_t>(r)]);
     }
   }
   std::vector<std::vector<double>> recv;
@@ -126,7 +126,7 @@ void Halo::attach(sph::GasState& s, const par::Comm& comm, const sph::Box& box,
   for (int r = 0; r < p; ++r) {
     recv_begin_[static_cast<std::size_t>(r)] = g;
     const std::size_t n0 = s.size();
-    append_particles(s, recv[static_cast<std::size_t>(r)]);
+    append_particles(s, recv[static_cast<std::size_t>(r)], false);
     for (std::size_t k = n0; k < s.size(); ++k) {
       s.halo[k] = sph::GasState::kHaloGhost | static_cast<std::uint32_t>(g++);
       s.active[k] = 0;
@@ -145,9 +145,10 @@ bool Halo::covers(const sph::GasState& s, const par::Comm& comm) const {
   return !comm.any(!ok);
 }
 
-void Halo::refresh(sph::GasState& s, const par::Comm& comm) const {
-  const std::size_t p = send_list_.size();
-  std::vector<std::uint32_t> own_at(n_sent_), ghost_at(n_ghosts_);
+void Halo::locate(const sph::GasState& s, std::vector<std::uint32_t>& own_at,
+                  std::vector<std::uint32_t>& ghost_at) const {
+  own_at.assign(n_sent_, 0);
+  ghost_at.assign(n_ghosts_, 0);
   for (std::size_t i = 0; i < s.size(); ++i) {
     const std::uint32_t v = s.halo[i];
     if (v == sph::GasState::kHaloNone) continue;
@@ -156,7 +157,34 @@ void Halo::refresh(sph::GasState& s, const par::Comm& comm) const {
     else
       own_at[v] = static_cast<std::uint32_t>(i);
   }
-  const auto arrays = refreshed_arrays(s);
+}
+
+void Halo::refresh(sph::GasState& s, const par::Comm& comm) const {
+  refresh(s, comm, refreshed_arrays(s));
+}
+
+void Halo::return_min(const sph::GasState& s, const par::Comm& comm, std::vector<double>& v) const {
+  const std::size_t p = send_list_.size();
+  std::vector<std::uint32_t> own_at, ghost_at;
+  locate(s, own_at, ghost_at);
+  std::vector<std::vector<double>> send(p), recv;
+  for (std::size_t r = 0; r < p; ++r) {
+    const std::size_t end = r + 1 < p ? recv_begin_[r + 1] : n_ghosts_;
+    for (std::size_t g = recv_begin_[r]; g < end; ++g) send[r].push_back(v[ghost_at[g]]);
+  }
+  comm.exchange(send, recv);
+  for (std::size_t r = 0; r < p; ++r)
+    for (std::size_t k = 0; k < recv[r].size(); ++k) {
+      double& mine = v[own_at[send_list_[r][k]]];
+      mine = std::min(mine, recv[r][k]);
+    }
+}
+
+void Halo::refresh(sph::GasState& s, const par::Comm& comm,
+                   const std::vector<std::vector<double>*>& arrays) const {
+  const std::size_t p = send_list_.size();
+  std::vector<std::uint32_t> own_at, ghost_at;
+  locate(s, own_at, ghost_at);
   std::vector<std::vector<double>> send(p), recv;
   for (std::size_t r = 0; r < p; ++r)
     for (std::uint32_t k : send_list_[r])
@@ -172,9 +200,15 @@ void Halo::refresh(sph::GasState& s, const par::Comm& comm) const {
   }
 }
 
-void Halo::detach(sph::GasState& s) const {
+void Halo::detach(sph::GasState& s, std::vector<double>* v) const {
   std::vector<std::uint8_t> keep(s.size());
   for (std::size_t i = 0; i < s.size(); ++i) keep[i] = s.is_ghost(i) ? 0 : 1;
+  if (v) {
+    std::size_t w = 0;
+    for (std::size_t i = 0; i < v->size(); ++i)
+      if (keep[i]) (*v)[w++] = (*v)[i];
+    v->resize(w);
+  }
   compact(s, keep);
   s.halo.clear();
   s.halo.shrink_to_fit();

@@ -29,8 +29,15 @@ class Halo {
   // Collective: the ghosts' h, rho, Omega, P, c_s, u (and zeta, alpha when used) from their
   // owners, after the density pass (which permutes s: halo[] finds the particles again).
   void refresh(sph::GasState& s, const par::Comm& comm) const;
-  // Removes the ghosts; the own particles keep their order.
-  void detach(sph::GasState& s) const;
+  // Collective: `arrays` of the ghosts from their owners (refresh() with other arrays).
+  void refresh(sph::GasState& s, const par::Comm& comm,
+               const std::vector<std::vector<double>*>& arrays) const;
+  // Collective: each ghost's value in `v` (indexed like s) sent back to its owner, which keeps
+  // the minimum of its own and every copy's (the limiter caps a rank found for others' particles).
+  void return_min(const sph::GasState& s, const par::Comm& comm, std::vector<double>& v) const;
+  // Removes the ghosts (and their entries of `v`, when given); the own particles keep their
+  // order.
+  void detach(sph::GasState& s, std::vector<double>* v = nullptr) const;
 
   std::size_t ghosts() const { return n_ghosts_; }
   std::size_t sent() const { return n_sent_; }  // own particles sent (once or more)
@@ -43,6 +50,9 @@ class Halo {
   std::vector<std::vector<std::uint32_t>> send_list_;  // per rank: sent-table indices, in order
   std::vector<std::size_t> recv_begin_;                // per rank: its first ghost's number
   std::size_t n_ghosts_ = 0, n_sent_ = 0;
+  // Where the sent particles (own_at) and the ghosts (ghost_at) are now (s was permuted).
+  void locate(const sph::GasState& s, std::vector<std::uint32_t>& own_at,
+              std::vector<std::uint32_t>& ghost_at) const;
 };
 
 }  // namespace orbita::sim::dist

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "distributed/distribution.hpp"
 #include "kdk.hpp"
 #include "orbita/core/errors.hpp"
 #include "orbita/sim/gas_system.hpp"
@@ -60,6 +61,7 @@ void GasSystem::block(double T) {
   // A block longer than 2^top times the smallest stable step is split into equal blocks.
   double lo = c.min_step();
   for (double d : gas_.dt_stable) lo = std::min(lo, d);
+  if (dist_) lo = dist_->comm().min(lo);
   if (T > std::ldexp(lo, top)) {
     const double k = std::ceil(T / std::ldexp(lo, top));
     for (double j = 0; j < k; ++j) block(T / k);
@@ -81,9 +83,11 @@ void GasSystem::block(double T) {
   std::uint64_t t = 0;
   while (t < N) {
     std::uint64_t next = N;
-    for (std::size_t i = 0; i < n; ++i) next = std::min(next, gas_.tick_end[i]);
+    // gas_.size(), not n: on several ranks particles arrive and leave at every evaluation.
+    for (std::size_t i = 0; i < gas_.size(); ++i) next = std::min(next, gas_.tick_end[i]);
     for (std::size_t i = 0; i < c.size(); ++i) next = std::min(next, c.tick_end[i]);
     // The bodies live on the smallest bin: substeps no longer than their own stable step.
+    if (dist_) next = static_cast<std::uint64_t>(dist_->comm().min(static_cast<double>(next)));
     const double dtb = operator_timestep();
     if (std::isfinite(dtb)) {
       const std::uint64_t Lb = N >> bin_for(dtb, T, 0, top);
@@ -102,7 +106,7 @@ void GasSystem::block(double T) {
 void GasSystem::block_substep(std::uint64_t t, std::uint64_t next, double tick) {
   const sph::SphOptions& o = hydro_->options();
   const bool evolve_u = o.eos.evolves_u(), evolve_h = o.h_mode != sph::HMode::global;
-  const std::size_t n = gas_.size();
+  std::size_t n = gas_.size();
   const double dts = tick * static_cast<double>(next - t);
   kick_operators(0.5 * dts);
   std::size_t nactive = 0;
@@ -131,7 +135,8 @@ void GasSystem::block_substep(std::uint64_t t, std::uint64_t next, double tick) 
     }
   }
   drift_operators(dts);
-  evaluate();  // active particles only
+  evaluate();       // active particles only
+  n = gas_.size();  // on several ranks particles arrive and leave in evaluate()
   ++substeps_;
   particle_updates_ += nactive;
   work_.resize(n);

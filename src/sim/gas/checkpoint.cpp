@@ -150,9 +150,7 @@ void GasSystem::restore(const State& st) {
   for (auto& op : operators_) op->restore(st);
   // The derivatives (a, du/dt, ...) were restored with the state: no re-evaluation, the next
   // step continues bit for bit.
-  if (dist_)
-    dt_all_ = dist_->comm().min(
-        std::min(gas_.size() > 0 ? hydro_->timestep(gas_) : INFINITY, operator_timestep()));
+  if (dist_) reduce_next_step();
 }
 
 void GasSystem::restore_collisionless(const State& st) {

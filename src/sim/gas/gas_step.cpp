@@ -44,7 +44,7 @@ void GasSystem::advance(double dt) {
 }
 
 void GasSystem::leapfrog_step(double dt) {
-  const std::size_t n = gas_.size();
+  std::size_t n = gas_.size();
   const sph::SphOptions& o = hydro_->options();
   const bool evolve_u = o.eos.evolves_u(), evolve_h = o.h_mode != sph::HMode::global;
   const double hdt = 0.5 * dt;
@@ -68,6 +68,7 @@ void GasSystem::leapfrog_step(double dt) {
     for (std::size_t i = 0; i < n; ++i) kdk::predict(gas_, i, hdt, evolve_u);
   }
   evaluate();
+  n = gas_.size();  // on several ranks particles arrive and leave in evaluate()
   {
     auto t = hydro_->timers().scope("kick");
     for (std::size_t i = 0; i < n; ++i) kdk::closing_kick(gas_, i, hdt, evolve_u, o.eos);
@@ -81,7 +82,7 @@ void GasSystem::leapfrog_step(double dt) {
 }
 
 void GasSystem::euler_step(double dt) {
-  const std::size_t n = gas_.size();
+  std::size_t n = gas_.size();
   const sph::SphOptions& o = hydro_->options();
   const bool evolve_u = o.eos.evolves_u(), evolve_h = o.h_mode != sph::HMode::global;
   gas_.active.assign(n, 1);
@@ -99,6 +100,7 @@ void GasSystem::euler_step(double dt) {
     for (std::size_t i = 0; i < n; ++i) kdk::euler_kick(gas_, i, dt, evolve_u);
   }
   evaluate();
+  n = gas_.size();
   hydro_->update_viscosity(gas_, dt);
   stable_steps(false);
   ++substeps_;

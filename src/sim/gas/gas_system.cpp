@@ -74,7 +74,8 @@ GasSystem::GasSystem(const GasPhysics& physics, sph::InitialConditions ic, Point
   if (comm && comm->size() > 1) {
     dist::check_distributable(physics, bodies.size(), coll_->size());
     if (!extra.empty()) throw InputError("extra operators cannot run on several MPI ranks yet");
-    dist_ = std::make_unique<dist::Distribution>(std::move(comm), ic.box, ic.dim);
+    dist_ = std::make_unique<dist::Distribution>(std::move(comm), ic.box, ic.dim,
+                                                 physics.sph.integrator.individual_timesteps);
     dist_->keep_share(gas_);
   }
   check_collisionless(physics, *coll_, bodies.size());
@@ -91,8 +92,8 @@ void GasSystem::add_gravity_operators(const GasPhysics& physics) {
   const GravityOptions& g = *physics.gravity;
   PhaseTimers& timers = hydro_->timers();
   if (g.enabled)
-    operators_.push_back(
-        std::make_unique<SelfGravity>(g, hydro_->options(), gas_, coll_.get(), timers));
+    operators_.push_back(std::make_unique<SelfGravity>(g, hydro_->options(), gas_, coll_.get(),
+                                                       timers, dist_ ? &dist_->comm() : nullptr));
   if (g.bodies == BodyMotion::wisdom_holman) {
     auto op = std::make_unique<WisdomHolmanBodies>(g, physics.nbody, bodies_, gas_, timers, time_);
     split_ = op.get();

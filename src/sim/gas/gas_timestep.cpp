@@ -43,15 +43,7 @@ void GasSystem::stable_steps(bool separate_pass) {
   const sph::SphOptions& o = hydro_->options();
   const std::size_t n = gas_.size();
   coll_->update_steps();
-  if (dist_) {
-    // Every rank's step, one reduction per step (block_dt() is then local and const).
-    hydro_->particle_timesteps(gas_, work_);
-    gas_.dt_stable = work_;
-    release(work_);
-    double dt = std::min(gas_.size() > 0 ? hydro_->timestep(gas_) : INFINITY, operator_timestep());
-    dt_all_ = dist_->comm().min(dt);
-    return;
-  }
+  if (dist_) return distributed_stable_steps(separate_pass);
   if (n == 0) return;
   hydro_->particle_timesteps(gas_, work_);
   if (gas_.dt_stable.size() != n) gas_.dt_stable.assign(n, INFINITY);
@@ -73,6 +65,42 @@ void GasSystem::stable_steps(bool separate_pass) {
     if (gas_.active[i]) gas_.dt_stable[i] = std::min(gas_.dt_stable[i], cap[i]);
 }
 
+// stable_steps() on several ranks: the same rules with the caps of every rank's neighbours
+// (distribution.hpp), and the block or step length reduced once here.
+void GasSystem::distributed_stable_steps(bool separate_pass) {
+  const sph::SphOptions& o = hydro_->options();
+  const std::size_t n = gas_.size();
+  hydro_->particle_timesteps(gas_, work_);
+  if (gas_.dt_stable.size() != n) gas_.dt_stable.assign(n, INFINITY);
+  for (std::size_t i = 0; i < n; ++i)
+    if (gas_.active[i]) gas_.dt_stable[i] = work_[i];
+  release(work_);
+  caps_from_forces_ = false;
+  if (!o.integrator.individual_timesteps) return reduce_next_step();
+  if (separate_pass || dist_->force_caps().size() != n)
+    dist_->limiter_pass(gas_, *hydro_, std::ldexp(1.0, o.integrator.bin_difference), cap_);
+  else
+    cap_ = dist_->force_caps();
+  for (std::size_t i = 0; i < gas_.size(); ++i)
+    if (gas_.active[i]) gas_.dt_stable[i] = std::min(gas_.dt_stable[i], cap_[i]);
+  reduce_next_step();
+}
+
+// block_dt() of every rank's particles (the rules of the one-rank block_dt()), kept in dt_all_.
+void GasSystem::reduce_next_step() {
+  const sph::SphOptions& o = hydro_->options();
+  if (!o.integrator.individual_timesteps) {
+    const double dt = gas_.size() > 0 ? hydro_->timestep(gas_) : INFINITY;
+    dt_all_ = std::min(dist_->comm().min(dt), operator_timestep());
+    return;
+  }
+  double lo = INFINITY, hi = 0;
+  for (double d : gas_.dt_stable) lo = std::min(lo, d), hi = std::max(hi, d);
+  lo = dist_->comm().min(lo);
+  hi = dist_->comm().max(hi);
+  dt_all_ = std::min(hi, std::ldexp(lo, o.integrator.max_bins - 1));
+}
+
 const std::vector<double>& GasSystem::limiter_caps() const {
   return caps_from_forces_ ? hydro_->limiter_caps() : cap_;
 }
@@ -85,7 +113,7 @@ void GasSystem::release(std::vector<double>& scratch) {
 double GasSystem::operator_timestep() const {
   double dt = INFINITY;
   for (const auto& op : operators_) dt = std::min(dt, op->timestep());
-  return dt;
+  return dist_ ? dist_->comm().min(dt) : dt;
 }
 
 double GasSystem::block_dt() const {

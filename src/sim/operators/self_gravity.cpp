@@ -8,8 +8,14 @@
 namespace orbita::sim {
 
 SelfGravity::SelfGravity(const GravityOptions& g, const sph::SphOptions& so,
-                         const sph::GasState& gas, CollisionlessSet* coll, PhaseTimers& timers)
-    : opt_(g), grad_h_(wants_gravity_zeta(g, so)), gas_(gas), coll_(coll), timers_(timers) {
+                         const sph::GasState& gas, CollisionlessSet* coll, PhaseTimers& timers,
+                         const par::Comm* comm)
+    : opt_(g),
+      grad_h_(wants_gravity_zeta(g, so)),
+      gas_(gas),
+      coll_(coll),
+      timers_(timers),
+      comm_(comm) {
   if (grad_h_ && !so.gravity_zeta)
     throw std::logic_error("self-gravity's grad-h term needs SphOptions::gravity_zeta");
   // The kernel's self potential phi(0, h) = phi0 / h: that of one unit mass with h = 1.
@@ -25,8 +31,24 @@ bool wants_gravity_zeta(const GravityOptions& g, const sph::SphOptions& so) {
          so.h_mode == sph::HMode::adaptive;
 }
 
+gravity::GasView SelfGravity::gathered_sources(const sph::GasState& gas,
+                                               const std::vector<double>* zeta) const {
+  std::vector<int> counts;
+  comm_->allgather(gas.x, sx_, counts);
+  comm_->allgather(gas.y, sy_, counts);
+  comm_->allgather(gas.z, sz_, counts);
+  comm_->allgather(gas.m, sm_, counts);
+  comm_->allgather(gas.h, sh_, counts);
+  if (zeta) comm_->allgather(*zeta, szeta_, counts);
+  offset_ = 0;
+  for (int r = 0; r < comm_->rank(); ++r) offset_ += static_cast<std::size_t>(counts[r]);
+  return gravity::GasView::of(sx_, sy_, sz_, sm_, sh_, zeta ? &szeta_ : nullptr);
+}
+
 gravity::GasView SelfGravity::sources(const sph::GasState& gas,
                                       const std::vector<double>* zeta) const {
+  offset_ = 0;
+  if (distributed()) return gathered_sources(gas, zeta);
   if (!with_collisionless()) return gravity::GasView::of(gas.x, gas.y, gas.z, gas.m, gas.h, zeta);
   const CollisionlessParticles& p = coll_->p;
   auto join = [](std::vector<double>& out, const std::vector<double>& a,
@@ -62,7 +84,11 @@ void SelfGravity::accelerate(sph::GasState& gas) {
   const gravity::GasView gv = sources(gas, gh ? &gas.zeta : nullptr);
   auto t = timers_.scope("self-gravity");
   gravity::GasOutput out = gravity::GasOutput::of(gv.n, gx_, gy_, gz_);
-  if (with_collisionless()) {
+  if (distributed()) {  // this rank's particles only
+    mask_.assign(gv.n, 0);
+    for (std::size_t i = 0; i < n; ++i) mask_[offset_ + i] = active ? active[i] : 1;
+    out.active = mask_.data();
+  } else if (with_collisionless()) {
     // One mask over both: the gas's (all when it has none) and the collisionless particles'.
     mask_.assign(n, 1);
     if (active) std::copy(active, active + n, mask_.begin());
@@ -73,10 +99,10 @@ void SelfGravity::accelerate(sph::GasState& gas) {
   }
   solve(gv, out);
   for (std::size_t i = 0; i < n; ++i) {
-    if (!out.wants(i)) continue;
-    gas.ax[i] += gx_[i];
-    gas.ay[i] += gy_[i];
-    gas.az[i] += gz_[i];
+    if (!out.wants(offset_ + i)) continue;
+    gas.ax[i] += gx_[offset_ + i];
+    gas.ay[i] += gy_[offset_ + i];
+    gas.az[i] += gz_[offset_ + i];
   }
 }
 
@@ -96,7 +122,20 @@ void SelfGravity::add_potential(const sph::GasState& g, Conserved& c) const {
   const gravity::GasView gv = sources(g, nullptr);
   // The accelerations go to the scratch of accelerate() (unused between evaluations).
   std::vector<double> phi;
-  solve(gv, gravity::GasOutput::of(gv.n, gx_, gy_, gz_, &phi));
+  gravity::GasOutput out = gravity::GasOutput::of(gv.n, gx_, gy_, gz_, &phi);
+  if (distributed()) {  // this rank's share of W (GasSystem::conserved sums the ranks')
+    std::vector<std::uint8_t> mine(gv.n, 0);
+    std::fill(mine.begin() + static_cast<std::ptrdiff_t>(offset_),
+              mine.begin() + static_cast<std::ptrdiff_t>(offset_ + g.size()), 1);
+    out.active = mine.data();
+    solve(gv, out);
+    gravity::GasView own = gv;
+    own.n = g.size();
+    own.m += offset_;
+    c.potential += gravity::potential_energy(own, phi.data() + offset_);
+    return;
+  }
+  solve(gv, out);
   c.potential += gravity::potential_energy(gv, phi.data());
   if (!with_collisionless()) return;
   // A collisionless particle's fixed softening makes its self term a constant, left out of its

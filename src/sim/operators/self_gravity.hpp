@@ -7,8 +7,13 @@
 // on request (output times), not in every force evaluation:
 //   W = 1/2 sum_i m_i phi_i   (phi including the kernel self term),
 // and the collisionless particles' Potentials with it.
+// On several ranks (`comm`) the sources are every rank's gas, gathered in rank order, and the
+// tree is built over all of them on every rank (a replicated global tree: 48 B per particle of
+// the whole run on each rank); each rank walks it for its own particles only, so the forces are
+// those of one rank to the tree's accuracy (the same tree when no two particles tie).
 #include <vector>
 
+#include "orbita/core/comm.hpp"
 #include "orbita/core/timer.hpp"
 #include "orbita/gravity/view.hpp"
 #include "orbita/sim/gas_physics.hpp"
@@ -26,7 +31,7 @@ class SelfGravity final : public Operator {
   // particles (may be null or empty). The grad-h factors are the gas array zeta, checkpointed
   // with the gas: nothing of its own to save.
   SelfGravity(const GravityOptions& g, const sph::SphOptions& so, const sph::GasState& gas,
-              CollisionlessSet* coll, PhaseTimers& timers);
+              CollisionlessSet* coll, PhaseTimers& timers, const par::Comm* comm = nullptr);
   const char* name() const override { return "self-gravity"; }
   void accelerate(sph::GasState& gas) override;
   void accelerate(CollisionlessSet& c) override;
@@ -34,6 +39,10 @@ class SelfGravity final : public Operator {
 
  private:
   bool with_collisionless() const { return coll_ && !coll_->empty(); }
+  bool distributed() const { return comm_ && comm_->size() > 1; }
+  // Several ranks: every rank's gas in rank order (this rank's from offset_).
+  gravity::GasView gathered_sources(const sph::GasState& gas,
+                                    const std::vector<double>* zeta) const;
   // Sources: the gas, then the collisionless particles (copied into src_ when there are any).
   gravity::GasView sources(const sph::GasState& gas, const std::vector<double>* zeta) const;
   void solve(const gravity::GasView& v, const gravity::GasOutput& out) const;
@@ -50,6 +59,8 @@ class SelfGravity final : public Operator {
   mutable std::vector<double> sx_, sy_, sz_, sm_, sh_, szeta_;
   std::vector<std::uint8_t> mask_;
   double self_phi0_ = 0;  // phi(0, h) h of the softening kernel (the self term of a unit mass)
+  const par::Comm* comm_ = nullptr;
+  mutable std::size_t offset_ = 0;
 };
 
 }  // namespace orbita::sim

@@ -66,7 +66,7 @@ void HydroImpl<K, Dim>::density(GasState& s) {
 // inactive particles keeps the order of that rebuild and only refits the boxes
 // (NeighbourTree::adopt): O(N) with no selection and no permutation of the ~30 arrays. The
 // rule depends on the state alone, and checkpoints are taken at block ends (all active), so a
-// restarted run meets the same trees.
+// restarted run meets the same trees. With a halo (several ranks) the tree is always rebuilt.
 template <class K, int Dim>
 void HydroImpl<K, Dim>::sort_into_tree_order(GasState& s) {
   auto t = timers_.scope("tree");
@@ -75,7 +75,7 @@ void HydroImpl<K, Dim>::sort_into_tree_order(GasState& s) {
   // Ghosts (copies from other ranks, sph/gas_state.hpp) are never active and do not count.
   bool all_active = true;
   for (std::size_t i = 0; i < n && all_active; ++i) all_active = s.active[i] || s.is_ghost(i);
-  if (all_active) {
+  if (all_active || !s.halo.empty()) {  // a halo's particles are new at every evaluation
     tree_.build(s.x.data(), s.y.data(), s.z.data(), n, box_);
     s.permute(tree_.order());
     tree_.set_identity_order(s.x.data(), s.y.data(), s.z.data());

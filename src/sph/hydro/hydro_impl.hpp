@@ -29,6 +29,10 @@ class HydroImpl final : public Hydro {
         self_eps_(kernels::self_correction_epsilon(o.self_correction, o.kernel, Dim, R, o.eta)) {}
 
   void density(GasState& s) override;
+  void index(GasState& s) override {
+    sort_into_tree_order(s);
+    tree_.update_hmax(s.h.data());
+  }
   void forces(GasState& s) override;
   void limit_timesteps(const GasState& s, double factor, std::vector<double>& cap) override;
   const std::vector<double>& limiter_caps() const override { return caps_; }

@@ -21,6 +21,9 @@ class Hydro {
   // Omega, and P, cs (and u for barotropic EOS) from the equation of state. Leaves without
   // active particles are skipped; neighbours are read at their current (drifted) positions.
   virtual void density(GasState& s) = 0;
+  // The tree of density() alone (s permuted into its order), for limit_timesteps() over a state
+  // whose particles changed since the last density() (a halo of ghosts, on several ranks).
+  virtual void index(GasState& s) = 0;
   // For the active particles: hydro accelerations ax, ay, az (overwritten), dudt, divv, vsig,
   // dhdt from the current positions, velocities vx, vy, vz, u of everyone (inactive particles
   // carry predicted v and u) and the density pass. Requires density() first.
