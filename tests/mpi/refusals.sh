@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # What cannot run on several ranks yet is refused by name, with exit code 2 from every rank's
-# mpirun, before any output: an N-body scene, and point masses (a disc with two planets).
+# mpirun, before any output: an N-body scene, and sinks (the collapsing cloud).
 # Usage: refusals.sh ORBITA SOURCE_DIR WORK_DIR
 source "$(dirname "$0")/common.sh"
 expect_refusal() {
@@ -15,4 +15,4 @@ expect_refusal() {
   echo "$scene refused: $(grep -m1 "$words" "$work/$scene.log")"
 }
 expect_refusal outer_solar_system "run on one rank"
-expect_refusal disc_two_planets "point masses"
+expect_refusal cloud_collapse "sinks"

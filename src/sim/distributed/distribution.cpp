@@ -20,7 +20,8 @@ void check_distributable(const GasPhysics& p, std::size_t n_bodies, std::size_t 
                      " cannot run on several MPI ranks yet: run it on one rank (without "
                      "mpirun)");
   };
-  if (n_bodies > 0) refuse("point masses ([[bodies]])");
+  if (n_bodies > 0 && !(p.gravity && p.gravity->bodies == BodyMotion::wisdom_holman))
+    refuse("point masses on leapfrog orbits ([gravity] bodies = \"wisdom_holman\" runs)");
   if (p.sinks) refuse("sinks ([sinks])");
   if (n_collisionless > 0) refuse("collisionless particles (dark matter, stars)");
   if (p.sph.h_mode == sph::HMode::global) refuse("the global smoothing length ([sph] h_mode)");

@@ -95,7 +95,8 @@ void GasSystem::add_gravity_operators(const GasPhysics& physics) {
     operators_.push_back(std::make_unique<SelfGravity>(g, hydro_->options(), gas_, coll_.get(),
                                                        timers, dist_ ? &dist_->comm() : nullptr));
   if (g.bodies == BodyMotion::wisdom_holman) {
-    auto op = std::make_unique<WisdomHolmanBodies>(g, physics.nbody, bodies_, gas_, timers, time_);
+    auto op = std::make_unique<WisdomHolmanBodies>(g, physics.nbody, bodies_, gas_, timers, time_,
+                                                   dist_ ? &dist_->comm() : nullptr);
     split_ = op.get();
     operators_.push_back(std::move(op));
   } else if (bodies_.size() > 0 || physics.sinks) {
@@ -103,7 +104,8 @@ void GasSystem::add_gravity_operators(const GasPhysics& physics) {
         g, hydro_->options().integrator.force_factor, bodies_, timers));
   }
   if (bodies_.size() > 0 || physics.sinks) {
-    auto op = std::make_unique<Accretion>(g.tree.G, physics.sinks, bodies_);
+    auto op = std::make_unique<Accretion>(g.tree.G, physics.sinks, bodies_,
+                                          dist_ ? &dist_->comm() : nullptr);
     ledger_ = &op->ledger();
     operators_.push_back(std::move(op));
   }
@@ -169,7 +171,8 @@ void GasSystem::check_finite() const {
 }
 
 Conserved GasSystem::conserved() const {
-  Conserved c = kinematic_totals(gas_, bodies_);
+  // On several ranks every rank holds the same bodies: rank 0 counts them.
+  Conserved c = kinematic_totals(gas_, !dist_ || dist_->comm().root() ? bodies_ : BodySet{});
   const CollisionlessParticles& p = coll_->p;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Vec3 x(p.x[i], p.y[i], p.z[i]), v(p.vx[i], p.vy[i], p.vz[i]);

@@ -8,10 +8,66 @@
 
 namespace orbita::sim {
 
-Accretion::Accretion(double G, std::optional<SinkParams> sinks, BodySet& bodies)
-    : G_(G), sinks_(std::move(sinks)), bodies_(bodies) {}
+Accretion::Accretion(double G, std::optional<SinkParams> sinks, BodySet& bodies,
+                     const par::Comm* comm)
+    : G_(G), sinks_(std::move(sinks)), bodies_(bodies), comm_(comm) {}
+
+namespace {
+
+// A body's extensive quantities: mass, momentum, mass moment M x, angular momentum about the
+// origin (orbital and spin), which absorbing gas changes additively.
+constexpr std::size_t kExtensive = 10;
+void extensive(const BodySet& b, std::size_t k, double* e) {
+  const PointMasses& p = b.points;
+  const Vec3 P = p.mass[k] * p.vel[k], X = p.mass[k] * p.pos[k];
+  const Vec3 L = p.pos[k].cross(P) + b.spin[k];
+  e[0] = p.mass[k];
+  for (int a = 0; a < 3; ++a) e[1 + a] = P[a], e[4 + a] = X[a], e[7 + a] = L[a];
+}
+
+}  // namespace
+
+Change Accretion::after_step_distributed(sph::GasState& gas) {
+  const BodySet before = bodies_;
+  const std::size_t n_before = gas.size(), nb = bodies_.size();
+  accrete(gas, bodies_, G_);
+  std::vector<double> d(kExtensive * nb + 1);
+  for (std::size_t k = 0; k < nb; ++k) {
+    double e0[kExtensive], e1[kExtensive];
+    extensive(before, k, e0);
+    extensive(bodies_, k, e1);
+    for (std::size_t q = 0; q < kExtensive; ++q) d[kExtensive * k + q] = e1[q] - e0[q];
+  }
+  d.back() = static_cast<double>(n_before - gas.size());
+  comm_->sum_ordered(d);
+  bodies_ = before;
+  Change c;
+  for (std::size_t k = 0; k < nb; ++k) {
+    const double* dk = &d[kExtensive * k];
+    if (dk[0] == 0) continue;
+    double e[kExtensive];
+    extensive(before, k, e);
+    const double M = e[0] + dk[0];
+    const Vec3 P(e[1] + dk[1], e[2] + dk[2], e[3] + dk[3]);
+    const Vec3 X(e[4] + dk[4], e[5] + dk[5], e[6] + dk[6]);
+    const Vec3 L(e[7] + dk[7], e[8] + dk[8], e[9] + dk[9]);
+    PointMasses& p = bodies_.points;
+    p.mass[k] = M;
+    p.pos[k] = X / M;
+    p.vel[k] = P / M;
+    bodies_.spin[k] = L - p.pos[k].cross(P);
+    c.body_masses = true;
+  }
+  c.gas = d.back() > 0;
+  if (c.gas) {
+    ++ledger_.events;
+    ledger_.accreted += static_cast<std::uint64_t>(d.back());
+  }
+  return c;
+}
 
 Change Accretion::after_step(sph::GasState& gas, double t, std::vector<std::string>& messages) {
+  if (comm_ && comm_->size() > 1) return after_step_distributed(gas);
   const std::size_t n_before = gas.size();
   const Conserved before = kinematic_totals(gas, bodies_);
   double m_before = 0;

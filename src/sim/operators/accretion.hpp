@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "orbita/core/comm.hpp"
 #include "orbita/sim/bodies.hpp"
 #include "orbita/sim/operator.hpp"
 #include "orbita/sim/sinks.hpp"
@@ -14,8 +15,13 @@ namespace orbita::sim {
 
 class Accretion final : public Operator {
  public:
-  // `sinks` empty: accretion onto the existing bodies only.
-  Accretion(double G, std::optional<SinkParams> sinks, BodySet& bodies);
+  // `sinks` empty: accretion onto the existing bodies only. On several ranks (`comm`; sinks are
+  // not distributed) each rank accretes its own gas onto the bodies every rank holds, and the
+  // changes of their mass, momentum, mass moment and angular momentum, summed in rank order,
+  // are applied to the bodies of the step's start: conserved as on one rank, and the bodies stay
+  // the same on every rank.
+  Accretion(double G, std::optional<SinkParams> sinks, BodySet& bodies,
+            const par::Comm* comm = nullptr);
   const char* name() const override { return "accretion"; }
   Change after_step(sph::GasState& gas, double t, std::vector<std::string>& messages) override;
   void save(State& st) const override;
@@ -23,11 +29,14 @@ class Accretion final : public Operator {
   const AccretionLedger& ledger() const { return ledger_; }
 
  private:
+  Change after_step_distributed(sph::GasState& gas);
+
   double G_;
   std::optional<SinkParams> sinks_;
   BodySet& bodies_;
   std::uint64_t next_sink_id_ = 1000000;
   AccretionLedger ledger_;
+  const par::Comm* comm_ = nullptr;
 };
 
 }  // namespace orbita::sim

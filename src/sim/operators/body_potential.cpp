@@ -8,7 +8,7 @@
 namespace orbita::sim {
 
 double body_potential(const sph::GasState& g, const PointMasses& p, const std::vector<double>& eps,
-                      const gravity::TreeOptions& forces, bool soften_pairs) {
+                      const gravity::TreeOptions& forces, bool soften_pairs, bool pairs) {
   const std::size_t np = p.size();
   if (np == 0) return 0.0;
   const auto gv = gravity::GasView::of(g.x, g.y, g.z, g.m, g.h);
@@ -19,6 +19,7 @@ double body_potential(const sph::GasState& g, const PointMasses& p, const std::v
                                      gravity::GasOutput{sx.data(), sy.data(), sz.data(), nullptr},
                                      gravity::PointOutput{pacc.data(), nullptr});
   const double G = forces.G;
+  if (!pairs) return W;
   for (std::size_t i = 0; i < np; ++i)
     for (std::size_t j = i + 1; j < np; ++j) {
       const double e = soften_pairs ? std::max(eps[i], eps[j]) : 0.0;

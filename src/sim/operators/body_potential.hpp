@@ -12,7 +12,8 @@
 
 namespace orbita::sim {
 
+// `pairs` false: the gas-body terms only (on ranks other than 0 of a distributed run).
 double body_potential(const sph::GasState& g, const PointMasses& p, const std::vector<double>& eps,
-                      const gravity::TreeOptions& forces, bool soften_pairs);
+                      const gravity::TreeOptions& forces, bool soften_pairs, bool pairs = true);
 
 }  // namespace orbita::sim

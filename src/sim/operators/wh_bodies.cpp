@@ -10,12 +10,14 @@ namespace orbita::sim {
 
 WisdomHolmanBodies::WisdomHolmanBodies(const GravityOptions& g,
                                        const std::optional<nbody::Options>& nbody, BodySet& bodies,
-                                       sph::GasState& gas, PhaseTimers& timers, double t0)
+                                       sph::GasState& gas, PhaseTimers& timers, double t0,
+                                       const par::Comm* comm)
     : opt_(g),
       nbody_(nbody.value_or(nbody::Options{})),
       bodies_(bodies),
       gas_(gas),
-      timers_(timers) {
+      timers_(timers),
+      comm_(comm) {
   if (nbody_.integrator != nbody::IntegratorKind::wh || nbody_.splitting != nbody::Splitting::dkd)
     throw InputError("gas + bodies: [nbody] integrator must be \"wh\" with splitting \"dkd\"");
   if (!(nbody_.dt > 0)) throw InputError("gas + bodies: [nbody] dt must be positive");
@@ -38,6 +40,7 @@ void WisdomHolmanBodies::restart(double t) {
     gravity::point_mass_gas_forces(gv, gravity::PointView::of(b.pos, b.mass, &eps), opt_.tree, go,
                                    gravity::PointOutput{acc.data(), nullptr});
     if (!opt_.gas_on_points) acc.assign(b.size(), Vec3::Zero());  // passive disc: exact zeros
+    if (comm_ && comm_->size() > 1) comm_->sum_ordered({acc.data()->data(), 3 * acc.size()});
   });
 }
 
@@ -58,7 +61,8 @@ void WisdomHolmanBodies::split_step(sph::GasState& gas) {
 
 void WisdomHolmanBodies::add_potential(const sph::GasState& g, Conserved& c) const {
   const std::vector<double> eps(bodies_.size(), opt_.point_softening);
-  c.potential += body_potential(g, bodies_.points, eps, opt_.tree, false);
+  const bool pairs = !comm_ || comm_->root();  // the body-body terms once over the ranks
+  c.potential += body_potential(g, bodies_.points, eps, opt_.tree, false, pairs);
 }
 
 void WisdomHolmanBodies::save(State& st) const {

@@ -13,6 +13,7 @@
 #include <optional>
 #include <vector>
 
+#include "orbita/core/comm.hpp"
 #include "orbita/core/timer.hpp"
 #include "orbita/nbody/integrator.hpp"
 #include "orbita/sim/bodies.hpp"
@@ -24,9 +25,12 @@ namespace orbita::sim {
 class WisdomHolmanBodies final : public Operator {
  public:
   // Throws InputError unless [nbody] is the WH map with DKD splitting and dt > 0, and there are
-  // bodies. `gas` is the driver's: the mid-step forces read it.
+  // bodies. `gas` is the driver's: the mid-step forces read it. On several ranks (`comm`) every
+  // rank integrates the same bodies: the gas's pull on them is summed over the ranks in rank
+  // order, and the body-body potential is rank 0's share.
   WisdomHolmanBodies(const GravityOptions& g, const std::optional<nbody::Options>& nbody,
-                     BodySet& bodies, sph::GasState& gas, PhaseTimers& timers, double t0);
+                     BodySet& bodies, sph::GasState& gas, PhaseTimers& timers, double t0,
+                     const par::Comm* comm = nullptr);
   const char* name() const override { return "bodies (WH)"; }
   double fixed_step() const override { return nbody_.dt; }
   void split_step(sph::GasState& gas) override;
@@ -46,6 +50,7 @@ class WisdomHolmanBodies final : public Operator {
   PhaseTimers& timers_;
   std::unique_ptr<nbody::Integrator> wh_;
   std::vector<double> pgx_, pgy_, pgz_;  // the gas's acceleration by the bodies at mid-step
+  const par::Comm* comm_ = nullptr;
 };
 
 }  // namespace orbita::sim
