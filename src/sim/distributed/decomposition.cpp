@@ -37,15 +37,39 @@ MortonFrame morton_frame(const sph::GasState& s, const sph::Box& box, int dim,
   return f;
 }
 
+namespace {
+
+// Evaluations per longest step: 2^k for a step between 2^-k and 2^-(k-1) of the longest,
+// at most 2^30 (1 without finite steps).
+std::vector<double> step_weights(const sph::GasState& s, const par::Comm& comm, bool replicated) {
+  double longest = 0;
+  for (double d : s.dt_stable)
+    if (std::isfinite(d) && d > 0) longest = std::max(longest, d);
+  if (!replicated) longest = comm.max(longest);
+  std::vector<double> w(s.size(), 1.0);
+  if (!(longest > 0) || s.dt_stable.size() != s.size()) return w;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double d = s.dt_stable[i];
+    if (!(std::isfinite(d) && d > 0)) continue;
+    const int k = std::clamp(static_cast<int>(std::ceil(std::log2(longest / d) - 1e-12)), 0, 30);
+    w[i] = std::ldexp(1.0, k);
+  }
+  return w;
+}
+
+}  // namespace
+
 std::vector<int> owners(const sph::GasState& s, const MortonFrame& f, const par::Comm& comm,
-                        bool replicated) {
+                        bool replicated, bool by_cost) {
   const std::size_t nb = std::size_t{1} << kBucketBits;
   const int shift = f.total_bits() - kBucketBits;
   std::vector<std::uint32_t> bucket(s.size());
   std::vector<double> count(nb, 0.0);
+  const std::vector<double> w =
+      by_cost ? step_weights(s, comm, replicated) : std::vector<double>(s.size(), 1.0);
   for (std::size_t i = 0; i < s.size(); ++i) {
     bucket[i] = static_cast<std::uint32_t>(f.key(s.x[i], s.y[i], s.z[i]) >> shift);
-    count[bucket[i]] += 1;
+    count[bucket[i]] += w[i];
   }
   if (!replicated) comm.sum_exact(count);
   double total = 0;

@@ -1,8 +1,10 @@
 #pragma once
 // The domain decomposition: particles in Morton-key order (morton.hpp) cut into one range of
-// keys per rank, balanced by particle count over 2^16 key buckets (the ranges move with the
-// particles at every evaluation, so they are a function of the positions alone, and a restart
-// meets the same ranges).
+// keys per rank, balanced over 2^16 key buckets by particle count, or with individual time
+// steps by cost: a particle weighs the evaluations it needs per longest step, 2^k for a step
+// 2^k times shorter than the longest (integers, so the sums are exact in any order). The ranges
+// are recomputed at every evaluation from the state alone (positions, dt_stable), so a restart
+// meets the same ranges.
 #include <vector>
 
 #include "morton.hpp"
@@ -17,8 +19,8 @@ namespace orbita::sim::dist {
 MortonFrame morton_frame(const sph::GasState& s, const sph::Box& box, int dim,
                          const par::Comm& comm, bool replicated);
 
-// The rank owning each particle of s.
+// The rank owning each particle of s; `by_cost`: weighted by the steps (above).
 std::vector<int> owners(const sph::GasState& s, const MortonFrame& f, const par::Comm& comm,
-                        bool replicated);
+                        bool replicated, bool by_cost = false);
 
 }  // namespace orbita::sim::dist

@@ -108,11 +108,27 @@ std::string DistributedGasModel::exchange_summary() const {
                  static_cast<double>(st.halo_rounds)};
   comm_.sum_exact(std::span<double>(v, 4));
   v[4] = comm_.max(v[4]);
+  // The run's time split: compute (every phase but the exchanges) and the exchanges, whose time
+  // on the rank that waits least is the transfer itself and the rest on the others waiting for
+  // the slowest rank (imbalance).
+  double exchange = 0, total = sys_->timers().total();
+  for (const auto& [name, secs] : sys_->timers().phases())
+    if (name == "migrate" || name == "halo") exchange += secs;
+  const double compute = total - exchange;
+  double sums[2] = {compute, exchange};
+  comm_.sum_ordered(sums);
+  const double p = comm_.size();
+  const double max_compute = comm_.max(compute), min_exchange = comm_.min(exchange);
+  const double mean_total = (sums[0] + sums[1]) / p;
   return fmt::format(
       "last step on {} ranks: {:.0f} ghosts for {:.0f} particles (halo fraction {:.3f}), "
-      "{:.3g} MB sent ({:.0f} B per particle), {:.0f} particles migrated, {:.0f} halo pass(es)",
+      "{:.3g} MB sent ({:.0f} B per particle), {:.0f} particles migrated, {:.0f} halo pass(es)\n"
+      "orbita: time per rank over the run: compute {:.3g} s (mean; slowest {:.3g} s), exchange "
+      "{:.3g} s ({:.1f} %), waiting for the slowest rank {:.3g} s ({:.1f} %)",
       comm_.size(), v[1], v[0], v[1] / std::max(v[0], 1.0), v[2] * 8 / 1e6,
-      v[2] * 8 / std::max(v[0], 1.0), v[3], v[4]);
+      v[2] * 8 / std::max(v[0], 1.0), v[3], v[4], sums[0] / p, max_compute, min_exchange,
+      100 * min_exchange / std::max(mean_total, 1e-300), sums[1] / p - min_exchange,
+      100 * (sums[1] / p - min_exchange) / std::max(mean_total, 1e-300));
 }
 
 }  // namespace

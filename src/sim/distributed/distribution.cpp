@@ -33,7 +33,7 @@ Distribution::Distribution(std::shared_ptr<const par::Comm> comm, const sph::Box
 
 void Distribution::keep_share(sph::GasState& s) const {
   const MortonFrame f = morton_frame(s, box_, dim_, *comm_, true);
-  const std::vector<int> owner = owners(s, f, *comm_, true);
+  const std::vector<int> owner = owners(s, f, *comm_, true, clocks_);
   std::vector<std::uint8_t> keep(s.size());
   for (std::size_t i = 0; i < s.size(); ++i) keep[i] = owner[i] == comm_->rank() ? 1 : 0;
   compact(s, keep);
@@ -56,7 +56,7 @@ void Distribution::keep_restored_share(sph::GasState& s, const std::vector<doubl
 
 void Distribution::migrate(sph::GasState& s) {
   const MortonFrame f = morton_frame(s, box_, dim_, *comm_, false);
-  const std::vector<int> owner = owners(s, f, *comm_, false);
+  const std::vector<int> owner = owners(s, f, *comm_, false, clocks_);
   const int me = comm_->rank();
   std::vector<std::vector<double>> send(static_cast<std::size_t>(comm_->size())), recv;
   std::vector<std::uint8_t> keep(s.size(), 1);
