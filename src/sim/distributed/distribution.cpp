@@ -37,6 +37,7 @@ void Distribution::keep_share(sph::GasState& s) const {
   std::vector<std::uint8_t> keep(s.size());
   for (std::size_t i = 0; i < s.size(); ++i) keep[i] = owner[i] == comm_->rank() ? 1 : 0;
   compact(s, keep);
+  shrink(s);  // the whole set-up's memory goes back
 }
 
 void Distribution::keep_restored_share(sph::GasState& s, const std::vector<double>& counts) const {
@@ -52,6 +53,7 @@ void Distribution::keep_restored_share(sph::GasState& s, const std::vector<doubl
   std::vector<std::uint8_t> keep(s.size(), 0);
   for (std::size_t i = begin; i < begin + mine; ++i) keep[i] = 1;
   compact(s, keep);
+  shrink(s);
 }
 
 void Distribution::migrate(sph::GasState& s) {

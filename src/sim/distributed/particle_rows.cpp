@@ -83,4 +83,13 @@ void compact(sph::GasState& s, const std::vector<std::uint8_t>& keep) {
   compact_array(s.halo, keep);
 }
 
+void shrink(sph::GasState& s) {
+  for (auto& [name, a] : s.named_arrays()) a->shrink_to_fit();
+  s.id.shrink_to_fit();
+  s.active.shrink_to_fit();
+  s.bin.shrink_to_fit();
+  s.tick_begin.shrink_to_fit();
+  s.tick_end.shrink_to_fit();
+}
+
 }  // namespace orbita::sim::dist

@@ -15,5 +15,7 @@ void append_row(const sph::GasState& s, std::size_t i, bool clocks, std::vector<
 void append_particles(sph::GasState& s, const std::vector<double>& rows, bool clocks);
 // Removes the particles with keep[i] == 0, the others keeping their order.
 void compact(sph::GasState& s, const std::vector<std::uint8_t>& keep);
+// Returns the arrays' spare capacity (after a rank kept its part of a whole set-up).
+void shrink(sph::GasState& s);
 
 }  // namespace orbita::sim::dist
