@@ -1,12 +1,12 @@
 #pragma once
-#include <memory>
-
-#include "orbita/core/comm.hpp"
 // The orbita subcommands. Each returns an exit code; exceptions are turned into messages in main.
 #include <atomic>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "orbita/core/comm.hpp"
 
 namespace orbita::app {
 

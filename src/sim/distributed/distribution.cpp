@@ -56,7 +56,7 @@ void Distribution::keep_restored_share(sph::GasState& s, const std::vector<doubl
   shrink(s);
 }
 
-void Distribution::migrate(sph::GasState& s) {
+MortonFrame Distribution::migrate(sph::GasState& s) {
   const MortonFrame f = morton_frame(s, box_, dim_, *comm_, false);
   const std::vector<int> owner = owners(s, f, *comm_, false, clocks_);
   const int me = comm_->rank();
@@ -73,15 +73,16 @@ void Distribution::migrate(sph::GasState& s) {
   compact(s, keep);
   comm_->exchange(send, recv);
   for (const auto& rows : recv) append_particles(s, rows, clocks_);
+  return f;
 }
 
 void Distribution::density_and_forces(sph::GasState& s, sph::Hydro& hydro) {
   stats_ = {};
+  MortonFrame f;
   {
     auto t = hydro.timers().scope("migrate");
-    migrate(s);
+    f = migrate(s);
   }
-  const MortonFrame f = morton_frame(s, box_, dim_, *comm_, false);
   double factor = kHaloFactor;
   for (int round = 1;; ++round) {
     {

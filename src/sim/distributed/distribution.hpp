@@ -54,7 +54,8 @@ class Distribution {
   const ExchangeStats& stats() const { return stats_; }
 
  private:
-  void migrate(sph::GasState& s);
+  // Returns the frame of the cut (the same before and after: particles only change rank).
+  MortonFrame migrate(sph::GasState& s);
 
   std::shared_ptr<const par::Comm> comm_;
   sph::Box box_;

@@ -43,47 +43,37 @@ void GasSystem::stable_steps(bool separate_pass) {
   const sph::SphOptions& o = hydro_->options();
   const std::size_t n = gas_.size();
   coll_->update_steps();
-  if (dist_) return distributed_stable_steps(separate_pass);
-  if (n == 0) return;
+  if (n == 0 && !dist_) return;
   hydro_->particle_timesteps(gas_, work_);
   if (gas_.dt_stable.size() != n) gas_.dt_stable.assign(n, INFINITY);
   for (std::size_t i = 0; i < n; ++i)
     if (gas_.active[i]) gas_.dt_stable[i] = work_[i];
   release(work_);  // not held through the next evaluation (the memory peak)
-  if (!o.integrator.individual_timesteps) return;
-  // Saitoh & Makino (2009): dt_i <= 2^bin_difference dt_j for all neighbours j. cap_ keeps the
-  // caps of the inactive neighbours, which the block uses to wake them. Within a block the caps
-  // come from the force loop (one step late for the operators' forces); at the start
-  // (initialise, refresh) from a separate pass over the fresh steps.
-  caps_from_forces_ = !separate_pass && hydro_->limiter_caps().size() == n;
-  if (caps_from_forces_)
-    release(cap_);  // read in place until the next evaluation (no copy)
-  else
-    hydro_->limit_timesteps(gas_, std::ldexp(1.0, o.integrator.bin_difference), cap_);
-  const std::vector<double>& cap = limiter_caps();
-  for (std::size_t i = 0; i < n; ++i)
-    if (gas_.active[i]) gas_.dt_stable[i] = std::min(gas_.dt_stable[i], cap[i]);
-}
-
-// stable_steps() on several ranks: the same rules with the caps of every rank's neighbours
-// (distribution.hpp), and the block or step length reduced once here.
-void GasSystem::distributed_stable_steps(bool separate_pass) {
-  const sph::SphOptions& o = hydro_->options();
-  const std::size_t n = gas_.size();
-  hydro_->particle_timesteps(gas_, work_);
-  if (gas_.dt_stable.size() != n) gas_.dt_stable.assign(n, INFINITY);
-  for (std::size_t i = 0; i < n; ++i)
-    if (gas_.active[i]) gas_.dt_stable[i] = work_[i];
-  release(work_);
-  caps_from_forces_ = false;
-  if (!o.integrator.individual_timesteps) return reduce_next_step();
-  if (separate_pass || dist_->force_caps().size() != n)
-    dist_->limiter_pass(gas_, *hydro_, std::ldexp(1.0, o.integrator.bin_difference), cap_);
-  else
-    cap_ = dist_->force_caps();
-  for (std::size_t i = 0; i < gas_.size(); ++i)
-    if (gas_.active[i]) gas_.dt_stable[i] = std::min(gas_.dt_stable[i], cap_[i]);
-  reduce_next_step();
+  if (o.integrator.individual_timesteps) {
+    // Saitoh & Makino (2009): dt_i <= 2^bin_difference dt_j for all neighbours j. cap_ keeps
+    // the caps of the inactive neighbours, which the block uses to wake them. Within a block the
+    // caps come from the force loop (one step late for the operators' forces); at the start
+    // (initialise, refresh) from a separate pass over the fresh steps. On several ranks both
+    // include the caps other ranks found for this rank's particles (distribution.hpp).
+    const double factor = std::ldexp(1.0, o.integrator.bin_difference);
+    if (dist_) {
+      caps_from_forces_ = false;
+      if (separate_pass || dist_->force_caps().size() != n)
+        dist_->limiter_pass(gas_, *hydro_, factor, cap_);  // permutes gas_ (n is unchanged)
+      else
+        cap_ = dist_->force_caps();
+    } else {
+      caps_from_forces_ = !separate_pass && hydro_->limiter_caps().size() == n;
+      if (caps_from_forces_)
+        release(cap_);  // read in place until the next evaluation (no copy)
+      else
+        hydro_->limit_timesteps(gas_, factor, cap_);
+    }
+    const std::vector<double>& cap = limiter_caps();
+    for (std::size_t i = 0; i < n; ++i)
+      if (gas_.active[i]) gas_.dt_stable[i] = std::min(gas_.dt_stable[i], cap[i]);
+  }
+  if (dist_) reduce_next_step();  // the block or step length, reduced once here
 }
 
 // block_dt() of every rank's particles (the rules of the one-rank block_dt()), kept in dt_all_.

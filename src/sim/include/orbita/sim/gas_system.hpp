@@ -126,7 +126,6 @@ class GasSystem {
   void initialise();
   void refresh();
   void stable_steps(bool separate_pass);
-  void distributed_stable_steps(bool separate_pass);
   void reduce_next_step();
   double block_dt() const;
   const std::vector<double>& limiter_caps() const;  // the caps of the last stable_steps()
