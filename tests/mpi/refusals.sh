@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # What cannot run on several ranks yet is refused by name, with exit code 2 from every rank's
-# mpirun, before any output: an N-body scene, and sinks (the collapsing cloud).
+# mpirun, before any output: an N-body scene, and collisionless particles (the disc galaxy's stars and dark matter).
 # Usage: refusals.sh ORBITA SOURCE_DIR WORK_DIR
 source "$(dirname "$0")/common.sh"
 expect_refusal() {
@@ -15,4 +15,4 @@ expect_refusal() {
   echo "$scene refused: $(grep -m1 "$words" "$work/$scene.log")"
 }
 expect_refusal outer_solar_system "run on one rank"
-expect_refusal cloud_collapse "sinks"
+expect_refusal disc_galaxy "collisionless particles"

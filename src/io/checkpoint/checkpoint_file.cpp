@@ -4,11 +4,13 @@
 #include <algorithm>
 #include <cstring>
 #include <regex>
+#include <set>
 
 #include "checkpoint/checkpoint_group.hpp"
 #include "h5/seal.hpp"
 #include "orbita/core/errors.hpp"
 #include "orbita/io/atomic_file.hpp"
+#include "snapshot/parts_internal.hpp"
 
 namespace orbita::io {
 
@@ -58,11 +60,16 @@ std::string checkpoint_checksum(const CheckpointView& state) {
   return fmt::format("fnv1a64:{:016x}", h);
 }
 
-void write_checkpoint_group(const h5::Group& root, const CheckpointView& state) {
+void write_checkpoint_group(const h5::Group& root, const CheckpointView& state,
+                            const PartEntries& parts) {
   h5::Group ck = root.create_group("Checkpoint");
   ck.attr("description",
           std::string("Integrator state for bit-identical restart (orbita run --resume)"));
   ck.attr("checksum", checkpoint_checksum(state));
+  if (!parts.empty())
+    ck.attr("checksum_covers",
+            std::string("the entries stored here; each part file's /Checkpoint has its own"));
+  for (const auto& [k, sources] : parts) ck.write_virtual(k, {}, false, sources);
   for (const auto& [k, v] : state) {
     if (v.data() || v.size() == 0) {
       ck.write(k, {v.size()}, v.data());
@@ -84,11 +91,18 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
   c.time = header.attr_double("Time");
   c.step = static_cast<std::uint64_t>(header.attr_int("Step"));
   if (!root.has("Checkpoint")) throw FileError(path.string() + ": no /Checkpoint group");
+  // Written by several ranks: each part's entries are checked against the part's own checksum
+  // and this file's checksum covers the rest.
+  std::set<std::string> in_parts;
+  for (const auto& part : checked_part_files(header, path))
+    for (const auto& [name, values] : read_checkpoint(part).state) in_parts.insert(name);
   h5::Group ck = root.open_group("Checkpoint");
   for (const auto& name : ck.children()) c.state[name] = ck.read_doubles(name);
   if (ck.has_attr("checksum")) {
     const std::string stored = ck.attr_string("checksum");
-    const std::string computed = checkpoint_checksum(c.state);
+    CheckpointView own = view_of(c.state);
+    for (const auto& name : in_parts) own.erase(name);
+    const std::string computed = checkpoint_checksum(own);
     if (stored != computed)
       throw FileError(fmt::format("{}: /Checkpoint checksum mismatch (stored {}, computed {})",
                                   path.string(), stored, computed));

@@ -86,6 +86,15 @@ void check_claimed_size(const Group& g, const Handle& d, const std::string& name
   hsize_t file_bytes = 0;
   Handle file(H5Iget_file_id(d.id()), H5Fclose);
   if (file) H5Fget_filesize(file.id(), &file_bytes);
+  // A virtual dataset's rows are in its source files: they must all be there (HDF5 would read
+  // a missing one as zeros), and they bound what it can hold.
+  for (const auto& src : virtual_sources(d, g.file())) {
+    std::error_code ec;
+    const auto bytes = std::filesystem::file_size(src, ec);
+    if (ec)
+      g.fail("dataset " + name + " reads its rows from " + src.string() + ", which is missing");
+    file_bytes += bytes;
+  }
   const double claimed = 8.0 * static_cast<double>(n);
   if (claimed > std::max(1073741824.0, 1024.0 * static_cast<double>(file_bytes)))
     g.fail("dataset " + name + " claims " + std::to_string(n) + " elements, more than a file of " +

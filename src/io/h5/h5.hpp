@@ -110,6 +110,15 @@ class Group {
   void write_rows(const std::string& name, const std::vector<hsize_t>& dims,
                   const U64Rows& rows) const;
   void write_strings(const std::string& name, const std::vector<std::string>& v) const;
+  // A virtual dataset of the sources' rows one after another (virtual.cpp); `dims` are the
+  // dimensions after the first (the rows), as in every source.
+  struct VirtualSource {
+    std::string file;     // relative to this file's directory
+    std::string dataset;  // its path inside that file
+    std::uint64_t rows = 0;
+  };
+  void write_virtual(const std::string& name, std::vector<hsize_t> dims, bool u64,
+                     const std::vector<VirtualSource>& sources) const;
   std::vector<double> read_doubles(const std::string& name,
                                    std::vector<hsize_t>* dims = nullptr) const;
   std::vector<std::uint64_t> read_u64(const std::string& name) const;
@@ -132,6 +141,11 @@ class Group {
 
 // Opens g/name; throws FileError naming the file and path when it is missing or cannot be opened.
 Handle open_dataset(const Group& g, const std::string& name);
+
+// The files a virtual dataset reads (none for an ordinary one), resolved against the directory
+// of `file`, the file that holds the dataset (virtual.cpp).
+std::vector<std::filesystem::path> virtual_sources(const Handle& dataset,
+                                                   const std::filesystem::path& file);
 
 // Disables HDF5's own error printing for the calling thread's error stack; errors become
 // exceptions instead. Called by File's constructors.

@@ -10,6 +10,7 @@
 #include "orbita/core/collisionless.hpp"
 #include "orbita/core/errors.hpp"
 #include "orbita/io/snapshot.hpp"
+#include "snapshot/parts_internal.hpp"
 #include "snapshot/units_group.hpp"
 
 namespace orbita::io {
@@ -104,6 +105,7 @@ Snapshot read_snapshot(const std::filesystem::path& path) {
   h5::Group root(f);
   Snapshot s;
   h5::Group header = root.open_group("Header");
+  checked_part_files(header, path);  // a snapshot of several ranks: every part is whole
   s.time = header.attr_double("Time");
   s.step = static_cast<std::uint64_t>(header.attr_int("Step"));
   s.box_size = header.attr_double("BoxSize");

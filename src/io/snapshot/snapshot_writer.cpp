@@ -7,6 +7,7 @@
 #include "h5/seal.hpp"
 #include "orbita/io/atomic_file.hpp"
 #include "orbita/io/snapshot.hpp"
+#include "snapshot/parts_internal.hpp"
 #include "snapshot/units_group.hpp"
 
 namespace orbita::io {
@@ -27,18 +28,38 @@ void write_field(const h5::Group& g, const FieldView& f, std::size_t n, const Un
   write_dataset_units(g, f.info.name, f.info.dim, f.info.description, u);
 }
 
+// `joined`: the group's datasets are virtual, joining the part files' (parts.hpp).
 void write_group(const h5::Group& root, const char* name, const ParticleGroupView& v,
-                 const std::vector<std::string>& names, const UnitSystem& u) {
+                 const std::vector<std::string>& names, const UnitSystem& u,
+                 const JoinedParts* joined = nullptr) {
   h5::Group g = root.create_group(name);
   const std::size_t n = v.count;
   const std::uint64_t* ids = v.ids;  // none: written as zeros
-  g.write_rows("ParticleIDs", {n},
-               h5::Group::U64Rows([ids](hsize_t first, hsize_t count, std::uint64_t* out) {
-                 for (hsize_t i = first; i < first + count; ++i) *out++ = ids ? ids[i] : 0;
-               }));
+  auto sources = [&](const std::string& field) {
+    std::vector<h5::Group::VirtualSource> out;
+    for (std::size_t k = 0; k < joined->files.size(); ++k)
+      out.push_back({joined->files[k], std::string(name) + "/" + field, joined->parts[k].gas});
+    return out;
+  };
+  if (joined)
+    g.write_virtual("ParticleIDs", {}, true, sources("ParticleIDs"));
+  else
+    g.write_rows("ParticleIDs", {n},
+                 h5::Group::U64Rows([ids](hsize_t first, hsize_t count, std::uint64_t* out) {
+                   for (hsize_t i = first; i < first + count; ++i) *out++ = ids ? ids[i] : 0;
+                 }));
   g.dataset_attr("ParticleIDs", "units", "1");
   g.dataset_attr("ParticleIDs", "description", "Unique particle identifier");
-  for (const auto& f : v.fields) write_field(g, f, n, u);
+  for (const auto& f : v.fields) {
+    if (!joined) {
+      write_field(g, f, n, u);
+      continue;
+    }
+    std::vector<hsize_t> dims;
+    if (f.components > 1) dims.push_back(static_cast<hsize_t>(f.components));
+    g.write_virtual(f.info.name, dims, false, sources(f.info.name));
+    write_dataset_units(g, f.info.name, f.info.dim, f.info.description, u);
+  }
   if (!names.empty()) {
     g.write_strings("Names", names);
     g.dataset_attr("Names", "units", "1");
@@ -58,7 +79,8 @@ ParticleGroupView complete_gas(ParticleGroupView v) {
 
 }  // namespace
 
-void write_snapshot(const std::filesystem::path& path, const SnapshotContent& s) {
+void write_snapshot_file(const std::filesystem::path& path, const SnapshotContent& s,
+                         const SnapshotFiles& files) {
   AtomicFile out(path);
   {
     h5::File f = h5::File::create(out.temp_path(), /*sealed=*/true);
@@ -69,23 +91,25 @@ void write_snapshot(const std::filesystem::path& path, const SnapshotContent& s)
 
     h5::Group header = root.create_group("Header");
     std::vector<std::uint32_t> npart(6, 0), high(6, 0);
-    npart[0] = static_cast<std::uint32_t>(gas.count & 0xffffffffu);
-    high[0] = static_cast<std::uint32_t>(static_cast<std::uint64_t>(gas.count) >> 32);
     auto count = [&](int type, std::size_t n) {
       npart[type] = static_cast<std::uint32_t>(n & 0xffffffffu);
       high[type] = static_cast<std::uint32_t>(static_cast<std::uint64_t>(n) >> 32);
     };
+    const std::uint64_t gas_here = files.joined ? files.gas_total : gas.count;
+    count(0, files.gas_total);
     count(1, s.dark_matter.count);
     count(4, s.stars.count);
     count(5, points.count);
-    header.attr_u32("NumPart_ThisFile", npart);
     header.attr_u32("NumPart_Total", npart);
+    count(0, gas_here);
+    header.attr_u32("NumPart_ThisFile", npart);
     header.attr_u32("NumPart_Total_HighWord", high);
     header.attr("MassTable", std::vector<double>(6, 0.0));
     header.attr("Time", s.time);
     header.attr("Redshift", 0.0);
     header.attr("BoxSize", s.box_size);
-    header.attr_i32("NumFilesPerSnapshot", 1);
+    header.attr_i32("NumFilesPerSnapshot", files.count);
+    if (files.joined) header.attr("PartFiles", part_list(*files.joined));
     header.attr("Omega0", 0.0);
     header.attr("OmegaLambda", 0.0);
     header.attr("HubbleParam", 1.0);
@@ -109,16 +133,23 @@ void write_snapshot(const std::filesystem::path& path, const SnapshotContent& s)
     for (const auto& [k, v] : s.parameters) params.attr(k, v);
     params.attr("resolved_scene_toml", s.scene_toml);
 
-    write_group(root, kGasGroup, gas, {}, s.units);
+    write_group(root, kGasGroup, gas, {}, s.units, files.joined);
     if (s.dark_matter.count > 0) write_group(root, kDarkMatterGroup, s.dark_matter, {}, s.units);
     if (s.stars.count > 0) write_group(root, kStarGroup, s.stars, {}, s.units);
     write_group(root, kPointMassGroup, points, s.point_names, s.units);
 
-    if (!s.checkpoint.empty()) write_checkpoint_group(root, s.checkpoint);
+    if (files.joined)
+      write_checkpoint_group(root, s.checkpoint, checkpoint_sources(*files.joined));
+    else if (!s.checkpoint.empty())
+      write_checkpoint_group(root, s.checkpoint);
     f.flush();
   }
   h5::seal(out.temp_path());  // the file is closed: checksum it before it is renamed in place
   out.commit();
+}
+
+void write_snapshot(const std::filesystem::path& path, const SnapshotContent& s) {
+  write_snapshot_file(path, s, SnapshotFiles{1, s.gas.count, nullptr});
 }
 
 }  // namespace orbita::io

@@ -44,6 +44,7 @@ class DistributedGasModel final : public Model {
   State save() const override { return save_snapshot().owned; }
   StateSnapshot save_snapshot() const override;
   void restore(const State& s) override { sys_->restore(s); }
+  std::optional<RankShare> rank_share() const override;
 
  private:
   std::unique_ptr<GasSystem> sys_;
@@ -97,6 +98,22 @@ StateSnapshot DistributedGasModel::save_snapshot() const {
   comm_.gather(std::span<const double>(&n, 1), all, counts);
   if (comm_.root()) out.owned["mpi_counts"] = std::move(all);
   return out;
+}
+
+// The per-particle entries are the gas's ("sph_"), as the gather above takes them.
+std::optional<RankShare> DistributedGasModel::rank_share() const {
+  RankShare r;
+  r.gas = gas_view_of(sys_->gas());
+  StateSnapshot all = sys_->save_snapshot();
+  auto split = [&r](auto& from, auto member) {
+    for (auto& [key, values] : from) {
+      StateSnapshot& to = key.rfind("sph_", 0) == 0 ? r.particles : r.shared;
+      (to.*member)[key] = std::move(values);
+    }
+  };
+  split(all.owned, &StateSnapshot::owned);
+  split(all.borrowed, &StateSnapshot::borrowed);
+  return r;
 }
 
 // Summed over the ranks: the halo fraction (ghosts per own particle), the volume sent and the

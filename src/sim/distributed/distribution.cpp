@@ -14,15 +14,12 @@ constexpr double kHaloFactor = 1.2;  // h headroom of a halo (halo.hpp), x1.5 pe
 constexpr int kMaxRounds = 6;
 }  // namespace
 
-void check_distributable(const GasPhysics& p, std::size_t n_bodies, std::size_t n_collisionless) {
+void check_distributable(const GasPhysics& p, std::size_t n_collisionless) {
   auto refuse = [](const std::string& what) {
     throw InputError(what +
                      " cannot run on several MPI ranks yet: run it on one rank (without "
                      "mpirun)");
   };
-  if (n_bodies > 0 && !(p.gravity && p.gravity->bodies == BodyMotion::wisdom_holman))
-    refuse("point masses on leapfrog orbits ([gravity] bodies = \"wisdom_holman\" runs)");
-  if (p.sinks) refuse("sinks ([sinks])");
   if (n_collisionless > 0) refuse("collisionless particles (dark matter, stars)");
   if (p.sph.h_mode == sph::HMode::global) refuse("the global smoothing length ([sph] h_mode)");
 }

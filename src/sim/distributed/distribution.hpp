@@ -3,9 +3,9 @@
 // Morton keys (decomposition.hpp) and evaluates them with a halo of the others' (halo.hpp).
 // Particles migrate to their new owner at every evaluation. With individual time steps the
 // ghosts are every neighbour (active or not, at its predicted state), and the limiter caps found
-// for ghosts go back to their owners. Self-gravity is in its operator (self_gravity.hpp). Point
-// masses, collisionless particles, sinks and the global h are not distributed yet:
-// check_distributable() refuses them by name.
+// for ghosts go back to their owners. Self-gravity, the point masses (planets, stars, sinks) and
+// accretion are in their operators. Collisionless particles and the global h are not
+// distributed yet: check_distributable() refuses them by name.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -18,7 +18,7 @@
 namespace orbita::sim::dist {
 
 // Throws InputError naming the first physics the distributed driver does not support.
-void check_distributable(const GasPhysics& p, std::size_t n_bodies, std::size_t n_collisionless);
+void check_distributable(const GasPhysics& p, std::size_t n_collisionless);
 
 // What the last evaluation exchanged (this rank's figures).
 struct ExchangeStats {

@@ -72,7 +72,7 @@ GasSystem::GasSystem(const GasPhysics& physics, sph::InitialConditions ic, Point
   if (gas_.size() == 0 && coll_->empty()) throw InputError("the setup produced no particles");
   check_box(physics, ic, bodies.size() + coll_->size());
   if (comm && comm->size() > 1) {
-    dist::check_distributable(physics, bodies.size(), coll_->size());
+    dist::check_distributable(physics, coll_->size());
     if (!extra.empty()) throw InputError("extra operators cannot run on several MPI ranks yet");
     dist_ = std::make_unique<dist::Distribution>(std::move(comm), ic.box, ic.dim,
                                                  physics.sph.integrator.individual_timesteps);
@@ -100,8 +100,9 @@ void GasSystem::add_gravity_operators(const GasPhysics& physics) {
     split_ = op.get();
     operators_.push_back(std::move(op));
   } else if (bodies_.size() > 0 || physics.sinks) {
-    operators_.push_back(std::make_unique<LeapfrogBodies>(
-        g, hydro_->options().integrator.force_factor, bodies_, timers));
+    operators_.push_back(
+        std::make_unique<LeapfrogBodies>(g, hydro_->options().integrator.force_factor, bodies_,
+                                         timers, dist_ ? &dist_->comm() : nullptr));
   }
   if (bodies_.size() > 0 || physics.sinks) {
     auto op = std::make_unique<Accretion>(g.tree.G, physics.sinks, bodies_,

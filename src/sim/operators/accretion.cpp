@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "orbita/core/errors.hpp"
@@ -27,21 +28,22 @@ void extensive(const BodySet& b, std::size_t k, double* e) {
 
 }  // namespace
 
-Change Accretion::after_step_distributed(sph::GasState& gas) {
+// Each rank's gas onto the bodies every rank holds: the changes of their extensive quantities,
+// summed in rank order, applied to the bodies of the start. Returns whether any body changed.
+bool Accretion::accrete_distributed(sph::GasState& gas) {
   const BodySet before = bodies_;
-  const std::size_t n_before = gas.size(), nb = bodies_.size();
+  const std::size_t nb = bodies_.size();
   accrete(gas, bodies_, G_);
-  std::vector<double> d(kExtensive * nb + 1);
+  std::vector<double> d(kExtensive * nb);
   for (std::size_t k = 0; k < nb; ++k) {
     double e0[kExtensive], e1[kExtensive];
     extensive(before, k, e0);
     extensive(bodies_, k, e1);
     for (std::size_t q = 0; q < kExtensive; ++q) d[kExtensive * k + q] = e1[q] - e0[q];
   }
-  d.back() = static_cast<double>(n_before - gas.size());
   comm_->sum_ordered(d);
   bodies_ = before;
-  Change c;
+  bool changed = false;
   for (std::size_t k = 0; k < nb; ++k) {
     const double* dk = &d[kExtensive * k];
     if (dk[0] == 0) continue;
@@ -56,43 +58,62 @@ Change Accretion::after_step_distributed(sph::GasState& gas) {
     p.pos[k] = X / M;
     p.vel[k] = P / M;
     bodies_.spin[k] = L - p.pos[k].cross(P);
-    c.body_masses = true;
+    changed = true;
   }
-  c.gas = d.back() > 0;
-  if (c.gas) {
-    ++ledger_.events;
-    ledger_.accreted += static_cast<std::uint64_t>(d.back());
-  }
-  return c;
+  return changed;
 }
 
+namespace {
+
+// The totals of mass and angular momentum over every rank's gas and the bodies (counted once).
+void add_totals(const sph::GasState& gas, const BodySet& bodies, bool with_bodies,
+                std::vector<double>& out) {
+  const Conserved c = with_bodies ? kinematic_totals(gas, bodies) : kinematic_totals(gas, {});
+  out.insert(out.end(),
+             {c.mass, c.angular_momentum.x(), c.angular_momentum.y(), c.angular_momentum.z()});
+}
+
+}  // namespace
+
 Change Accretion::after_step(sph::GasState& gas, double t, std::vector<std::string>& messages) {
-  if (comm_ && comm_->size() > 1) return after_step_distributed(gas);
+  const bool ranks = comm_ && comm_->size() > 1;
+  const bool with_bodies = !ranks || comm_->root();
+  std::vector<double> totals;  // before and after: M, L
+  add_totals(gas, bodies_, with_bodies, totals);
   const std::size_t n_before = gas.size();
-  const Conserved before = kinematic_totals(gas, bodies_);
   double m_before = 0;
   for (double m : bodies_.points.mass) m_before += m;
   Change c;
-  c.gas = accrete(gas, bodies_, G_) > 0;
-  double m_after = 0;
-  for (double m : bodies_.points.mass) m_after += m;
-  c.body_masses = m_after != m_before;
+  if (ranks) {
+    c.body_masses = accrete_distributed(gas);
+  } else {
+    accrete(gas, bodies_, G_);
+    double m_after = 0;
+    for (double m : bodies_.points.mass) m_after += m;
+    c.body_masses = m_after != m_before;
+  }
   if (sinks_) {
-    const std::string made = create_sink(gas, bodies_, *sinks_, next_sink_id_);
+    const std::string made = create_sink(gas, bodies_, *sinks_, next_sink_id_, comm_);
     if (!made.empty()) {
       ++next_sink_id_;
       messages.push_back(fmt::format("t = {:.6f}: {}", t, made));
-      c.gas = c.body_masses = true;
+      c.body_masses = true;
     }
   }
-  if (gas.size() != n_before) {
-    const Conserved after = kinematic_totals(gas, bodies_);
-    ++ledger_.events;
-    ledger_.accreted += n_before - gas.size();
-    ledger_.max_mass_change = std::max(ledger_.max_mass_change, std::abs(after.mass - before.mass));
-    ledger_.max_L_change =
-        std::max(ledger_.max_L_change, (after.angular_momentum - before.angular_momentum).norm());
+  // Bodies change only when gas went into them, on every rank alike (their changes are sums).
+  if (!c.body_masses) return c;
+  add_totals(gas, bodies_, with_bodies, totals);
+  std::vector<double> removed{static_cast<double>(n_before - gas.size())};
+  if (ranks) {
+    comm_->sum_ordered(totals);
+    comm_->sum_exact(removed);
   }
+  c.gas = removed[0] > 0;
+  ++ledger_.events;
+  ledger_.accreted += static_cast<std::uint64_t>(removed[0]);
+  const Vec3 dL(totals[5] - totals[1], totals[6] - totals[2], totals[7] - totals[3]);
+  ledger_.max_mass_change = std::max(ledger_.max_mass_change, std::abs(totals[4] - totals[0]));
+  ledger_.max_L_change = std::max(ledger_.max_L_change, dL.norm());
   return c;
 }
 

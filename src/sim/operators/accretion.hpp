@@ -15,11 +15,11 @@ namespace orbita::sim {
 
 class Accretion final : public Operator {
  public:
-  // `sinks` empty: accretion onto the existing bodies only. On several ranks (`comm`; sinks are
-  // not distributed) each rank accretes its own gas onto the bodies every rank holds, and the
-  // changes of their mass, momentum, mass moment and angular momentum, summed in rank order,
-  // are applied to the bodies of the step's start: conserved as on one rank, and the bodies stay
-  // the same on every rank.
+  // `sinks` empty: accretion onto the existing bodies only. On several ranks (`comm`) each rank
+  // accretes its own gas onto the bodies every rank holds, and the changes of their mass,
+  // momentum, mass moment and angular momentum, summed in rank order, are applied to the bodies
+  // of the step's start: conserved as on one rank, and the bodies stay the same on every rank.
+  // Sinks form from groups gathered over the ranks (create_sink).
   Accretion(double G, std::optional<SinkParams> sinks, BodySet& bodies,
             const par::Comm* comm = nullptr);
   const char* name() const override { return "accretion"; }
@@ -29,7 +29,7 @@ class Accretion final : public Operator {
   const AccretionLedger& ledger() const { return ledger_; }
 
  private:
-  Change after_step_distributed(sph::GasState& gas);
+  bool accrete_distributed(sph::GasState& gas);
 
   double G_;
   std::optional<SinkParams> sinks_;

@@ -10,8 +10,8 @@
 namespace orbita::sim {
 
 LeapfrogBodies::LeapfrogBodies(const GravityOptions& g, double force_factor, BodySet& bodies,
-                               PhaseTimers& timers)
-    : opt_(g), force_factor_(force_factor), bodies_(bodies), timers_(timers) {}
+                               PhaseTimers& timers, const par::Comm* comm)
+    : opt_(g), force_factor_(force_factor), bodies_(bodies), timers_(timers), comm_(comm) {}
 
 std::vector<double> LeapfrogBodies::softening() const {
   std::vector<double> eps(bodies_.size(), opt_.point_softening);
@@ -32,6 +32,7 @@ void LeapfrogBodies::accelerate(sph::GasState& gas) {
                               active_mask(gas)};
   gravity::point_mass_gas_forces(gv, gravity::PointView::of(p.pos, p.mass, &eps), opt_.tree, go,
                                  gravity::PointOutput{p.acc.data(), nullptr});
+  if (comm_ && comm_->size() > 1) comm_->sum_ordered({p.acc.data()->data(), 3 * np});
   const double G = opt_.tree.G;
   for (std::size_t i = 0; i < np; ++i)
     for (std::size_t j = i + 1; j < np; ++j) {
@@ -65,7 +66,8 @@ double LeapfrogBodies::timestep() const {
 }
 
 void LeapfrogBodies::add_potential(const sph::GasState& g, Conserved& c) const {
-  c.potential += body_potential(g, bodies_.points, softening(), opt_.tree, true);
+  const bool pairs = !comm_ || comm_->root();  // the body-body terms once over the ranks
+  c.potential += body_potential(g, bodies_.points, softening(), opt_.tree, true, pairs);
 }
 
 }  // namespace orbita::sim

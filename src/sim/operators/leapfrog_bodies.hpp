@@ -5,11 +5,13 @@
 // particles, the bodies from all gas: they live on the smallest step) and the body <-> body
 // forces (Plummer, softened by the larger of the two softening lengths). Softening of body k:
 // max(point_softening, its accretion radius). Its step limit is C_force sqrt(eps_k / |a_k|)
-// (Price et al. 2018, eq. 74 with the body's softening length).
+// (Price et al. 2018, eq. 74 with the body's softening length). On several ranks (`comm`) every
+// rank holds the same bodies; their pull from each rank's gas is summed in rank order.
 //   W = sum_{i,k} G m_i m_k phi(r_ik, max(h_i, eps_k)) - sum_{k<l} G m_k m_l / sqrt(r_kl^2 +
 //   eps_kl^2)
 #include <vector>
 
+#include "orbita/core/comm.hpp"
 #include "orbita/core/timer.hpp"
 #include "orbita/sim/bodies.hpp"
 #include "orbita/sim/gas_physics.hpp"
@@ -19,8 +21,8 @@ namespace orbita::sim {
 
 class LeapfrogBodies final : public Operator {
  public:
-  LeapfrogBodies(const GravityOptions& g, double force_factor, BodySet& bodies,
-                 PhaseTimers& timers);
+  LeapfrogBodies(const GravityOptions& g, double force_factor, BodySet& bodies, PhaseTimers& timers,
+                 const par::Comm* comm = nullptr);
   const char* name() const override { return "points"; }
   void accelerate(sph::GasState& gas) override;
   void kick(double dt) override;
@@ -35,6 +37,7 @@ class LeapfrogBodies final : public Operator {
   double force_factor_;
   BodySet& bodies_;
   PhaseTimers& timers_;
+  const par::Comm* comm_;
 };
 
 }  // namespace orbita::sim

@@ -11,8 +11,10 @@
 #include <cstring>
 
 #include "orbita/core/errors.hpp"
+#include "orbita/io/parts.hpp"
 #include "orbita/io/snapshot.hpp"
 #include "orbita/sim/diagnostics.hpp"
+#include "output/output_content.hpp"
 
 namespace orbita::sim {
 
@@ -24,41 +26,6 @@ std::string name_of_dir(const std::filesystem::path& dir, const OutputOptions& o
   if (!o.dir_where.empty())
     return fmt::format("[output] dir = \"{}\" ({})", dir.string(), o.dir_where);
   return fmt::format("[output] dir = \"{}\" (the default)", dir.string());
-}
-
-// The model's particles, which the snapshot's views borrow: the gas lent by the model where it
-// can (no copy), else copied, as the other particle sets are.
-struct OutputParticles {
-  explicit OutputParticles(const Model& m)
-      : gas_lent(m.gas_view()),
-        gas(gas_lent ? GasParticles{} : m.gas()),
-        bodies(m.bodies()),
-        dark_matter(m.collisionless(CollisionlessType::dark_matter)),
-        stars(m.collisionless(CollisionlessType::stars)) {}
-  std::optional<ParticleGroupView> gas_lent;
-  GasParticles gas;
-  PointMasses bodies;
-  CollisionlessParticles dark_matter, stars;
-};
-
-io::SnapshotContent content_of(const Scene& s, std::uint64_t step, std::size_t index,
-                               const OutputParticles& p) {
-  const GasParticles& gas = p.gas;
-  const PointMasses& bodies = p.bodies;
-  io::SnapshotContent c;
-  c.time = s.model->time();
-  c.step = step;
-  c.index = index;
-  c.units = s.units;
-  c.parameters = s.config.resolved_flat();
-  c.scene_toml = s.config.resolved_toml();
-  c.gas = p.gas_lent ? *p.gas_lent : gas.view();
-  c.points = bodies.view();
-  c.point_names = bodies.name;
-  c.dark_matter = p.dark_matter.view(CollisionlessType::dark_matter);
-  c.stars = p.stars.view(CollisionlessType::stars);
-  c.domain = s.model->domain();
-  return c;
 }
 
 }  // namespace
@@ -93,7 +60,7 @@ RunOutput::RunOutput(Scene& s, std::filesystem::path dir, bool resume, std::FILE
       log_(log),
       writes_(s.comm->root()),
       initial_ids_(s.model->bodies().id) {
-  if (!writes_) return;  // the other ranks gather to rank 0, which writes
+  if (!writes_) return;  // rank 0 writes the time series
   const auto path = dir_ / "timeseries.h5";
   const auto bodies = s.model->bodies();
   const double t = s.model->time();
@@ -146,12 +113,17 @@ void RunOutput::set_resumed(const CheckpointRef& from, std::size_t next_index,
 
 StateSnapshot RunOutput::checkpoint_state(std::uint64_t step) const {
   StateSnapshot c = scene_.model->save_snapshot();
-  c.owned["orbita_step"] = {static_cast<double>(step)};
-  if (have_e0_) c.owned["orbita_e0"] = {e0_};
+  add_run_entries(c.owned, step);
   return c;
 }
 
+void RunOutput::add_run_entries(State& shared, std::uint64_t step) const {
+  shared["orbita_step"] = {static_cast<double>(step)};
+  if (have_e0_) shared["orbita_e0"] = {e0_};
+}
+
 void RunOutput::snapshot(std::uint64_t step) {
+  if (auto share = scene_.model->rank_share()) return snapshot_parts(step, *share);
   const OutputParticles particles(*scene_.model);
   io::SnapshotContent c = content_of(scene_, step, next_index_, particles);
   StateSnapshot state;  // the checkpoint's views borrow the model's arrays, as c's do
@@ -174,22 +146,29 @@ void RunOutput::checkpoint_file(std::uint64_t step) {
   const auto path = io::checkpoint_file_path(dir_, step);
   const double t = scene_.model->time();
   flush();
-  const StateSnapshot state = checkpoint_state(step);  // collective on several ranks
+  if (auto share = scene_.model->rank_share()) {
+    checkpoint_parts(step, *share);
+  } else {
+    const StateSnapshot state = checkpoint_state(step);
+    try {
+      io::write_checkpoint_file(path, t, step, state.view());
+    } catch (const std::exception& e) {
+      last_checkpoint_.reset();
+      write_failed(path, e);
+    }
+  }
   last_checkpoint_ = CheckpointRef{path, t, step};
   if (!writes_) return;
-  try {
-    io::write_checkpoint_file(path, t, step, state.view());
-  } catch (const std::exception& e) {
-    last_checkpoint_.reset();
-    write_failed(path, e);
-  }
   // Keep this one and the one before it (the list is in step order); files after it are of an
   // abandoned future (a run resumed from an earlier state).
   const auto files = io::list_checkpoint_files(dir_);
   const auto self = std::find(files.begin(), files.end(), path);
   std::error_code ec;
   for (auto it = files.begin(); it != files.end(); ++it)
-    if (it != self && it + 1 != self) std::filesystem::remove(*it, ec);
+    if (it != self && it + 1 != self) {
+      std::filesystem::remove(*it, ec);
+      std::filesystem::remove_all(io::parts_dir_of(*it), ec);  // its parts, if ranks wrote it
+    }
 }
 
 void RunOutput::row(std::uint64_t step) {

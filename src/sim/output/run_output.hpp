@@ -54,6 +54,10 @@ class RunOutput {
 
  private:
   StateSnapshot checkpoint_state(std::uint64_t step) const;
+  // On several ranks (rank_parts.cpp): every rank writes its part, then rank 0 the joined file.
+  void snapshot_parts(std::uint64_t step, const RankShare& share);
+  void checkpoint_parts(std::uint64_t step, const RankShare& share);
+  void add_run_entries(State& shared, std::uint64_t step) const;
   void energy(std::uint64_t step, double total);
   std::string last_checkpoint_text() const;
   [[noreturn]] void write_failed(const std::filesystem::path& file, const std::exception& e);
@@ -61,7 +65,7 @@ class RunOutput {
   Scene& scene_;
   std::filesystem::path dir_;
   std::FILE* log_;
-  bool writes_;  // rank 0 (every output is gathered there)
+  bool writes_;  // rank 0: the time series and the whole or joined files
   std::vector<std::uint64_t> initial_ids_;
   std::unique_ptr<io::TimeseriesWriter> series_;
   bool fresh_series_ = false;

@@ -28,12 +28,14 @@ std::size_t accrete(sph::GasState& g, BodySet& bodies, double G) {
   const std::vector<double>& r_acc = bodies.accretion_radius;
   const std::size_t n = g.size(), np = points.size();
   if (np == 0 || n == 0) return 0;
-  std::vector<char> remove(n, 0);
+  // Every particle is tested against the bodies as they are before this pass, so the outcome
+  // does not depend on the order of the particles (nor on how ranks share them out); then the
+  // accreted ones are absorbed, whose final sums are the same in any order.
+  std::vector<std::size_t> into(n, np);
   std::size_t count = 0;
   for (std::size_t j = 0; j < n; ++j) {
     const Vec3 xj(g.x[j], g.y[j], g.z[j]), vj(g.vx[j], g.vy[j], g.vz[j]);
     // The nearest body whose radius contains j and to which j is bound.
-    std::size_t best = np;
     double best_r = INFINITY;
     for (std::size_t k = 0; k < np; ++k) {
       if (!(r_acc[k] > 0)) continue;
@@ -42,14 +44,18 @@ std::size_t accrete(sph::GasState& g, BodySet& bodies, double G) {
       // Specific two-body energy: bound when v^2/2 < G (M + m) / r.
       const double e = 0.5 * (vj - points.vel[k]).squaredNorm() -
                        G * (points.mass[k] + g.m[j]) / std::max(r, 1e-300);
-      if (e < 0) best = k, best_r = r;
+      if (e < 0) into[j] = k, best_r = r;
     }
-    if (best == np) continue;
-    absorb(g, j, points, best, bodies.spin[best]);
-    remove[j] = 1;
-    ++count;
+    count += into[j] != np;
   }
-  if (count) remove_gas(g, remove);
+  if (count == 0) return 0;
+  std::vector<char> remove(n, 0);
+  for (std::size_t j = 0; j < n; ++j) {
+    if (into[j] == np) continue;
+    absorb(g, j, points, into[j], bodies.spin[into[j]]);
+    remove[j] = 1;
+  }
+  remove_gas(g, remove);
   return count;
 }
 

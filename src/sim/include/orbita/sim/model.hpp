@@ -25,6 +25,14 @@ namespace orbita::sim {
 
 class GasSystem;
 
+// On several MPI ranks, what one rank writes to its own part file of an output
+// (orbita/io/parts.hpp): its gas, lent, and its checkpoint entries, split into the per-particle
+// ones (in the part) and those every rank holds alike (written once, by rank 0).
+struct RankShare {
+  ParticleGroupView gas;
+  StateSnapshot particles, shared;
+};
+
 class Model {
  public:
   virtual ~Model() = default;
@@ -70,6 +78,8 @@ class Model {
     return s;
   }
   virtual void restore(const State& state) = 0;
+  // This rank's share of an output when the model runs on several ranks; nullopt on one.
+  virtual std::optional<RankShare> rank_share() const { return std::nullopt; }
 };
 
 // What building a model needs from the scene besides its tables, and what a file setup

@@ -15,7 +15,8 @@
 // angular momentum about the centre of mass becomes the sink's spin.
 //
 // Accretion (BBP95 sec. 2.3): a gas particle inside a sink's accretion radius and bound to it
-// (specific two-body energy < 0) is added to the nearest such sink:
+// (specific two-body energy < 0, both tested against the sinks as they were before the pass, as
+// Phantom does, so that the particles' order does not matter) is added to the nearest such sink:
 //   M' = M + m,  x' = (M x + m x_j)/M',  v' = (M v + m v_j)/M',
 //   S' = S + M (x - x') x (v - v') + m (x_j - x') x (v_j - v'),
 // which conserves mass, linear momentum and total angular momentum sum m x x v + S exactly (in
@@ -25,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "orbita/core/comm.hpp"
 #include "orbita/sim/bodies.hpp"
 #include "orbita/sph/gas_state.hpp"
 
@@ -40,8 +42,12 @@ struct SinkParams {
 void remove_gas(sph::GasState& g, const std::vector<char>& remove);
 
 // Tests the creation criteria and creates at most one sink (the densest candidate that passes),
-// removing its gas. Returns a description of the sink made, or "" when none was.
-std::string create_sink(sph::GasState& g, BodySet& bodies, const SinkParams& p, std::uint64_t id);
+// removing its gas. Returns a description of the sink made, or "" when none was. On several
+// ranks (`comm`) every rank calls it with the same bodies: the candidates are the densest over
+// all ranks, a candidate's group is gathered from every rank, each rank removes its own members
+// and every rank adds the same sink.
+std::string create_sink(sph::GasState& g, BodySet& bodies, const SinkParams& p, std::uint64_t id,
+                        const par::Comm* comm = nullptr);
 
 // Accretes bound gas inside the bodies' accretion radii onto the nearest such body (stars,
 // planets and sinks alike). Returns the number of particles accreted.
