@@ -7,7 +7,8 @@
 # Usage: scripts/golden.sh [--update] [--bin PATH/TO/orbita]
 #   --update  rewrite the recorded hashes (say in the commit why they changed)
 #   --bin     use this orbita instead of building one; it must come from a Release build
-#             configured with -DORBITA_NATIVE=OFF (CI passes the test stage's build/orbita)
+#             configured with -DORBITA_NATIVE=OFF -DORBITA_UNITY=ON (CI passes the test stage's
+#             build/orbita)
 # The orbita used is built without -march=native (build-golden/), so the hashes are the same on
 # every x86-64 machine with Debian 12's compiler and libraries, whatever its vector units.
 set -euo pipefail
@@ -28,15 +29,18 @@ if [ -n "$bin" ]; then
   cache="$(dirname "$bin")/CMakeCache.txt"
   if [ ! -x "$bin" ] || [ ! -f "$cache" ] ||
      ! grep -q '^ORBITA_NATIVE:BOOL=OFF$' "$cache" ||
+     ! grep -q '^ORBITA_UNITY:BOOL=ON$' "$cache" ||
      ! grep -q '^CMAKE_BUILD_TYPE:STRING=Release$' "$cache"; then
-    echo "golden.sh: --bin $bin: not an orbita of a Release build with -DORBITA_NATIVE=OFF" \
+    echo "golden.sh: --bin $bin: not an orbita of a Release build with -DORBITA_NATIVE=OFF -DORBITA_UNITY=ON" \
       "(its $cache says otherwise); the recorded hashes are that build's" >&2
     exit 2
   fi
 else
   bash "$root/scripts/install-deps.sh"
+  # Unity batches as CI's test build: the tree-gravity cases sum in another order without them
+  # (GCC vectorises the tree walk's `omp simd` reductions differently across translation units).
   cmake -S "$root" -B "$root/build-golden" -DCMAKE_BUILD_TYPE=Release -DORBITA_NATIVE=OFF \
-    -DORBITA_WITH_RENDER=OFF -DORBITA_BUILD_TESTS=OFF -DORBITA_BUILD_BENCH=OFF \
+    -DORBITA_UNITY=ON -DORBITA_WITH_RENDER=OFF -DORBITA_BUILD_TESTS=OFF -DORBITA_BUILD_BENCH=OFF \
     > "$root/build-golden.cmake.log" 2>&1 || { cat "$root/build-golden.cmake.log"; exit 1; }
   cmake --build "$root/build-golden" -j "$(nproc 2>/dev/null || echo 2)" --target orbita
   bin="$root/build-golden/orbita"
