@@ -125,6 +125,11 @@ std::string DistributedGasModel::exchange_summary() const {
                  static_cast<double>(st.halo_rounds)};
   comm_.sum_exact(std::span<double>(v, 4));
   v[4] = comm_.max(v[4]);
+  const dist::ExchangeTotals& tot = sys_->distribution()->totals();
+  double run[3] = {static_cast<double>(tot.ghosts), static_cast<double>(tot.doubles_sent),
+                   static_cast<double>(tot.evaluations)};
+  comm_.sum_exact(std::span<double>(run, 2));
+  const double evals = std::max(run[2], 1.0);
   // The run's time split: compute (every phase but the exchanges) and the exchanges, whose time
   // on the rank that waits least is the transfer itself and the rest on the others waiting for
   // the slowest rank (imbalance).
@@ -140,11 +145,14 @@ std::string DistributedGasModel::exchange_summary() const {
   return fmt::format(
       "last step on {} ranks: {:.0f} ghosts for {:.0f} particles (halo fraction {:.3f}), "
       "{:.3g} MB sent ({:.0f} B per particle), {:.0f} particles migrated, {:.0f} halo pass(es)\n"
+      "orbita: over the run's {:.0f} evaluations: {:.0f} ghosts and {:.3g} MB sent per evaluation "
+      "(mean)\n"
       "orbita: time per rank over the run: compute {:.3g} s (mean; slowest {:.3g} s), exchange "
       "{:.3g} s ({:.1f} %), waiting for the slowest rank {:.3g} s ({:.1f} %)",
       comm_.size(), v[1], v[0], v[1] / std::max(v[0], 1.0), v[2] * 8 / 1e6,
-      v[2] * 8 / std::max(v[0], 1.0), v[3], v[4], sums[0] / p, max_compute, min_exchange,
-      100 * min_exchange / std::max(mean_total, 1e-300), sums[1] / p - min_exchange,
+      v[2] * 8 / std::max(v[0], 1.0), v[3], v[4], run[2], run[0] / evals, run[1] * 8 / 1e6 / evals,
+      sums[0] / p, max_compute, min_exchange, 100 * min_exchange / std::max(mean_total, 1e-300),
+      sums[1] / p - min_exchange,
       100 * (sums[1] / p - min_exchange) / std::max(mean_total, 1e-300));
 }
 

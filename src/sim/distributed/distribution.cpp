@@ -84,7 +84,7 @@ void Distribution::density_and_forces(sph::GasState& s, sph::Hydro& hydro) {
   for (int round = 1;; ++round) {
     {
       auto t = hydro.timers().scope("halo");
-      halo_.attach(s, *comm_, box_, f, hydro.support_radius(), factor);
+      halo_.attach(s, *comm_, box_, f, hydro.support_radius(), factor, true);
     }
     hydro.density(s);
     stats_.halo_rounds = round;
@@ -104,6 +104,9 @@ void Distribution::density_and_forces(sph::GasState& s, sph::Hydro& hydro) {
   stats_.ghosts = halo_.ghosts();
   stats_.copies_sent = halo_.copies_sent();
   stats_.doubles_sent += halo_.copies_sent() * (row_length(s, false) + 6);
+  ++totals_.evaluations;
+  totals_.ghosts += stats_.ghosts;
+  totals_.doubles_sent += stats_.doubles_sent;
   auto t = hydro.timers().scope("halo");
   caps_.clear();
   if (hydro.limiter_caps().size() == s.size()) {
@@ -119,7 +122,7 @@ void Distribution::limiter_pass(sph::GasState& s, sph::Hydro& hydro, double fact
                                 std::vector<double>& cap) {
   auto t = hydro.timers().scope("limiter");
   const MortonFrame f = morton_frame(s, box_, dim_, *comm_, false);
-  halo_.attach(s, *comm_, box_, f, hydro.support_radius(), kHaloFactor);
+  halo_.attach(s, *comm_, box_, f, hydro.support_radius(), kHaloFactor, false);
   hydro.index(s);
   hydro.limit_timesteps(s, factor, cap);
   halo_.return_min(s, *comm_, cap);

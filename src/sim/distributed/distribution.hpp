@@ -2,10 +2,10 @@
 // The gas driver on several ranks (gas_system.hpp): each rank owns the particles of its range of
 // Morton keys (decomposition.hpp) and evaluates them with a halo of the others' (halo.hpp).
 // Particles migrate to their new owner at every evaluation. With individual time steps the
-// ghosts are every neighbour (active or not, at its predicted state), and the limiter caps found
-// for ghosts go back to their owners. Self-gravity, the point masses (planets, stars, sinks) and
-// accretion are in their operators. Collisionless particles and the global h are not
-// distributed yet: check_distributable() refuses them by name.
+// ghosts are the neighbours of the active particles (active or not, at their predicted state),
+// and the limiter caps found for ghosts go back to their owners. Self-gravity, the point masses
+// (planets, stars, sinks) and accretion are in their operators. Collisionless particles and the
+// global h are not distributed yet: check_distributable() refuses them by name.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -27,6 +27,11 @@ struct ExchangeStats {
   std::uint64_t copies_sent = 0;  // copies sent, summed over destinations
   std::uint64_t doubles_sent = 0;
   int halo_rounds = 0;  // attach + density passes (1 unless a halo had to widen)
+};
+
+// Summed over a run's evaluations (this rank's figures).
+struct ExchangeTotals {
+  std::uint64_t evaluations = 0, ghosts = 0, doubles_sent = 0;
 };
 
 class Distribution {
@@ -52,6 +57,7 @@ class Distribution {
   // cap for the own particles, the other ranks' caps included. Permutes s into tree order.
   void limiter_pass(sph::GasState& s, sph::Hydro& hydro, double factor, std::vector<double>& cap);
   const ExchangeStats& stats() const { return stats_; }
+  const ExchangeTotals& totals() const { return totals_; }
 
  private:
   // Returns the frame of the cut (the same before and after: particles only change rank).
@@ -64,6 +70,7 @@ class Distribution {
   Halo halo_;
   std::vector<double> caps_;
   ExchangeStats stats_;
+  ExchangeTotals totals_;
 };
 
 }  // namespace orbita::sim::dist

@@ -52,31 +52,36 @@ std::size_t Halo::copies_sent() const {
 }
 
 void Halo::attach(sph::GasState& s, const par::Comm& comm, const sph::Box& box,
-                  const MortonFrame& f, double R, double factor) {
+                  const MortonFrame& f, double R, double factor, bool active_only) {
   frame_ = f;
   factor_ = factor;
   const std::size_t n = s.size(), ncell = std::size_t{1} << (kLevel * f.dim);
   const int me = comm.rank(), p = comm.size();
-  // This rank's boxes.
+  // This rank's cells: over all its particles (cb, what it may send) and over those evaluated
+  // now (wanted, the boxes it asks the others to fill).
+  active_only_ = active_only && s.active.size() == n;
   std::vector<std::uint32_t> cell(n);
-  std::vector<CellBox> cb(ncell);
+  std::vector<CellBox> cb(ncell), wanted(ncell);
   const double* x[3] = {s.x.data(), s.y.data(), s.z.data()};
-  for (std::size_t i = 0; i < n; ++i) {
-    cell[i] = static_cast<std::uint32_t>(f.cell(f.key(s.x[i], s.y[i], s.z[i]), kLevel));
-    CellBox& c = cb[cell[i]];
+  auto add = [&x](CellBox& c, std::size_t i, double h) {
     c.used = true;
-    c.hmax = std::max(c.hmax, s.h[i]);
+    c.hmax = std::max(c.hmax, h);
     for (int a = 0; a < 3; ++a)
       c.lo[a] = std::min(c.lo[a], x[a][i]), c.hi[a] = std::max(c.hi[a], x[a][i]);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    cell[i] = static_cast<std::uint32_t>(f.cell(f.key(s.x[i], s.y[i], s.z[i]), kLevel));
+    add(cb[cell[i]], i, s.h[i]);
+    if (!active_only_ || s.active[i]) add(wanted[cell[i]], i, s.h[i]);
   }
   cell_hmax_.assign(ncell, 0.0);
   std::vector<double> mine;
   for (std::size_t c = 0; c < ncell; ++c) {
-    if (!cb[c].used) continue;
-    cell_hmax_[c] = cb[c].hmax;
-    mine.insert(mine.end(), cb[c].lo, cb[c].lo + 3);
-    mine.insert(mine.end(), cb[c].hi, cb[c].hi + 3);
-    mine.push_back(factor * R * cb[c].hmax);
+    if (!wanted[c].used) continue;
+    cell_hmax_[c] = wanted[c].hmax;
+    mine.insert(mine.end(), wanted[c].lo, wanted[c].lo + 3);
+    mine.insert(mine.end(), wanted[c].hi, wanted[c].hi + 3);
+    mine.push_back(factor * R * wanted[c].hmax);
   }
   std::vector<double> all;
   std::vector<int> counts;
@@ -138,7 +143,7 @@ void Halo::attach(sph::GasState& s, const par::Comm& comm, const sph::Box& box,
 bool Halo::covers(const sph::GasState& s, const par::Comm& comm) const {
   bool ok = true;
   for (std::size_t i = 0; i < s.size() && ok; ++i) {
-    if (s.is_ghost(i)) continue;
+    if (s.is_ghost(i) || (active_only_ && !s.active[i])) continue;  // their h did not change
     const auto c = frame_.cell(frame_.key(s.x[i], s.y[i], s.z[i]), kLevel);
     ok = s.h[i] <= factor_ * cell_hmax_[c];
   }

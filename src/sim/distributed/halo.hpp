@@ -3,9 +3,10 @@
 // particles interact with, appended to the gas state and removed after the forces.
 //
 // Each rank describes where its particles are as boxes, one per occupied Morton cell of level 3
-// (8^dim cells), with a reach of `factor` R h_max of the cell (R the kernel support in h). A
-// particle is sent to another rank when its distance to one of that rank's boxes (minimum image
-// on periodic axes) is below the larger of the box's reach and its own cell's. The copy then
+// (8^dim cells), with a reach of `factor` R h_max of the cell (R the kernel support in h); in a
+// substep of individual time steps, of the active particles only. A particle is sent to another
+// rank when its distance to one of that rank's boxes (minimum image on periodic axes) is below
+// the larger of the box's reach and its own cell's (over all its cell's particles). The copy then
 // holds every neighbour a particle of the box needs while no h grows past `factor` times its
 // cell's h_max of the attach, in the density pass (|r| < R h_i) and in the forces
 // (|r| < R max(h_i, h_j)); covers() checks that after the density pass.
@@ -22,9 +23,11 @@ namespace orbita::sim::dist {
 class Halo {
  public:
   // s holds only own particles (halo empty); afterwards the ghosts follow them, inactive.
+  // `active_only`: the boxes are those of the active particles (s.active), so a substep brings
+  // only the neighbours of the particles it evaluates; otherwise of every particle.
   void attach(sph::GasState& s, const par::Comm& comm, const sph::Box& box, const MortonFrame& f,
-              double R, double factor);
-  // Collective: true on every rank when no own h outgrew its cell's reach.
+              double R, double factor, bool active_only);
+  // Collective: true on every rank when no own (active) h outgrew its cell's reach.
   bool covers(const sph::GasState& s, const par::Comm& comm) const;
   // Collective: the ghosts' h, rho, Omega, P, c_s, u (and zeta, alpha when used) from their
   // owners, after the density pass (which permutes s: halo[] finds the particles again).
@@ -46,6 +49,7 @@ class Halo {
  private:
   MortonFrame frame_;
   double factor_ = 1;
+  bool active_only_ = false;
   std::vector<double> cell_hmax_;                      // per level-3 cell, at attach
   std::vector<std::vector<std::uint32_t>> send_list_;  // per rank: sent-table indices, in order
   std::vector<std::size_t> recv_begin_;                // per rank: its first ghost's number
