@@ -124,6 +124,11 @@ void write_checkpoint_file(const std::filesystem::path& path, double time, std::
 
 void write_checkpoint_file(const std::filesystem::path& path, double time, std::uint64_t step,
                            const CheckpointView& state) {
+  write_checkpoint_file_with(path, time, step, state, nullptr);
+}
+
+void write_checkpoint_file_with(const std::filesystem::path& path, double time, std::uint64_t step,
+                                const CheckpointView& state, const JoinedParts* joined) {
   AtomicFile out(path);
   {
     h5::File f = h5::File::create(out.temp_path(), /*sealed=*/true);
@@ -132,7 +137,12 @@ void write_checkpoint_file(const std::filesystem::path& path, double time, std::
     header.attr("Time", time);
     header.attr("Step", static_cast<std::int64_t>(step));
     header.attr("Code", std::string("Orbita"));
-    write_checkpoint_group(root, state);
+    if (joined) {
+      header.attr("PartFiles", part_list(*joined));
+      write_checkpoint_group(root, state, checkpoint_sources(*joined));
+    } else {
+      write_checkpoint_group(root, state);
+    }
     f.flush();
   }
   h5::seal(out.temp_path());  // the file is closed: checksum it before it is renamed in place

@@ -18,7 +18,7 @@ Handle create_numeric(const Group& g, const std::string& name, const std::vector
                       hid_t type, hsize_t& block_rows) {
   Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
   const hsize_t n = std::accumulate(dims.begin(), dims.end(), hsize_t{1}, std::multiplies<>());
-  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  Handle dcpl = untimed(H5P_DATASET_CREATE);
   block_rows = dims.empty() ? 1 : dims[0];
   if (n > kCompressAbove) {
     std::vector<hsize_t> chunk = dims;
@@ -144,9 +144,9 @@ void Group::write_strings(const std::string& name, const std::vector<std::string
   H5Tset_cset(t.id(), H5T_CSET_UTF8);
   const hsize_t n = v.size();
   Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
-  Handle d(
-      H5Dcreate2(id(), name.c_str(), t.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-      H5Dclose);
+  Handle d(H5Dcreate2(id(), name.c_str(), t.id(), space.id(), H5P_DEFAULT,
+                      untimed(H5P_DATASET_CREATE).id(), H5P_DEFAULT),
+           H5Dclose);
   if (!d) fail("cannot create dataset " + name);
   std::vector<const char*> ptrs;
   for (const auto& s : v) ptrs.push_back(s.c_str());

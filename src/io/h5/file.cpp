@@ -19,6 +19,12 @@ Handle fapl() {
 }
 }  // namespace
 
+Handle untimed(hid_t plist_class) {
+  Handle p(H5Pcreate(plist_class), H5Pclose);
+  H5Pset_obj_track_times(p.id(), 0);
+  return p;
+}
+
 File File::create(const std::filesystem::path& path, bool sealed) {
   if (sealed)
     return File::open_with(
@@ -26,6 +32,7 @@ File File::create(const std::filesystem::path& path, bool sealed) {
         [](const char* name, hid_t fapl) {
           Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
           H5Pset_userblock(fcpl.id(), kSealBytes);
+          H5Pset_obj_track_times(fcpl.id(), 0);  // the root group: see untimed()
           return H5Fcreate(name, H5F_ACC_TRUNC, fcpl.id(), fapl);
         },
         "cannot create HDF5 file ");
@@ -79,7 +86,8 @@ void Group::fail(const std::string& what) const {
 }
 
 Group Group::create_group(const std::string& name) const {
-  hid_t id = H5Gcreate2(this->id(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const Handle gcpl = untimed(H5P_GROUP_CREATE);
+  hid_t id = H5Gcreate2(this->id(), name.c_str(), H5P_DEFAULT, gcpl.id(), H5P_DEFAULT);
   if (id < 0) fail("cannot create group " + name);
   return Group(Handle(id, H5Gclose), file_, path_ == "/" ? "/" + name : path_ + "/" + name);
 }

@@ -139,6 +139,11 @@ class Group {
   std::string path_;
 };
 
+// A new creation property list of `plist_class` (H5P_DATASET_CREATE, H5P_GROUP_CREATE) that
+// stores no access and modification times in the object: a file written twice from the same
+// data has the same bytes.
+Handle untimed(hid_t plist_class);
+
 // Opens g/name; throws FileError naming the file and path when it is missing or cannot be opened.
 Handle open_dataset(const Group& g, const std::string& name);
 

@@ -22,7 +22,7 @@ void Group::write_virtual(const std::string& name, std::vector<hsize_t> dims, bo
       [](hsize_t n, const VirtualSource& s) { return n + static_cast<hsize_t>(s.rows); });
   dims.insert(dims.begin(), rows);
   const Handle space = simple_space(dims);
-  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  Handle dcpl = untimed(H5P_DATASET_CREATE);
   std::vector<hsize_t> start(dims.size(), 0), count = dims;
   for (const VirtualSource& s : sources) {
     count[0] = s.rows;

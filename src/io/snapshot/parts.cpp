@@ -3,9 +3,7 @@
 
 #include <sstream>
 
-#include "h5/seal.hpp"
 #include "orbita/core/errors.hpp"
-#include "orbita/io/atomic_file.hpp"
 #include "snapshot/parts_internal.hpp"
 
 namespace orbita::io {
@@ -68,20 +66,7 @@ void write_checkpoint_file_of_parts(const std::filesystem::path& path, double ti
                                     const std::vector<OutputPart>& parts) {
   const JoinedParts j =
       joined(path, parts, [&](int k) { return checkpoint_part_path(path.parent_path(), step, k); });
-  AtomicFile out(path);
-  {
-    h5::File f = h5::File::create(out.temp_path(), /*sealed=*/true);
-    h5::Group root(f);
-    h5::Group header = root.create_group("Header");
-    header.attr("Time", time);
-    header.attr("Step", static_cast<std::int64_t>(step));
-    header.attr("Code", std::string("Orbita"));
-    header.attr("PartFiles", part_list(j));
-    write_checkpoint_group(root, shared, checkpoint_sources(j));
-    f.flush();
-  }
-  h5::seal(out.temp_path());
-  out.commit();
+  write_checkpoint_file_with(path, time, step, shared, &j);
 }
 
 std::string part_list(const JoinedParts& j) {

@@ -27,6 +27,10 @@ struct SnapshotFiles {
 void write_snapshot_file(const std::filesystem::path& path, const SnapshotContent& s,
                          const SnapshotFiles& files);
 
+// A checkpoint file: whole (joined null), or the joined file of `joined`'s parts.
+void write_checkpoint_file_with(const std::filesystem::path& path, double time, std::uint64_t step,
+                                const CheckpointView& state, const JoinedParts* joined);
+
 // /Header PartFiles: the part names, one per line.
 std::string part_list(const JoinedParts& j);
 // The per-particle checkpoint entries of the joined file, from the parts' /Checkpoint.

@@ -31,14 +31,6 @@ std::vector<io::OutputPart> parts_written(const par::Comm& comm, std::size_t gas
   return parts;
 }
 
-// The checkpoint entries rank 0 writes into the joined file: the shared ones, the run's own,
-// and the particles per rank (mpi_counts), which a restart on the same ranks keeps.
-void add_counts(State& shared, const std::vector<io::OutputPart>& parts) {
-  std::vector<double> counts;
-  for (const auto& p : parts) counts.push_back(static_cast<double>(p.gas));
-  shared["mpi_counts"] = std::move(counts);
-}
-
 // Rank 0 clears what an earlier run left under this name (a run resumed from an earlier
 // state overwrites its abandoned future), then every rank may write its part.
 void clear_old(const par::Comm& comm, const std::filesystem::path& joined) {
@@ -51,6 +43,18 @@ void clear_old(const par::Comm& comm, const std::filesystem::path& joined) {
 }
 
 }  // namespace
+
+// The checkpoint entries rank 0 writes into the joined file: the shared ones, the run's own,
+// and the particles per rank (mpi_counts), which a restart on the same ranks keeps.
+StateSnapshot RunOutput::joined_entries(const RankShare& share, std::uint64_t step,
+                                        const std::vector<io::OutputPart>& parts) const {
+  StateSnapshot shared = share.shared;
+  add_run_entries(shared.owned, step);
+  std::vector<double> counts;
+  for (const auto& p : parts) counts.push_back(static_cast<double>(p.gas));
+  shared.owned["mpi_counts"] = std::move(counts);
+  return shared;
+}
 
 void RunOutput::snapshot_parts(std::uint64_t step, const RankShare& share) {
   const par::Comm& comm = *scene_.comm;
@@ -72,9 +76,7 @@ void RunOutput::snapshot_parts(std::uint64_t step, const RankShare& share) {
   }
   const std::vector<io::OutputPart> parts = parts_written(comm, share.gas.count, mine);
   if (writes_) {
-    StateSnapshot shared = share.shared;
-    add_run_entries(shared.owned, step);
-    add_counts(shared.owned, parts);
+    const StateSnapshot shared = joined_entries(share, step, parts);
     if (scene_.output.checkpoint) c.checkpoint = shared.view();
     try {
       io::write_snapshot_of_parts(path, c, parts);
@@ -103,9 +105,7 @@ void RunOutput::checkpoint_parts(std::uint64_t step, const RankShare& share) {
   }
   const std::vector<io::OutputPart> parts = parts_written(comm, share.gas.count, mine);
   if (writes_) {
-    StateSnapshot shared = share.shared;
-    add_run_entries(shared.owned, step);
-    add_counts(shared.owned, parts);
+    const StateSnapshot shared = joined_entries(share, step, parts);
     try {
       io::write_checkpoint_file_of_parts(path, t, step, shared.view(), parts);
     } catch (const std::exception& e) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "orbita/io/checkpoint.hpp"
+#include "orbita/io/parts.hpp"
 #include "orbita/io/timeseries.hpp"
 #include "orbita/sim/run.hpp"
 
@@ -58,6 +59,8 @@ class RunOutput {
   void snapshot_parts(std::uint64_t step, const RankShare& share);
   void checkpoint_parts(std::uint64_t step, const RankShare& share);
   void add_run_entries(State& shared, std::uint64_t step) const;
+  StateSnapshot joined_entries(const RankShare& share, std::uint64_t step,
+                               const std::vector<io::OutputPart>& parts) const;
   void energy(std::uint64_t step, double total);
   std::string last_checkpoint_text() const;
   [[noreturn]] void write_failed(const std::filesystem::path& file, const std::exception& e);
