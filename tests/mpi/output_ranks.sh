@@ -3,7 +3,7 @@
 # rank wrote its own part (snapdir_0001/snapshot_0001.K.h5, NumFilesPerSnapshot = 2, its own
 # particles) and snapshot_0001.h5 joins them with virtual datasets in the one-rank layout: h5py
 # reads it as the one-rank snapshot (compare_runs.py: same datasets, ids, fields within 1e-12),
-# `orbita render` draws it, and `orbita info` describes it. A part removed is refused by name,
+# so does yt where it is installed, `orbita render` draws it, and `orbita info` describes it. A part removed is refused by name,
 # with exit code 2, instead of read as zeros.
 # Usage: output_ranks.sh ORBITA SOURCE_DIR WORK_DIR
 source "$(dirname "$0")/common.sh"
@@ -34,6 +34,27 @@ assert n == total, (n, total)
 ckpt = sorted(glob.glob(f"{run}/ckptdir_*/checkpoint_*.*.h5"))
 assert len(ckpt) >= 2, ckpt
 print(f"{total} particles in 2 parts of {', '.join(str(len(h5py.File(p)['PartType0/ParticleIDs'])) for p in parts)}; checkpoint parts {len(ckpt)}")
+PY
+# yt's Gadget frontend (Debian's python3-yt; skipped where it is not installed) reads the joined
+# file as the one-rank one: the same count, positions and masses.
+/usr/bin/python3 - "$work/r1/snapshot_0001.h5" "$work/r2/snapshot_0001.h5" <<'PY'
+import sys
+try:
+    import numpy as np
+    import yt
+except ImportError:
+    print("yt: not installed, skipped")
+    sys.exit(0)
+yt.set_log_level(40)
+got = []
+for name in sys.argv[1:]:
+    ad = yt.load(name).all_data()
+    order = np.argsort(ad["PartType0", "ParticleIDs"].d)
+    got.append((ad["PartType0", "Coordinates"].d[order], ad["PartType0", "Masses"].d[order]))
+(xa, ma), (xb, mb) = got
+d = float(np.abs(xa - xb).max() / np.abs(xa).max())
+assert len(xa) == len(xb) and np.array_equal(ma, mb) and d < 1e-12, (len(xa), len(xb), d)
+print(f"yt {yt.__version__}: {len(xb)} gas particles from the joined file, positions within {d:.1e}")
 PY
 "$orbita" info "$work/r2/snapshot_0001.h5" > "$work/info.txt"
 grep -q "32768" "$work/info.txt" || { cat "$work/info.txt"; echo "FAIL: info"; exit 1; }
