@@ -56,6 +56,14 @@ d = float(np.abs(xa - xb).max() / np.abs(xa).max())
 assert len(xa) == len(xb) and np.array_equal(ma, mb) and d < 1e-12, (len(xa), len(xb), d)
 print(f"yt {yt.__version__}: {len(xb)} gas particles from the joined file, positions within {d:.1e}")
 PY
+# Without checkpoints (output.checkpoint = false) the joined file has no /Checkpoint, as on one
+# rank.
+ranks 2 "$scene" --set run.max_steps=1 --set output.checkpoint=false --out "$work/nock"
+/usr/bin/python3 -c "
+import h5py, sys
+f = h5py.File(sys.argv[1], 'r')
+assert 'Checkpoint' not in f, 'a /Checkpoint group without output.checkpoint'
+print('output.checkpoint = false: no /Checkpoint in the joined file')" "$work/nock/snapshot_0001.h5"
 "$orbita" info "$work/r2/snapshot_0001.h5" > "$work/info.txt"
 grep -q "32768" "$work/info.txt" || { cat "$work/info.txt"; echo "FAIL: info"; exit 1; }
 "$orbita" render "$work/r2" --field rho --mode slice --resolution 64 --no-vtk > "$work/render.log" 2>&1 ||

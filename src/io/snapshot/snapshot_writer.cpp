@@ -138,10 +138,8 @@ void write_snapshot_file(const std::filesystem::path& path, const SnapshotConten
     if (s.stars.count > 0) write_group(root, kStarGroup, s.stars, {}, s.units);
     write_group(root, kPointMassGroup, points, s.point_names, s.units);
 
-    if (files.joined)
-      write_checkpoint_group(root, s.checkpoint, checkpoint_sources(*files.joined));
-    else if (!s.checkpoint.empty())
-      write_checkpoint_group(root, s.checkpoint);
+    const PartEntries parts = files.joined ? checkpoint_sources(*files.joined) : PartEntries{};
+    if (!s.checkpoint.empty() || !parts.empty()) write_checkpoint_group(root, s.checkpoint, parts);
     f.flush();
   }
   h5::seal(out.temp_path());  // the file is closed: checksum it before it is renamed in place
