@@ -1,6 +1,7 @@
 // Outputs of several part files joined by virtual datasets (parts.hpp).
 #include <fmt/format.h>
 
+#include <functional>
 #include <sstream>
 
 #include "orbita/core/errors.hpp"
@@ -42,11 +43,19 @@ std::filesystem::path parts_dir_of(const std::filesystem::path& joined) {
   return joined.parent_path() / (kind + stem.substr(cut == std::string::npos ? stem.size() : cut));
 }
 
+namespace {
+
+void make_parts_dir(const std::filesystem::path& part) {
+  std::error_code ec;
+  std::filesystem::create_directories(part.parent_path(), ec);
+  if (ec) throw FileError("cannot create " + part.parent_path().string() + ": " + ec.message());
+}
+
+}  // namespace
+
 void write_snapshot_part(const std::filesystem::path& path, SnapshotContent part,
                          std::uint64_t gas_total, int files) {
-  std::error_code ec;
-  std::filesystem::create_directories(path.parent_path(), ec);
-  if (ec) throw FileError("cannot create " + path.parent_path().string() + ": " + ec.message());
+  make_parts_dir(path);
   part.points = PointMasses{}.view();  // the joined file holds them
   part.point_names.clear();
   write_snapshot_file(path, part, SnapshotFiles{files, gas_total, nullptr});
@@ -59,6 +68,12 @@ void write_snapshot_of_parts(const std::filesystem::path& path, const SnapshotCo
   std::uint64_t total = 0;
   for (const auto& p : parts) total += p.gas;
   write_snapshot_file(path, shared, SnapshotFiles{1, total, &j});
+}
+
+void write_checkpoint_part(const std::filesystem::path& path, double time, std::uint64_t step,
+                           const CheckpointView& part) {
+  make_parts_dir(path);
+  write_checkpoint_file(path, time, step, part);
 }
 
 void write_checkpoint_file_of_parts(const std::filesystem::path& path, double time,

@@ -59,9 +59,10 @@ void Halo::attach(sph::GasState& s, const par::Comm& comm, const sph::Box& box,
   const int me = comm.rank(), p = comm.size();
   // This rank's cells: over all its particles (cb, what it may send) and over those evaluated
   // now (wanted, the boxes it asks the others to fill).
-  active_only_ = active_only && s.active.size() == n;
+  active_only_ = active_only && s.active.size() == n &&
+                 std::find(s.active.begin(), s.active.end(), 0) != s.active.end();
   std::vector<std::uint32_t> cell(n);
-  std::vector<CellBox> cb(ncell), wanted(ncell);
+  std::vector<CellBox> cb(ncell), active_cb(active_only_ ? ncell : 0);
   const double* x[3] = {s.x.data(), s.y.data(), s.z.data()};
   auto add = [&x](CellBox& c, std::size_t i, double h) {
     c.used = true;
@@ -72,8 +73,9 @@ void Halo::attach(sph::GasState& s, const par::Comm& comm, const sph::Box& box,
   for (std::size_t i = 0; i < n; ++i) {
     cell[i] = static_cast<std::uint32_t>(f.cell(f.key(s.x[i], s.y[i], s.z[i]), kLevel));
     add(cb[cell[i]], i, s.h[i]);
-    if (!active_only_ || s.active[i]) add(wanted[cell[i]], i, s.h[i]);
+    if (active_only_ && s.active[i]) add(active_cb[cell[i]], i, s.h[i]);
   }
+  const std::vector<CellBox>& wanted = active_only_ ? active_cb : cb;
   cell_hmax_.assign(ncell, 0.0);
   std::vector<double> mine;
   for (std::size_t c = 0; c < ncell; ++c) {

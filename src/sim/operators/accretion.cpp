@@ -81,17 +81,8 @@ Change Accretion::after_step(sph::GasState& gas, double t, std::vector<std::stri
   std::vector<double> totals;  // before and after: M, L
   add_totals(gas, bodies_, with_bodies, totals);
   const std::size_t n_before = gas.size();
-  double m_before = 0;
-  for (double m : bodies_.points.mass) m_before += m;
   Change c;
-  if (ranks) {
-    c.body_masses = accrete_distributed(gas);
-  } else {
-    accrete(gas, bodies_, G_);
-    double m_after = 0;
-    for (double m : bodies_.points.mass) m_after += m;
-    c.body_masses = m_after != m_before;
-  }
+  c.body_masses = ranks ? accrete_distributed(gas) : accrete(gas, bodies_, G_) > 0;
   if (sinks_) {
     const std::string made = create_sink(gas, bodies_, *sinks_, next_sink_id_, comm_);
     if (!made.empty()) {

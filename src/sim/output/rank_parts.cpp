@@ -97,9 +97,7 @@ void RunOutput::checkpoint_parts(std::uint64_t step, const RankShare& share) {
   clear_old(comm, path);
   const io::CheckpointView mine = share.particles.view();
   try {
-    std::error_code ec;
-    std::filesystem::create_directories(part.parent_path(), ec);
-    io::write_checkpoint_file(part, t, step, mine);
+    io::write_checkpoint_part(part, t, step, mine);
   } catch (const std::exception& e) {
     write_failed(part, e);
   }

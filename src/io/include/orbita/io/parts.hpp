@@ -47,6 +47,10 @@ void write_snapshot_part(const std::filesystem::path& path, SnapshotContent part
 void write_snapshot_of_parts(const std::filesystem::path& path, const SnapshotContent& shared,
                              const std::vector<OutputPart>& parts);
 
+// A rank's part of a checkpoint file: its per-particle entries (the directory is made).
+void write_checkpoint_part(const std::filesystem::path& path, double time, std::uint64_t step,
+                           const CheckpointView& part);
+
 void write_checkpoint_file_of_parts(const std::filesystem::path& path, double time,
                                     std::uint64_t step, const CheckpointView& shared,
                                     const std::vector<OutputPart>& parts);
