@@ -72,13 +72,14 @@ foreach(corpus IN ITEMS scenes snapshots)
   string(TOUPPER ${first} first)
   string(SUBSTRING ${corpus} 1 -1 rest)
   # Instrumented code runs several times slower: the bound that tells a hang is wider there.
-  # Under the sanitizers, where a memory error shows: 34 mutants of each of the 17 scenes (578,
-  # every one of the 17 mutation kinds at least twice per scene; a galaxy scene's check builds
-  # its galaxy, up to ~15 s instrumented) and all 300 damaged snapshots. The plain build, which also
-  # renders (the sanitizer build has no render module), runs 25 per scene and 34 snapshots with
-  # the same seed, to stay inside CI's time.
+  # Under the sanitizers, where a memory error shows: 18 mutants of each of the 17 scenes (306,
+  # every one of the 18 mutation kinds once per scene; a galaxy scene's check builds its galaxy,
+  # up to ~15 s instrumented) and 50 damaged copies of each base run's snapshot (150). The plain
+  # build, which also renders (the sanitizer build has no render module), runs 25 per scene and
+  # 34 per snapshot with the same seed. Both counts are set to stay inside CI's time.
   if(ORBITA_SANITIZE)
-    add_test(NAME Fuzz.${first}${rest} COMMAND fuzz_cli ${corpus} --timeout 60 --per-scene 34)
+    add_test(NAME Fuzz.${first}${rest} COMMAND fuzz_cli ${corpus} --timeout 60 --per-scene 18
+                                                 --per-snapshot 50)
   else()
     add_test(NAME Fuzz.${first}${rest} COMMAND fuzz_cli ${corpus} --per-scene 25 --per-snapshot 34)
   endif()

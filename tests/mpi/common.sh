@@ -16,5 +16,5 @@ ranks() {
     cat "$log"
     return 1
   fi
-  grep "steps to t" "$log" || true
+  grep -E "steps to t|balance by measured" "$log" || true
 }

@@ -2,7 +2,8 @@
 # Sedov (32^3, adaptive h) on 1, 2 and 3 ranks, global steps (20 steps) and individual steps (to
 # t = 0.01: one block of 30 substeps): the same particles, ids and mass exactly, every field
 # within 1e-12 relative (measured: ~5e-15 and ~2e-14, the round-off of summing each density and
-# force over neighbours in another order), and two runs on 2 ranks write the same bytes.
+# force over neighbours in another order), and two runs on 2 ranks write the same bytes; a 3-rank
+# run whose cut follows the measured speeds agrees as well.
 # Usage: sedov_ranks.sh ORBITA SOURCE_DIR WORK_DIR
 source "$(dirname "$0")/common.sh"
 scene="$src/scenes/sedov.toml"
@@ -18,6 +19,13 @@ done
 echo "2 ranks twice: identical bytes in snapshot_0001.h5 and its 2 parts"
 compare "$work/r1/snapshot_0001.h5" "$work/r2/snapshot_0001.h5" --tol 1e-12
 compare "$work/r1/snapshot_0001.h5" "$work/r3/snapshot_0001.h5" --tol 1e-12
+# [parallel] balance = "measured" with a threshold so small that every measured difference
+# between the ranks' speeds moves the cut (particles migrate at nearly every evaluation): the
+# same answer as 1 rank, and the run says how many new cuts it made (at least one).
+ranks 3 "$scene" "${args[@]}" --set parallel.balance=measured \
+  --set parallel.rebalance_threshold=1e-9 --out "$work/m3" | tee "$work/m3.txt"
+grep -Eq "balance by measured speed: [1-9][0-9]* new cut" "$work/m3.txt"
+compare "$work/r1/snapshot_0001.h5" "$work/m3/snapshot_0001.h5" --tol 1e-12
 ind=(--set integrator.individual_timesteps=true --set run.t_end=0.01 --set output.snapshot_every=1)
 for n in 1 2 3; do ranks "$n" "$scene" "${ind[@]}" --out "$work/ind$n"; done
 compare "$work/ind1/snapshot_0001.h5" "$work/ind2/snapshot_0001.h5" --tol 1e-12

@@ -7,10 +7,11 @@
 //   - the virial ratio 2K/|W| within 0.05 of 1;
 //   - the total energy conserved to 1e-3.
 // ORBITA_HERNQUIST_N sets the particle count: the 1e5 (ctest label `manual`) is held
-// to the bounds above; the suite's default 1e4 (softening scaled as N^(-1/3): 0.022 a) to the
-// looser bounds its discreteness allows, 8 % in mass (the innermost radius loses mass to
-// two-body relaxation and softening: measured 5.3 % at 1e4, 3.7 % at 2e4) and 5e-3 in energy
-// (measured 2.4e-3 at 1e4, 8.3e-4 at 2e4).
+// to the bounds above over 10 dynamical times; the suite's default 1e4 (softening scaled as
+// N^(-1/3): 0.022 a) runs the first 3 of them (to stay inside CI's time) and is held to the
+// looser bounds its discreteness allows, 6 % in mass (the innermost radius loses mass to
+// two-body relaxation and softening: measured 3.1 % after 3 times, 5.3 % after 5) and 2e-3 in
+// energy (measured 5.3e-4 after 3 times, 2.4e-3 after 5).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -25,11 +26,11 @@
 namespace orbita::sim {
 namespace {
 
-// Dynamical times to run: the 10 at 1e5; the suite's 1e4 runs the first 5 of the same
-// trajectory (its worst values are those of the 10-time run's first half: within its bounds).
+// Dynamical times to run: the 10 at 1e5; the suite's 1e4 runs the first 3 of the same
+// trajectory (ORBITA_HERNQUIST_TIMES sets another count).
 int dynamical_times(std::size_t n) {
   const char* t = std::getenv("ORBITA_HERNQUIST_TIMES");
-  return t ? std::atoi(t) : (n >= 100000 ? 10 : 5);
+  return t ? std::atoi(t) : (n >= 100000 ? 10 : 3);
 }
 
 std::size_t particle_count() {
@@ -125,9 +126,9 @@ TEST(HernquistEquilibrium, StaysInEquilibriumForTenDynamicalTimes) {
       sp.n_particles, worst_start, worst_mass, worst_virial, worst_energy,
       static_cast<unsigned long long>(sys.substeps()), static_cast<double>(sys.particle_updates()));
   const bool full = sp.n_particles >= 100000;
-  EXPECT_LT(worst_mass, full ? 0.03 : 0.08);
+  EXPECT_LT(worst_mass, full ? 0.03 : 0.06);
   EXPECT_LT(worst_virial, 0.05);
-  EXPECT_LT(worst_energy, full ? 1e-3 : 5e-3);
+  EXPECT_LT(worst_energy, full ? 1e-3 : 2e-3);
 }
 
 }  // namespace

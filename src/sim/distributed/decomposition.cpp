@@ -60,7 +60,7 @@ std::vector<double> step_weights(const sph::GasState& s, const par::Comm& comm, 
 }  // namespace
 
 std::vector<int> owners(const sph::GasState& s, const MortonFrame& f, const par::Comm& comm,
-                        bool replicated, bool by_cost) {
+                        bool replicated, bool by_cost, const std::vector<double>& shares) {
   const std::size_t nb = std::size_t{1} << kBucketBits;
   const int shift = f.total_bits() - kBucketBits;
   std::vector<std::uint32_t> bucket(s.size());
@@ -76,11 +76,23 @@ std::vector<int> owners(const sph::GasState& s, const MortonFrame& f, const par:
   for (double c : count) total += c;
   // Bucket b goes to the rank whose share holds its middle particle.
   const int p = comm.size();
+  const bool equal = shares.size() != static_cast<std::size_t>(p);
+  std::vector<double> upper(static_cast<std::size_t>(p), INFINITY);  // each share ends here
+  double cumulative = 0;
+  for (int r = 0; !equal && r + 1 < p; ++r)
+    upper[static_cast<std::size_t>(r)] =
+        (cumulative += shares[static_cast<std::size_t>(r)]) * total;
   std::vector<int> rank_of(nb, 0);
   double before = 0;
+  int r = 0;
   for (std::size_t b = 0; b < nb; ++b) {
     const double mid = before + 0.5 * count[b];
-    rank_of[b] = total > 0 ? std::min(p - 1, static_cast<int>(p * mid / total)) : 0;
+    if (equal) {
+      rank_of[b] = total > 0 ? std::min(p - 1, static_cast<int>(p * mid / total)) : 0;
+    } else {
+      while (mid >= upper[static_cast<std::size_t>(r)]) ++r;
+      rank_of[b] = r;
+    }
     before += count[b];
   }
   std::vector<int> owner(s.size());

@@ -19,8 +19,10 @@ namespace orbita::sim::dist {
 MortonFrame morton_frame(const sph::GasState& s, const sph::Box& box, int dim,
                          const par::Comm& comm, bool replicated);
 
-// The rank owning each particle of s; `by_cost`: weighted by the steps (above).
+// The rank owning each particle of s; `by_cost`: weighted by the steps (above). `shares`: each
+// rank's fraction of the weight (balance.hpp; empty: equal shares).
 std::vector<int> owners(const sph::GasState& s, const MortonFrame& f, const par::Comm& comm,
-                        bool replicated, bool by_cost = false);
+                        bool replicated, bool by_cost = false,
+                        const std::vector<double>& shares = {});
 
 }  // namespace orbita::sim::dist

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <vector>
 
 #include "distribution.hpp"
 #include "orbita/sim/gas_system.hpp"
@@ -47,6 +48,8 @@ class DistributedGasModel final : public Model {
   std::optional<RankShare> rank_share() const override;
 
  private:
+  std::string totals_line(const dist::ExchangeTotals& tot, double compute, double exchange) const;
+
   std::unique_ptr<GasSystem> sys_;
   const par::Comm& comm_;
 };
@@ -116,6 +119,37 @@ std::optional<RankShare> DistributedGasModel::rank_share() const {
   return r;
 }
 
+// One line per rank: its own particles now, its compute and exchange times and its SPH pair
+// interactions over the run (the work its share of the keys held).
+std::string DistributedGasModel::totals_line(const dist::ExchangeTotals& tot, double compute,
+                                             double exchange) const {
+  const double mine[5] = {static_cast<double>(sys_->gas().size()), compute, exchange,
+                          static_cast<double>(tot.density_pairs),
+                          static_cast<double>(tot.force_pairs)};
+  std::vector<double> all;
+  std::vector<int> counts;
+  comm_.allgather(mine, all, counts);
+  std::string out;
+  const dist::Balancer& b = sys_->distribution()->balancer();
+  if (b.mode() == Balance::measured) {
+    std::string shares = "equal";
+    if (!b.shares().empty()) {
+      shares.clear();
+      for (double f : b.shares()) shares += fmt::format("{}{:.3f}", shares.empty() ? "" : " ", f);
+    }
+    out += fmt::format(
+        "\norbita: balance by measured speed: {} new cut(s), shares {}, predicted imbalance {:.3f} "
+        "when last measured",
+        b.rebalances(), shares, b.predicted_imbalance());
+  }
+  for (std::size_t r = 0; r + 4 < all.size(); r += 5)
+    out += fmt::format(
+        "\norbita:   rank {}: {:.0f} particles, compute {:.3g} s, exchange {:.3g} s, {:.4g} "
+        "density and {:.4g} force pair interactions over the run",
+        r / 5, all[r], all[r + 1], all[r + 2], all[r + 3], all[r + 4]);
+  return out;
+}
+
 // Summed over the ranks: the halo fraction (ghosts per own particle), the volume sent and the
 // particles that changed rank in the last evaluation.
 std::string DistributedGasModel::exchange_summary() const {
@@ -143,17 +177,21 @@ std::string DistributedGasModel::exchange_summary() const {
   const double max_compute = comm_.max(compute), min_exchange = comm_.min(exchange);
   const double mean_total = (sums[0] + sums[1]) / p;
   return fmt::format(
-      "last step on {} ranks: {:.0f} ghosts for {:.0f} particles (halo fraction {:.3f}), "
-      "{:.3g} MB sent ({:.0f} B per particle), {:.0f} particles migrated, {:.0f} halo pass(es)\n"
-      "orbita: over the run's {:.0f} evaluations: {:.0f} ghosts and {:.3g} MB sent per evaluation "
-      "(mean)\n"
-      "orbita: time per rank over the run: compute {:.3g} s (mean; slowest {:.3g} s), exchange "
-      "{:.3g} s ({:.1f} %), waiting for the slowest rank {:.3g} s ({:.1f} %)",
-      comm_.size(), v[1], v[0], v[1] / std::max(v[0], 1.0), v[2] * 8 / 1e6,
-      v[2] * 8 / std::max(v[0], 1.0), v[3], v[4], run[2], run[0] / evals, run[1] * 8 / 1e6 / evals,
-      sums[0] / p, max_compute, min_exchange, 100 * min_exchange / std::max(mean_total, 1e-300),
-      sums[1] / p - min_exchange,
-      100 * (sums[1] / p - min_exchange) / std::max(mean_total, 1e-300));
+             "last step on {} ranks: {:.0f} ghosts for {:.0f} particles (halo fraction {:.3f}), "
+             "{:.3g} MB sent ({:.0f} B per particle), {:.0f} particles migrated, {:.0f} halo "
+             "pass(es)\n"
+             "orbita: over the run's {:.0f} evaluations: {:.0f} ghosts and {:.3g} MB sent per "
+             "evaluation "
+             "(mean)\n"
+             "orbita: time per rank over the run: compute {:.3g} s (mean; slowest {:.3g} s), "
+             "exchange "
+             "{:.3g} s ({:.1f} %), waiting for the slowest rank {:.3g} s ({:.1f} %)",
+             comm_.size(), v[1], v[0], v[1] / std::max(v[0], 1.0), v[2] * 8 / 1e6,
+             v[2] * 8 / std::max(v[0], 1.0), v[3], v[4], run[2], run[0] / evals,
+             run[1] * 8 / 1e6 / evals, sums[0] / p, max_compute, min_exchange,
+             100 * min_exchange / std::max(mean_total, 1e-300), sums[1] / p - min_exchange,
+             100 * (sums[1] / p - min_exchange) / std::max(mean_total, 1e-300)) +
+         totals_line(tot, compute, exchange);
 }
 
 }  // namespace

@@ -25,8 +25,8 @@ void check_distributable(const GasPhysics& p, std::size_t n_collisionless) {
 }
 
 Distribution::Distribution(std::shared_ptr<const par::Comm> comm, const sph::Box& box, int dim,
-                           bool clocks)
-    : comm_(std::move(comm)), box_(box), dim_(dim), clocks_(clocks) {}
+                           bool clocks, const ParallelOptions& parallel)
+    : comm_(std::move(comm)), box_(box), dim_(dim), clocks_(clocks), balancer_(parallel) {}
 
 void Distribution::keep_share(sph::GasState& s) const {
   const MortonFrame f = morton_frame(s, box_, dim_, *comm_, true);
@@ -53,9 +53,11 @@ void Distribution::keep_restored_share(sph::GasState& s, const std::vector<doubl
   shrink(s);
 }
 
-MortonFrame Distribution::migrate(sph::GasState& s) {
+MortonFrame Distribution::migrate(sph::GasState& s, const PhaseTimers& timers) {
+  balancer_.update(*comm_, static_cast<double>(totals_.density_pairs + totals_.force_pairs),
+                   sph_compute_seconds(timers));
   const MortonFrame f = morton_frame(s, box_, dim_, *comm_, false);
-  const std::vector<int> owner = owners(s, f, *comm_, false, clocks_);
+  const std::vector<int> owner = owners(s, f, *comm_, false, clocks_, balancer_.shares());
   const int me = comm_->rank();
   std::vector<std::vector<double>> send(static_cast<std::size_t>(comm_->size())), recv;
   std::vector<std::uint8_t> keep(s.size(), 1);
@@ -78,7 +80,7 @@ void Distribution::density_and_forces(sph::GasState& s, sph::Hydro& hydro) {
   MortonFrame f;
   {
     auto t = hydro.timers().scope("migrate");
-    f = migrate(s);
+    f = migrate(s, hydro.timers());
   }
   double factor = kHaloFactor;
   for (int round = 1;; ++round) {
@@ -87,6 +89,7 @@ void Distribution::density_and_forces(sph::GasState& s, sph::Hydro& hydro) {
       halo_.attach(s, *comm_, box_, f, hydro.support_radius(), factor, true);
     }
     hydro.density(s);
+    totals_.density_pairs += hydro.density_interactions();
     stats_.halo_rounds = round;
     auto t = hydro.timers().scope("halo");
     if (halo_.covers(s, *comm_)) break;
@@ -101,6 +104,7 @@ void Distribution::density_and_forces(sph::GasState& s, sph::Hydro& hydro) {
     halo_.refresh(s, *comm_);
   }
   hydro.forces(s);
+  totals_.force_pairs += hydro.force_interactions();
   stats_.ghosts = halo_.ghosts();
   stats_.copies_sent = halo_.copies_sent();
   stats_.doubles_sent += halo_.copies_sent() * (row_length(s, false) + 6);

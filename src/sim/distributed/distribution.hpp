@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "balance.hpp"
 #include "halo.hpp"
 #include "orbita/core/comm.hpp"
 #include "orbita/sim/gas_physics.hpp"
@@ -32,13 +33,18 @@ struct ExchangeStats {
 // Summed over a run's evaluations (this rank's figures).
 struct ExchangeTotals {
   std::uint64_t evaluations = 0, ghosts = 0, doubles_sent = 0;
+  // SPH pair interactions of the own particles (every density pass, its iterations included,
+  // and the forces): the work that the decomposition shares out.
+  std::uint64_t density_pairs = 0, force_pairs = 0;
 };
 
 class Distribution {
  public:
   // `clocks`: individual time steps (the block clocks travel with migrating particles).
-  Distribution(std::shared_ptr<const par::Comm> comm, const sph::Box& box, int dim, bool clocks);
+  Distribution(std::shared_ptr<const par::Comm> comm, const sph::Box& box, int dim, bool clocks,
+               const ParallelOptions& parallel = {});
   const par::Comm& comm() const { return *comm_; }
+  const Balancer& balancer() const { return balancer_; }
 
   // s holds every particle, the same on every rank (a set-up's): keeps this rank's.
   void keep_share(sph::GasState& s) const;
@@ -61,13 +67,14 @@ class Distribution {
 
  private:
   // Returns the frame of the cut (the same before and after: particles only change rank).
-  MortonFrame migrate(sph::GasState& s);
+  MortonFrame migrate(sph::GasState& s, const PhaseTimers& timers);
 
   std::shared_ptr<const par::Comm> comm_;
   sph::Box box_;
   int dim_;
   bool clocks_;
   Halo halo_;
+  Balancer balancer_;
   std::vector<double> caps_;
   ExchangeStats stats_;
   ExchangeTotals totals_;

@@ -85,6 +85,16 @@ std::optional<SinkParams> read_sinks(Section root, const GravityOptions& g, std:
   return p;
 }
 
+ParallelOptions read_parallel(Section root) {
+  Section s = root.section("parallel");
+  ParallelOptions p;
+  p.balance = s.choice<Balance>("balance", "work",
+                                {{"work", Balance::work}, {"measured", Balance::measured}});
+  p.rebalance_threshold =
+      s.number("rebalance_threshold", p.rebalance_threshold, Bounds::positive());
+  return p;
+}
+
 // [setup] type = "file" (setups/file_setup.hpp): particles, bodies and units from a file; the
 // run's units, the checkpoint and the original's parameters go back to the scene through `mc`.
 std::unique_ptr<GasSystem> make_file_system(Section root, Section setup, GasPhysics& physics,
@@ -128,6 +138,7 @@ std::unique_ptr<GasSystem> make_gas_system(Section root, ModelContext* model_ctx
   GasPhysics physics;
   physics.sph = sph::read_options(root, 3);
   physics.external = read_external(root);
+  physics.parallel = read_parallel(root);
   PointMasses bodies;
   if (gravity_tables || (type && sph::is_gravity_setup(*type))) {
     GravityOptions g = read_gravity(root, physics.sph, has_bodies, self_gravity_by_default(type));

@@ -75,7 +75,8 @@ GasSystem::GasSystem(const GasPhysics& physics, sph::InitialConditions ic, Point
     dist::check_distributable(physics, coll_->size());
     if (!extra.empty()) throw InputError("extra operators cannot run on several MPI ranks yet");
     dist_ = std::make_unique<dist::Distribution>(std::move(comm), ic.box, ic.dim,
-                                                 physics.sph.integrator.individual_timesteps);
+                                                 physics.sph.integrator.individual_timesteps,
+                                                 physics.parallel);
     dist_->keep_share(gas_);
   }
   check_collisionless(physics, *coll_, bodies.size());

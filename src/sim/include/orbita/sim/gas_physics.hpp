@@ -10,6 +10,7 @@
 //               "wisdom_holman" (default: the bodies' own WH map, composed with the gas by
 //               Strang splitting) or "leapfrog" (kicked and drifted with the gas's steps)
 //   [sinks]     enabled: sink particles created from collapsing gas (leapfrog bodies)
+//   [parallel]  balance, rebalance_threshold: how several MPI ranks share the particles
 // Each struct here has the keys of its table as fields.
 #include <optional>
 #include <vector>
@@ -42,6 +43,22 @@ struct GravityOptions {
       0.025;  // eta of the collisionless particles' steps (collisionless_set.hpp)
 };
 
+// [parallel]: how the ranks of a run under mpirun share the particles (no effect on one rank).
+// Each particle weighs the evaluations it needs per longest step (its cost, counted); the keys
+// are cut so that every rank holds
+//   work      an equal share of that weight: results bit-identical for a fixed rank and thread
+//             count, run after run (the default)
+//   measured  a share in proportion to its measured speed (SPH pair interactions per second of
+//             its density, force and tree phases), re-measured continually and applied when the
+//             imbalance it predicts for the current shares exceeds rebalance_threshold: for
+//             ranks on cores of unequal speed; the cut then depends on timings, so runs agree to
+//             round-off but not bit for bit
+enum class Balance { work, measured };
+struct ParallelOptions {
+  Balance balance = Balance::work;
+  double rebalance_threshold = 0.05;  // predicted max/mean rank time - 1 that triggers a new cut
+};
+
 struct GasPhysics {
   // Hydrodynamics alone (with these options): what the test problems of SPH run.
   GasPhysics(sph::SphOptions o = {}) : sph(std::move(o)) {}  // NOLINT(google-explicit-constructor)
@@ -51,6 +68,7 @@ struct GasPhysics {
   std::optional<GravityOptions> gravity;  // [gravity], when the scene has gravity or bodies
   std::optional<nbody::Options> nbody;    // [nbody], when the scene has [[bodies]]
   std::optional<SinkParams> sinks;        // [sinks], when enabled
+  ParallelOptions parallel;               // [parallel]
 };
 
 }  // namespace orbita::sim
