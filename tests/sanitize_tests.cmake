@@ -6,7 +6,7 @@
 # checkpoint and restart, neighbour and gravity trees with their threaded runs, SPH steps of
 # every kind, global and individual time steps, the coupled gas-gravity restarts, the CLI runs;
 # of maps the quick slices, projections, grids, profiles and option checks, threaded ones
-# included), and the two fuzz corpora (tests/fuzz): 261 tests.
+# included), and the two fuzz corpora (tests/fuzz): 262 tests.
 # The libraries and the orbita executable are instrumented, the test files themselves are not
 # (ORBITA_SANITIZE in cmake/OrbitaTargets.cmake).
 # Included by ctest after the discovered tests (tests/CMakeLists.txt); a name listed here that no
@@ -189,6 +189,7 @@ orbita_sanitize_set(sph
 )
 
 orbita_sanitize_set(gravity
+  [=[EssentialSets.NothingForNoBoxesAndEverythingAtThetaZero]=]
   [=[ActiveMask.TreeWalkEvaluatesOnlyActiveTargets]=]
   [=[ActiveMask.DirectSumEvaluatesOnlyActiveTargets]=]
   [=[ActiveMask.PointForcesMaskTheGasSideOnly]=]

@@ -1,4 +1,5 @@
-// Tree vs direct-summation gravity timings (own main; run: bench_gravity [--large] [--theta T]).
+// Tree vs direct-summation gravity timings (own main; run: bench_gravity [--large] [--theta T]
+// [--essential]; --essential prints the volumes of locally essential sets instead).
 //
 // Tree: build + walk, all particles, Plummer sphere (a = 1), cubic-kernel softening with
 // h = 1.2 (m/rho)^(1/3). Direct: O(N^2) with the same pair terms, timed on min(N, 2000) targets
@@ -14,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "essential_volume.hpp"
 #include "orbita/gravity/gravity.hpp"
 #include "orbita/test_support/gravity_samples.hpp"
 
@@ -85,17 +87,23 @@ std::string load_average() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool large = false;
+  bool large = false, essential = false;
   TreeOptions o;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--large"))
       large = true;
+    else if (!std::strcmp(argv[i], "--essential"))
+      essential = true;
     else if (!std::strcmp(argv[i], "--theta") && i + 1 < argc)
       o.theta = std::atof(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: %s [--large] [--theta T]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--large] [--theta T] [--essential]\n", argv[0]);
       return 2;
     }
+  }
+  if (essential) {
+    print_essential_volumes(o.theta);
+    return 0;
   }
   std::printf(
       "gravity bench: %d OpenMP threads, theta %.2f, kernel softening (cubic), quadrupole;"

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "box_distance.hpp"
 #include "dispatch.hpp"
 #include "interact.hpp"
 #include "orbita/gravity/tree.hpp"
@@ -25,24 +26,6 @@ namespace orbita::gravity {
 namespace {
 
 constexpr std::size_t kMinParallelGroups = 8;
-
-double point_box_dist2(const double* p, const double* lo, const double* hi) {
-  double d2 = 0;
-  for (int a = 0; a < 3; ++a) {
-    const double d = std::max({lo[a] - p[a], 0.0, p[a] - hi[a]});
-    d2 += d * d;
-  }
-  return d2;
-}
-
-double box_box_dist2(const Node& a, const Node& b) {
-  double d2 = 0;
-  for (int k = 0; k < 3; ++k) {
-    const double d = std::max({a.lo[k] - b.hi[k], 0.0, b.lo[k] - a.hi[k]});
-    d2 += d * d;
-  }
-  return d2;
-}
 
 struct Lists {
   detail::SourceList far, near;
@@ -58,8 +41,8 @@ void build_lists(const Tree& src, const Node& g, double support, Lists& L) {
   for (std::int32_t i = 0; i < nn;) {
     const Node& s = nodes[i];
     const double reach = support * std::max(s.hmax, g.hmax);
-    const bool near = box_box_dist2(s, g) <= reach * reach;
-    if (!near && point_box_dist2(s.com, g.lo, g.hi) > s.rcrit * s.rcrit) {
+    const bool near = detail::box_box_dist2(s.lo, s.hi, g.lo, g.hi) <= reach * reach;
+    if (!near && detail::point_box_dist2(s.com, g.lo, g.hi) > s.rcrit * s.rcrit) {
       L.nodes.append(s.com, s.mass, s.quad);
       i = s.next;
     } else if (s.leaf) {

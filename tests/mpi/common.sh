@@ -16,5 +16,5 @@ ranks() {
     cat "$log"
     return 1
   fi
-  grep -E "steps to t|balance by measured" "$log" || true
+  grep -E "steps to t|max \|dE|balance by measured|locally essential" "$log" || true
 }

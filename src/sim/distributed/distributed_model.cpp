@@ -49,6 +49,10 @@ class DistributedGasModel final : public Model {
 
  private:
   std::string totals_line(const dist::ExchangeTotals& tot, double compute, double exchange) const;
+  std::string operators_line() const {
+    const std::string s = sys_->operators_ranks_summary();  // collective
+    return s.empty() ? s : "\norbita: " + s;
+  }
 
   std::unique_ptr<GasSystem> sys_;
   const par::Comm& comm_;
@@ -191,7 +195,7 @@ std::string DistributedGasModel::exchange_summary() const {
              run[1] * 8 / 1e6 / evals, sums[0] / p, max_compute, min_exchange,
              100 * min_exchange / std::max(mean_total, 1e-300), sums[1] / p - min_exchange,
              100 * (sums[1] / p - min_exchange) / std::max(mean_total, 1e-300)) +
-         totals_line(tot, compute, exchange);
+         totals_line(tot, compute, exchange) + operators_line();
 }
 
 }  // namespace

@@ -54,6 +54,9 @@ GravityOptions read_gravity(Section root, const sph::SphOptions& o, bool has_bod
   g.method = s.choice<GravityMethod>(
       "method", "tree", {{"tree", GravityMethod::tree}, {"direct", GravityMethod::direct}});
   g.tree = gravity::read_tree_options(s);
+  g.across_ranks = s.choice<RankTree>(
+      "across_ranks", "replicated",
+      {{"replicated", RankTree::replicated}, {"essential", RankTree::essential}});
   g.tree.G = 1.0;
   g.tree.kernel = o.kernel;
   g.tree.validate();

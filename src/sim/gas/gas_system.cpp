@@ -148,6 +148,15 @@ double GasSystem::step(double t_max) {
   return dt;
 }
 
+std::string GasSystem::operators_ranks_summary() const {
+  std::string out;
+  for (const auto& op : operators_) {
+    const std::string line = op->ranks_summary();
+    if (!line.empty()) out += (out.empty() ? "" : "\n") + line;
+  }
+  return out;
+}
+
 void GasSystem::run_to(double t_end) {
   while (time_ < t_end) step(t_end);
 }

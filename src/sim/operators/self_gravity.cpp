@@ -31,23 +31,11 @@ bool wants_gravity_zeta(const GravityOptions& g, const sph::SphOptions& so) {
          so.h_mode == sph::HMode::adaptive;
 }
 
-gravity::GasView SelfGravity::gathered_sources(const sph::GasState& gas,
-                                               const std::vector<double>* zeta) const {
-  std::vector<int> counts;
-  comm_->allgather(gas.x, sx_, counts);
-  comm_->allgather(gas.y, sy_, counts);
-  comm_->allgather(gas.z, sz_, counts);
-  comm_->allgather(gas.m, sm_, counts);
-  comm_->allgather(gas.h, sh_, counts);
-  if (zeta) comm_->allgather(*zeta, szeta_, counts);
+gravity::GasView SelfGravity::sources(const sph::GasState& gas, const std::vector<double>* zeta,
+                                      const std::uint8_t* active) const {
   offset_ = 0;
-  for (int r = 0; r < comm_->rank(); ++r) offset_ += static_cast<std::size_t>(counts[r]);
-  return gravity::GasView::of(sx_, sy_, sz_, sm_, sh_, zeta ? &szeta_ : nullptr);
-}
-
-gravity::GasView SelfGravity::sources(const sph::GasState& gas,
-                                      const std::vector<double>* zeta) const {
-  offset_ = 0;
+  if (distributed() && opt_.across_ranks == RankTree::essential)
+    return essential_sources(gas, zeta, active);
   if (distributed()) return gathered_sources(gas, zeta);
   if (!with_collisionless()) return gravity::GasView::of(gas.x, gas.y, gas.z, gas.m, gas.h, zeta);
   const CollisionlessParticles& p = coll_->p;
@@ -81,8 +69,8 @@ void SelfGravity::accelerate(sph::GasState& gas) {
   const bool gh = grad_h_ && n > 0;
   // The grad-h factors zeta/Omega come from the density pass (SphOptions::gravity_zeta); the
   // inactive particles keep those of their last evaluation, like their Omega and rho.
-  const gravity::GasView gv = sources(gas, gh ? &gas.zeta : nullptr);
   auto t = timers_.scope("self-gravity");
+  const gravity::GasView gv = sources(gas, gh ? &gas.zeta : nullptr, active);
   gravity::GasOutput out = gravity::GasOutput::of(gv.n, gx_, gy_, gz_);
   if (distributed()) {  // this rank's particles only
     mask_.assign(gv.n, 0);
@@ -119,7 +107,7 @@ void SelfGravity::accelerate(CollisionlessSet& c) {
 }
 
 void SelfGravity::add_potential(const sph::GasState& g, Conserved& c) const {
-  const gravity::GasView gv = sources(g, nullptr);
+  const gravity::GasView gv = sources(g, nullptr, nullptr);
   // The accelerations go to the scratch of accelerate() (unused between evaluations).
   std::vector<double> phi;
   gravity::GasOutput out = gravity::GasOutput::of(gv.n, gx_, gy_, gz_, &phi);

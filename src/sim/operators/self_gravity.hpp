@@ -7,10 +7,13 @@
 // on request (output times), not in every force evaluation:
 //   W = 1/2 sum_i m_i phi_i   (phi including the kernel self term),
 // and the collisionless particles' Potentials with it.
-// On several ranks (`comm`) the sources are every rank's gas, gathered in rank order, and the
-// tree is built over all of them on every rank (a replicated global tree: 48 B per particle of
-// the whole run on each rank); each rank walks it for its own particles only, so the forces are
-// those of one rank to the tree's accuracy (the same tree when no two particles tie).
+// On several ranks (`comm`, self_gravity_ranks.cpp) each rank walks a tree for its own particles
+// only. With [gravity] across_ranks = "replicated" the sources are every rank's gas, gathered in
+// rank order, and the tree is built over all of them on every rank (48 B per particle of the
+// whole run on each rank): the forces are those of one rank (the same tree when no two
+// particles tie). With "essential" each rank's sources are its own gas and what the other
+// ranks' trees export to the boxes of its targets (gravity/essential.hpp): the forces of one
+// rank to the tree's accuracy.
 #include <vector>
 
 #include "orbita/core/comm.hpp"
@@ -36,15 +39,21 @@ class SelfGravity final : public Operator {
   void accelerate(sph::GasState& gas) override;
   void accelerate(CollisionlessSet& c) override;
   void add_potential(const sph::GasState& gas, Conserved& c) const override;
+  std::string ranks_summary() const override;
 
  private:
   bool with_collisionless() const { return coll_ && !coll_->empty(); }
   bool distributed() const { return comm_ && comm_->size() > 1; }
-  // Several ranks: every rank's gas in rank order (this rank's from offset_).
+  // Several ranks, replicated: every rank's gas in rank order (this rank's from offset_).
   gravity::GasView gathered_sources(const sph::GasState& gas,
                                     const std::vector<double>* zeta) const;
+  // Several ranks, essential: this rank's gas, then what the other ranks export to the boxes of
+  // its active targets (all when `active` is null), in rank order.
+  gravity::GasView essential_sources(const sph::GasState& gas, const std::vector<double>* zeta,
+                                     const std::uint8_t* active) const;
   // Sources: the gas, then the collisionless particles (copied into src_ when there are any).
-  gravity::GasView sources(const sph::GasState& gas, const std::vector<double>* zeta) const;
+  gravity::GasView sources(const sph::GasState& gas, const std::vector<double>* zeta,
+                           const std::uint8_t* active) const;
   void solve(const gravity::GasView& v, const gravity::GasOutput& out) const;
 
   GravityOptions opt_;
@@ -61,6 +70,11 @@ class SelfGravity final : public Operator {
   double self_phi0_ = 0;  // phi(0, h) h of the softening kernel (the self term of a unit mass)
   const par::Comm* comm_ = nullptr;
   mutable std::size_t offset_ = 0;
+  // Several ranks, essential: summed over the run's tree builds (forces and potentials; this rank).
+  struct Imports {
+    double evaluations = 0, sources = 0, others = 0;  // imported; the other ranks' particles
+  };
+  mutable Imports imports_;
 };
 
 }  // namespace orbita::sim

@@ -26,6 +26,12 @@ namespace orbita::sim {
 
 enum class GravityMethod { tree, direct };
 enum class BodyMotion { leapfrog, wisdom_holman };
+// Self-gravity on several MPI ranks: every rank builds the tree over every rank's particles
+// (replicated: the forces of one rank to round-off, 48 B per particle of the whole run on every
+// rank), or over its own particles and the locally essential sets the other ranks send it
+// (essential: gravity/essential.hpp; the forces of one rank to the tree's accuracy, not to
+// round-off, and memory and messages that shrink as the ranks' domains grow).
+enum class RankTree { replicated, essential };
 
 // [gravity]: self-gravity of the gas, the softening of every gravitational pair, and how the
 // point masses move and accrete.
@@ -41,6 +47,7 @@ struct GravityOptions {
   double planet_accretion_radius = 0.0;      // every other initial body's
   double step_accuracy =
       0.025;  // eta of the collisionless particles' steps (collisionless_set.hpp)
+  RankTree across_ranks = RankTree::replicated;
 };
 
 // [parallel]: how the ranks of a run under mpirun share the particles (no effect on one rank).

@@ -96,6 +96,9 @@ class GasSystem {
 
   // Null on one rank.
   const dist::Distribution* distribution() const { return dist_.get(); }
+  // On several ranks, collective: the operators' lines on their exchanges
+  // (Operator::ranks_summary).
+  std::string operators_ranks_summary() const;
 
   // Checkpoint: restore(save()) continues bit-identically. On several ranks save() is this
   // rank's part and restore() takes a whole checkpoint (with 'mpi_counts' from the gather,

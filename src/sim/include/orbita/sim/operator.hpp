@@ -64,6 +64,9 @@ class Operator {
   // The bodies' masses or number changed (an integrator of its own must restart from them).
   virtual void bodies_changed(double t) {}
 
+  // On several ranks, collective: a line on what it exchanged over the run (empty: nothing).
+  virtual std::string ranks_summary() const { return {}; }
+
   // Checkpoint: what it needs beyond the gas and the bodies to continue bit-identically.
   virtual void save(State& st) const {}
   virtual void restore(const State& st) {}
