@@ -1,16 +1,18 @@
 #!/usr/bin/env bash
 # Self-gravity from locally essential sets ([gravity] across_ranks = "essential"): the Evrard
-# collapse (4,000 particles, glass, tree gravity with the grad-h term) on 2 and 3 ranks.
+# collapse (4,000 particles from a close-packed lattice, as in evrard_ranks.sh, tree gravity
+# with the grad-h term) on 2 and 3 ranks.
 #  - The first accelerations (hydro and gravity) against one rank with direct summation: the
 #    median and 99th-percentile relative errors within 1.35x of one rank's tree (the same
-#    bound as tests/gravity/test_essential.cpp).
-#  - Run to t = 0.3: every field within 2e-2 of one rank's (measured 5e-3, in the
+#    bound as tests/gravity/test_essential.cpp; measured 0.86-1.06x).
+#  - Run to t = 0.3: every field within 2e-2 of one rank's (measured 4.7e-3, in the
 #    accelerations; the two trees differ at the tree's accuracy), the energy error within 1e-3
-#    (measured 2.7e-4, as on one rank), and two runs on 2 ranks give the same bytes.
+#    (measured 2.5e-4, as on one rank), and two runs on 2 ranks give the same bytes.
 # Usage: essential_ranks.sh ORBITA SOURCE_DIR WORK_DIR
 source "$(dirname "$0")/common.sh"
 scene="$src/scenes/evrard_collapse.toml"
-args=(--set setup.n_particles=4000 --set run.t_end=0.3 --set output.snapshot_every=0.15)
+args=(--set setup.n_particles=4000 --set setup.lattice=close_packed --set run.t_end=0.3
+  --set output.snapshot_every=0.15)
 let=(--set gravity.across_ranks=essential)
 ranks 1 "$scene" "${args[@]}" --set run.max_steps=1 --set gravity.method=direct --out "$work/direct"
 ranks 1 "$scene" "${args[@]}" --out "$work/r1"
