@@ -180,22 +180,21 @@ std::string DistributedGasModel::exchange_summary() const {
   const double p = comm_.size();
   const double max_compute = comm_.max(compute), min_exchange = comm_.min(exchange);
   const double mean_total = (sums[0] + sums[1]) / p;
-  return fmt::format(
-             "last step on {} ranks: {:.0f} ghosts for {:.0f} particles (halo fraction {:.3f}), "
-             "{:.3g} MB sent ({:.0f} B per particle), {:.0f} particles migrated, {:.0f} halo "
-             "pass(es)\n"
-             "orbita: over the run's {:.0f} evaluations: {:.0f} ghosts and {:.3g} MB sent per "
-             "evaluation "
-             "(mean)\n"
-             "orbita: time per rank over the run: compute {:.3g} s (mean; slowest {:.3g} s), "
-             "exchange "
-             "{:.3g} s ({:.1f} %), waiting for the slowest rank {:.3g} s ({:.1f} %)",
-             comm_.size(), v[1], v[0], v[1] / std::max(v[0], 1.0), v[2] * 8 / 1e6,
-             v[2] * 8 / std::max(v[0], 1.0), v[3], v[4], run[2], run[0] / evals,
-             run[1] * 8 / 1e6 / evals, sums[0] / p, max_compute, min_exchange,
-             100 * min_exchange / std::max(mean_total, 1e-300), sums[1] / p - min_exchange,
-             100 * (sums[1] / p - min_exchange) / std::max(mean_total, 1e-300)) +
-         totals_line(tot, compute, exchange) + operators_line();
+  const std::string totals = fmt::format(
+      "last step on {} ranks: {:.0f} ghosts for {:.0f} particles (halo fraction {:.3f}), "
+      "{:.3g} MB sent ({:.0f} B per particle), {:.0f} particles migrated, {:.0f} halo pass(es)\n"
+      "orbita: over the run's {:.0f} evaluations: {:.0f} ghosts and {:.3g} MB sent per evaluation "
+      "(mean)\n"
+      "orbita: time per rank over the run: compute {:.3g} s (mean; slowest {:.3g} s), exchange "
+      "{:.3g} s ({:.1f} %), waiting for the slowest rank {:.3g} s ({:.1f} %)",
+      comm_.size(), v[1], v[0], v[1] / std::max(v[0], 1.0), v[2] * 8 / 1e6,
+      v[2] * 8 / std::max(v[0], 1.0), v[3], v[4], run[2], run[0] / evals, run[1] * 8 / 1e6 / evals,
+      sums[0] / p, max_compute, min_exchange, 100 * min_exchange / std::max(mean_total, 1e-300),
+      sums[1] / p - min_exchange,
+      100 * (sums[1] / p - min_exchange) / std::max(mean_total, 1e-300));
+  // Both are collective: called in one order on every rank, not within one expression.
+  const std::string ranks = totals_line(tot, compute, exchange);
+  return totals + ranks + operators_line();
 }
 
 }  // namespace

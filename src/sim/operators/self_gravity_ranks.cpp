@@ -88,10 +88,6 @@ gravity::GasView SelfGravity::essential_sources(const sph::GasState& gas,
   return gravity::GasView::of(sx_, sy_, sz_, sm_, sh_, zeta ? &szeta_ : nullptr);
 }
 
-}  // namespace orbita::sim
-
-namespace orbita::sim {
-
 std::string SelfGravity::ranks_summary() const {
   if (!distributed() || opt_.across_ranks != RankTree::essential) return {};
   double v[3] = {imports_.evaluations, imports_.sources, imports_.others};
