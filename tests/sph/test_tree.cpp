@@ -63,10 +63,11 @@ void drift(Cloud& c, const Box& box, double step, unsigned seed) {
 
 // Gathered candidates, filtered by the criterion, equal the brute-force neighbours. refit_step
 // > 0: the tree is built, then the points drift by up to refit_step and the tree is refitted.
-void check(const Box& box, double refit_step = 0) {
+// n_first > 0: the root splits the points at n_first (a rank's own particles and its ghosts).
+void check(const Box& box, double refit_step = 0, std::size_t n_first = 0) {
   Cloud c = make_cloud(3000, 11, box);
   NeighbourTree t;
-  t.build(c.x.data(), c.y.data(), c.z.data(), c.x.size(), box);
+  t.build(c.x.data(), c.y.data(), c.z.data(), c.x.size(), box, 16, n_first);
   if (refit_step > 0) {
     drift(c, box, refit_step, 4);
     t.refit(c.x.data(), c.y.data(), c.z.data(), c.x.size());
@@ -193,6 +194,41 @@ TEST(NeighbourTree, MatchesBruteForceOpen) {
 
 TEST(NeighbourTree, MatchesBruteForcePeriodic) {
   check(Box{{-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}, {true, true, true}});
+}
+
+TEST(NeighbourTree, TwoPartRootMatchesBruteForce) {
+  check(Box{{-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}, {true, true, true}}, 0, 2011);
+  check(Box{{0, 0, 0}, {1, 1, 1}, {false, false, false}}, 0, 17);
+}
+
+// build(..., n_first): the root's children are the subtrees over points [0, n_first) and
+// [n_first, n), each laid out as a tree of its own; no leaf mixes the two; the same layout on
+// 1 and 2 threads.
+TEST(NeighbourTree, TwoPartRootKeepsThePartsApart) {
+  const Box box{{0, 0, 0}, {1, 1, 1}, {true, true, true}};
+  const Cloud c = make_cloud(200000, 5, box);
+  const std::size_t first = 150001;
+  const int saved = omp_get_max_threads();
+  NeighbourTree serial, parallel;
+  omp_set_num_threads(1);
+  serial.build(c.x.data(), c.y.data(), c.z.data(), c.x.size(), box, 16, first);
+  omp_set_num_threads(2);
+  parallel.build(c.x.data(), c.y.data(), c.z.data(), c.x.size(), box, 16, first);
+  omp_set_num_threads(saved);
+  ASSERT_EQ(serial.order(), parallel.order());
+  ASSERT_EQ(serial.leaves(), parallel.leaves());
+  const auto& root = parallel.node(0);
+  ASSERT_EQ(parallel.node(1).count, first);
+  ASSERT_EQ(parallel.node(static_cast<std::size_t>(root.right)).count, c.x.size() - first);
+  ASSERT_EQ(parallel.node_count(), 1 + NeighbourTree::subtree_size(first, 16, 1) +
+                                       NeighbourTree::subtree_size(200000 - first, 16, 1));
+  for (std::size_t k = 0; k < c.x.size(); ++k)
+    ASSERT_EQ(parallel.order()[k] < first, k < first) << "slot " << k;
+  for (std::uint32_t l : parallel.leaves()) {
+    const auto& nd = parallel.node(l);
+    ASSERT_LE(nd.count, 16u);
+    ASSERT_EQ(nd.start < first, nd.start + nd.count - 1 < first) << "leaf at slot " << nd.start;
+  }
 }
 
 TEST(NeighbourTree, MatchesBruteForceMixedPeriodicity) {

@@ -76,13 +76,25 @@ void HydroImpl<K, Dim>::sort_into_tree_order(GasState& s) {
   bool all_active = true;
   for (std::size_t i = 0; i < n && all_active; ++i) all_active = s.active[i] || s.is_ghost(i);
   if (all_active || !s.halo.empty()) {  // a halo's particles are new at every evaluation
-    tree_.build(s.x.data(), s.y.data(), s.z.data(), n, box_);
+    tree_.build(s.x.data(), s.y.data(), s.z.data(), n, box_, 16, own_prefix(s));
     s.permute(tree_.order());
     tree_.set_identity_order(s.x.data(), s.y.data(), s.z.data());
   } else {
     tree_.adopt(s.x.data(), s.y.data(), s.z.data(), n, box_);
   }
   mark_active_leaves(s);
+}
+
+// The number of particles before the first ghost when the ghosts are all after them (as
+// Halo::attach appends them and the tree's two subtrees keep them), else 0.
+template <class K, int Dim>
+std::size_t HydroImpl<K, Dim>::own_prefix(const GasState& s) {
+  if (s.halo.empty()) return 0;
+  std::size_t k = 0;
+  while (k < s.size() && !s.is_ghost(k)) ++k;
+  for (std::size_t i = k; i < s.size(); ++i)
+    if (!s.is_ghost(i)) return 0;
+  return k;
 }
 
 // leaf_active_[l] = 1 when leaf l holds an active particle (s already in tree order).

@@ -60,6 +60,7 @@ class HydroImpl final : public Hydro {
   // Density (hydro_density.hpp).
   void sort_into_tree_order(GasState& s);
   void mark_active_leaves(const GasState& s);
+  static std::size_t own_prefix(const GasState& s);
   void set_epsilon_from_h0(double mean_mass);
   void update_global_h(const GasState& s, double mean_mass);
   void fixed_h_leaf(GasState& s, std::size_t l, Candidates& c, std::uint64_t& count);

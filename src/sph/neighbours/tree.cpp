@@ -33,21 +33,41 @@ std::size_t NeighbourTree::subtree_size(std::uint32_t count, std::uint32_t leaf_
 }
 
 void NeighbourTree::build(const double* x, const double* y, const double* z, std::size_t n,
-                          const Box& box, int leaf_size) {
+                          const Box& box, int leaf_size, std::size_t n_first) {
   box_ = box;
   pos_[0] = x, pos_[1] = y, pos_[2] = z;
   const std::uint32_t L = static_cast<std::uint32_t>(std::max(1, leaf_size));
   const auto count = static_cast<std::uint32_t>(n);
+  const bool two = n_first > 0 && n_first < n;
+  const auto first = static_cast<std::uint32_t>(two ? n_first : n);
   order_.resize(n);
-  nodes_.assign(n > 0 ? subtree_size(count, L, 1) : 0, Node{});
-  leaves_.assign(n > 0 ? subtree_size(count, L, 0) : 0, 0u);
+  if (two) {
+    nodes_.assign(1 + subtree_size(first, L, 1) + subtree_size(count - first, L, 1), Node{});
+    leaves_.assign(subtree_size(first, L, 0) + subtree_size(count - first, L, 0), 0u);
+  } else {
+    nodes_.assign(n > 0 ? subtree_size(count, L, 1) : 0, Node{});
+    leaves_.assign(n > 0 ? subtree_size(count, L, 0) : 0, 0u);
+  }
   if (n == 0) return;
 #pragma omp parallel if (n > kTaskMin)
   {
 #pragma omp for schedule(static)
     for (std::size_t k = 0; k < n; ++k) order_[k] = static_cast<std::uint32_t>(k);
 #pragma omp single
-    build_node(0, 0, 0, count, L);
+    {
+      if (two) {  // the root splits the array at n_first; each part is a subtree of its own
+        Node& root = nodes_[0];
+        set_box(root, 0, count);
+        root.start = 0;
+        root.count = count;
+        const std::size_t right = 1 + subtree_size(first, L, 1);
+        root.right = static_cast<std::int32_t>(right);
+        build_node(1, 0, 0, first, L);
+        build_node(right, subtree_size(first, L, 0), first, count - first, L);
+      } else {
+        build_node(0, 0, 0, count, L);
+      }
+    }
   }
 }
 

@@ -15,7 +15,8 @@
 // them from the arrays given to build(), refit() or set_identity_order(), which must outlive the
 // queries unchanged.
 // Each query visits O(neighbours) nodes at fixed neighbour number.
-// Extra (halo) particles are simply appended to the arrays passed to build().
+// Extra (halo) particles are appended to the arrays passed to build(), after the own ones
+// (n_first).
 #include <cstdint>
 #include <vector>
 
@@ -53,9 +54,13 @@ class NeighbourTree {
   };
 
   // Builds the tree over n points (the arrays are kept, not copied: see above). order()[k] is
-  // the particle stored at tree position k.
+  // the particle stored at tree position k. With 0 < n_first < n the root splits the arrays at
+  // n_first instead of in space: a rank's own particles and its ghosts (appended after them)
+  // then lie in two subtrees, and no leaf mixes the two. (The ghosts are never evaluated; leaves
+  // of both kinds, cut where the halo's layers happen to fall, made a rank's leaves looser than
+  // those of one tree over the whole lattice: +17 % per density pair on 2 ranks at 64^3.)
   void build(const double* x, const double* y, const double* z, std::size_t n, const Box& box,
-             int leaf_size = 16);
+             int leaf_size = 16, std::size_t n_first = 0);
   // Nodes (internal = 1) or leaves (internal = 0) of the subtree over `count` points split at
   // the median until at most leaf_size remain.
   static std::size_t subtree_size(std::uint32_t count, std::uint32_t leaf_size, int internal);
