@@ -91,7 +91,7 @@ endforeach()
 # The gas driver on several MPI ranks (label `mpi`): orbita under mpirun against one rank.
 if(ORBITA_WITH_MPI AND TARGET orbita)
   foreach(t sedov_ranks restart_ranks evrard_ranks essential_ranks disc_ranks sinks_ranks output_ranks
-            crossing_ranks refusals)
+            crossing_ranks galaxy_ranks refusals)
     add_test(NAME Mpi.${t}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/${t}.sh $<TARGET_FILE:orbita>
                      ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mpi_work/${t})

@@ -4,6 +4,7 @@
 #include <functional>
 #include <sstream>
 
+#include "orbita/core/collisionless.hpp"
 #include "orbita/core/errors.hpp"
 #include "snapshot/parts_internal.hpp"
 
@@ -56,8 +57,10 @@ void make_parts_dir(const std::filesystem::path& part) {
 void write_snapshot_part(const std::filesystem::path& path, SnapshotContent part,
                          std::uint64_t gas_total, int files) {
   make_parts_dir(path);
-  part.points = PointMasses{}.view();  // the joined file holds them
+  part.points = PointMasses{}.view();  // the joined file holds them, and the collisionless ones
   part.point_names.clear();
+  part.dark_matter = CollisionlessParticles{}.view(CollisionlessType::dark_matter);
+  part.stars = CollisionlessParticles{}.view(CollisionlessType::stars);
   write_snapshot_file(path, part, SnapshotFiles{files, gas_total, nullptr});
 }
 

@@ -26,6 +26,10 @@ class DistributedGasModel final : public Model {
   void step(double t_max) override { sys_->step(t_max); }
   GasParticles gas() const override;
   PointMasses bodies() const override { return sys_->bodies(); }
+  // The same on every rank (replicated): rank 0's are those written.
+  CollisionlessParticles collisionless(CollisionlessType t) const override {
+    return sys_->collisionless().of(t);
+  }
   std::optional<Fault> find_fault() const override {
     auto f = sim::find_fault(gas_fields_of(sys_->gas()), sys_->bodies());
     if (!comm_.any(f.has_value())) return std::nullopt;
@@ -40,7 +44,9 @@ class DistributedGasModel final : public Model {
   std::vector<std::string> take_messages() override { return sys_->take_messages(); }
   const PhaseTimers& timers() const override { return sys_->timers(); }
   std::uint64_t particle_steps() const override { return comm_.sum(sys_->particle_updates()); }
-  std::size_t particle_count() const override { return comm_.sum(sys_->gas().size()); }
+  std::size_t particle_count() const override {
+    return comm_.sum(sys_->gas().size()) + sys_->collisionless().size() + sys_->bodies().size();
+  }
   std::string exchange_summary() const override;
   State save() const override { return save_snapshot().owned; }
   StateSnapshot save_snapshot() const override;

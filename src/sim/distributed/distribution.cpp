@@ -20,7 +20,10 @@ void check_distributable(const GasPhysics& p, std::size_t n_collisionless) {
                      " cannot run on several MPI ranks yet: run it on one rank (without "
                      "mpirun)");
   };
-  if (n_collisionless > 0) refuse("collisionless particles (dark matter, stars)");
+  if (n_collisionless > 0 && p.gravity && p.gravity->across_ranks == RankTree::essential)
+    refuse(
+        "collisionless particles (dark matter, stars) with [gravity] across_ranks = "
+        "\"essential\" (use \"replicated\")");
   if (p.sph.h_mode == sph::HMode::global) refuse("the global smoothing length ([sph] h_mode)");
 }
 

@@ -4,8 +4,10 @@
 // Particles migrate to their new owner at every evaluation. With individual time steps the
 // ghosts are the neighbours of the active particles (active or not, at their predicted state),
 // and the limiter caps found for ghosts go back to their owners. Self-gravity, the point masses
-// (planets, stars, sinks) and accretion are in their operators. Collisionless particles and the
-// global h are not distributed yet: check_distributable() refuses them by name.
+// (planets, stars, sinks) and accretion are in their operators. Collisionless particles are
+// replicated on every rank (self-gravity shares their solve). The global h, and collisionless
+// particles with locally essential trees, are not distributed yet: check_distributable()
+// refuses them by name.
 #include <cstdint>
 #include <memory>
 #include <vector>

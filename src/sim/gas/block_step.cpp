@@ -117,7 +117,7 @@ void GasSystem::block_substep(std::uint64_t t, std::uint64_t next, double tick) 
     c.drift_all(dts);
     for (std::size_t i = 0; i < c.size(); ++i) {
       c.active[i] = c.tick_end[i] == next ? 1 : 0;
-      nactive += c.active[i];
+      nactive += counts_collisionless() ? c.active[i] : 0;
     }
   }
   {

@@ -181,11 +181,17 @@ void GasSystem::check_finite() const {
       throw RunError(fmt::format("collisionless particles became non-finite at t = {}", time_));
 }
 
+bool GasSystem::counts_collisionless() const {
+  return !dist_ || dist_->comm().root();
+}
+
 Conserved GasSystem::conserved() const {
   // On several ranks every rank holds the same bodies: rank 0 counts them.
   Conserved c = kinematic_totals(gas_, !dist_ || dist_->comm().root() ? bodies_ : BodySet{});
+  // The collisionless particles too are the same on every rank: rank 0 counts them.
   const CollisionlessParticles& p = coll_->p;
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  const std::size_t n_coll = counts_collisionless() ? p.size() : 0;
+  for (std::size_t i = 0; i < n_coll; ++i) {
     const Vec3 x(p.x[i], p.y[i], p.z[i]), v(p.vx[i], p.vy[i], p.vz[i]);
     c.kinetic += 0.5 * p.m[i] * v.squaredNorm();
     c.mass += p.m[i];

@@ -81,10 +81,11 @@ void GasSystem::reduce_next_step() {
   const sph::SphOptions& o = hydro_->options();
   if (!o.integrator.individual_timesteps) {
     const double dt = gas_.size() > 0 ? hydro_->timestep(gas_) : INFINITY;
-    dt_all_ = std::min(dist_->comm().min(dt), operator_timestep());
+    dt_all_ = std::min({dist_->comm().min(dt), operator_timestep(), coll_->min_step()});
     return;
   }
-  double lo = INFINITY, hi = 0;
+  // The collisionless particles are the same on every rank (replicated).
+  double lo = coll_->min_step(), hi = coll_->empty() ? 0.0 : coll_->max_step();
   for (double d : gas_.dt_stable) lo = std::min(lo, d), hi = std::max(hi, d);
   lo = dist_->comm().min(lo);
   hi = dist_->comm().max(hi);

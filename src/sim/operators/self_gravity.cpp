@@ -34,6 +34,7 @@ bool wants_gravity_zeta(const GravityOptions& g, const sph::SphOptions& so) {
 gravity::GasView SelfGravity::sources(const sph::GasState& gas, const std::vector<double>* zeta,
                                       const std::uint8_t* active) const {
   offset_ = 0;
+  coll_offset_ = gas.size();
   if (distributed() && opt_.across_ranks == RankTree::essential)
     return essential_sources(gas, zeta, active);
   if (distributed()) return gathered_sources(gas, zeta);
@@ -72,9 +73,11 @@ void SelfGravity::accelerate(sph::GasState& gas) {
   auto t = timers_.scope("self-gravity");
   const gravity::GasView gv = sources(gas, gh ? &gas.zeta : nullptr, active);
   gravity::GasOutput out = gravity::GasOutput::of(gv.n, gx_, gy_, gz_);
-  if (distributed()) {  // this rank's particles only
+  if (distributed()) {  // this rank's particles only, and its slice of the collisionless ones
     mask_.assign(gv.n, 0);
     for (std::size_t i = 0; i < n; ++i) mask_[offset_ + i] = active ? active[i] : 1;
+    const auto [first, last] = coll_slice();
+    for (std::size_t i = first; i < last; ++i) mask_[coll_offset_ + i] = coll_->active[i];
     out.active = mask_.data();
   } else if (with_collisionless()) {
     // One mask over both: the gas's (all when it has none) and the collisionless particles'.
@@ -86,6 +89,8 @@ void SelfGravity::accelerate(sph::GasState& gas) {
     out.active = active;
   }
   solve(gv, out);
+  if (distributed() && with_collisionless())
+    for (auto* a : {&gx_, &gy_, &gz_}) gather_coll_slice(*a, coll_offset_);
   for (std::size_t i = 0; i < n; ++i) {
     if (!out.wants(offset_ + i)) continue;
     gas.ax[i] += gx_[offset_ + i];
@@ -97,7 +102,7 @@ void SelfGravity::accelerate(sph::GasState& gas) {
 // The collisionless part of the solve done in accelerate(gas) of the same evaluation.
 void SelfGravity::accelerate(CollisionlessSet& c) {
   if (!with_collisionless()) return;
-  const std::size_t n = gas_.size();
+  const std::size_t n = coll_offset_;
   for (std::size_t i = 0; i < c.size(); ++i) {
     if (!c.active[i]) continue;
     c.p.ax[i] += gx_[n + i];
@@ -111,29 +116,57 @@ void SelfGravity::add_potential(const sph::GasState& g, Conserved& c) const {
   // The accelerations go to the scratch of accelerate() (unused between evaluations).
   std::vector<double> phi;
   gravity::GasOutput out = gravity::GasOutput::of(gv.n, gx_, gy_, gz_, &phi);
+  const auto [first, last] = coll_slice();
   if (distributed()) {  // this rank's share of W (GasSystem::conserved sums the ranks')
     std::vector<std::uint8_t> mine(gv.n, 0);
     std::fill(mine.begin() + static_cast<std::ptrdiff_t>(offset_),
               mine.begin() + static_cast<std::ptrdiff_t>(offset_ + g.size()), 1);
+    std::fill(mine.begin() + static_cast<std::ptrdiff_t>(coll_offset_ + first),
+              mine.begin() + static_cast<std::ptrdiff_t>(coll_offset_ + last), 1);
     out.active = mine.data();
     solve(gv, out);
     gravity::GasView own = gv;
     own.n = g.size();
     own.m += offset_;
     c.potential += gravity::potential_energy(own, phi.data() + offset_);
-    return;
+    gravity::GasView slice = gv;
+    slice.n = last - first;
+    slice.m += coll_offset_ + first;
+    c.potential += gravity::potential_energy(slice, phi.data() + coll_offset_ + first);
+  } else {
+    solve(gv, out);
+    c.potential += gravity::potential_energy(gv, phi.data());
   }
-  solve(gv, out);
-  c.potential += gravity::potential_energy(gv, phi.data());
   if (!with_collisionless()) return;
   // A collisionless particle's fixed softening makes its self term a constant, left out of its
   // Potential and of the energy (so that 2K/|W| is the virial ratio of the particles).
   CollisionlessParticles& p = coll_->p;
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  for (std::size_t i = first; i < last; ++i) {
     const double self = p.m[i] * self_phi0_ / p.eps[i];
-    p.phi[i] += phi[g.size() + i] - self;
+    p.phi[i] += phi[coll_offset_ + i] - self;
     c.potential -= 0.5 * p.m[i] * self;
   }
+  if (distributed()) gather_coll_slice(p.phi, 0);
+}
+
+std::pair<std::size_t, std::size_t> SelfGravity::coll_slice() const {
+  const std::size_t n = with_collisionless() ? coll_->size() : 0;
+  if (!distributed()) return {0, n};
+  const auto r = static_cast<std::size_t>(comm_->rank()),
+             p = static_cast<std::size_t>(comm_->size());
+  return {n * r / p, n * (r + 1) / p};
+}
+
+// a[at + i] for every collisionless i from the rank whose slice holds i (allgather: the slices
+// are contiguous and in rank order).
+void SelfGravity::gather_coll_slice(std::vector<double>& a, std::size_t at) const {
+  const auto [first, last] = coll_slice();
+  const std::vector<double> mine(a.begin() + static_cast<std::ptrdiff_t>(at + first),
+                                 a.begin() + static_cast<std::ptrdiff_t>(at + last));
+  std::vector<double> all;
+  std::vector<int> counts;
+  comm_->allgather(mine, all, counts);
+  std::copy(all.begin(), all.end(), a.begin() + static_cast<std::ptrdiff_t>(at));
 }
 
 }  // namespace orbita::sim

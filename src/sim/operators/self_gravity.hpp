@@ -70,6 +70,13 @@ class SelfGravity final : public Operator {
   double self_phi0_ = 0;  // phi(0, h) h of the softening kernel (the self term of a unit mass)
   const par::Comm* comm_ = nullptr;
   mutable std::size_t offset_ = 0;
+  // The index of the first collisionless source (after all the gas the sources hold).
+  mutable std::size_t coll_offset_ = 0;
+  // Several ranks: the collisionless particles are the same on every rank (replicated, like the
+  // bodies); each rank solves the contiguous slice [first, last) of them, and the slices'
+  // results are gathered in rank order, so every rank ends with every value.
+  std::pair<std::size_t, std::size_t> coll_slice() const;
+  void gather_coll_slice(std::vector<double>& a, std::size_t at) const;
   // Several ranks, essential: summed over the run's tree builds (forces and potentials; this rank).
   struct Imports {
     double evaluations = 0, sources = 0, others = 0;  // imported; the other ranks' particles

@@ -25,6 +25,16 @@ gravity::GasView SelfGravity::gathered_sources(const sph::GasState& gas,
   if (zeta) comm_->allgather(*zeta, szeta_, counts);
   offset_ = 0;
   for (int r = 0; r < comm_->rank(); ++r) offset_ += static_cast<std::size_t>(counts[r]);
+  coll_offset_ = sm_.size();
+  if (with_collisionless()) {  // the same on every rank: appended after all the gas
+    const CollisionlessParticles& p = coll_->p;
+    sx_.insert(sx_.end(), p.x.begin(), p.x.end());
+    sy_.insert(sy_.end(), p.y.begin(), p.y.end());
+    sz_.insert(sz_.end(), p.z.begin(), p.z.end());
+    sm_.insert(sm_.end(), p.m.begin(), p.m.end());
+    sh_.insert(sh_.end(), p.eps.begin(), p.eps.end());
+    if (zeta) szeta_.resize(sm_.size(), 0.0);  // no grad-h term for fixed softenings
+  }
   return gravity::GasView::of(sx_, sy_, sz_, sm_, sh_, zeta ? &szeta_ : nullptr);
 }
 
@@ -85,6 +95,7 @@ gravity::GasView SelfGravity::essential_sources(const sph::GasState& gas,
   imports_.sources += static_cast<double>(sm_.size() - n);
   imports_.others += static_cast<double>(all_particles - n);
   offset_ = 0;
+  coll_offset_ = sm_.size();
   return gravity::GasView::of(sx_, sy_, sz_, sm_, sh_, zeta ? &szeta_ : nullptr);
 }
 
