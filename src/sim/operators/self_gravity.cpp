@@ -76,8 +76,14 @@ void SelfGravity::accelerate(sph::GasState& gas) {
   if (distributed()) {  // this rank's particles only, and its slice of the collisionless ones
     mask_.assign(gv.n, 0);
     for (std::size_t i = 0; i < n; ++i) mask_[offset_ + i] = active ? active[i] : 1;
-    const auto [first, last] = coll_slice();
-    for (std::size_t i = first; i < last; ++i) mask_[coll_offset_ + i] = coll_->active[i];
+    // Its share of the active collisionless particles (the same list on every rank): an equal
+    // count, whatever their kinds (a slice by index gave one rank the dark matter and the other
+    // the stars, whose short steps make them active far more often).
+    coll_active_.clear();
+    for (std::size_t i = 0; with_collisionless() && i < coll_->size(); ++i)
+      if (coll_->active[i]) coll_active_.push_back(static_cast<std::uint32_t>(i));
+    const auto [first, last] = share(coll_active_.size());
+    for (std::size_t k = first; k < last; ++k) mask_[coll_offset_ + coll_active_[k]] = 1;
     out.active = mask_.data();
   } else if (with_collisionless()) {
     // One mask over both: the gas's (all when it has none) and the collisionless particles'.
@@ -90,7 +96,7 @@ void SelfGravity::accelerate(sph::GasState& gas) {
   }
   solve(gv, out);
   if (distributed() && with_collisionless())
-    for (auto* a : {&gx_, &gy_, &gz_}) gather_coll_slice(*a, coll_offset_);
+    for (auto* a : {&gx_, &gy_, &gz_}) gather_coll(*a, coll_offset_, &coll_active_);
   for (std::size_t i = 0; i < n; ++i) {
     if (!out.wants(offset_ + i)) continue;
     gas.ax[i] += gx_[offset_ + i];
@@ -116,7 +122,7 @@ void SelfGravity::add_potential(const sph::GasState& g, Conserved& c) const {
   // The accelerations go to the scratch of accelerate() (unused between evaluations).
   std::vector<double> phi;
   gravity::GasOutput out = gravity::GasOutput::of(gv.n, gx_, gy_, gz_, &phi);
-  const auto [first, last] = coll_slice();
+  const auto [first, last] = share(with_collisionless() ? coll_->size() : 0);
   if (distributed()) {  // this rank's share of W (GasSystem::conserved sums the ranks')
     std::vector<std::uint8_t> mine(gv.n, 0);
     std::fill(mine.begin() + static_cast<std::ptrdiff_t>(offset_),
@@ -146,27 +152,30 @@ void SelfGravity::add_potential(const sph::GasState& g, Conserved& c) const {
     p.phi[i] += phi[coll_offset_ + i] - self;
     c.potential -= 0.5 * p.m[i] * self;
   }
-  if (distributed()) gather_coll_slice(p.phi, 0);
+  if (distributed()) gather_coll(p.phi, 0, nullptr);
 }
 
-std::pair<std::size_t, std::size_t> SelfGravity::coll_slice() const {
-  const std::size_t n = with_collisionless() ? coll_->size() : 0;
+std::pair<std::size_t, std::size_t> SelfGravity::share(std::size_t n) const {
   if (!distributed()) return {0, n};
   const auto r = static_cast<std::size_t>(comm_->rank()),
              p = static_cast<std::size_t>(comm_->size());
   return {n * r / p, n * (r + 1) / p};
 }
 
-// a[at + i] for every collisionless i from the rank whose slice holds i (allgather: the slices
-// are contiguous and in rank order).
-void SelfGravity::gather_coll_slice(std::vector<double>& a, std::size_t at) const {
-  const auto [first, last] = coll_slice();
-  const std::vector<double> mine(a.begin() + static_cast<std::ptrdiff_t>(at + first),
-                                 a.begin() + static_cast<std::ptrdiff_t>(at + last));
+// a[at + i] for every i of `list` (every collisionless particle when null) from the rank whose
+// share holds it (allgather: the shares are contiguous in the list and in rank order).
+void SelfGravity::gather_coll(std::vector<double>& a, std::size_t at,
+                              const std::vector<std::uint32_t>* list) const {
+  const std::size_t n = list ? list->size() : coll_->size();
+  auto index = [&](std::size_t k) { return at + (list ? (*list)[k] : k); };
+  const auto [first, last] = share(n);
+  std::vector<double> mine;
+  mine.reserve(last - first);
+  for (std::size_t k = first; k < last; ++k) mine.push_back(a[index(k)]);
   std::vector<double> all;
   std::vector<int> counts;
   comm_->allgather(mine, all, counts);
-  std::copy(all.begin(), all.end(), a.begin() + static_cast<std::ptrdiff_t>(at));
+  for (std::size_t k = 0; k < n; ++k) a[index(k)] = all[k];
 }
 
 }  // namespace orbita::sim

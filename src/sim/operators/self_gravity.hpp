@@ -73,10 +73,13 @@ class SelfGravity final : public Operator {
   // The index of the first collisionless source (after all the gas the sources hold).
   mutable std::size_t coll_offset_ = 0;
   // Several ranks: the collisionless particles are the same on every rank (replicated, like the
-  // bodies); each rank solves the contiguous slice [first, last) of them, and the slices'
-  // results are gathered in rank order, so every rank ends with every value.
-  std::pair<std::size_t, std::size_t> coll_slice() const;
-  void gather_coll_slice(std::vector<double>& a, std::size_t at) const;
+  // bodies); each rank solves its contiguous share [first, last) of a list of them (the active
+  // ones for the accelerations, all for the potentials), and the shares' results are gathered
+  // in rank order, so every rank ends with every value.
+  std::pair<std::size_t, std::size_t> share(std::size_t n) const;
+  void gather_coll(std::vector<double>& a, std::size_t at,
+                   const std::vector<std::uint32_t>* list) const;
+  std::vector<std::uint32_t> coll_active_;  // accelerate(gas): the active ones, in index order
   // Several ranks, essential: summed over the run's tree builds (forces and potentials; this rank).
   struct Imports {
     double evaluations = 0, sources = 0, others = 0;  // imported; the other ranks' particles
