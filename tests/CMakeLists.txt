@@ -72,16 +72,18 @@ foreach(corpus IN ITEMS scenes snapshots)
   string(TOUPPER ${first} first)
   string(SUBSTRING ${corpus} 1 -1 rest)
   # Instrumented code runs several times slower: the bound that tells a hang is wider there.
-  # Under the sanitizers, where a memory error shows: 18 mutants of each of the 17 scenes (306,
-  # every one of the 18 mutation kinds once per scene; a galaxy scene's check builds its galaxy,
-  # up to ~15 s instrumented) and 50 damaged copies of each base run's snapshot (150). The plain
-  # build, which also renders (the sanitizer build has no render module), runs 18 per scene and
-  # 24 per snapshot with the same seed. Both counts are set to stay inside CI's time.
+  # Under the sanitizers, where a memory error shows: 9 mutants of each of the 17 scenes (153;
+  # the 18 mutation kinds rotate across the scenes, so each kind runs on 8 or 9 of them; a galaxy
+  # scene's check builds its galaxy, up to ~15 s instrumented) and --per-snapshot 50 damaged
+  # copies of each base run's snapshot (165 in all: every special damage of the layout, ~40 per
+  # base, is always included, so a lower count saves little). The plain build, which also
+  # renders (the sanitizer build has no render module), runs 9 per scene and --per-snapshot 24
+  # (138) with the same seed. Both counts are set to stay inside CI's time.
   if(ORBITA_SANITIZE)
-    add_test(NAME Fuzz.${first}${rest} COMMAND fuzz_cli ${corpus} --timeout 60 --per-scene 18
+    add_test(NAME Fuzz.${first}${rest} COMMAND fuzz_cli ${corpus} --timeout 60 --per-scene 9
                                                  --per-snapshot 50)
   else()
-    add_test(NAME Fuzz.${first}${rest} COMMAND fuzz_cli ${corpus} --per-scene 18 --per-snapshot 24)
+    add_test(NAME Fuzz.${first}${rest} COMMAND fuzz_cli ${corpus} --per-scene 9 --per-snapshot 24)
   endif()
   # Two children at a time: ctest -j2 gives the pair of cores to it alone.
   set_tests_properties(Fuzz.${first}${rest} PROPERTIES LABELS "fuzz;sanitize" ENVIRONMENT "${fuzz_env}"

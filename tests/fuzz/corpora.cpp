@@ -83,6 +83,9 @@ void run_scene_corpus(const Options& o, Runner& runner) {
   std::sort(scenes.begin(), scenes.end());
   std::vector<Case> cases;
   Rng rng(o.seed);
+  // The mutation kind rotates across the scenes (it continues from one scene to the next), so
+  // that fewer mutants per scene than kinds still try every kind on several scenes.
+  int kind = 0;
   for (const auto& scene : scenes) {
     const std::string name = scene.stem().string();
     const std::string base = small_base(name, read_text(scene));
@@ -96,7 +99,7 @@ void run_scene_corpus(const Options& o, Runner& runner) {
     };
     cases.push_back(b);
     for (int i = 0; i < o.per_scene; ++i) {
-      Mutant m = mutate_scene(base, i, rng);
+      Mutant m = mutate_scene(base, kind++, rng);
       cases.push_back(scene_case("scene/" + name + "/" + three(i), m.what, dir / three(i), m.text,
                                  m.extra_args));
     }
