@@ -10,6 +10,9 @@
 # ranks agrees within 1e-10 (measured 2.4e-13). Over more blocks 1 and 2 ranks part: 1.6e-11
 # after one block, 1e-9 after three, 1e-2 after eight (120 Myr), ~100x per block, as round-off
 # differences flip particles' step bins and the few-thousand-body orbits amplify them.
+# With the halo as an external potential the stars' energy in it is counted once: the energy
+# diagnostics agree with one rank within 3e-14 (they were the stars' external energy apart per
+# extra rank before it was counted on rank 0 only).
 # Usage: galaxy_ranks.sh ORBITA SOURCE_DIR WORK_DIR
 source "$(dirname "$0")/common.sh"
 scene="$src/scenes/disc_galaxy.toml"
@@ -25,3 +28,25 @@ ranks 2 "$scene" "${args[@]}" --set run.max_steps=2 --out "$work/r2" --resume
 ranks 3 "$scene" "${args[@]}" --set run.max_steps=2 --out "$work/half3" --resume
 compare "$work/whole/snapshot_0001.h5" "$work/r2/snapshot_0002.h5" --exact
 compare "$work/whole/snapshot_0001.h5" "$work/half3/snapshot_0002.h5" --tol 1e-10
+# The halo as an external potential (setup.halo = "static"): the stars' energy in it is counted
+# once over the ranks. The energy diagnostics agree with one rank (3 ranks with the live halo,
+# 2 with the static one).
+ranks 1 "$scene" "${args[@]}" --set setup.halo=static --set run.max_steps=1 --out "$work/s1"
+ranks 2 "$scene" "${args[@]}" --set setup.halo=static --set run.max_steps=1 --out "$work/s2"
+compare "$work/s1/snapshot_0001.h5" "$work/s2/snapshot_0001.h5" --tol 1e-10
+/usr/bin/python3 - "$work" << 'PY'
+import sys
+import h5py
+import numpy as np
+
+work = sys.argv[1]
+for a, b in (("r1", "r3"), ("s1", "s2")):
+    ea = h5py.File(f"{work}/{a}/timeseries.h5", "r")["diagnostics"]
+    eb = h5py.File(f"{work}/{b}/timeseries.h5", "r")["diagnostics"]
+    for k in ("energy_kinetic", "energy_potential", "energy_thermal", "energy_total"):
+        x, y = ea[k][:], eb[k][:]
+        d = np.max(np.abs(x - y)) / np.max(np.abs(x))
+        print(f"{a} vs {b}: {k} within {d:.1e}")
+        if x.shape != y.shape or not d < 1e-10:
+            sys.exit(1)
+PY

@@ -82,7 +82,8 @@ GasSystem::GasSystem(const GasPhysics& physics, sph::InitialConditions ic, Point
   check_collisionless(physics, *coll_, bodies.size());
   bodies_ = make_bodies(std::move(bodies), physics.gravity);
   if (!physics.external.empty())
-    operators_.push_back(std::make_unique<ExternalOperator>(physics.external, coll_.get()));
+    operators_.push_back(
+        std::make_unique<ExternalOperator>(physics.external, coll_.get(), counts_collisionless()));
   if (physics.gravity) add_gravity_operators(physics);
   for (auto& op : extra) operators_.push_back(std::move(op));
   initialise();  // density, forces, operators, viscosity parameters, stable steps

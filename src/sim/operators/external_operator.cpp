@@ -29,7 +29,7 @@ void ExternalOperator::add_potential(const sph::GasState& g, Conserved& c) const
     for (std::size_t i = 0; i < p.size(); ++i) {
       const double phi = m_.potential(Vec3(p.x[i], p.y[i], p.z[i]));
       p.phi[i] += phi;
-      E += p.m[i] * phi;
+      if (count_coll_energy_) E += p.m[i] * phi;
     }
   }
   c.potential += E;
