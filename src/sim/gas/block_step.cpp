@@ -115,9 +115,10 @@ void GasSystem::block_substep(std::uint64_t t, std::uint64_t next, double tick) 
     auto tm = hydro_->timers().scope("drift");
     for (std::size_t i = 0; i < n; ++i) kdk::drift(gas_, i, dts, hydro_->box(), evolve_h);
     c.drift_all(dts);
+    const bool count = counts_replicated();
     for (std::size_t i = 0; i < c.size(); ++i) {
       c.active[i] = c.tick_end[i] == next ? 1 : 0;
-      nactive += counts_collisionless() ? c.active[i] : 0;
+      nactive += count ? c.active[i] : 0;
     }
   }
   {

@@ -78,7 +78,7 @@ void GasSystem::leapfrog_step(double dt) {
   hydro_->update_viscosity(gas_, dt);
   stable_steps(false);
   ++substeps_;
-  particle_updates_ += n + (counts_collisionless() ? c.size() : 0);
+  particle_updates_ += n + (counts_replicated() ? c.size() : 0);
 }
 
 void GasSystem::euler_step(double dt) {

@@ -83,7 +83,7 @@ GasSystem::GasSystem(const GasPhysics& physics, sph::InitialConditions ic, Point
   bodies_ = make_bodies(std::move(bodies), physics.gravity);
   if (!physics.external.empty())
     operators_.push_back(
-        std::make_unique<ExternalOperator>(physics.external, coll_.get(), counts_collisionless()));
+        std::make_unique<ExternalOperator>(physics.external, coll_.get(), counts_replicated()));
   if (physics.gravity) add_gravity_operators(physics);
   for (auto& op : extra) operators_.push_back(std::move(op));
   initialise();  // density, forces, operators, viscosity parameters, stable steps
@@ -182,16 +182,16 @@ void GasSystem::check_finite() const {
       throw RunError(fmt::format("collisionless particles became non-finite at t = {}", time_));
 }
 
-bool GasSystem::counts_collisionless() const {
+bool GasSystem::counts_replicated() const {
   return !dist_ || dist_->comm().root();
 }
 
 Conserved GasSystem::conserved() const {
-  // On several ranks every rank holds the same bodies: rank 0 counts them.
-  Conserved c = kinematic_totals(gas_, !dist_ || dist_->comm().root() ? bodies_ : BodySet{});
-  // The collisionless particles too are the same on every rank: rank 0 counts them.
+  // On several ranks every rank holds the same bodies and collisionless particles: rank 0
+  // counts them.
+  Conserved c = kinematic_totals(gas_, counts_replicated() ? bodies_ : BodySet{});
   const CollisionlessParticles& p = coll_->p;
-  const std::size_t n_coll = counts_collisionless() ? p.size() : 0;
+  const std::size_t n_coll = counts_replicated() ? p.size() : 0;
   for (std::size_t i = 0; i < n_coll; ++i) {
     const Vec3 x(p.x[i], p.y[i], p.z[i]), v(p.vx[i], p.vy[i], p.vz[i]);
     c.kinetic += 0.5 * p.m[i] * v.squaredNorm();

@@ -76,7 +76,8 @@ void HydroImpl<K, Dim>::sort_into_tree_order(GasState& s) {
   bool all_active = true;
   for (std::size_t i = 0; i < n && all_active; ++i) all_active = s.active[i] || s.is_ghost(i);
   if (all_active || !s.halo.empty()) {  // a halo's particles are new at every evaluation
-    tree_.build(s.x.data(), s.y.data(), s.z.data(), n, box_, 16, own_prefix(s));
+    tree_.build(s.x.data(), s.y.data(), s.z.data(), n, box_, NeighbourTree::kDefaultLeafSize,
+                own_prefix(s));
     s.permute(tree_.order());
     tree_.set_identity_order(s.x.data(), s.y.data(), s.z.data());
   } else {

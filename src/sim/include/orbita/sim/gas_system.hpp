@@ -137,9 +137,9 @@ class GasSystem {
   void after_step();
   void check_finite() const;
   void restore_collisionless(const State& st);
-  // Whether this rank counts the collisionless particles in its totals: on several ranks every
-  // rank holds them all, and rank 0 counts them.
-  bool counts_collisionless() const;
+  // Whether this rank counts the particles every rank holds (the bodies and the collisionless
+  // particles) in its totals: on several ranks rank 0 counts them.
+  bool counts_replicated() const;
 
   std::unique_ptr<sph::Hydro> hydro_;
   std::unique_ptr<dist::Distribution> dist_;  // several ranks only

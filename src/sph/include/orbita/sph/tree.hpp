@@ -53,6 +53,8 @@ class NeighbourTree {
     std::int32_t right = -1;  // index of the right child; left child is this + 1; -1 = leaf
   };
 
+  static constexpr int kDefaultLeafSize = 16;
+
   // Builds the tree over n points (the arrays are kept, not copied: see above). order()[k] is
   // the particle stored at tree position k. With 0 < n_first < n the root splits the arrays at
   // n_first instead of in space: a rank's own particles and its ghosts (appended after them)
@@ -60,7 +62,7 @@ class NeighbourTree {
   // of both kinds, cut where the halo's layers happen to fall, made a rank's leaves looser than
   // those of one tree over the whole lattice: +17 % per density pair on 2 ranks at 64^3.)
   void build(const double* x, const double* y, const double* z, std::size_t n, const Box& box,
-             int leaf_size = 16, std::size_t n_first = 0);
+             int leaf_size = kDefaultLeafSize, std::size_t n_first = 0);
   // Nodes (internal = 1) or leaves (internal = 0) of the subtree over `count` points split at
   // the median until at most leaf_size remain.
   static std::size_t subtree_size(std::uint32_t count, std::uint32_t leaf_size, int internal);
@@ -78,7 +80,7 @@ class NeighbourTree {
   // The solver's substeps use it (hydro_density.hpp): particles stay in the order of the last
   // build, which a substep's small moves barely spoil. Queries then read these arrays.
   void adopt(const double* x, const double* y, const double* z, std::size_t n, const Box& box,
-             int leaf_size = 16);
+             int leaf_size = kDefaultLeafSize);
   // Declares that the caller permuted its arrays into tree order: indices become positions, and
   // queries read the positions from x, y, z (the permuted arrays).
   void set_identity_order(const double* x, const double* y, const double* z);
