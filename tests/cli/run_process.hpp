@@ -9,6 +9,8 @@
 #include <fstream>
 #include <string>
 
+#include "orbita/test_support/scratch.hpp"
+
 namespace orbita_test {
 
 struct Result {
@@ -30,12 +32,9 @@ inline Result run_orbita(const std::string& args) {
   return r;
 }
 
+// An empty directory under this test process's scratch root (removed when the process exits).
 inline std::filesystem::path scratch(const std::string& name) {
-  auto d = std::filesystem::temp_directory_path() /
-           ("orbita_cli_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
+  return scratch_dir(name);
 }
 
 inline std::filesystem::path write_file(const std::filesystem::path& p, const std::string& text) {

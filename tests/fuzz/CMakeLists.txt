@@ -3,7 +3,7 @@
 # while orbita::cli and the libraries under it are instrumented.
 add_executable(fuzz_cli fuzz_main.cpp corpora.cpp runner.cpp scene_corpus.cpp snapshot_corpus.cpp
                         h5_edit.cpp)
-target_link_libraries(fuzz_cli PRIVATE orbita::cli hdf5::hdf5)
+target_link_libraries(fuzz_cli PRIVATE orbita::cli orbita::test_support hdf5::hdf5)
 target_compile_definitions(fuzz_cli PRIVATE
   ORBITA_FUZZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ORBITA_FUZZ_EXE="$<TARGET_FILE:orbita>")

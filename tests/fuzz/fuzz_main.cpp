@@ -7,8 +7,6 @@
 // Exits 1 if any case ended in a signal, a hang, a sanitizer report, an exit code outside
 // {0, 1, 2} or an error exit without an "orbita:" message; failing cases stay in the work
 // directory with a command line that reruns them with the real orbita executable.
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstring>
@@ -16,6 +14,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "orbita/test_support/scratch.hpp"
 #include "orbita_fuzz.hpp"
 
 using namespace orbita_fuzz;
@@ -52,9 +51,8 @@ Options parse(int argc, char** argv) {
     else
       throw std::runtime_error("unknown option " + a);
   }
-  if (o.work.empty())
-    o.work =
-        fs::temp_directory_path() / ("orbita_fuzz_" + o.corpus + "_" + std::to_string(::getpid()));
+  // The default goes under the process's scratch root (removed at exit); --work stays as given.
+  if (o.work.empty()) o.work = orbita_test::scratch_root() / ("fuzz_" + o.corpus);
   return o;
 }
 
@@ -83,7 +81,10 @@ int main(int argc, char** argv) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     runner.print_summary(o.corpus + " corpus");
     std::cout << "  " << secs << " s wall\n";
-    if (runner.failures() == 0 && !o.keep) fs::remove_all(o.work);
+    if (runner.failures() == 0 && !o.keep)
+      fs::remove_all(o.work);
+    else
+      orbita_test::keep_scratch();  // the failing cases (or --keep's) outlive the process
     return runner.failures() == 0 ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "fuzz_cli: " << e.what() << "\n";

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "orbita/app/cli.hpp"
+#include "orbita/test_support/scratch.hpp"
 
 namespace orbita_fuzz {
 
@@ -167,7 +168,7 @@ void Runner::start(Case c) {
     ++notes_["skipped (" + c.kind + "): input not made: " + why.substr(0, 60)];
     return;
   }
-  const fs::path log = (c.dir ? c.dir->path() : fs::temp_directory_path()) /
+  const fs::path log = (c.dir ? c.dir->path() : orbita_test::scratch_root()) /
                        ("case" + std::to_string(serial_++) + ".log");
   std::fflush(nullptr);
   const pid_t pid = ::fork();

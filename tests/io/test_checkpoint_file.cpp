@@ -2,7 +2,6 @@
 // values changed, that lacks its group, or whose file is cut short is refused with its reason.
 // Checkpoint files are named by step and listed in step order.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -14,6 +13,7 @@
 #include "orbita/core/errors.hpp"
 #include "orbita/io/checkpoint.hpp"
 #include "orbita/io/snapshot.hpp"
+#include "orbita/test_support/scratch.hpp"
 
 namespace fs = std::filesystem;
 using namespace orbita;
@@ -21,11 +21,7 @@ using namespace orbita;
 namespace {
 
 fs::path temp_dir(const std::string& name) {
-  fs::path d =
-      fs::temp_directory_path() / ("orbita_ckpt_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return orbita_test::scratch_dir("ckpt_" + name);
 }
 
 io::CheckpointState sample_state() {

@@ -1,7 +1,6 @@
 // GADGET and SWIFT initial conditions read back exactly as an independent writer (h5py) wrote
 // them, in the file's own units; multi-file snapshots; bad files named with their dataset.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 
@@ -9,6 +8,7 @@
 #include "orbita/core/errors.hpp"
 #include "orbita/io/gadget_ics.hpp"
 #include "orbita/test_support/gadget_files.hpp"
+#include "orbita/test_support/scratch.hpp"
 
 namespace fs = std::filesystem;
 using namespace orbita;
@@ -17,8 +17,7 @@ namespace {
 
 const fs::path& files() {
   static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("orbita_gadget_" + std::to_string(::getpid()));
-    fs::remove_all(d);
+    fs::path d = orbita_test::scratch_dir("gadget");
     if (test::have_h5py()) test::write_gadget_ics("gadget,swift,multi,bad", d);
     return d;
   }();

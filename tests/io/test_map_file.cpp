@@ -1,11 +1,11 @@
 // 2D map files (orbita/io/map_file.hpp): what is written is read back, atomically.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 
 #include "orbita/core/errors.hpp"
 #include "orbita/io/map_file.hpp"
+#include "orbita/test_support/scratch.hpp"
 
 namespace orbita::io {
 namespace {
@@ -32,7 +32,7 @@ MapFile three_by_two() {
 }
 
 TEST(MapFile, RoundTripsValuesAxesAndUnits) {
-  const fs::path dir = fs::temp_directory_path() / ("orbita_map_" + std::to_string(::getpid()));
+  const fs::path dir = orbita_test::scratch_root() / "map";
   fs::remove_all(dir);
   const MapFile m = three_by_two();
   write_map(dir / "map.h5", m);  // creates the directory
@@ -63,7 +63,7 @@ TEST(MapFile, RoundTripsValuesAxesAndUnits) {
 TEST(MapFile, BadMapsAndFilesAreErrors) {
   MapFile m = three_by_two();
   m.values.pop_back();
-  const fs::path p = fs::temp_directory_path() / ("orbita_badmap_" + std::to_string(::getpid()));
+  const fs::path p = orbita_test::scratch_root() / "badmap";
   EXPECT_THROW(write_map(p / "m.h5", m), InputError);
   EXPECT_FALSE(fs::exists(p / "m.h5"));
   try {

@@ -3,7 +3,6 @@
 // per-particle checkpoint entries; the shared ones from the joined file), its datasets are
 // virtual, and a joined file whose part is missing or damaged is refused naming the part.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -13,6 +12,7 @@
 #include "orbita/core/errors.hpp"
 #include "orbita/io/parts.hpp"
 #include "orbita/io/snapshot.hpp"
+#include "orbita/test_support/scratch.hpp"
 
 namespace fs = std::filesystem;
 using namespace orbita;
@@ -20,11 +20,7 @@ using namespace orbita;
 namespace {
 
 fs::path temp_dir(const std::string& name) {
-  fs::path d =
-      fs::temp_directory_path() / ("orbita_parts_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return orbita_test::scratch_dir("parts_" + name);
 }
 
 // Rank k's gas: n particles with ids 100 k + i and x = ids (a lattice of 5000+ rows is chunked).

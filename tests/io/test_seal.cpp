@@ -1,7 +1,6 @@
 // Whole-file seals: a snapshot whose bytes changed or that was cut short after writing is refused
 // with a FileError before libhdf5 parses it; unsealed HDF5 files open as before.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -12,6 +11,7 @@
 #include "h5/seal.hpp"
 #include "orbita/core/errors.hpp"
 #include "orbita/io/seal.hpp"
+#include "orbita/test_support/scratch.hpp"
 
 namespace fs = std::filesystem;
 using namespace orbita::io;
@@ -19,7 +19,7 @@ using namespace orbita::io;
 namespace {
 
 fs::path scratch_file(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("orbita_seal_" + std::to_string(::getpid()));
+  const fs::path d = orbita_test::scratch_root() / "seal";
   fs::create_directories(d);
   return d / name;
 }

@@ -1,7 +1,6 @@
 // Snapshot files: every dataset and attribute survives a write/read round trip, and writes are
 // atomic (temporary name, then rename).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -11,6 +10,7 @@
 #include "orbita/core/errors.hpp"
 #include "orbita/io/atomic_file.hpp"
 #include "orbita/io/snapshot.hpp"
+#include "orbita/test_support/scratch.hpp"
 
 namespace fs = std::filesystem;
 using namespace orbita;
@@ -18,10 +18,7 @@ using namespace orbita;
 namespace {
 
 fs::path temp_dir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("orbita_io_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return orbita_test::scratch_dir("io_" + name);
 }
 
 GasParticles make_gas(std::size_t n) {

@@ -1,12 +1,12 @@
 // timeseries.h5: rows round-trip, are on disk after flush(), and resume truncates later rows.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 
 #include "orbita/core/errors.hpp"
 #include "orbita/io/timeseries.hpp"
+#include "orbita/test_support/scratch.hpp"
 
 namespace fs = std::filesystem;
 using namespace orbita;
@@ -39,9 +39,7 @@ io::OrbitsRow orbit(double t) {
 }  // namespace
 
 TEST(Timeseries, RowsRoundTripAndResumeTruncates) {
-  const fs::path dir = fs::temp_directory_path() / ("orbita_ts_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = orbita_test::scratch_dir("ts");
   const fs::path p = dir / "timeseries.h5";
   {
     io::TimeseriesWriter w(p, UnitSystem::solar(), {"Sun", "Earth"}, "[run]\n");
@@ -77,8 +75,7 @@ TEST(Timeseries, RowsRoundTripAndResumeTruncates) {
 }
 
 TEST(Timeseries, OrbitRowOfWrongWidthIsRejected) {
-  const fs::path p =
-      fs::temp_directory_path() / ("orbita_ts_w_" + std::to_string(::getpid()) + ".h5");
+  const fs::path p = orbita_test::scratch_root() / "ts_w.h5";
   io::TimeseriesWriter w(p, UnitSystem::code(), {"A", "B", "C"}, "");
   EXPECT_THROW(w.append(orbit(0)), RunError);
   fs::remove(p);

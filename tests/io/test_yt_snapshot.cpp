@@ -2,7 +2,6 @@
 // masses, and reads every type's coordinates, velocities and masses in the right units
 // (tests/io/check_yt.py, run with /usr/bin/python3; skipped when yt is not importable).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -10,6 +9,7 @@
 
 #include "orbita/core/collisionless.hpp"
 #include "orbita/io/snapshot.hpp"
+#include "orbita/test_support/scratch.hpp"
 
 namespace fs = std::filesystem;
 using namespace orbita;
@@ -65,9 +65,7 @@ void list_points(std::ofstream& out, const PointMasses& p) {
 
 TEST(YtSnapshot, GadgetFrontendReadsEveryType) {
   if (!have_yt()) GTEST_SKIP() << "/usr/bin/python3 cannot import yt (Debian: python3-yt)";
-  const fs::path d = fs::temp_directory_path() / ("orbita_yt_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
+  const fs::path d = orbita_test::scratch_dir("yt");
   GasParticles gas;
   fill(gas, 30, 1.0, 0.001);
   for (std::size_t i = 0; i < gas.size(); ++i) gas.h[i] = 0.5, gas.rho[i] = 1, gas.u[i] = 2;

@@ -1,7 +1,6 @@
 // [setup] type = "file" as a library: the particles of GADGET and SWIFT files in the run's units
 // (factors computed here from the cgs values), the type mapping, softening and h estimates.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +10,7 @@
 #include "orbita/core/errors.hpp"
 #include "orbita/io/snapshot.hpp"
 #include "orbita/test_support/gadget_files.hpp"
+#include "orbita/test_support/scratch.hpp"
 #include "setups/file_setup.hpp"
 
 namespace fs = std::filesystem;
@@ -20,8 +20,7 @@ namespace {
 
 const fs::path& files() {
   static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("orbita_file_setup_" + std::to_string(::getpid()));
-    fs::remove_all(d);
+    fs::path d = orbita_test::scratch_dir("file_setup");
     if (test::have_h5py()) test::write_gadget_ics("gadget,swift,gas,bad", d);
     return d;
   }();

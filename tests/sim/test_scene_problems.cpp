@@ -11,13 +11,13 @@
 
 #include "orbita/core/errors.hpp"
 #include "orbita/sim/run.hpp"
+#include "orbita/test_support/scratch.hpp"
 
 namespace {
 
 // Writes `text` to a scene file and returns the message load_scene refuses it with.
 std::string problems_of(const std::string& text, const std::string& name = "scene.toml") {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("orbita_scene_problems_" + std::to_string(::getpid()));
+  const auto dir = orbita_test::scratch_root() / "scene_problems";
   std::filesystem::create_directories(dir);
   const auto file = dir / name;
   std::ofstream(file) << text;
