@@ -3,8 +3,9 @@
 // about 5.5 GiB), `steps` steady steps each after the set-up's first density and force pass.
 // Prints, per size, the rate and where the time goes (ns per particle-step per phase), and draws
 // them against log10 N into a PNG (--png PATH; docs/images/sedov_cost_per_particle_step.png is
-// made with it).
-//   bench_scaling [--steps K] [--png PATH] [n ...]
+// made with it). The set-up is timed in two parts: the initial conditions (the lattice, or the
+// glass: --lattice glass, relaxed as one periodic tile of 32^3 and copied) and the first pass.
+//   bench_scaling [--steps K] [--png PATH] [--lattice cubic|close_packed|glass] [n ...]
 #include <omp.h>
 
 #include <algorithm>
@@ -33,19 +34,24 @@ double seconds_since(Clock::time_point t0) {
 }
 
 struct Row {
-  double n_particles = 0, setup_s = 0, rate = 0;  // particle-steps per second of wall time
-  std::map<std::string, double> ns;               // per particle-step, by phase (and "rest")
+  double n_particles = 0, ics_s = 0, first_s = 0,
+         rate = 0;                   // particle-steps per second of wall time
+  std::map<std::string, double> ns;  // per particle-step, by phase (and "rest")
 };
 
-Row measure(int n, int steps) {
+Row measure(int n, int steps, orbita::sph::LatticeType lattice) {
   orbita::sph::SphOptions o;
   o.kernel = orbita::kernels::KernelKind::cubic;
   orbita::sph::SedovParams sp;
   sp.n_particles = static_cast<double>(n) * n * n;
-  const auto w0 = Clock::now();
-  orbita::sim::GasSystem sim({o}, orbita::sph::sedov_setup(sp, o));
+  sp.lattice = lattice;
   Row row;
-  row.setup_s = seconds_since(w0);
+  const auto w0 = Clock::now();
+  orbita::sph::InitialConditions ic = orbita::sph::sedov_setup(sp, o);
+  row.ics_s = seconds_since(w0);
+  const auto w1 = Clock::now();
+  orbita::sim::GasSystem sim({o}, std::move(ic));
+  row.first_s = seconds_since(w1);
   row.n_particles = static_cast<double>(sim.gas().size());
   const auto before = sim.timers().phases();
   const auto t0 = Clock::now();
@@ -65,8 +71,10 @@ Row measure(int n, int steps) {
 }
 
 void print(int n, const Row& r, int steps) {
-  std::printf("%4d^3 %10.0f particles  set-up %7.2f s  %d steps  %.3e particle-steps/s  %7.0f ns",
-              n, r.n_particles, r.setup_s, steps, r.rate, 1e9 / r.rate);
+  std::printf(
+      "%4d^3 %10.0f particles  set-up %.2f s + first pass %.2f s  %d steps  %.3e "
+      "particle-steps/s  %7.0f ns",
+      n, r.n_particles, r.ics_s, r.first_s, steps, r.rate, 1e9 / r.rate);
   for (const auto& [name, ns] : r.ns) std::printf("  %s %.0f", name.c_str(), ns);
   std::printf("\n");
   std::fflush(stdout);
@@ -115,9 +123,10 @@ int main(int argc, char** argv) {
   int steps = 5;
   std::filesystem::path png;
   std::vector<int> sizes;
+  auto lattice = orbita::sph::LatticeType::cubic;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if ((a == "--steps" || a == "--png") && i + 1 >= argc) {
+    if ((a == "--steps" || a == "--png" || a == "--lattice") && i + 1 >= argc) {
       std::fprintf(stderr, "bench_scaling: %s needs a value\n", a.c_str());
       return 2;
     }
@@ -125,6 +134,19 @@ int main(int argc, char** argv) {
       steps = std::atoi(argv[++i]);
     } else if (a == "--png") {
       png = argv[++i];
+    } else if (a == "--lattice") {
+      const std::string v = argv[++i];
+      if (v == "cubic") {
+        lattice = orbita::sph::LatticeType::cubic;
+      } else if (v == "close_packed") {
+        lattice = orbita::sph::LatticeType::close_packed;
+      } else if (v == "glass") {
+        lattice = orbita::sph::LatticeType::glass;
+      } else {
+        std::fprintf(stderr, "bench_scaling: --lattice %s: not cubic, close_packed or glass\n",
+                     v.c_str());
+        return 2;
+      }
     } else {
       const int n = std::atoi(a.c_str());
       if (n < 8 || n > 512) {
@@ -144,7 +166,7 @@ int main(int argc, char** argv) {
               threads, steps);
   std::vector<Row> rows;
   for (int n : sizes) {
-    rows.push_back(measure(n, steps));
+    rows.push_back(measure(n, steps, lattice));
     print(n, rows.back(), steps);
   }
   const double base = rows.front().rate;

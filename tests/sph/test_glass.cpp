@@ -98,6 +98,48 @@ TEST(Glass, DeterministicInsideTheBoxAndIsotropic) {
   EXPECT_NEAR(my / 800, 0.5, 0.02);
 }
 
+// The tiled glass: 27,000 points in the unit cube as 8 copies of one periodic 15^3 tile. Each
+// copy is the tile moved by whole tile widths, and the seams are invisible to the density:
+// particles within a kernel radius of a tile face scatter no more than the rest (a misplaced or
+// unwrapped copy would pile points up there, or leave a gap).
+TEST(Glass, TiledGlassCopiesOnePeriodicTileSeamlessly) {
+  GlassParams g;
+  g.tile_points = 3375;
+  const LatticePoints pts = make_glass(3, {-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}, 27000, g);
+  ASSERT_EQ(pts.size(), 27000u);
+  for (std::size_t i = 0; i < 3375; ++i) {
+    EXPECT_NEAR(pts.x[i + 3375], pts.x[i] + 0.5, 1e-15);      // tile (1, 0, 0)
+    EXPECT_NEAR(pts.y[i + 2 * 3375], pts.y[i] + 0.5, 1e-15);  // tile (0, 1, 0)
+    EXPECT_NEAR(pts.z[i + 4 * 3375], pts.z[i] + 0.5, 1e-15);  // tile (0, 0, 1)
+  }
+  SphOptions o;
+  UniformParams p;
+  p.n_particles = 27000;  // 30^3: the cubic set-up sizes the state, the glass replaces it
+  p.lattice = LatticeType::cubic;
+  InitialConditions ic = uniform_setup(p, o);
+  ic.gas.x = pts.x;
+  ic.gas.y = pts.y;
+  ic.gas.z = pts.z;
+  sim::GasSystem sim({o}, std::move(ic));
+  const GasState& gs = sim.gas();
+  // Tile faces at -0.5, 0 (and 0.5 = -0.5 periodically) on each axis of the [-0.5, 0.5) box.
+  auto near_face = [](double x) { return std::abs(x) < 0.05 || std::abs(x) > 0.45; };
+  double s[2][3] = {};
+  for (std::size_t i = 0; i < gs.size(); ++i) {
+    const int k = near_face(gs.x[i]) || near_face(gs.y[i]) || near_face(gs.z[i]) ? 1 : 0;
+    s[k][0] += 1, s[k][1] += gs.rho[i], s[k][2] += gs.rho[i] * gs.rho[i];
+  }
+  double rms[2];
+  for (int k = 0; k < 2; ++k) {
+    const double mean = s[k][1] / s[k][0];
+    rms[k] = std::sqrt(std::max(0.0, s[k][2] / s[k][0] - mean * mean)) / mean;
+  }
+  std::printf("tiled glass: density rms near tile faces %.5f, elsewhere %.5f\n", rms[1], rms[0]);
+  EXPECT_LT(rms[1], 1e-2);
+  EXPECT_LT(rms[0], 1e-2);
+  EXPECT_LT(rms[1], 1.5 * rms[0]);
+}
+
 TEST(Glass, RejectsASupportWiderThanTheBox) {
   EXPECT_THROW(make_glass(3, {0, 0, 0}, {1, 1, 1}, 20, GlassParams{}), InputError);
 }

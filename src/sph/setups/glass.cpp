@@ -62,6 +62,49 @@ void relax_once(LatticePoints& p, const Box& box, double h, double n0, double st
   }
 }
 
+// The tiled glass (GlassParams::tile_points): tiles per axis m_a ~ L_a / side with the side of a
+// cube of tile_points points, one tile relaxed and copied, in tile order (x fastest), each copy
+// wrapped into the region against the rounding of its offset.
+LatticePoints tiled_glass(int dim, const std::array<double, 3>& lo, const std::array<double, 3>& hi,
+                          std::size_t n, const GlassParams& gp) {
+  double V = 1;
+  for (int a = 0; a < dim; ++a) V *= hi[a] - lo[a];
+  const double side =
+      std::pow(V * static_cast<double>(gp.tile_points) / static_cast<double>(n), 1.0 / dim);
+  std::array<std::size_t, 3> m{1, 1, 1};
+  std::array<double, 3> tile_hi = hi, width{0, 0, 0};
+  std::size_t tiles = 1;
+  for (int a = 0; a < dim; ++a) {
+    m[a] = static_cast<std::size_t>(std::max(1.0, std::round((hi[a] - lo[a]) / side)));
+    width[a] = (hi[a] - lo[a]) / static_cast<double>(m[a]);
+    tile_hi[a] = lo[a] + width[a];
+    tiles *= m[a];
+  }
+  GlassParams one = gp;
+  one.tile_points = 0;
+  const auto per_tile = static_cast<std::size_t>(
+      std::max(2.0, std::round(static_cast<double>(n) / static_cast<double>(tiles))));
+  const LatticePoints t = make_glass(dim, lo, tile_hi, per_tile, one);
+  Box box{lo, hi, {dim > 0, dim > 1, dim > 2}};
+  LatticePoints p;
+  p.x.resize(tiles * per_tile);
+  p.y.assign(p.x.size(), 0.0);
+  p.z.assign(p.x.size(), 0.0);
+  std::size_t k = 0;
+  for (std::size_t c = 0; c < m[2]; ++c)
+    for (std::size_t b = 0; b < m[1]; ++b)
+      for (std::size_t a = 0; a < m[0]; ++a) {
+        const double ox = static_cast<double>(a) * width[0], oy = static_cast<double>(b) * width[1],
+                     oz = static_cast<double>(c) * width[2];
+        for (std::size_t i = 0; i < per_tile; ++i, ++k) {
+          p.x[k] = box.wrap(0, t.x[i] + ox);
+          if (dim > 1) p.y[k] = box.wrap(1, t.y[i] + oy);
+          if (dim > 2) p.z[k] = box.wrap(2, t.z[i] + oz);
+        }
+      }
+  return p;
+}
+
 }  // namespace
 
 LatticePoints make_glass(int dim, const std::array<double, 3>& lo, const std::array<double, 3>& hi,
@@ -78,6 +121,7 @@ LatticePoints make_glass(int dim, const std::array<double, 3>& lo, const std::ar
     V *= hi[a] - lo[a];
   }
   for (int a = dim; a < 3; ++a) box.hi[a] = box.lo[a];
+  if (gp.tile_points > 0 && n > gp.tile_points) return tiled_glass(dim, lo, hi, n, gp);
   const double n0 = static_cast<double>(n) / V;
   const double spacing = std::pow(1.0 / n0, 1.0 / dim);
   const double h = gp.eta * spacing;

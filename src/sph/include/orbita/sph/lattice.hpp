@@ -21,8 +21,8 @@ struct LatticePoints {
 
 // Fills [lo, hi) (only the first `dim` axes; others are 0) with a lattice of about
 // `n_target` points; the spacing is adjusted per axis so that the region is tiled exactly.
-// LatticeType::glass gives make_glass(dim, lo, hi, round(n_target), GlassParams{}) (exactly
-// n_target points, periodic on the region).
+// LatticeType::glass gives make_glass(dim, lo, hi, round(n_target), GlassParams{}) (periodic on
+// the region; exactly n_target points unless tiled, see GlassParams::tile_points).
 LatticePoints make_lattice(LatticeType type, int dim, const std::array<double, 3>& lo,
                            const std::array<double, 3>& hi, double n_target);
 
@@ -38,6 +38,12 @@ LatticePoints make_lattice(LatticeType type, int dim, const std::array<double, 3
 // grad(rho)/rho0; moves are capped at dx/4 per iteration. Deterministic for a given seed.
 // Measured density scatter (std of rho/rho0 about its mean, adaptive h): M4 eta 1.2 0.5 % in
 // 2D (1600 points) and 3D (2744); M6 eta 1.0 0.23 % in 2D; random starts 144 % and 48 %.
+// Large glasses are tiled (as GADGET's and Phantom's users replicate a glass file): above
+// `tile_points` points the region is cut into M near-cubic tiles, one periodic tile of
+// round(n/M) points is relaxed and copied into all M, so the cost no longer grows with n and the
+// count is M round(n/M) (within M/2 of n; exactly n when M divides it, as 2^24 = 512 tiles of
+// 32^3). The copies join seamlessly because the tile is periodic; the glass then repeats with the
+// tile's period (32 spacings by default), far beyond the kernel's reach. 0 never tiles.
 struct GlassParams {
   kernels::KernelKind kernel = kernels::KernelKind::cubic;
   double eta = 1.2;
@@ -45,6 +51,7 @@ struct GlassParams {
   double step = 0.1;
   double momentum = 0.9;
   std::uint64_t seed = 1;
+  std::size_t tile_points = 32768;
 };
 LatticePoints make_glass(int dim, const std::array<double, 3>& lo, const std::array<double, 3>& hi,
                          std::size_t n, const GlassParams& p);
