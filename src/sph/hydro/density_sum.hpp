@@ -7,6 +7,7 @@
 // rho and Omega, momentum still exact) and Omega stays the derivative of the rho actually used.
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "orbita/kernels/kernels.hpp"
 #include "orbita/sph/gas_state.hpp"
@@ -19,30 +20,61 @@ struct DensitySum {
   int n = 0;  // neighbours inside the support
 };
 
+// Per-thread scratch of the density loops. A leaf's candidates come with their masses, copied
+// once per leaf; each particle's neighbours inside its support are then packed densely (r^2, m)
+// before the kernel is evaluated over them. The filter and the arithmetic are two loops, as in
+// SWIFT's cell-pair loops (Willis et al. 2018): the first is a branch-free compaction, the second
+// runs over plain arrays with no branch and vectorises (the kernel's pieces become selects).
+struct DensityScratch {
+  Candidates c;
+  std::vector<double> cm;     // m_j of candidate k
+  std::vector<double> d2;     // |r_i - r_j|^2 of candidate k, for the current particle
+  std::vector<double> r2, m;  // one particle's neighbours inside its support
+  void load_masses(const GasState& s) {
+    const std::size_t nc = c.size();
+    cm.resize(nc);
+    for (std::size_t k = 0; k < nc; ++k) cm[k] = s.m[c.j[k]];
+    d2.resize(nc);
+    r2.resize(nc);
+    m.resize(nc);
+  }
+};
+
 // The sums at h over the candidates (the particle itself among them, at r = 0), with the self
 // term reduced by self_m = eps m_i: rho -= self_m W(0, h) and, as dW(0, h)/dh = -d W(0, h)/h,
-// d rho/dh += d self_m W(0, h)/h. self_m = 0 leaves both sums bit for bit unchanged.
+// d rho/dh += d self_m W(0, h)/h. self_m = 0 leaves both sums bit for bit unchanged. The sums
+// are taken in vector lanes, so they differ from a sequential sum at round-off (the same for a
+// given build, thread count and rank count).
 template <class K, int Dim>
-DensitySum density_sum(const GasState& s, double xi, double yi, double zi, double h,
-                       const Candidates& c, double self_m) {
+DensitySum density_sum(double xi, double yi, double zi, double h, DensityScratch& w,
+                       double self_m) {
   using Kern = kernels::Kernel<K, Dim>;
   constexpr double R = K::radius;
   const double hi = 1.0 / h;
   const double r2max = R * R * h * h;
-  double rho = 0, dr = 0;
-  int nn = 0;
+  const Candidates& c = w.c;
   const std::size_t nc = c.size();
+  const double *cx = c.x.data(), *cy = c.y.data(), *cz = c.z.data(), *cm = w.cm.data();
+  double *d2 = w.d2.data(), *pr2 = w.r2.data(), *pm = w.m.data();
+#pragma omp simd
   for (std::size_t k = 0; k < nc; ++k) {
-    const double dx = xi - c.x[k], dy = yi - c.y[k], dz = zi - c.z[k];
-    const double r2 = dx * dx + dy * dy + dz * dz;
-    if (r2 >= r2max) continue;
-    const double q = std::sqrt(r2) * hi;
-    const double mj = s.m[c.j[k]];
+    const double dx = xi - cx[k], dy = yi - cy[k], dz = zi - cz[k];
+    d2[k] = dx * dx + dy * dy + dz * dz;
+  }
+  std::size_t nn = 0;
+  for (std::size_t k = 0; k < nc; ++k) {
+    pr2[nn] = d2[k];
+    pm[nn] = cm[k];
+    nn += d2[k] < r2max ? 1 : 0;
+  }
+  double rho = 0, dr = 0;
+#pragma omp simd reduction(+ : rho, dr)
+  for (std::size_t k = 0; k < nn; ++k) {
+    const double q = std::sqrt(pr2[k]) * hi;
     double f, df;
     K::f_df(q, f, df);
-    rho += mj * f;
-    dr += mj * (Dim * f + q * df);
-    ++nn;
+    rho += pm[k] * f;
+    dr += pm[k] * (Dim * f + q * df);
   }
   if (self_m != 0) {
     const double f0 = K::f(0.0);
@@ -50,7 +82,7 @@ DensitySum density_sum(const GasState& s, double xi, double yi, double zi, doubl
     dr -= Dim * self_m * f0;  // q f'(q) = 0 at q = 0
   }
   const double norm = Kern::sigma * kernels::inverse_power<Dim>(hi);
-  return {rho * norm, -dr * norm * hi, nn};
+  return {rho * norm, -dr * norm * hi, static_cast<int>(nn)};
 }
 
 // zeta_i / Omega_i of softened self-gravity's grad-h term (grad_h.hpp) at particle i's converged

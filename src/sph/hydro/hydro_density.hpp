@@ -36,14 +36,14 @@ void HydroImpl<K, Dim>::density(GasState& s) {
   bool failed = false;
 #pragma omp parallel reduction(+ : count) reduction(|| : failed) if (n > kParallelMin)
   {
-    Candidates c;
+    DensityScratch w;
 #pragma omp for schedule(dynamic, 8)
     for (std::size_t l = 0; l < tree_.leaves().size(); ++l) {
       if (!leaf_active_[l]) continue;
       if (opt_.h_mode == HMode::adaptive) {
-        if (!adaptive_leaf(s, l, c, count)) failed = true;
+        if (!adaptive_leaf(s, l, w, count)) failed = true;
       } else {
-        fixed_h_leaf(s, l, c, count);
+        fixed_h_leaf(s, l, w, count);
       }
     }
   }
@@ -140,14 +140,15 @@ void HydroImpl<K, Dim>::update_global_h(const GasState& s, double mmean) {
 }
 
 template <class K, int Dim>
-void HydroImpl<K, Dim>::fixed_h_leaf(GasState& s, std::size_t l, Candidates& c,
+void HydroImpl<K, Dim>::fixed_h_leaf(GasState& s, std::size_t l, DensityScratch& w,
                                      std::uint64_t& count) {
   const auto& node = tree_.node(tree_.leaves()[l]);
-  tree_.gather(l, R * node.hmax, 0.0, c);
+  tree_.gather(l, R * node.hmax, 0.0, w.c);
+  w.load_masses(s);
   for (std::uint32_t i = node.start; i < node.start + node.count; ++i) {
     if (!s.active[i]) continue;
     const DensitySum sm =
-        density_sum<K, Dim>(s, s.x[i], s.y[i], s.z[i], s.h[i], c, self_eps_ * s.m[i]);
+        density_sum<K, Dim>(s.x[i], s.y[i], s.z[i], s.h[i], w, self_eps_ * s.m[i]);
     s.rho[i] = sm.rho;
     s.omega[i] = 1.0;
     count += static_cast<std::uint64_t>(sm.n);
@@ -157,16 +158,17 @@ void HydroImpl<K, Dim>::fixed_h_leaf(GasState& s, std::size_t l, Candidates& c,
 // The leaf's particles solved on candidates cached with 10 % headroom in h; regathered with a
 // larger radius when some h outgrows the cache.
 template <class K, int Dim>
-bool HydroImpl<K, Dim>::adaptive_leaf(GasState& s, std::size_t l, Candidates& c,
+bool HydroImpl<K, Dim>::adaptive_leaf(GasState& s, std::size_t l, DensityScratch& w,
                                       std::uint64_t& count) {
   const auto& node = tree_.node(tree_.leaves()[l]);
   double cache_h = 1.1 * node.hmax;
   for (int attempt = 0; attempt < 8; ++attempt) {
-    tree_.gather(l, R * cache_h, 0.0, c);
+    tree_.gather(l, R * cache_h, 0.0, w.c);
+    w.load_masses(s);
     bool outgrown = false;
     for (std::uint32_t i = node.start; i < node.start + node.count && !outgrown; ++i) {
       if (!s.active[i]) continue;
-      const HSolve r = solve_h(s, i, c, cache_h, count);
+      const HSolve r = solve_h(s, i, w, cache_h, count);
       if (r == HSolve::failed) return false;
       if (r == HSolve::outgrown) outgrown = true, cache_h = 1.5 * s.h[i];
     }
@@ -180,12 +182,12 @@ bool HydroImpl<K, Dim>::adaptive_leaf(GasState& s, std::size_t l, Candidates& c,
 // rho and Omega; when h leaves the cached candidates' reach, stores the h reached (outgrown).
 template <class K, int Dim>
 typename HydroImpl<K, Dim>::HSolve HydroImpl<K, Dim>::solve_h(GasState& s, std::uint32_t i,
-                                                              const Candidates& c, double cache_h,
+                                                              DensityScratch& w, double cache_h,
                                                               std::uint64_t& count) const {
   double h = s.h[i];
   double lo = 0.0, hi = INFINITY;
   for (int it = 0; it < 100; ++it) {
-    const DensitySum sm = density_sum<K, Dim>(s, s.x[i], s.y[i], s.z[i], h, c, self_eps_ * s.m[i]);
+    const DensitySum sm = density_sum<K, Dim>(s.x[i], s.y[i], s.z[i], h, w, self_eps_ * s.m[i]);
     count += static_cast<std::uint64_t>(sm.n);
     const double rho_h = s.m[i] * std::pow(opt_.eta / h, Dim);
     const double f = rho_h - sm.rho;
@@ -202,7 +204,7 @@ typename HydroImpl<K, Dim>::HSolve HydroImpl<K, Dim>::solve_h(GasState& s, std::
       s.h[i] = h;
       s.rho[i] = sm.rho;
       s.omega[i] = 1.0 + h / (Dim * sm.rho) * sm.drhodh;
-      if (opt_.gravity_zeta) s.zeta[i] = gravity_zeta<K>(s, i, c);
+      if (opt_.gravity_zeta) s.zeta[i] = gravity_zeta<K>(s, i, w.c);
       return HSolve::converged;
     }
     h = hnew;

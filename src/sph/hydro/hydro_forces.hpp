@@ -6,8 +6,8 @@
 
 #include <cmath>
 
+#include "force_scratch.hpp"
 #include "hydro_impl.hpp"
-#include "hydro_pair.hpp"
 
 namespace orbita::sph {
 
@@ -30,11 +30,11 @@ void HydroImpl<K, Dim>::forces(GasState& s) {
   std::uint64_t count = 0;
 #pragma omp parallel reduction(+ : count) if (n > kParallelMin)
   {
-    Candidates c;
+    ForceScratch w;
     std::vector<std::uint32_t> nb;  // neighbours of the current particle (limiter)
 #pragma omp for schedule(dynamic, 8)
     for (std::size_t l = 0; l < tree_.leaves().size(); ++l)
-      if (leaf_active_[l]) force_leaf(s, l, c, count, nb);
+      if (leaf_active_[l]) force_leaf(s, l, w, count, nb);
   }
   force_interactions_ = count;
   // Not held through what follows (self-gravity, outputs): the memory peak.
@@ -43,39 +43,32 @@ void HydroImpl<K, Dim>::forces(GasState& s) {
 }
 
 template <class K, int Dim>
-void HydroImpl<K, Dim>::force_leaf(GasState& s, std::size_t l, Candidates& c, std::uint64_t& count,
-                                   std::vector<std::uint32_t>& nb) {
+void HydroImpl<K, Dim>::force_leaf(GasState& s, std::size_t l, ForceScratch& w,
+                                   std::uint64_t& count, std::vector<std::uint32_t>& nb) {
   const auto& node = tree_.node(tree_.leaves()[l]);
-  tree_.gather(l, R * node.hmax, R, c);
+  tree_.gather(l, R * node.hmax, R, w.c);
   const bool lecture = opt_.force == ForceForm::lecture;
   const bool evolve_u = opt_.eos.evolves_u();
   const PairSwitches sw{lecture, opt_.viscosity, opt_.conductivity && evolve_u, opt_.beta,
                         opt_.alpha_u};
   const bool limit = !caps_.empty();
-  const std::size_t nc = c.size();
+  w.load(s, pterm_, opt_.alpha, sw);
   for (std::uint32_t i = node.start; i < node.start + node.count; ++i) {
     if (!s.active[i]) continue;
     const double alpha_i = viscosity_alpha(opt_, s, i);
     const PairParticle pi{s.x[i],   s.y[i],  s.z[i], s.vx[i], s.vy[i],   s.vz[i], s.h[i],
                           s.rho[i], s.cs[i], s.P[i], s.u[i],  pterm_[i], alpha_i};
+    const std::size_t nn = w.pack(pi.x, pi.y, pi.z, R * R * pi.h * pi.h, R * R, i);
     double capi = INFINITY;  // limiter: min over neighbours of dt_stable_j
-    nb.clear();
-    const double r2i = R * R * pi.h * pi.h;
-    PairSums a;
-    std::uint64_t nn = 0;
-    for (std::size_t k = 0; k < nc; ++k) {
-      const std::uint32_t j = c.j[k];
-      const double dx = pi.x - c.x[k], dy = pi.y - c.y[k], dz = pi.z - c.z[k];
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      const double hj = s.h[j];
-      if (j == i || (r2 >= r2i && r2 >= R * R * hj * hj)) continue;
-      ++nn;
-      if (limit) {
+    if (limit) {
+      nb.clear();
+      for (std::size_t p = 0; p < nn; ++p) {
+        const std::uint32_t j = w.c.j[w.k[p]];
         capi = std::min(capi, s.dt_stable[j]);
         nb.push_back(j);
       }
-      add_pair<kernels::Kernel<K, Dim>>(a, pi, s, j, dx, dy, dz, r2, pterm_.data(), sw);
     }
+    const PairSums a = pair_sums<kernels::Kernel<K, Dim>>(pi, w, nn, sw);
     count += nn;
     s.ax[i] = a.ax;
     s.ay[i] = a.ay;

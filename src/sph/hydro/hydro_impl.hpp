@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "density_sum.hpp"
+#include "force_scratch.hpp"
 #include "orbita/core/errors.hpp"
 #include "orbita/kernels/kernels.hpp"
 #include "orbita/sph/hydro.hpp"
@@ -63,12 +65,12 @@ class HydroImpl final : public Hydro {
   static std::size_t own_prefix(const GasState& s);
   void set_epsilon_from_h0(double mean_mass);
   void update_global_h(const GasState& s, double mean_mass);
-  void fixed_h_leaf(GasState& s, std::size_t l, Candidates& c, std::uint64_t& count);
-  bool adaptive_leaf(GasState& s, std::size_t l, Candidates& c, std::uint64_t& count);
-  HSolve solve_h(GasState& s, std::uint32_t i, const Candidates& c, double cache_h,
+  void fixed_h_leaf(GasState& s, std::size_t l, DensityScratch& w, std::uint64_t& count);
+  bool adaptive_leaf(GasState& s, std::size_t l, DensityScratch& w, std::uint64_t& count);
+  HSolve solve_h(GasState& s, std::uint32_t i, DensityScratch& w, double cache_h,
                  std::uint64_t& count) const;
   // Forces and limiter (hydro_forces.hpp, hydro_limiter.hpp).
-  void force_leaf(GasState& s, std::size_t l, Candidates& c, std::uint64_t& count,
+  void force_leaf(GasState& s, std::size_t l, ForceScratch& w, std::uint64_t& count,
                   std::vector<std::uint32_t>& nb);
   void limiter_leaf(const GasState& s, std::size_t l, double factor, Candidates& c,
                     std::vector<double>& cap) const;

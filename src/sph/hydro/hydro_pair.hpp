@@ -14,9 +14,8 @@ namespace orbita::sph {
 // (Price 2012, J. Comp. Phys. 231, 759, eqs. 101-103 with alpha = 1, beta = 2 by default).
 inline double viscous_pi(double w, double ci, double cj, double alpha_ij, double beta,
                          double rho_mean) {
-  if (w >= 0.0) return 0.0;
   const double vsig = ci + cj - beta * w;
-  return -0.5 * alpha_ij * vsig * w / rho_mean;
+  return w < 0.0 ? -0.5 * alpha_ij * vsig * w / rho_mean : 0.0;
 }
 
 // Signal speed of the pair for the Courant condition (Price et al. 2018, PASA 35, e031, eq. 73),
@@ -42,53 +41,61 @@ inline double conductivity_rate(double Pi, double Pj, double ui, double uj, doub
 struct PairParticle {
   double x, y, z, vx, vy, vz, h, rho, c, P, u, pterm, alpha;
 };
+// The fields of neighbour j that the pair terms read.
+struct PairNeighbour {
+  double m, h, vx, vy, vz, pterm, c, rho, alpha, P, u;
+};
 struct PairSwitches {
   bool lecture, viscosity, conductivity;
   double beta, alpha_u;
 };
-// Running sums over the neighbours of i: acceleration, the v_ij . grad W sum (du/dt and div v),
-// the dissipative du/dt and the largest pair signal speed.
-struct PairSums {
-  double ax = 0, ay = 0, az = 0, du = 0, dv = 0, vsig = 0;
+// What neighbour j adds to the sums of i: a_i -= m_j fpair r_ij, du (the m_j v_ij . grad W(h_i)
+// sum, for du/dt and div v), dv (the dissipative du/dt) and the pair signal speed.
+struct PairTerms {
+  double fpair, du, dv, vsig;
 };
 
-// Adds neighbour j at separation (dx, dy, dz), |r_ij|^2 = r2, to the sums of i. pterm is
-// P/(Omega rho^2) (symmetric form) or P/rho (the lecture's form) of every particle.
+// The terms of neighbour j at separation (dx, dy, dz), |r_ij|^2 = r2 > 0. pterm is
+// P/(Omega rho^2) (symmetric form) or P/rho (the lecture's form).
 // Symmetric momentum and energy equations (Price 2012, eqs. 35 and 37):
 //   dv_i/dt = -sum_j m_j [P_i/(Omega_i rho_i^2) grad_i W(h_i) + P_j/(Omega_j rho_j^2) grad_i
 //   W(h_j)] du_i/dt = P_i/(Omega_i rho_i^2) sum_j m_j v_ij . grad_i W(h_i)
 // plus artificial viscosity and conductivity with the mean kernel gradient. The lecture's form:
 //   dv_i/dt = -(1/rho_i) sum_j m_j (P_j/rho_j) grad_i W(h_i).
-template <class Kern>
-inline void add_pair(PairSums& a, const PairParticle& i, const GasState& s, std::uint32_t j,
-                     double dx, double dy, double dz, double r2, const double* pterm,
-                     const PairSwitches& o) {
+// No branch depends on the pair (the kernel's pieces and the approach test are selects, the
+// switches template parameters: a select on a run-time flag stops GCC's vectoriser), so a loop
+// over the neighbours vectorises (force_scratch.hpp). Lect, Visc and Cond are o.lecture,
+// o.viscosity and o.conductivity. Without per-particle alpha every alpha_j is alpha_i, and
+// 0.5 (a + a) = a exactly.
+template <class Kern, bool Lect, bool Visc, bool Cond>
+inline PairTerms pair_terms(const PairParticle& i, const PairNeighbour& j, double dx, double dy,
+                            double dz, double r2, const PairSwitches& o) {
   const double r = std::sqrt(r2);
   const double Fi = Kern::grad_factor(r, i.h);
-  const double Fj = Kern::grad_factor(r, s.h[j]);
-  const double mj = s.m[j];
-  const double vdx = (i.vx - s.vx[j]) * dx + (i.vy - s.vy[j]) * dy + (i.vz - s.vz[j]) * dz;
-  double fpair = o.lecture ? pterm[j] / i.rho * Fi : i.pterm * Fi + pterm[j] * Fj;
-  a.du += mj * vdx * Fi;
+  const double Fj = Kern::grad_factor(r, j.h);
+  const double vdx = (i.vx - j.vx) * dx + (i.vy - j.vy) * dy + (i.vz - j.vz) * dz;
+  PairTerms t;
+  if constexpr (Lect)
+    t.fpair = j.pterm / i.rho * Fi;
+  else
+    t.fpair = i.pterm * Fi + j.pterm * Fj;
+  t.du = j.m * vdx * Fi;
+  t.dv = 0.0;
   const double Fbar = 0.5 * (Fi + Fj);
   const double w = vdx / r;
-  a.vsig = std::max(a.vsig, signal_speed(w, i.c, s.cs[j], o.beta));
-  if (o.viscosity) {
-    const double rhobar = 0.5 * (i.rho + s.rho[j]);
-    // Without per-particle values every alpha is i's: 0.5 (a + a) = a exactly.
-    const double alpha_ij = s.alpha.empty() ? i.alpha : 0.5 * (i.alpha + s.alpha[j]);
-    const double Pij = viscous_pi(w, i.c, s.cs[j], alpha_ij, o.beta, rhobar);
-    fpair += Pij * Fbar;
-    a.dv += 0.5 * mj * Pij * vdx * Fbar;
-    if (o.conductivity)
-      a.dv += mj * conductivity_rate(i.P, s.P[j], i.u, s.u[j], o.alpha_u, rhobar, Fbar * r);
-  } else if (o.conductivity) {
-    const double rhobar = 0.5 * (i.rho + s.rho[j]);
-    a.dv += mj * conductivity_rate(i.P, s.P[j], i.u, s.u[j], o.alpha_u, rhobar, Fbar * r);
+  t.vsig = signal_speed(w, i.c, j.c, o.beta);
+  if constexpr (Visc || Cond) {
+    const double rhobar = 0.5 * (i.rho + j.rho);
+    if constexpr (Visc) {
+      const double alpha_ij = 0.5 * (i.alpha + j.alpha);
+      const double Pij = viscous_pi(w, i.c, j.c, alpha_ij, o.beta, rhobar);
+      t.fpair += Pij * Fbar;
+      t.dv += 0.5 * j.m * Pij * vdx * Fbar;
+    }
+    if constexpr (Cond)
+      t.dv += j.m * conductivity_rate(i.P, j.P, i.u, j.u, o.alpha_u, rhobar, Fbar * r);
   }
-  a.ax -= mj * fpair * dx;
-  a.ay -= mj * fpair * dy;
-  a.az -= mj * fpair * dz;
+  return t;
 }
 
 }  // namespace orbita::sph

@@ -11,6 +11,7 @@
 // G m g(r/h)/h^2 towards it, with g = -dphi/dq. Both are exactly Newtonian beyond the support.
 #include <array>
 #include <cstddef>
+#include <utility>
 
 namespace orbita::kernels {
 
@@ -87,34 +88,64 @@ struct PiecewiseShape {
     return s;
   }
 
-  // f and df/dq together (one interval lookup).
+  // The coefficient c_k of the piece holding q, selected by comparisons rather than found by a
+  // branch: f_df and df_over_q below use it, so that loops over neighbours vectorise (the pair
+  // loops, hydro/density_sum.hpp and hydro/force_scratch.hpp). The same coefficients as
+  // piece(q), so the same values as a lookup. The loops over pieces and powers are written as
+  // fold expressions, unrolled by construction: a loop left inside a neighbour loop stops the
+  // vectoriser.
+  constexpr double coef_at(double q, std::size_t k) const {
+    return select_coef(q, k, std::make_index_sequence<Pieces - 1>{});
+  }
+  // f and df/dq together, without branches (0 beyond the support).
   constexpr void f_df(double q, double& fv, double& dfv) const {
-    if (q >= radius()) {
-      fv = dfv = 0.0;
-      return;
-    }
-    const auto& c = coef[piece(q)];
-    double s = c[Deg], d = 0.0;
-    for (std::size_t k = Deg; k-- > 0;) {
-      d = d * q + s;
-      s = s * q + c[k];
-    }
-    fv = s;
-    dfv = d;
+    double s = coef_at(q, Deg), d = 0.0;
+    horner_f_df(q, s, d, std::make_index_sequence<Deg>{});
+    const bool inside = q < radius();
+    fv = inside ? s : 0.0;
+    dfv = inside ? d : 0.0;
   }
-
   // (df/dq)/q, finite at q = 0 because every kernel has c_1 = 0 on its first piece
-  // (checked in finalise).
+  // (checked in finalise): there sum_k k c_k q^(k-2), on later pieces df/q. Without branches,
+  // as f_df (both forms are computed and one selected; 0 beyond the support).
   constexpr double df_over_q(double q) const {
-    if (q >= radius()) return 0.0;
-    const std::size_t p = piece(q);
-    const auto& c = coef[p];
-    if (p > 0) return df(q) / q;
-    double s = 0.0;
-    for (std::size_t k = Deg; k >= 2; --k) s = s * q + static_cast<double>(k) * c[k];
-    return s;
+    double s0 = 0.0;
+    horner_derivative(
+        q, s0, 2, [this](double, std::size_t k) { return coef[0][k]; },
+        std::make_index_sequence<Deg - 1>{});
+    double v = s0;
+    if constexpr (Pieces > 1) {
+      double d = 0.0;
+      horner_derivative(
+          q, d, 1, [this](double x, std::size_t k) { return coef_at(x, k); },
+          std::make_index_sequence<Deg>{});
+      v = q < upper[0] ? s0 : d / q;
+    }
+    return q < radius() ? v : 0.0;
   }
 
+ private:
+  template <std::size_t... P>
+  constexpr double select_coef([[maybe_unused]] double q, std::size_t k,
+                               std::index_sequence<P...>) const {
+    double ck = coef[0][k];
+    ((ck = q >= upper[P] ? coef[P + 1][k] : ck), ...);
+    return ck;
+  }
+  // s = f, d = df/dq by Horner from c_Deg (already in s) down to c_0.
+  template <std::size_t... N>
+  constexpr void horner_f_df(double q, double& s, double& d, std::index_sequence<N...>) const {
+    ((d = d * q + s, s = s * q + coef_at(q, Deg - 1 - N)), ...);
+  }
+  // acc = sum_{k = lo}^{Deg} k c(q, k) q^(k - lo), by Horner from k = Deg down to lo.
+  template <class Coef, std::size_t... N>
+  static constexpr void horner_derivative(double q, double& acc, std::size_t lo, Coef coef_k,
+                                          std::index_sequence<N...>) {
+    ((acc = Deg - N >= lo ? acc * q + static_cast<double>(Deg - N) * coef_k(q, Deg - N) : acc),
+     ...);
+  }
+
+ public:
   // Softened-gravity force shape g(q) = M(q)/q^2.
   constexpr double grav_force(double q) const {
     if (q >= radius()) return 1.0 / (q * q);
