@@ -21,22 +21,24 @@ struct DensitySum {
 };
 
 // Per-thread scratch of the density loops. A leaf's candidates come with their masses, copied
-// once per leaf; each particle's neighbours inside its support are then packed densely (r^2, m)
-// before the kernel is evaluated over them. The filter and the arithmetic are two loops, as in
-// SWIFT's cell-pair loops (Willis et al. 2018): the first is a branch-free compaction, the second
-// runs over plain arrays with no branch and vectorises (the kernel's pieces become selects).
+// once per leaf. For each particle, as in SWIFT's cell-pair loops (Willis et al. 2018): the
+// distances to all candidates in vector lanes, the indices of those inside the support packed
+// by a branch-free compaction, then the kernel over that dense list in vector lanes (no branch:
+// the kernel's pieces are selects).
 struct DensityScratch {
   Candidates c;
-  std::vector<double> cm;     // m_j of candidate k
-  std::vector<double> d2;     // |r_i - r_j|^2 of candidate k, for the current particle
-  std::vector<double> r2, m;  // one particle's neighbours inside its support
+  std::vector<double> cm;  // m_j of candidate k
+  // For the current particle: |r_i - r_j|^2 of candidate k and whether inside the support; then
+  // the indices of those inside, packed.
+  std::vector<double> d2;
+  std::vector<std::uint32_t> inside, k;
   void load_masses(const GasState& s) {
     const std::size_t nc = c.size();
     cm.resize(nc);
     for (std::size_t k = 0; k < nc; ++k) cm[k] = s.m[c.j[k]];
     d2.resize(nc);
-    r2.resize(nc);
-    m.resize(nc);
+    inside.resize(nc);
+    k.resize(nc);
   }
 };
 
@@ -55,26 +57,28 @@ DensitySum density_sum(double xi, double yi, double zi, double h, DensityScratch
   const Candidates& c = w.c;
   const std::size_t nc = c.size();
   const double *cx = c.x.data(), *cy = c.y.data(), *cz = c.z.data(), *cm = w.cm.data();
-  double *d2 = w.d2.data(), *pr2 = w.r2.data(), *pm = w.m.data();
+  double* d2 = w.d2.data();
+  std::uint32_t *in = w.inside.data(), *idx = w.k.data();
 #pragma omp simd
   for (std::size_t k = 0; k < nc; ++k) {
     const double dx = xi - cx[k], dy = yi - cy[k], dz = zi - cz[k];
     d2[k] = dx * dx + dy * dy + dz * dz;
+    in[k] = d2[k] < r2max;
   }
   std::size_t nn = 0;
   for (std::size_t k = 0; k < nc; ++k) {
-    pr2[nn] = d2[k];
-    pm[nn] = cm[k];
-    nn += d2[k] < r2max ? 1 : 0;
+    idx[nn] = static_cast<std::uint32_t>(k);
+    nn += in[k];
   }
   double rho = 0, dr = 0;
 #pragma omp simd reduction(+ : rho, dr)
-  for (std::size_t k = 0; k < nn; ++k) {
-    const double q = std::sqrt(pr2[k]) * hi;
+  for (std::size_t p = 0; p < nn; ++p) {
+    const std::uint32_t k = idx[p];
+    const double q = std::sqrt(d2[k]) * hi;
     double f, df;
     K::f_df(q, f, df);
-    rho += pm[k] * f;
-    dr += pm[k] * (Dim * f + q * df);
+    rho += cm[k] * f;
+    dr += cm[k] * (Dim * f + q * df);
   }
   if (self_m != 0) {
     const double f0 = K::f(0.0);
