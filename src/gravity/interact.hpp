@@ -17,7 +17,9 @@ namespace orbita::gravity::detail {
 // 1/sqrt(r2) for r2 > 0 to ~2.5e-16 relative: bit-level first guess (3.4 % error) refined by four
 // Newton steps y <- y (3/2 - r2 y^2 / 2), each squaring the error. Written out because std::sqrt
 // with errno semantics (GCC's default -fmath-errno) does not vectorise and costs ~10x in the loops.
-inline double rsqrt(double r2) {
+// Always inlined: in a unity batch GCC's inliner kept it out of line, and a call inside an
+// `omp simd` loop leaves the loop scalar (node_terms and newton_pairs were, 34 % of an Evrard run).
+[[gnu::always_inline]] inline double rsqrt(double r2) {
   double y = std::bit_cast<double>(0x5fe6eb50c7b537a9ULL - (std::bit_cast<std::uint64_t>(r2) >> 1));
   const double half = 0.5 * r2;
   y = y * (1.5 - half * y * y);
@@ -150,16 +152,20 @@ inline void kernel_pairs(const S& soft, const SourceList& s, const Target& t, Wa
       phi -= s.m[j] * 0.5 * (pi + pj);
     }
     if (want.dw) {
-      // Grad-h term with the exact kernel derivative (scalar; only with adaptive h).
+      // Grad-h term with the exact kernel derivative (only with adaptive h), vectorised: the
+      // kernel's df has no branch; r = 0 (the target itself) gives rinv = 0 and no force.
+      const double wt = t.h > 0 ? t.zeta : 0.0, ht = t.h > 0 ? t.h : 1.0;
+#pragma omp simd reduction(+ : ax, ay, az)
       for (std::size_t c = 0; c < nc; ++c) {
         const std::size_t j = close[c];
         const double dx = t.x - s.x[j], dy = t.y - s.y[j], dz = t.z - s.z[j];
         const double r2 = dx * dx + dy * dy + dz * dz;
-        if (r2 == 0.0) continue;
-        const double r = std::sqrt(r2);
-        const double wi = t.h > 0 ? t.zeta * soft.dwdr(r, t.h) : 0.0;
-        const double wj = s.h[j] > 0 ? s.zeta[j] * soft.dwdr(r, s.h[j]) : 0.0;
-        const double fr = s.m[j] * 0.5 * (wi + wj) / r;
+        const double rinv = r2 > 0 ? rsqrt(r2) : 0.0;
+        const double r = r2 * rinv;
+        const bool hj_pos = s.h[j] > 0;
+        const double wi = wt * soft.dwdr(r, ht);
+        const double wj = hj_pos ? s.zeta[j] * soft.dwdr(r, hj_pos ? s.h[j] : 1.0) : 0.0;
+        const double fr = s.m[j] * 0.5 * (wi + wj) * rinv;
         ax -= fr * dx, ay -= fr * dy, az -= fr * dz;
       }
     }

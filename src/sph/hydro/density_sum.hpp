@@ -90,17 +90,19 @@ DensitySum density_sum(double xi, double yi, double zi, double h, DensityScratch
 }
 
 // zeta_i / Omega_i of softened self-gravity's grad-h term (grad_h.hpp) at particle i's converged
-// h, rho and Omega, over the candidates of its density sum (itself among them, at r = 0).
+// h, rho and Omega, over the n neighbours that density_sum packed in w at that h (itself among
+// them, at r = 0), in vector lanes (the kernel's gravity shapes have no branch).
 template <class K>
-double gravity_zeta(const GasState& s, std::uint32_t i, const Candidates& c) {
+double gravity_zeta(const GasState& s, std::uint32_t i, const DensityScratch& w, std::size_t n) {
   using SG = kernels::SoftenedGravity<K>;
-  const double h = s.h[i], r2max = K::radius * K::radius * h * h;
+  const double h = s.h[i];
+  const double *d2 = w.d2.data(), *cm = w.cm.data();
+  const std::uint32_t* idx = w.k.data();
   double sum = 0;
-  const std::size_t nc = c.size();
-  for (std::size_t k = 0; k < nc; ++k) {
-    const double dx = c.x[k] - s.x[i], dy = c.y[k] - s.y[i], dz = c.z[k] - s.z[i];
-    const double r2 = dx * dx + dy * dy + dz * dz;
-    if (r2 < r2max) sum += s.m[c.j[k]] * SG::dphidh(std::sqrt(r2), h);
+#pragma omp simd reduction(+ : sum)
+  for (std::size_t p = 0; p < n; ++p) {
+    const std::uint32_t k = idx[p];
+    sum += cm[k] * SG::dphidh(std::sqrt(d2[k]), h);
   }
   return h / (3.0 * s.rho[i]) * sum / s.omega[i];
 }

@@ -204,7 +204,7 @@ typename HydroImpl<K, Dim>::HSolve HydroImpl<K, Dim>::solve_h(GasState& s, std::
       s.h[i] = h;
       s.rho[i] = sm.rho;
       s.omega[i] = 1.0 + h / (Dim * sm.rho) * sm.drhodh;
-      if (opt_.gravity_zeta) s.zeta[i] = gravity_zeta<K>(s, i, w.c);
+      if (opt_.gravity_zeta) s.zeta[i] = gravity_zeta<K>(s, i, w, static_cast<std::size_t>(sm.n));
       return HSolve::converged;
     }
     h = hnew;

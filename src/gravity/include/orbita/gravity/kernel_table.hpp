@@ -56,9 +56,12 @@ struct KernelTable {
 
 // Softened potential and force of a unit mass at distance r with softening length h, from the
 // table: phi_K(q)/h and g_K(q)/h^2 for q = r/h < R, Newtonian 1/r and 1/r^2 beyond (rinv = 1/r).
-// Branch free so that it vectorises; h = 0 (hinv = inf) selects the Newtonian branch.
-inline void table_eval(const double* __restrict pot, const double* __restrict force, double last,
-                       double radius, double q, double hinv, double rinv, double& phi, double& g) {
+// Branch free so that it vectorises (always inlined: a call would leave the loop scalar);
+// h = 0 (hinv = inf) selects the Newtonian branch.
+[[gnu::always_inline]] inline void table_eval(const double* __restrict pot,
+                                              const double* __restrict force, double last,
+                                              double radius, double q, double hinv, double rinv,
+                                              double& phi, double& g) {
   // Cell k = floor(q * 512) clamped to the last cell (q >= R is replaced below, and clamping x
   // first keeps the conversion defined for any q).
   double x = q * KernelTable::kPerUnit;

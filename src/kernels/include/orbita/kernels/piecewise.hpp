@@ -80,12 +80,13 @@ struct PiecewiseShape {
     return horner(coef[piece(q)], q);
   }
 
+  // Without branches, as f_df below (the grad-h gravity loop vectorises over it).
   constexpr double df(double q) const {
-    if (q >= radius()) return 0.0;
-    const auto& c = coef[piece(q)];
     double s = 0.0;
-    for (std::size_t k = Deg; k >= 1; --k) s = s * q + static_cast<double>(k) * c[k];
-    return s;
+    horner_derivative(
+        q, s, 1, [this](double x, std::size_t k) { return coef_at(x, k); },
+        std::make_index_sequence<Deg>{});
+    return q < radius() ? s : 0.0;
   }
 
   // The coefficient c_k of the piece holding q, selected by comparisons rather than found by a
@@ -137,6 +138,31 @@ struct PiecewiseShape {
   constexpr void horner_f_df(double q, double& s, double& d, std::index_sequence<N...>) const {
     ((d = d * q + s, s = s * q + coef_at(q, Deg - 1 - N)), ...);
   }
+  // The per-piece constant of the piece holding q (selected, as coef_at).
+  template <std::size_t... P>
+  constexpr double select_const_impl(const std::array<double, Pieces>& a, [[maybe_unused]] double q,
+                                     std::index_sequence<P...>) const {
+    double v = a[0];
+    ((v = q >= upper[P] ? a[P + 1] : v), ...);
+    return v;
+  }
+  constexpr double select_const(const std::array<double, Pieces>& a, double q) const {
+    return select_const_impl(a, q, std::make_index_sequence<Pieces - 1>{});
+  }
+  // The gravity integrals' series by Horner from k = Deg down to 0, with the selected
+  // coefficients: sum c_k q^k / (k + 3) (mass), -sum c_k q^k / ((k + 2)(k + 3)) (potential).
+  template <std::size_t... N>
+  constexpr double mass_series(double q, std::index_sequence<N...>) const {
+    double s = 0.0;
+    ((s = s * q + coef_at(q, Deg - N) / static_cast<double>(Deg - N + 3)), ...);
+    return s;
+  }
+  template <std::size_t... N>
+  constexpr double potential_series(double q, std::index_sequence<N...>) const {
+    double s = 0.0;
+    ((s = s * q - coef_at(q, Deg - N) / static_cast<double>((Deg - N + 2) * (Deg - N + 3))), ...);
+    return s;
+  }
   // acc = sum_{k = lo}^{Deg} k c(q, k) q^(k - lo), by Horner from k = Deg down to lo.
   template <class Coef, std::size_t... N>
   static constexpr void horner_derivative(double q, double& acc, std::size_t lo, Coef coef_k,
@@ -178,9 +204,18 @@ struct PiecewiseShape {
 
   // d/dh of phi(r/h)/h is grav_dphidh(q)/h^2 with grav_dphidh = q g(q) - phi(q)
   // (zero beyond the support). Needed for the grad-h gravity term (Price & Monaghan 2007, eq. 26).
+  // Without branches (the density pass sums it over neighbours in vector lanes): the same
+  // arithmetic as q grav_force(q) - grav_potential(q), with the piece's coefficients and
+  // constants selected. (grav_force and grav_potential keep their branches: made branch-free as
+  // well, an Evrard run's self-gravity phase measured 64 s instead of 43.)
   constexpr double grav_dphidh(double q) const {
-    if (q >= radius()) return 0.0;
-    return q * grav_force(q) - grav_potential(q);
+    const double poly = k4pi_sigma3 * mass_series(q, std::make_index_sequence<Deg + 1>{});
+    const double mass = select_const(mass_const, q);
+    const double g_over_q = q < upper[0] ? poly : poly + mass / (q * q * q);
+    const double s = potential_series(q, std::make_index_sequence<Deg + 1>{});
+    const double v = select_const(outer_const, q) + k4pi_sigma3 * s * q * q;
+    const double phi = q < upper[0] ? v : v + mass / q;
+    return q < radius() ? q * (g_over_q * q) - phi : 0.0;
   }
 };
 
