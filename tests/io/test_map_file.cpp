@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
 
 #include "orbita/core/errors.hpp"
 #include "orbita/io/map_file.hpp"
@@ -17,7 +18,7 @@ MapFile three_by_two() {
   m.field = "Velocities.x";
   m.quantity = "Velocities.x [AU (yr/2pi)^-1], mass-weighted";
   m.kind = "column";
-  m.projection_axis = "y";
+  m.projection_axis = std::string("y");  // not = "y": GCC 12 -Wrestrict false positive at -O3
   m.plane_axes = {"x", "z"};
   m.weight = "mass";
   m.plane_position = 0.25;
