@@ -1,6 +1,8 @@
 #pragma once
 // Inner loops shared by the tree walk and direct summation: one target against a list of source
 // particles (Newtonian part vectorised, kernel-softened close pairs scalar) or of multipole nodes.
+// newton_pairs and node_terms are always inlined: GCC put them out of line in the unity batch
+// when unrelated code grew, and an Evrard run's self-gravity phase then took 65 s instead of 44.
 // All results are per unit G; callers multiply by G.
 #include <algorithm>
 #include <bit>
@@ -85,8 +87,9 @@ struct Accum {
 // Newtonian pairs: every source j with r > 0 and r >= support * max(h_i, h_j) (the rest is left
 // to kernel_pairs). a_i = -sum m_j r_ij / r^3, phi_i = -sum m_j / r. If `close` is given, it
 // receives 1 for the sources left to kernel_pairs and 0 for the others.
-inline void newton_pairs(const SourceList& s, const Target& t, double support, Accum& acc,
-                         std::uint32_t* __restrict close = nullptr) {
+[[gnu::always_inline]] inline void newton_pairs(const SourceList& s, const Target& t,
+                                                double support, Accum& acc,
+                                                std::uint32_t* __restrict close = nullptr) {
   double ax = 0, ay = 0, az = 0, phi = 0;
   const double s2 = support * support;
   const double* __restrict sx = s.x.data();
@@ -176,7 +179,7 @@ inline void kernel_pairs(const S& soft, const SourceList& s, const Target& t, Wa
 
 // Multipole nodes to quadrupole order, with d = x_i - com and Q traceless:
 //   phi = -M/d - (d.Q.d) / (2 d^5),   a = -M d/d^3 + Q.d / d^5 - 5 (d.Q.d) d / (2 d^7).
-inline void node_terms(const NodeList& nl, const Target& t, Accum& acc) {
+[[gnu::always_inline]] inline void node_terms(const NodeList& nl, const Target& t, Accum& acc) {
   double ax = 0, ay = 0, az = 0, phi = 0;
 #pragma omp simd reduction(+ : ax, ay, az, phi)
   for (std::size_t j = 0; j < nl.n; ++j) {

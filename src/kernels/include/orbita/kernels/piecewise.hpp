@@ -206,8 +206,8 @@ struct PiecewiseShape {
   // (zero beyond the support). Needed for the grad-h gravity term (Price & Monaghan 2007, eq. 26).
   // Without branches (the density pass sums it over neighbours in vector lanes): the same
   // arithmetic as q grav_force(q) - grav_potential(q), with the piece's coefficients and
-  // constants selected. (grav_force and grav_potential keep their branches: made branch-free as
-  // well, an Evrard run's self-gravity phase measured 64 s instead of 43.)
+  // constants selected. (grav_force and grav_potential keep their branches, for their scalar
+  // callers.)
   constexpr double grav_dphidh(double q) const {
     const double poly = k4pi_sigma3 * mass_series(q, std::make_index_sequence<Deg + 1>{});
     const double mass = select_const(mass_const, q);
