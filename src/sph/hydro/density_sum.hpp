@@ -65,11 +65,7 @@ DensitySum density_sum(double xi, double yi, double zi, double h, DensityScratch
     d2[k] = dx * dx + dy * dy + dz * dz;
     in[k] = d2[k] < r2max;
   }
-  std::size_t nn = 0;
-  for (std::size_t k = 0; k < nc; ++k) {
-    idx[nn] = static_cast<std::uint32_t>(k);
-    nn += in[k];
-  }
+  const std::size_t nn = pack_flagged(in, nc, idx);
   double rho = 0, dr = 0;
 #pragma omp simd reduction(+ : rho, dr)
   for (std::size_t p = 0; p < nn; ++p) {

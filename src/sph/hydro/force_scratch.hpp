@@ -48,8 +48,7 @@ struct ForceScratch {
   // Packs the candidates within R h_i or R h_j of (xi, yi, zi), other than particle i itself;
   // returns how many. rr = R^2 (R the support radius in units of h), r2i = R^2 h_i^2. Two loops:
   // the distances and the test over all candidates in vector lanes, then the compaction of the
-  // indices (a store and an add per candidate; a branch there is taken at random and
-  // mispredicted).
+  // indices (pack_flagged).
   std::size_t pack(double xi, double yi, double zi, double r2i, double rr, std::uint32_t i) {
     const std::size_t nc = c.size();
     const double *cx = c.x.data(), *cy = c.y.data(), *cz = c.z.data(), *ch = h.data();
@@ -62,12 +61,7 @@ struct ForceScratch {
       d2[q] = ddx * ddx + ddy * ddy + ddz * ddz;
       in[q] = (cj[q] != i) & ((d2[q] < r2i) | (d2[q] < rr * ch[q] * ch[q]));
     }
-    std::size_t n = 0;
-    for (std::size_t q = 0; q < nc; ++q) {
-      k[n] = static_cast<std::uint32_t>(q);
-      n += in[q];
-    }
-    return n;
+    return pack_flagged(in, nc, k.data());
   }
 };
 

@@ -3,9 +3,6 @@
 // Notation: dx = r_i - r_j, v_ij = v_i - v_j, F = (1/r) dW/dr so that grad_i W_ij = F dx.
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
-
-#include "orbita/sph/gas_state.hpp"
 
 namespace orbita::sph {
 

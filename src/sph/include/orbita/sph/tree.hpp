@@ -43,6 +43,18 @@ struct Candidates {
   }
 };
 
+// The indices k < n with flag[k] = 1, in order, into out (sized n); returns how many. Branch-free
+// (a store and an add per k): the pair loops filter candidates with it, where a branch would be
+// taken at random and mispredicted.
+inline std::size_t pack_flagged(const std::uint32_t* flag, std::size_t n, std::uint32_t* out) {
+  std::size_t m = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    out[m] = static_cast<std::uint32_t>(k);
+    m += flag[k];
+  }
+  return m;
+}
+
 class NeighbourTree {
  public:
   struct Node {
